@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+project(riskplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(RISKPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RISKPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(RISKPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+if(RISKPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+include(cmake/RiskplanDependencies.cmake)
+
+# Modules, in dependency order: planners <- maps <- sim <- calibration <- experiments (the CLI).
+foreach(module planners maps sim calibration experiments)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+if(RISKPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

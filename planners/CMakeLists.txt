@@ -1,0 +1,16 @@
+add_library(riskplan_planners
+  cost_model.cc
+  dense_risk_map.cc
+  heuristics.cc
+  moves.cc
+  risk_model.cc
+  search_summary.cc
+  types.cc
+  voxel_grid.cc
+)
+add_library(riskplan::planners ALIAS riskplan_planners)
+set_target_properties(riskplan_planners PROPERTIES EXPORT_NAME planners OUTPUT_NAME riskplan_planners)
+target_include_directories(riskplan_planners PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/riskplan>)
+target_compile_features(riskplan_planners PUBLIC cxx_std_20)

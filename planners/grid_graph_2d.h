@@ -1,0 +1,168 @@
+// The 2-D grid graph: one altitude layer of a planning map, 8-connected, no corner cutting (a
+// diagonal needs both side cells enterable, the MovingAI convention). Vertex = x + nx * y.
+// An edge u -> v exists when both cells are enterable (risk <= max_cell_risk); it costs
+// c_h * length + the objective's risk term of v.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "planners/cost_model.h"
+#include "planners/heuristics.h"
+#include "planners/planning_map.h"
+
+namespace riskplan {
+
+template <PlanningMap Map>
+class GridGraph2D {
+ public:
+  static constexpr const char* kName = "2d";
+  static constexpr bool kHasHeadings = false;
+
+  GridGraph2D(const Map& map, const CostModelOptions& cost, int layer)
+      : map_(&map), cost_(cost), layer_(layer) {
+    const GridGeometry& g = map.geometry();
+    nx_ = g.nx();
+    ny_ = g.ny();
+    layer_offset_ = static_cast<CellId>(nx_) * ny_ * layer;
+    for (int d = 0; d < 8; ++d) {
+      const Move& m = kHeadingMoves[static_cast<std::size_t>(d)];
+      offset_[static_cast<std::size_t>(d)] = m.dx + nx_ * m.dy;
+      move_cost_[static_cast<std::size_t>(d)] =
+          cost.UsesDistance() ? cost.MoveDistanceCost(m, g.resolution()) : 0.0;
+    }
+  }
+
+  const Map& map() const { return *map_; }
+  const CostModelOptions& cost() const { return cost_; }
+  int layer() const { return layer_; }
+  VertexId NumVertices() const { return nx_ * ny_; }
+
+  bool ContainsCell(const Cell& c) const {
+    return c.z == layer_ && c.x >= 0 && c.y >= 0 && c.x < nx_ && c.y < ny_;
+  }
+  CellId CellIdOf(VertexId v) const { return layer_offset_ + v; }
+  Cell CellOf(VertexId v) const { return Cell{v % nx_, v / nx_, layer_}; }
+  bool IsEnterable(CellId c) const { return map_->Risk(c) <= cost_.max_cell_risk; }
+  bool VertexEnterable(VertexId v) const { return IsEnterable(layer_offset_ + v); }
+  // The vertices located at a cell (one here); the heading is ignored.
+  template <class F>
+  void ForEachVertexAt(const Cell& c, int /*heading*/, F&& f) const {
+    f(static_cast<VertexId>(c.x + nx_ * c.y));
+  }
+
+  // f(VertexId v, double edge_cost) for every edge u -> v.
+  template <class F>
+  void ForEachSuccessor(VertexId u, F&& f) const {
+    const int x = u % nx_, y = u / nx_;
+    const unsigned mask = EnterableMask(x, y, u);
+    for (int d = 0; d < 8; ++d) {
+      if (!MoveLegal(mask, d)) continue;
+      const VertexId v = u + offset_[static_cast<std::size_t>(d)];
+      f(v, move_cost_[static_cast<std::size_t>(d)] + cost_.RiskCost(map_->Risk(layer_offset_ + v)));
+    }
+  }
+  // f(VertexId u, double edge_cost) for every edge u -> v.
+  template <class F>
+  void ForEachPredecessor(VertexId v, F&& f) const {
+    const int x = v % nx_, y = v / nx_;
+    if (!VertexEnterable(v)) return;
+    const double risk = cost_.RiskCost(map_->Risk(layer_offset_ + v));
+    const unsigned mask = EnterableMask(x, y, v);
+    // The moves are symmetric: u -> v is legal exactly when v -> u is.
+    for (int d = 0; d < 8; ++d) {
+      if (!MoveLegal(mask, d)) continue;
+      f(v + offset_[static_cast<std::size_t>(d)], move_cost_[static_cast<std::size_t>(d)] + risk);
+    }
+  }
+
+  // Every vertex with an outgoing edge whose cost or existence depends on cell `c` (edges into c,
+  // out of c, and diagonals with c as a side cell): what an incremental search must re-examine
+  // when c's risk changes. A superset is allowed.
+  template <class F>
+  void ForEachSourceAffectedByCell(CellId c, F&& f) const {
+    if (c < layer_offset_ || c >= layer_offset_ + static_cast<CellId>(nx_) * ny_) return;
+    const VertexId v = static_cast<VertexId>(c - layer_offset_);
+    const int x = v % nx_, y = v / nx_;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int ax = x + dx, ay = y + dy;
+        if (ax >= 0 && ay >= 0 && ax < nx_ && ay < ny_) f(static_cast<VertexId>(ax + nx_ * ay));
+      }
+  }
+
+  void AccumulateEdge(VertexId u, VertexId v, CostBreakdown* b) const {
+    const Cell a = CellOf(u), c = CellOf(v);
+    b->AddEdge(cost_, Move{c.x - a.x, c.y - a.y, 0}, map_->geometry().resolution(),
+               map_->Risk(layer_offset_ + v), 0.0);
+  }
+
+  // Octile distance to a goal cell, times alpha (eq. 5.5 with dz = 0), plus eq. 5.8 if asked.
+  class Heuristic {
+   public:
+    Heuristic(const GridGraph2D& g, const Cell& target, const HeuristicOptions& o, bool reverse)
+        : nx_(g.nx_), tx_(target.x), ty_(target.y) {
+      const double unit = g.cost_.UsesDistance()
+                              ? g.cost_.horizontal_cost_per_meter * g.map_->geometry().resolution()
+                              : 0.0;
+      straight_ = o.distance_weight * unit;
+      diagonal_extra_ = o.distance_weight * unit * (std::numbers::sqrt2 - 1.0);
+      if (o.risk && !reverse && g.cost_.objective == Objective::kExpectedRisk) {
+        risk_prior_ = g.cost_.risk_weight * g.map_->PriorRisk(g.layer_);
+        risk_target_ = g.cost_.risk_weight * g.map_->Risk(g.CellIdOf(tx_ + nx_ * ty_));
+      }
+    }
+    double operator()(VertexId v) const {
+      const int dx = std::abs(v % nx_ - tx_), dy = std::abs(v / nx_ - ty_);
+      const int lo = dx < dy ? dx : dy, hi = dx < dy ? dy : dx;
+      double h = straight_ * hi + diagonal_extra_ * lo;
+      if (risk_prior_ > 0.0 || risk_target_ > 0.0) {
+        const double cells = hi + (std::numbers::sqrt2 - 1.0) * lo;
+        if (cells > 0.0) h += risk_prior_ * (cells - 1.0) + risk_target_;
+      }
+      return h;
+    }
+
+   private:
+    int nx_, tx_, ty_;
+    double straight_ = 0.0, diagonal_extra_ = 0.0, risk_prior_ = 0.0, risk_target_ = 0.0;
+  };
+  Heuristic MakeHeuristic(const Cell& target, const HeuristicOptions& o, bool reverse) const {
+    return Heuristic(*this, target, o, reverse);
+  }
+
+ private:
+  // Bit d set when the neighbour in heading d is inside the layer and enterable.
+  unsigned EnterableMask(int x, int y, VertexId u) const {
+    unsigned mask = 0;
+    const bool interior = x > 0 && y > 0 && x < nx_ - 1 && y < ny_ - 1;
+    for (int d = 0; d < 8; ++d) {
+      if (!interior) {
+        const Move& m = kHeadingMoves[static_cast<std::size_t>(d)];
+        const int nx = x + m.dx, ny = y + m.dy;
+        if (nx < 0 || ny < 0 || nx >= nx_ || ny >= ny_) continue;
+      }
+      if (VertexEnterable(u + offset_[static_cast<std::size_t>(d)])) mask |= 1u << d;
+    }
+    return mask;
+  }
+  // Straight headings are even, diagonals odd; a diagonal needs both neighbouring straights.
+  static bool MoveLegal(unsigned mask, int d) {
+    if (!(mask & (1u << d))) return false;
+    if ((d & 1) == 0) return true;
+    const unsigned sides = (1u << (d - 1)) | (1u << ((d + 1) & 7));
+    return (mask & sides) == sides;
+  }
+
+  const Map* map_;
+  CostModelOptions cost_;
+  int layer_;
+  int nx_ = 0, ny_ = 0;
+  CellId layer_offset_ = 0;
+  std::array<VertexId, 8> offset_{};
+  std::array<double, 8> move_cost_{};
+};
+
+}  // namespace riskplan

@@ -1,0 +1,54 @@
+// Validation of a query's endpoints against a graph (planners-internal).
+#pragma once
+
+#include <sstream>
+
+#include "planners/search_options.h"
+#include "planners/search_summary.h"
+
+namespace riskplan::internal {
+
+template <class Graph>
+bool CheckEndpoint(const Graph& graph, const Cell& c, const char* what, SearchStatus status,
+                   SearchSummary* summary) {
+  std::ostringstream msg;
+  if (!graph.ContainsCell(c)) {
+    msg << what << " " << ToString(c) << " is outside the " << Graph::kName << " graph";
+  } else if (!graph.IsEnterable(graph.map().geometry().Id(c))) {
+    msg << what << " " << ToString(c) << " is blocked: risk "
+        << graph.map().Risk(graph.map().geometry().Id(c)) << " exceeds max_cell_risk "
+        << graph.cost().max_cell_risk;
+  } else {
+    return true;
+  }
+  summary->status = status;
+  summary->message = msg.str();
+  return false;
+}
+
+template <class Graph>
+bool ValidateQuery(const Graph& graph, const SearchQuery& q, SearchSummary* summary) {
+  if (q.start_heading != kAnyHeading &&
+      (q.start_heading < 0 || q.start_heading >= kNumHeadings)) {
+    summary->status = SearchStatus::kInvalidStart;
+    summary->message = "start heading " + std::to_string(q.start_heading) +
+                       " is not a heading (0..9, or -1 for any)";
+    return false;
+  }
+  return CheckEndpoint(graph, q.start, "start", SearchStatus::kInvalidStart, summary) &&
+         CheckEndpoint(graph, q.goal, "goal", SearchStatus::kInvalidGoal, summary);
+}
+
+// Fills path cells, vertices and the cost breakdown from a vertex sequence.
+template <class Graph>
+void FillPath(const Graph& graph, std::vector<VertexId> vertices, SearchSummary* summary) {
+  summary->breakdown = CostBreakdown{};
+  for (std::size_t i = 1; i < vertices.size(); ++i) {
+    graph.AccumulateEdge(vertices[i - 1], vertices[i], &summary->breakdown);
+  }
+  summary->path.clear();
+  for (VertexId v : vertices) summary->path.push_back(graph.CellOf(v));
+  summary->vertices = std::move(vertices);
+}
+
+}  // namespace riskplan::internal

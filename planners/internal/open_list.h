@@ -1,0 +1,71 @@
+// The open list of the best-first searches: a binary min-heap of (f, g, vertex) with lazy
+// deletion (a vertex whose g improved is pushed again; stale entries are skipped on pop).
+// Ties on f go to the larger g, the usual choice on grids (it reaches the goal sooner).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "planners/types.h"
+
+namespace riskplan::internal {
+
+struct OpenEntry {
+  double f;
+  double g;
+  VertexId v;
+};
+
+class OpenList {
+ public:
+  void Clear() { heap_.clear(); }
+  bool Empty() const { return heap_.empty(); }
+  std::size_t Size() const { return heap_.size(); }
+  const OpenEntry& Top() const { return heap_.front(); }
+
+  void Push(const OpenEntry& e) {
+    heap_.push_back(e);
+    std::size_t i = heap_.size() - 1;
+    while (i > 0) {
+      const std::size_t p = (i - 1) / 2;
+      if (!Less(e, heap_[p])) break;
+      heap_[i] = heap_[p];
+      i = p;
+    }
+    heap_[i] = e;
+  }
+
+  OpenEntry Pop() {
+    const OpenEntry top = heap_.front();
+    const OpenEntry last = heap_.back();
+    heap_.pop_back();
+    const std::size_t n = heap_.size();
+    if (n > 0) {
+      std::size_t i = 0;
+      for (;;) {
+        std::size_t c = 2 * i + 1;
+        if (c >= n) break;
+        if (c + 1 < n && Less(heap_[c + 1], heap_[c])) ++c;
+        if (!Less(heap_[c], last)) break;
+        heap_[i] = heap_[c];
+        i = c;
+      }
+      heap_[i] = last;
+    }
+    return top;
+  }
+
+  void Release() {
+    heap_.clear();
+    heap_.shrink_to_fit();
+  }
+
+ private:
+  static bool Less(const OpenEntry& a, const OpenEntry& b) {
+    return a.f < b.f || (a.f == b.f && a.g > b.g);
+  }
+  std::vector<OpenEntry> heap_;
+};
+
+}  // namespace riskplan::internal

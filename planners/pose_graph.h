@@ -1,0 +1,185 @@
+// The pose-lifted graph of thesis ch. 3.5: a vertex is (cell, heading) with the ten headings of
+// planners/moves.h, vertex id = cell * 10 + heading; heading = the direction of the move that
+// arrived there. The edge (c, h) -> (c + move(h'), h') exists when the 10-connected move is legal
+// (target enterable, horizontal diagonals need both side cells) and costs
+//   distance(h') + f_s(turn from h to h') + risk term of the target cell,
+// so turn costs are edge costs and Dijkstra / A* stay exact. A goal is a cell: any heading there.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "planners/cost_model.h"
+#include "planners/heuristics.h"
+#include "planners/internal/neighbourhood_mask.h"
+#include "planners/planning_map.h"
+
+namespace riskplan {
+
+template <PlanningMap Map>
+class PoseGraph {
+ public:
+  static constexpr const char* kName = "pose";
+  static constexpr bool kHasHeadings = true;
+
+  PoseGraph(const Map& map, const CostModelOptions& cost) : map_(&map), cost_(cost) {
+    const GridGeometry& g = map.geometry();
+    nx_ = g.nx();
+    ny_ = g.ny();
+    nz_ = g.nz();
+    for (int h = 0; h < kNumHeadings; ++h) {
+      const Move& m = kHeadingMoves[static_cast<std::size_t>(h)];
+      cell_offset_[h] = static_cast<VertexId>(m.dx + static_cast<CellId>(nx_) * (m.dy + static_cast<CellId>(ny_) * m.dz));
+      move_cost_[h] = cost.UsesDistance() ? cost.MoveDistanceCost(m, g.resolution()) : 0.0;
+      required_[h] = internal::RequiredMask(m);
+      // The reverse of heading h, for predecessor legality checks from the target cell.
+      required_reverse_[h] = internal::RequiredMask(Move{-m.dx, -m.dy, -m.dz});
+      for (int t = 0; t < kNumHeadings; ++t) {
+        turn_[h][t] = cost.UsesTurns() ? cost.turn.Between(h, t) : 0.0;
+      }
+    }
+    distance_ = DistanceBound(cost, Connectivity::k10, g.resolution());
+    smoothness_ = SmoothnessBound(cost.UsesTurns() ? cost.turn : TurnCosts{});
+  }
+
+  const Map& map() const { return *map_; }
+  const CostModelOptions& cost() const { return cost_; }
+  VertexId NumVertices() const {
+    return static_cast<VertexId>(map_->geometry().NumCells() * kNumHeadings);
+  }
+
+  bool ContainsCell(const Cell& c) const { return map_->geometry().Contains(c); }
+  CellId CellIdOf(VertexId v) const { return v / kNumHeadings; }
+  Cell CellOf(VertexId v) const { return map_->geometry().CellOf(v / kNumHeadings); }
+  static int HeadingOf(VertexId v) { return v % kNumHeadings; }
+  static VertexId VertexOf(CellId c, int heading) {
+    return static_cast<VertexId>(c * kNumHeadings + heading);
+  }
+  bool IsEnterable(CellId c) const { return map_->Risk(c) <= cost_.max_cell_risk; }
+  // The vertices at a cell: the one with `heading`, or all ten for kAnyHeading.
+  template <class F>
+  void ForEachVertexAt(const Cell& c, int heading, F&& f) const {
+    const CellId id = map_->geometry().Id(c);
+    if (heading != kAnyHeading) {
+      f(VertexOf(id, heading));
+      return;
+    }
+    for (int h = 0; h < kNumHeadings; ++h) f(VertexOf(id, h));
+  }
+
+  template <class F>
+  void ForEachSuccessor(VertexId u, F&& f) const {
+    const CellId c = u / kNumHeadings;
+    const int h = u % kNumHeadings;
+    const std::uint32_t mask = EnterableMask(static_cast<VertexId>(c));
+    for (int t = 0; t < kNumHeadings; ++t) {
+      if ((mask & required_[t]) != required_[t]) continue;
+      const VertexId target = static_cast<VertexId>(c) + cell_offset_[t];
+      f(target * kNumHeadings + t,
+        move_cost_[t] + turn_[h][t] + cost_.RiskCost(map_->Risk(target)));
+    }
+  }
+  template <class F>
+  void ForEachPredecessor(VertexId v, F&& f) const {
+    const VertexId c = v / kNumHeadings;
+    const int t = v % kNumHeadings;
+    if (!IsEnterable(c)) return;
+    // The arriving move t came from c - move(t); it is legal when the reverse move from c is.
+    const std::uint32_t mask = EnterableMask(c);
+    if ((mask & required_reverse_[t]) != required_reverse_[t]) return;
+    const VertexId source = c - cell_offset_[t];
+    const double base = move_cost_[t] + cost_.RiskCost(map_->Risk(c));
+    for (int h = 0; h < kNumHeadings; ++h) f(source * kNumHeadings + h, base + turn_[h][t]);
+  }
+
+  // Every vertex with an outgoing edge whose cost or existence depends on cell `c` (edges into c,
+  // out of c, and moves whose bounding box holds c): what an incremental search must re-examine
+  // when c's risk changes. A superset is allowed.
+  template <class F>
+  void ForEachSourceAffectedByCell(CellId c, F&& f) const {
+    const GridGeometry& g = map_->geometry();
+    const Cell p = g.CellOf(c);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Cell a{p.x + dx, p.y + dy, p.z + dz};
+          if (g.Contains(a)) {
+            for (int h = 0; h < kNumHeadings; ++h) f(VertexOf(g.Id(a), h));
+          };
+        }
+  }
+
+  void AccumulateEdge(VertexId u, VertexId v, CostBreakdown* b) const {
+    const int t = HeadingOf(v);
+    b->AddEdge(cost_, kHeadingMoves[static_cast<std::size_t>(t)], map_->geometry().resolution(),
+               map_->Risk(CellIdOf(v)), turn_[HeadingOf(u)][t]);
+  }
+
+  class Heuristic {
+   public:
+    Heuristic(const PoseGraph& g, const Cell& target, const HeuristicOptions& o, bool reverse)
+        : graph_(&g), target_(target), weight_(g.cost_.UsesDistance() ? o.distance_weight : 0.0),
+          smooth_(o.smoothness && !reverse && g.cost_.UsesTurns()), reverse_(reverse) {
+      if (o.risk && !reverse && g.cost_.objective == Objective::kExpectedRisk) {
+        risk_ = true;
+        risk_target_ = g.cost_.risk_weight * g.map_->Risk(g.map_->geometry().Id(target));
+      }
+    }
+    double operator()(VertexId v) const {
+      const Cell c = graph_->CellOf(v);
+      int dx = target_.x - c.x, dy = target_.y - c.y, dz = target_.z - c.z;
+      if (reverse_) dx = -dx, dy = -dy, dz = -dz;
+      double h = weight_ > 0.0 ? weight_ * graph_->distance_(dx, dy, dz) : 0.0;
+      if (smooth_) h += graph_->smoothness_(HeadingOf(v), dx, dy, dz);
+      if (risk_) {
+        const double cells = OctileCells(dx, dy, dz);
+        if (cells > 0.0) {
+          h += graph_->cost_.risk_weight * graph_->map_->PriorRisk(c.z) * (cells - 1.0) + risk_target_;
+        }
+      }
+      return h;
+    }
+
+   private:
+    const PoseGraph* graph_;
+    Cell target_;
+    double weight_;
+    bool smooth_;
+    bool reverse_;
+    bool risk_ = false;
+    double risk_target_ = 0.0;
+  };
+  Heuristic MakeHeuristic(const Cell& target, const HeuristicOptions& o, bool reverse) const {
+    return Heuristic(*this, target, o, reverse);
+  }
+
+ private:
+  std::uint32_t EnterableMask(VertexId c) const {
+    const Cell p = map_->geometry().CellOf(c);
+    const bool interior =
+        p.x > 0 && p.y > 0 && p.z > 0 && p.x < nx_ - 1 && p.y < ny_ - 1 && p.z < nz_ - 1;
+    std::uint32_t mask = 0;
+    for (int h = 0; h < kNumHeadings; ++h) {
+      const Move& m = kHeadingMoves[static_cast<std::size_t>(h)];
+      if (!interior) {
+        const int x = p.x + m.dx, y = p.y + m.dy, z = p.z + m.dz;
+        if (x < 0 || y < 0 || z < 0 || x >= nx_ || y >= ny_ || z >= nz_) continue;
+      }
+      if (IsEnterable(c + cell_offset_[h])) mask |= 1u << internal::NeighbourBit(m.dx, m.dy, m.dz);
+    }
+    return mask;
+  }
+
+  const Map* map_;
+  CostModelOptions cost_;
+  int nx_ = 0, ny_ = 0, nz_ = 0;
+  std::array<VertexId, kNumHeadings> cell_offset_{};
+  std::array<double, kNumHeadings> move_cost_{};
+  std::array<std::uint32_t, kNumHeadings> required_{};
+  std::array<std::uint32_t, kNumHeadings> required_reverse_{};
+  std::array<std::array<double, kNumHeadings>, kNumHeadings> turn_{};
+  DistanceBound distance_;
+  SmoothnessBound smoothness_;
+};
+
+}  // namespace riskplan

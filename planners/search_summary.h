@@ -1,0 +1,86 @@
+// What every search returns: a status naming the cause, the path, its cost breakdown, counters and
+// timings (Ceres' Solver::Summary).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planners/cost_model.h"
+#include "planners/enum_names.h"
+#include "planners/types.h"
+
+namespace riskplan {
+
+enum class SearchStatus {
+  kSolved,
+  kInvalidOptions,
+  kInvalidStart,     // outside the map or its risk exceeds the ceiling
+  kInvalidGoal,      // likewise
+  kNoPath,           // the whole reachable graph was searched
+  kBudgetExhausted,  // expansion budget
+  kTimeLimit,
+  kCancelled,
+};
+template <>
+struct EnumNames<SearchStatus> {
+  static constexpr std::array<std::pair<SearchStatus, std::string_view>, 8> kNames{
+      {{SearchStatus::kSolved, "solved"},
+       {SearchStatus::kInvalidOptions, "invalid-options"},
+       {SearchStatus::kInvalidStart, "invalid-start"},
+       {SearchStatus::kInvalidGoal, "invalid-goal"},
+       {SearchStatus::kNoPath, "no-path"},
+       {SearchStatus::kBudgetExhausted, "budget-exhausted"},
+       {SearchStatus::kTimeLimit, "time-limit"},
+       {SearchStatus::kCancelled, "cancelled"}}};
+};
+
+// How good the returned path is guaranteed to be.
+enum class ResultQuality { kNone, kExact, kBoundedSuboptimal, kHeuristic };
+template <>
+struct EnumNames<ResultQuality> {
+  static constexpr std::array<std::pair<ResultQuality, std::string_view>, 4> kNames{
+      {{ResultQuality::kNone, "none"},
+       {ResultQuality::kExact, "exact"},
+       {ResultQuality::kBoundedSuboptimal, "bounded"},
+       {ResultQuality::kHeuristic, "heuristic"}}};
+};
+
+// Figures of one stage of the staged pipeline.
+struct StageSummary {
+  std::string graph;  // "cell", "pose", "2d"
+  double heuristic_weight = 1.0;
+  SearchStatus status = SearchStatus::kNoPath;
+  double cost = 0.0;
+  std::int64_t expansions = 0;
+  double time_in_seconds = 0.0;
+};
+
+struct SearchSummary {
+  SearchStatus status = SearchStatus::kNoPath;
+  std::string message;  // why, for anything but kSolved
+  ResultQuality quality = ResultQuality::kNone;
+  double suboptimality_bound = 1.0;  // for kBoundedSuboptimal
+
+  std::vector<Cell> path;            // start cell ... goal cell
+  std::vector<VertexId> vertices;    // the graph's vertices along the path
+  double cost = 0.0;                 // the objective value of the path
+  CostBreakdown breakdown;
+
+  std::int64_t expansions = 0;
+  std::int64_t generated = 0;      // successors whose g improved
+  std::int64_t heap_pushes = 0;
+  std::int64_t heap_pops = 0;
+  std::int64_t reopened = 0;       // expanded vertices whose g improved again
+  double time_in_seconds = 0.0;
+  std::vector<StageSummary> stages;
+  std::vector<VertexId> expanded;  // when SearchOptions::record_expanded
+
+  bool solved() const { return status == SearchStatus::kSolved; }
+  std::string BriefReport() const;
+  std::string FullReport() const;
+};
+
+}  // namespace riskplan

@@ -1,0 +1,25 @@
+#include "planners/types.h"
+
+#include <cassert>
+
+namespace riskplan {
+
+std::string ToString(const Cell& c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
+}
+
+GridGeometry::GridGeometry(int nx, int ny, int nz, double resolution_in_meters, Point3 origin)
+    : nx_(nx), ny_(ny), nz_(nz), resolution_(resolution_in_meters), origin_(origin) {
+  assert(nx > 0 && ny > 0 && nz > 0 && resolution_in_meters > 0.0);
+}
+
+bool GridGeometry::CellAt(const Point3& p, Cell* c) const {
+  const double fx = std::floor((p.x - origin_.x) / resolution_);
+  const double fy = std::floor((p.y - origin_.y) / resolution_);
+  const double fz = std::floor((p.z - origin_.z) / resolution_);
+  if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx < nx_ && fy < ny_ && fz < nz_)) return false;
+  *c = Cell{static_cast<int>(fx), static_cast<int>(fy), static_cast<int>(fz)};
+  return true;
+}
+
+}  // namespace riskplan

@@ -1,0 +1,37 @@
+# One GoogleTest executable per module; a test is any tests/<module>/*_test.cc file, picked up
+# without editing this file. Shared helpers live in tests/support/.
+include(GoogleTest)
+
+function(riskplan_module_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cc)
+  if(NOT sources)
+    return()
+  endif()
+  set(target riskplan_${module}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    RISKPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    RISKPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${module})
+endfunction()
+
+riskplan_module_tests(planners riskplan::planners)
+if(TARGET riskplan::maps)
+  riskplan_module_tests(maps riskplan::maps)
+endif()
+if(TARGET riskplan::sim)
+  riskplan_module_tests(sim riskplan::sim)
+endif()
+if(TARGET riskplan::calibration)
+  riskplan_module_tests(calibration riskplan::calibration)
+endif()
+if(TARGET riskplan::experiments)
+  riskplan_module_tests(experiments riskplan::experiments)
+endif()
+
+# Extra tests (CLI end-to-end, install consumer) register themselves here.
+file(GLOB extra_cmake CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmake)
+foreach(f ${extra_cmake})
+  include(${f})
+endforeach()
