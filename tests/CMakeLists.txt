@@ -35,3 +35,7 @@ file(GLOB extra_cmake CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmak
 foreach(f ${extra_cmake})
   include(${f})
 endforeach()
+
+if(RISKPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
