@@ -3,6 +3,8 @@ add_library(riskplan_planners
   dense_risk_map.cc
   heuristics.cc
   moves.cc
+  pipeline_options.cc
+  planner_options.cc
   risk_model.cc
   search_summary.cc
   types.cc
