@@ -101,8 +101,9 @@ double SmoothnessBound::operator()(int heading, int dx, int dy, int dz) const {
   if (!horizontal_offset) return dz != 0 ? vertical_switch_ : 0.0;
   // Angle between the heading and the goal's horizontal direction, in 45 degree steps, rounded up.
   const double target = std::atan2(static_cast<double>(dy), static_cast<double>(dx));
-  double phi = std::abs(target - heading * (std::numbers::pi / 4.0));
-  if (phi > std::numbers::pi) phi = 2.0 * std::numbers::pi - phi;
+  // |remainder| folds the difference into [0, pi].
+  const double phi =
+      std::abs(std::remainder(target - heading * (std::numbers::pi / 4.0), 2.0 * std::numbers::pi));
   const int k = std::clamp(static_cast<int>(std::ceil(phi / (std::numbers::pi / 4.0) - 1e-9)), 0, 4);
   const double rot = min_rotation_cost_[static_cast<std::size_t>(k)];
   if (dz == 0) return std::min(rot, 2.0 * vertical_switch_);

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "planners/best_first_search.h"
+#include "planners/bidirectional_search.h"
 #include "tests/support/graph_cases.h"
 #include "tests/support/reference_dijkstra.h"
 
@@ -64,6 +65,7 @@ TYPED_TEST(SearchContract, OptimalPlannersMatchReferenceDijkstra) {
     this->MakeWorld(seed);
     std::mt19937_64 rng(seed * 7919 + 1);
     BestFirstSearch search(*this->graph_);
+    BidirectionalSearch bidirectional(*this->graph_);
     for (int k = 0; k < 5; ++k) {
       SearchQuery q;
       q.start = testing::RandomEnterableCell(*this->graph_, rng);
@@ -83,6 +85,17 @@ TYPED_TEST(SearchContract, OptimalPlannersMatchReferenceDijkstra) {
         EXPECT_NEAR(s.cost, oracle, 1e-9 * std::max(1.0, oracle));
         this->ExpectValidPath(s, q);
       }
+      SearchOptions bo;
+      const SearchSummary b = bidirectional.Solve(q, bo);
+      SCOPED_TRACE("bidirectional, seed " + std::to_string(seed));
+      if (std::isinf(oracle)) {
+        EXPECT_EQ(b.status, SearchStatus::kNoPath);
+        continue;
+      }
+      ASSERT_EQ(b.status, SearchStatus::kSolved) << b.message;
+      EXPECT_EQ(b.quality, ResultQuality::kExact);
+      EXPECT_NEAR(b.cost, oracle, 1e-9 * std::max(1.0, oracle));
+      this->ExpectValidPath(b, q);
     }
   }
 }
