@@ -74,11 +74,19 @@ struct SearchSummary {
   std::int64_t heap_pushes = 0;
   std::int64_t heap_pops = 0;
   std::int64_t reopened = 0;       // expanded vertices whose g improved again
+  // Incremental and warm-started searches (planners/dstar_lite.h and friends); 0 elsewhere.
+  std::int64_t heap_updates = 0;   // in-place key changes and removals (decrease/increase-key)
+  std::int64_t key_updates = 0;    // times a vertex received a new key (insert or re-key)
+  std::int64_t rhs_updates = 0;    // one-step lookahead (rhs) recomputations over successors
+  std::int64_t changed_cells = 0;  // cells of the change feed processed by this repair
+  bool reinitialized = false;      // the search state was discarded and rebuilt; `note` says why
+  std::string note;                // why it was re-initialised, or other facts of a solved run
   double time_in_seconds = 0.0;
   std::vector<StageSummary> stages;
   std::vector<VertexId> expanded;  // when SearchOptions::record_expanded
 
   bool solved() const { return status == SearchStatus::kSolved; }
+  std::int64_t HeapOperations() const { return heap_pushes + heap_pops + heap_updates; }
   std::string BriefReport() const;
   std::string FullReport() const;
 };
