@@ -69,7 +69,7 @@ class BestFirstSearch {
       SearchNode& n = state_.Touch(v, &fresh);
       n.g = 0.0;
       n.h = h(v);
-      open_.Push({n.h, 0.0, v});
+      open_.Push({n.h, 0.0f, v});
       ++s->heap_pushes;
     });
 
@@ -83,7 +83,8 @@ class BestFirstSearch {
       const internal::OpenEntry top = open_.Pop();
       ++s->heap_pops;
       SearchNode& node = const_cast<SearchNode&>(state_.Get(top.v));
-      if (top.g > node.g) continue;  // stale entry
+      // Stale: g improved since the push (so f dropped), or already expanded without re-opening.
+      if (top.f > g_weight * node.g + node.h || (!reopen && state_.Closed(top.v))) continue;
       if (graph_->CellIdOf(top.v) == goal) {
         Finish(top.v, o, exact, s);
         return;
@@ -123,7 +124,7 @@ class BestFirstSearch {
         m.g = ng;
         m.parent = top.v;
         state_.Reopen(w);
-        open_.Push({g_weight * ng + m.h, ng, w});
+        open_.Push({g_weight * ng + m.h, static_cast<float>(ng), w});
         ++s->heap_pushes;
         ++s->generated;
       });

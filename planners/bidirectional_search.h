@@ -79,7 +79,7 @@ class BidirectionalSearch {
       SearchNode& node = side.state.Touch(v, &fresh);
       node.g = 0.0;
       node.h = h(v);
-      side.open.Push({node.h, 0.0, v});
+      side.open.Push({node.h, 0.0f, v});
       ++s->heap_pushes;
     };
     graph_->ForEachVertexAt(q.start, q.start_heading, [&](VertexId v) { seed(fwd_, hf, v); });
@@ -125,7 +125,7 @@ class BidirectionalSearch {
       const internal::OpenEntry top = me.open.Pop();
       ++s->heap_pops;
       SearchNode& node = const_cast<SearchNode&>(me.state.Get(top.v));
-      if (top.g > node.g) continue;
+      if (top.f > node.g + node.h) continue;  // stale
       me.state.Close(top.v);
       ++s->expansions;
       if (o.record_expanded) s->expanded.push_back(top.v);
@@ -140,7 +140,7 @@ class BidirectionalSearch {
           m.g = ng;
           m.parent = top.v;
           me.state.Reopen(w);
-          me.open.Push({ng + m.h, ng, w});
+          me.open.Push({ng + m.h, static_cast<float>(ng), w});
           ++s->heap_pushes;
           ++s->generated;
         }

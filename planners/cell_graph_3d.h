@@ -10,6 +10,7 @@
 
 #include "planners/cost_model.h"
 #include "planners/heuristics.h"
+#include "planners/internal/fast_divide.h"
 #include "planners/internal/neighbourhood_mask.h"
 #include "planners/planning_map.h"
 
@@ -27,6 +28,8 @@ class CellGraph3D {
     nx_ = g.nx();
     ny_ = g.ny();
     nz_ = g.nz();
+    div_nx_ = internal::FastDivider(static_cast<std::uint32_t>(nx_));
+    div_ny_ = internal::FastDivider(static_cast<std::uint32_t>(ny_));
     const auto moves = MovesOf(connectivity);
     std::uint32_t needed = 0;
     for (const Move& m : moves) {
@@ -55,7 +58,7 @@ class CellGraph3D {
 
   bool ContainsCell(const Cell& c) const { return map_->geometry().Contains(c); }
   CellId CellIdOf(VertexId v) const { return v; }
-  Cell CellOf(VertexId v) const { return map_->geometry().CellOf(v); }
+  Cell CellOf(VertexId v) const { return Decode(v); }
   bool IsEnterable(CellId c) const { return map_->Risk(c) <= cost_.max_cell_risk; }
   template <class F>
   void ForEachVertexAt(const Cell& c, int /*heading*/, F&& f) const {
@@ -174,9 +177,17 @@ class CellGraph3D {
   CostModelOptions cost_;
   Connectivity connectivity_;
   int nx_ = 0, ny_ = 0, nz_ = 0;
+  internal::FastDivider div_nx_, div_ny_;
   std::vector<MoveInfo> moves_;
   std::vector<Probe> probes_;
   DistanceBound distance_;
+
+  // Cell coordinates of a cell id without hardware division.
+  Cell Decode(VertexId cell) const {
+    const std::int32_t t = div_nx_.Div(cell);
+    const std::int32_t z = div_ny_.Div(t);
+    return Cell{cell - t * nx_, t - z * ny_, z};
+  }
 };
 
 }  // namespace riskplan

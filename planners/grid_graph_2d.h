@@ -11,6 +11,7 @@
 
 #include "planners/cost_model.h"
 #include "planners/heuristics.h"
+#include "planners/internal/fast_divide.h"
 #include "planners/planning_map.h"
 
 namespace riskplan {
@@ -26,6 +27,7 @@ class GridGraph2D {
     const GridGeometry& g = map.geometry();
     nx_ = g.nx();
     ny_ = g.ny();
+    div_nx_ = internal::FastDivider(static_cast<std::uint32_t>(nx_));
     layer_offset_ = static_cast<CellId>(nx_) * ny_ * layer;
     for (int d = 0; d < 8; ++d) {
       const Move& m = kHeadingMoves[static_cast<std::size_t>(d)];
@@ -44,7 +46,10 @@ class GridGraph2D {
     return c.z == layer_ && c.x >= 0 && c.y >= 0 && c.x < nx_ && c.y < ny_;
   }
   CellId CellIdOf(VertexId v) const { return layer_offset_ + v; }
-  Cell CellOf(VertexId v) const { return Cell{v % nx_, v / nx_, layer_}; }
+  Cell CellOf(VertexId v) const {
+    const int y = div_nx_.Div(v);
+    return Cell{v - y * nx_, y, layer_};
+  }
   bool IsEnterable(CellId c) const { return map_->Risk(c) <= cost_.max_cell_risk; }
   bool VertexEnterable(VertexId v) const { return IsEnterable(layer_offset_ + v); }
   // The vertices located at a cell (one here); the heading is ignored.
@@ -56,7 +61,7 @@ class GridGraph2D {
   // f(VertexId v, double edge_cost) for every edge u -> v.
   template <class F>
   void ForEachSuccessor(VertexId u, F&& f) const {
-    const int x = u % nx_, y = u / nx_;
+    const int y = div_nx_.Div(u), x = u - y * nx_;
     const unsigned mask = EnterableMask(x, y, u);
     for (int d = 0; d < 8; ++d) {
       if (!MoveLegal(mask, d)) continue;
@@ -67,7 +72,7 @@ class GridGraph2D {
   // f(VertexId u, double edge_cost) for every edge u -> v.
   template <class F>
   void ForEachPredecessor(VertexId v, F&& f) const {
-    const int x = v % nx_, y = v / nx_;
+    const int y = div_nx_.Div(v), x = v - y * nx_;
     if (!VertexEnterable(v)) return;
     const double risk = cost_.RiskCost(map_->Risk(layer_offset_ + v));
     const unsigned mask = EnterableMask(x, y, v);
@@ -85,7 +90,7 @@ class GridGraph2D {
   void ForEachSourceAffectedByCell(CellId c, F&& f) const {
     if (c < layer_offset_ || c >= layer_offset_ + static_cast<CellId>(nx_) * ny_) return;
     const VertexId v = static_cast<VertexId>(c - layer_offset_);
-    const int x = v % nx_, y = v / nx_;
+    const int y = div_nx_.Div(v), x = v - y * nx_;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const int ax = x + dx, ay = y + dy;
@@ -103,7 +108,7 @@ class GridGraph2D {
   class Heuristic {
    public:
     Heuristic(const GridGraph2D& g, const Cell& target, const HeuristicOptions& o, bool reverse)
-        : nx_(g.nx_), tx_(target.x), ty_(target.y) {
+        : nx_(g.nx_), div_nx_(g.div_nx_), tx_(target.x), ty_(target.y) {
       const double unit = g.cost_.UsesDistance()
                               ? g.cost_.horizontal_cost_per_meter * g.map_->geometry().resolution()
                               : 0.0;
@@ -115,7 +120,8 @@ class GridGraph2D {
       }
     }
     double operator()(VertexId v) const {
-      const int dx = std::abs(v % nx_ - tx_), dy = std::abs(v / nx_ - ty_);
+      const int y = div_nx_.Div(v);
+      const int dx = std::abs(v - y * nx_ - tx_), dy = std::abs(y - ty_);
       const int lo = dx < dy ? dx : dy, hi = dx < dy ? dy : dx;
       double h = straight_ * hi + diagonal_extra_ * lo;
       if (risk_prior_ > 0.0 || risk_target_ > 0.0) {
@@ -126,7 +132,9 @@ class GridGraph2D {
     }
 
    private:
-    int nx_, tx_, ty_;
+    int nx_;
+    internal::FastDivider div_nx_;
+    int tx_, ty_;
     double straight_ = 0.0, diagonal_extra_ = 0.0, risk_prior_ = 0.0, risk_target_ = 0.0;
   };
   Heuristic MakeHeuristic(const Cell& target, const HeuristicOptions& o, bool reverse) const {
@@ -160,6 +168,7 @@ class GridGraph2D {
   CostModelOptions cost_;
   int layer_;
   int nx_ = 0, ny_ = 0;
+  internal::FastDivider div_nx_;
   CellId layer_offset_ = 0;
   std::array<VertexId, 8> offset_{};
   std::array<double, 8> move_cost_{};

@@ -11,6 +11,7 @@
 
 #include "planners/cost_model.h"
 #include "planners/heuristics.h"
+#include "planners/internal/fast_divide.h"
 #include "planners/internal/neighbourhood_mask.h"
 #include "planners/planning_map.h"
 
@@ -27,6 +28,8 @@ class PoseGraph {
     nx_ = g.nx();
     ny_ = g.ny();
     nz_ = g.nz();
+    div_nx_ = internal::FastDivider(static_cast<std::uint32_t>(nx_));
+    div_ny_ = internal::FastDivider(static_cast<std::uint32_t>(ny_));
     for (int h = 0; h < kNumHeadings; ++h) {
       const Move& m = kHeadingMoves[static_cast<std::size_t>(h)];
       cell_offset_[h] = static_cast<VertexId>(m.dx + static_cast<CellId>(nx_) * (m.dy + static_cast<CellId>(ny_) * m.dz));
@@ -50,7 +53,7 @@ class PoseGraph {
 
   bool ContainsCell(const Cell& c) const { return map_->geometry().Contains(c); }
   CellId CellIdOf(VertexId v) const { return v / kNumHeadings; }
-  Cell CellOf(VertexId v) const { return map_->geometry().CellOf(v / kNumHeadings); }
+  Cell CellOf(VertexId v) const { return Decode(v / kNumHeadings); }
   static int HeadingOf(VertexId v) { return v % kNumHeadings; }
   static VertexId VertexOf(CellId c, int heading) {
     return static_cast<VertexId>(c * kNumHeadings + heading);
@@ -155,7 +158,7 @@ class PoseGraph {
 
  private:
   std::uint32_t EnterableMask(VertexId c) const {
-    const Cell p = map_->geometry().CellOf(c);
+    const Cell p = Decode(c);
     const bool interior =
         p.x > 0 && p.y > 0 && p.z > 0 && p.x < nx_ - 1 && p.y < ny_ - 1 && p.z < nz_ - 1;
     std::uint32_t mask = 0;
@@ -173,12 +176,20 @@ class PoseGraph {
   const Map* map_;
   CostModelOptions cost_;
   int nx_ = 0, ny_ = 0, nz_ = 0;
+  internal::FastDivider div_nx_, div_ny_;
   std::array<VertexId, kNumHeadings> cell_offset_{};
   std::array<double, kNumHeadings> move_cost_{};
   std::array<std::uint32_t, kNumHeadings> required_{};
   std::array<std::uint32_t, kNumHeadings> required_reverse_{};
   std::array<std::array<double, kNumHeadings>, kNumHeadings> turn_{};
   DistanceBound distance_;
+
+  // Cell coordinates of a cell id without hardware division.
+  Cell Decode(VertexId cell) const {
+    const std::int32_t t = div_nx_.Div(cell);
+    const std::int32_t z = div_ny_.Div(t);
+    return Cell{cell - t * nx_, t - z * ny_, z};
+  }
   SmoothnessBound smoothness_;
 };
 

@@ -1,6 +1,8 @@
 // The open list of the best-first searches: a binary min-heap of (f, g, vertex) with lazy
-// deletion (a vertex whose g improved is pushed again; stale entries are skipped on pop).
-// Ties on f go to the larger g, the usual choice on grids (it reaches the goal sooner).
+// deletion (a vertex whose g improved is pushed again; the search skips stale entries on pop by
+// comparing the entry's f with the vertex's current f). Ties on f go to the larger g, the usual
+// choice on grids (it reaches the goal sooner); g is kept as a float for that tie-break only, so
+// an entry is 16 bytes.
 #pragma once
 
 #include <algorithm>
@@ -13,9 +15,10 @@ namespace riskplan::internal {
 
 struct OpenEntry {
   double f;
-  double g;
+  float g;  // tie-break only
   VertexId v;
 };
+static_assert(sizeof(OpenEntry) == 16);
 
 class OpenList {
  public:
