@@ -30,6 +30,7 @@ else()
 endif()
 
 add_library(riskplan_maps
+  risk_octree.cc
   sensor_model.cc
 )
 add_library(riskplan::maps ALIAS riskplan_maps)

@@ -1,0 +1,152 @@
+// The OctoMap-backed planning map: an octomap::OcTree (the world model, thesis ch. 4.2) that also
+// keeps the risk of every planning cell (thesis ch. 5.1.3, planners/risk_model.h) cached in a
+// dense layer over the planning grid, updated exactly where the tree changed. It satisfies
+// riskplan::PlanningMap, so GridGraph2D / CellGraph3D / PoseGraph and every search run on it
+// unchanged.
+//
+// Planning cells and voxels. The planning grid's cell edge is m >= 1 OctoMap voxels (m integer,
+// e.g. 1 m cells over a 0.25 m tree: m = 4; m need not be a power of two) and its origin lies on
+// the voxel grid, so a planning cell covers exactly m^3 voxels. Its occupancy is
+//   occ(c) = max { p(v) : v a voxel covered by c that was observed (exists in the tree) },
+// and c is unknown when none of its voxels was observed. The maximum keeps every observed
+// obstacle (a 0.25 m pole makes its 1 m cell occupied); a cell only partly observed takes the
+// maximum over its observed part. Pruned tree nodes stand for all the voxels they cover.
+//
+// Updates go through OcTree's virtual updateNode / setNodeValue (insertPointCloud, insertRay,
+// updateNode(point), ... all end there), which this class overrides to mark the planning cells of
+// the touched voxels. Finalize() then recomputes those cells' occupancy, the risk of them and of
+// every cell in whose neighbourhood they lie, and returns the cells whose risk changed.
+// Anything that bypasses those two functions (OcTree::readData, direct node edits) must be
+// followed by MarkAllChanged().
+#pragma once
+
+#include <octomap/OcTree.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "maps/sensor_model.h"
+#include "planners/dense_risk_map.h"
+#include "planners/risk_model.h"
+#include "planners/types.h"
+
+namespace riskplan::maps {
+
+struct RiskOcTreeOptions {
+  // Bounds and resolution of the planning grid, in the tree's (world) frame, metres. Its
+  // resolution must be an integer multiple of the OctoMap resolution and its origin must lie on
+  // the voxel grid (origin / octomap resolution integral).
+  GridGeometry planning_grid;
+  RiskModelOptions risk;
+  SensorModelOptions sensor;
+
+  bool IsValid(double octomap_resolution_in_meters, std::string* error) const;
+};
+
+// One range-sensor frame in the world frame, metres.
+struct Scan {
+  Point3 origin;
+  // Endpoints of rays with a return. Those farther than max_range_in_meters are truncated to a
+  // free ray of that length (OctoMap's rule). Non-finite points are skipped.
+  std::vector<Point3> hits;
+  // Directions (any length > 0) of rays without a return: free space up to max_range_in_meters.
+  std::vector<Point3> no_return_directions;
+  // < 0: unlimited (then no_return_directions must be empty).
+  double max_range_in_meters = -1.0;
+
+  bool IsValid(std::string* error) const;
+};
+
+class RiskOcTree : public octomap::OcTree {
+ public:
+  // An empty tree (every cell unknown). `options` must be valid (RiskOcTreeOptions::IsValid).
+  RiskOcTree(double octomap_resolution_in_meters, const RiskOcTreeOptions& options);
+  // A deep copy of `source`'s voxels with the risk layer computed from them. The sensor model is
+  // options.sensor, not source's.
+  RiskOcTree(const octomap::OcTree& source, const RiskOcTreeOptions& options);
+  RiskOcTree(const RiskOcTree&) = delete;
+  RiskOcTree& operator=(const RiskOcTree&) = delete;
+  ~RiskOcTree() override = default;
+
+  // As the constructors, but invalid options give nullptr and a message naming the field.
+  static std::unique_ptr<RiskOcTree> Create(double octomap_resolution_in_meters,
+                                            const RiskOcTreeOptions& options, std::string* error);
+  static std::unique_ptr<RiskOcTree> Create(const octomap::OcTree& source,
+                                            const RiskOcTreeOptions& options, std::string* error);
+
+  // --- riskplan::PlanningMap (values as of the last Finalize) ---
+  const GridGeometry& geometry() const { return layer_.geometry(); }
+  float Risk(CellId c) const { return layer_.Risk(c); }
+  bool IsKnown(CellId c) const { return layer_.IsKnown(c); }
+  double PriorRisk(int z) const { return layer_.PriorRisk(z); }
+
+  // occ(c) of the file comment as of the last Finalize; meaningful where IsKnown(c).
+  float CellOccupancy(CellId c) const { return layer_.grid().Occupancy(c); }
+  // m: voxels per planning-cell edge.
+  int voxels_per_cell_edge() const { return ratio_; }
+  const RiskOcTreeOptions& options() const { return options_; }
+  // The planning-cell occupancies and risks as of the last Finalize (a VoxelGrid + DenseRiskMap).
+  const DenseRiskMap& planning_layer() const { return layer_; }
+
+  // --- Batch updates ---
+  // Inserts one frame (OcTree::insertPointCloud; no-return rays end beyond the maximum range, since
+  // OctoMap marks a ray ending exactly at it as a hit). Takes effect on Risk() at Finalize().
+  void InsertScan(const Scan& scan);
+  // Applies the pending changes to the risk layer; returns the planning cells whose risk changed
+  // (sorted, unique, exact: a cell is listed iff its Risk() differs from before the call).
+  std::vector<CellId> Finalize();
+  bool HasPendingChanges() const { return all_dirty_ || !dirty_.empty(); }
+  // Marks every planning cell for recomputation at the next Finalize.
+  void MarkAllChanged() { all_dirty_ = true; }
+
+  // --- Uncached queries, from the tree as it is now (pending changes included) ---
+  // occ(c) per the file comment; false when c is unknown.
+  bool ComputeCellOccupancy(CellId c, float* occupancy) const;
+  // The risk of c recomputed from the voxels (what Risk(c) will be after Finalize).
+  float ComputeRisk(CellId c) const;
+
+  // The voxel key of a planning cell's lowest corner voxel.
+  octomap::OcTreeKey CellKey(const Cell& c) const;
+
+  // --- OctoMap hooks: every leaf update passes through these ---
+  using octomap::OcTree::setNodeValue;
+  using octomap::OcTree::updateNode;
+  octomap::OcTreeNode* updateNode(const octomap::OcTreeKey& key, float log_odds_update,
+                                  bool lazy_eval = false) override;
+  octomap::OcTreeNode* setNodeValue(const octomap::OcTreeKey& key, float log_odds_value,
+                                    bool lazy_eval = false) override;
+  // Not offered: Debian's OctoMap 1.9.7 aborts (or, built with NDEBUG, leaks) when a node loses
+  // its last child through deleteNode. Use clear() and re-insert.
+  template <class... Args>
+  bool deleteNode(Args&&...) = delete;
+  void toMaxLikelihood() override;
+  void clear() override;
+
+ private:
+  void Init();
+  // Marks the planning cells overlapping voxel keys [lo, hi] (inclusive, per axis).
+  void MarkKeyBox(const int lo[3], const int hi[3]);
+  void MarkKey(const octomap::OcTreeKey& key) {
+    const int k[3] = {key[0], key[1], key[2]};
+    MarkKeyBox(k, k);
+  }
+  // Max log-odds over the nodes below `node` (covering keys [base, base + 2^(16 - depth))) that
+  // intersect the key box [lo, hi]; inner nodes fully inside the box stand for their subtree
+  // (OcTree keeps an inner node at the maximum of its children).
+  void MaxLogOddsInBox(const octomap::OcTreeNode* node, unsigned depth, const int base[3],
+                       const int lo[3], const int hi[3], float* max_log_odds, bool* any) const;
+
+  RiskOcTreeOptions options_;
+  int ratio_ = 1;
+  int origin_key_[3] = {0, 0, 0};
+  DenseRiskMap layer_;
+  std::vector<Cell> offsets_;
+  std::vector<std::uint8_t> dirty_flag_;
+  std::vector<CellId> dirty_;
+  bool all_dirty_ = false;
+  bool lazy_pending_ = false;
+};
+
+}  // namespace riskplan::maps
