@@ -14,9 +14,13 @@ option(RISKPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RISKPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(RISKPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
+# The sanitizer flags, also handed to the install test's consumer (tests/install/tests.cmake).
+set(RISKPLAN_SANITIZER_COMPILE_FLAGS
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+set(RISKPLAN_SANITIZER_LINK_FLAGS -fsanitize=address,undefined)
 if(RISKPLAN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(${RISKPLAN_SANITIZER_COMPILE_FLAGS})
+  add_link_options(${RISKPLAN_SANITIZER_LINK_FLAGS})
 endif()
 add_compile_options(-Wall -Wextra)
 
@@ -33,3 +37,6 @@ if(RISKPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Install rules and the riskplan CMake package (find_package(riskplan)); needs every target above.
+include(cmake/RiskplanInstall.cmake)
