@@ -1,0 +1,9 @@
+# A project outside riskplan that uses its installed package; built and run by the install test
+# (tests/install/tests.cmake). Configure with -DCMAKE_PREFIX_PATH=<riskplan install prefix>.
+cmake_minimum_required(VERSION 3.22)
+project(riskplan_consumer LANGUAGES CXX)
+
+find_package(riskplan 0.1 REQUIRED)
+
+add_executable(riskplan_consumer main.cc)
+target_link_libraries(riskplan_consumer PRIVATE riskplan::planners)
