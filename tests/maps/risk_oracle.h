@@ -58,11 +58,36 @@ inline float OracleRisk(const octomap::OcTree& tree, const GridGeometry& g,
   return static_cast<float>(r);
 }
 
+// Every cell's oracle risk (the occupancies computed once per cell, then the same formula).
 inline std::vector<float> OracleRisks(const octomap::OcTree& tree, const GridGeometry& g,
                                       const RiskModelOptions& o) {
-  std::vector<float> out(static_cast<std::size_t>(g.NumCells()));
+  const std::size_t n = static_cast<std::size_t>(g.NumCells());
+  std::vector<float> occ(n, 0.0f);
+  std::vector<char> known(n, 0);
   for (CellId id = 0; id < g.NumCells(); ++id) {
-    out[static_cast<std::size_t>(id)] = OracleRisk(tree, g, o, g.CellOf(id));
+    known[static_cast<std::size_t>(id)] =
+        OracleCellOccupancy(tree, g, g.CellOf(id), &occ[static_cast<std::size_t>(id)]);
+  }
+  const std::vector<Cell> offsets = NeighbourhoodOffsets(o, g.resolution());
+  std::vector<float> out(n);
+  for (CellId id = 0; id < g.NumCells(); ++id) {
+    const Cell c = g.CellOf(id);
+    const std::size_t i = static_cast<std::size_t>(id);
+    double r = known[i] ? occ[i] : o.height_prior.At(g.Center(c).z);
+    if (o.neighbour_risk > 0.0) {
+      double sum = 0.0;
+      for (const Cell& d : offsets) {
+        const Cell nb{c.x + d.x, c.y + d.y, c.z + d.z};
+        const bool column_inside = nb.x >= 0 && nb.y >= 0 && nb.x < g.nx() && nb.y < g.ny();
+        if (nb.z < 0 && o.ground_is_occupied && column_inside) {
+          sum += 1.0;
+        } else if (g.Contains(nb) && known[static_cast<std::size_t>(g.Id(nb))]) {
+          sum += occ[static_cast<std::size_t>(g.Id(nb))];
+        }
+      }
+      r += o.neighbour_risk * sum;
+    }
+    out[i] = static_cast<float>(r);
   }
   return out;
 }
