@@ -1,0 +1,539 @@
+// D* Lite (Koenig & Likhachev, "D* Lite", AAAI 2002), the optimised version of its figure 4
+// (lines {01''}-{48''} cited below), over any graph of the planners' graph concept.
+//
+// The search runs backwards, from the goal towards the moving start: g(s) estimates the cost from
+// s to the goal, and
+//   rhs(s) = min over edges s -> s' of c(s, s') + g(s')     (the one-step lookahead; 0 at the goal)
+// (ForEachSuccessor). A vertex is locally consistent when g(s) == rhs(s); the priority queue U
+// holds exactly the inconsistent vertices, keyed by
+//   key(s) = [min(g(s), rhs(s)) + h(s_start, s) + k_m ;  min(g(s), rhs(s))]      ({01''})
+// where h(s_start, s) is the graph's reverse heuristic (MakeHeuristic(start, ..., reverse=true):
+// a consistent lower bound of the cost FROM the start cell TO s) and k_m accumulates
+// h(s_last, s_start) over the robot's moves ({38''}), so the keys already in U stay lower bounds
+// and need no re-sorting when the start moves. Expanding u (popping it) walks its predecessors
+// (ForEachPredecessor), the vertices whose rhs depends on g(u).
+//
+// Goal and start. The goal is a cell: every vertex at it (all ten headings of the pose graph) has
+// rhs = 0 and is never recomputed -- together they act as one virtual goal vertex joined to them
+// by zero-cost edges. The start is a pose, or a cell with kAnyHeading; either way it is a virtual
+// start vertex s* with zero-cost edges to its vertices (ForEachVertexAt), so rhs(s*) = min g over
+// them. s* has no predecessors, so g(s*) is kept equal to rhs(s*) (always consistent, never in U).
+// The termination test {10''} then reads: continue while U.TopKey() < [rhs(s*) + k_m; rhs(s*)],
+// or while a start vertex v with g(v) = rhs(s*) is underconsistent (g(v) < rhs(v)). The second
+// clause is the paper's "rhs(s_start) > g(s_start)" moved onto the start vertices: over the
+// zero-cost edge s* -> v the keys of s* and v tie in both components, so the key test alone
+// would accept a stale g(v) after a cost increase.
+//
+// Edge costs must be positive (every objective with a distance term): with zero-cost edges the
+// second key component no longer orders a vertex after its successors, which D* Lite's
+// correctness argument needs. The safest objective in risk-free space has zero-cost edges; use a
+// static search there.
+//
+// Edge-cost changes arrive as sets of cells whose risk changed (DenseRiskMap::Finalize(), or the
+// OctoMap map's equivalent). A changed cell changes every edge entering it -- in the pose graph all
+// ten headings -- and, through the corner-cutting rule, edges beside it; the graph's
+// ForEachSourceAffectedByCell names every vertex whose outgoing edges can depend on the cell. The
+// old edge costs are gone by then, so instead of {43''}-{46''} each such vertex gets its rhs
+// recomputed from its successors and UpdateVertex ({47''}): the same invariant, one lookahead per
+// affected vertex. A change no search ever reached (all successors at g = infinity) leaves rhs at
+// infinity and costs one successor scan, no heap operation.
+//
+// Invariants after every public call (CheckInvariants verifies them, for tests):
+//   * rhs(s) = min_{s'} c(s, s') + g(s') for every s not at the goal whose cell is enterable
+//     (current edge costs). The graphs give a blocked cell's vertices outgoing edges but no
+//     incoming ones, so they are nobody's successor and their rhs is never read;
+//   * s is in U  <=>  g(s) != rhs(s);
+//   * a key in U is a lower bound of the vertex's current CalculateKey (lazy re-keying, {14''}).
+// After Solve returns kSolved: rhs(s*) is the optimal cost, and following, from the best start
+// vertex, the successor s' minimising c(s, s') + g(s') traces an optimal path (Koenig & Likhachev,
+// LPA* Theorem on tracing shortest paths, mirrored).
+//
+// Floating point. {26''} asks whether rhs(s) was supported by u, "rhs(s) = c(s, u) + g_old". The
+// predecessor and successor enumerations of a graph may add the same cost terms in a different
+// order (the pose graph does), so that test is made with a relative tolerance of 1e-12: a false
+// positive only costs one extra rhs recomputation, never correctness.
+//
+// Lifecycle (OMPL): construct on a graph; Initialize(query, options) (setup); Solve() any number
+// of times -- between calls, MoveStart and NotifyCellsChanged describe what changed, and Solve
+// continues the previous search rather than restarting. An interrupted Solve (budget, time,
+// cancel) leaves a consistent state, and the next Solve continues it. Changing the cost model
+// (lambda, turn costs...) changes every edge at once: ResetCostModel re-initialises, as does a
+// graph whose size changed (the map grew), and the next Summary says so (reinitialized, note).
+// Clear() releases the memory.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planners/internal/endpoints.h"
+#include "planners/internal/key_heap.h"
+#include "planners/internal/lazy_records.h"
+#include "planners/search_options.h"
+#include "planners/search_summary.h"
+
+namespace riskplan {
+
+struct DStarLiteOptions {
+  // Focus the search with the graph's reverse distance lower bound h(s_start, s); false gives
+  // h = 0 (an incremental backward Dijkstra). Either way the result is exact.
+  bool use_heuristic = true;
+  StopCondition stop;
+
+  bool IsValid(std::string* error) const { return stop.IsValid(error); }
+};
+
+namespace internal {
+
+// Per-vertex record of the incremental searches: 24 bytes, g and rhs side by side (every
+// expansion reads both), the heap position in the same cache line.
+struct IncrementalNode {
+  double g;
+  double rhs;
+  std::int32_t heap;  // position in U, -1 when absent
+  std::uint32_t stamp;
+  static void Init(IncrementalNode& n) {
+    n.g = std::numeric_limits<double>::infinity();
+    n.rhs = std::numeric_limits<double>::infinity();
+    n.heap = -1;
+  }
+};
+
+// Counters accumulated by MoveStart / NotifyCellsChanged and reported by the next Solve, so a
+// Summary covers the whole repair.
+struct RepairCounters {
+  std::int64_t heap_pushes = 0;
+  std::int64_t heap_pops = 0;
+  std::int64_t heap_updates = 0;
+  std::int64_t key_updates = 0;
+  std::int64_t rhs_updates = 0;
+  std::int64_t changed_cells = 0;
+  double seconds = 0.0;
+
+  void MoveInto(SearchSummary* s) {
+    s->heap_pushes += heap_pushes;
+    s->heap_pops += heap_pops;
+    s->heap_updates += heap_updates;
+    s->key_updates += key_updates;
+    s->rhs_updates += rhs_updates;
+    s->changed_cells += changed_cells;
+    s->time_in_seconds += seconds;
+    *this = RepairCounters{};
+  }
+};
+
+inline double SupportTolerance(double value) { return 1e-12 * std::max(1.0, std::abs(value)); }
+
+}  // namespace internal
+
+template <class Graph>
+class DStarLite {
+ public:
+  using Heuristic = decltype(std::declval<const Graph&>().MakeHeuristic(
+      Cell{}, HeuristicOptions{}, true));
+
+  explicit DStarLite(const Graph& graph) : graph_(&graph), heap_(Positions{&records_}) {}
+  DStarLite(const DStarLite&) = delete;
+  DStarLite& operator=(const DStarLite&) = delete;
+
+  // Setup: a new query (goal, start) and options. The search itself runs in Solve(); invalid
+  // options or endpoints are reported there, through the Summary's status.
+  void Initialize(const SearchQuery& query, const DStarLiteOptions& options) {
+    options_ = options;
+    query_ = query;
+    initialized_ = true;
+    RequestReinitialization("");
+  }
+
+  // Computes (first call) or repairs (later calls) the shortest path from the current start to the
+  // goal cell. Never restarts unless the state had to be re-initialised (Summary::reinitialized).
+  SearchSummary Solve() {
+    StopWatch watch;
+    SearchSummary s;
+    counters_.MoveInto(&s);
+    const double pending_seconds = s.time_in_seconds;
+    if (!initialized_) {
+      s.status = SearchStatus::kInvalidOptions;
+      s.message = "Solve() called before Initialize()";
+      return s;
+    }
+    std::string error;
+    if (!options_.IsValid(&error)) {
+      s.status = SearchStatus::kInvalidOptions;
+      s.message = error;
+      return s;
+    }
+    if (records_.size() != static_cast<std::size_t>(graph_->NumVertices()) && !reinit_pending_) {
+      RequestReinitialization("the graph changed size (" + std::to_string(records_.size()) +
+                              " -> " + std::to_string(graph_->NumVertices()) +
+                              " vertices): vertex ids changed meaning");
+    }
+    if (!internal::ValidateQuery(*graph_, query_, &s)) {
+      s.time_in_seconds = pending_seconds + watch.Seconds();
+      return s;
+    }
+    if (reinit_pending_) {
+      s.reinitialized = true;
+      s.note = reinit_reason_.empty() ? "first search" : reinit_reason_;
+      Seed(&s);
+    }
+    ComputeShortestPath(&s, watch);
+    if (s.status == SearchStatus::kSolved) {
+      if (std::isinf(rhs_start_)) {
+        s.status = SearchStatus::kNoPath;
+        s.message = "the goal is not reachable from the start";
+      } else {
+        ExtractPath(&s);
+      }
+    }
+    s.time_in_seconds = pending_seconds + watch.Seconds();
+    return s;
+  }
+
+  // The robot moved (or the caller wants a path from elsewhere). Keys stay valid through k_m:
+  // k_m += h(s_last, s_start) ({38''}-{39''}); no vertex is touched.
+  void MoveStart(const Cell& cell, int heading = kAnyHeading) {
+    StopWatch watch;
+    query_.start = cell;
+    query_.start_heading = heading;
+    if (!initialized_ || reinit_pending_) return;
+    if (graph_->ContainsCell(cell)) {
+      if (!(cell == last_start_) && options_.use_heuristic) {
+        // The heuristics are cell-based lower bounds; take the smallest over the new cell's
+        // vertices so the increment never exceeds h(s_last, s) for any of them.
+        const Heuristic from_last = graph_->MakeHeuristic(last_start_, HeuristicOptions{}, true);
+        double step = std::numeric_limits<double>::infinity();
+        graph_->ForEachVertexAt(cell, kAnyHeading,
+                                [&](VertexId v) { step = std::min(step, from_last(v)); });
+        k_m_ += step;
+        heuristic_.emplace(graph_->MakeHeuristic(cell, HeuristicOptions{}, true));
+      }
+      last_start_ = cell;
+      SetStartVertices();
+    } else {
+      start_vertices_.clear();  // reported as kInvalidStart by Solve
+      start_cell_ = kInvalidCell;
+    }
+    counters_.seconds += watch.Seconds();
+  }
+
+  // The risk of these cells changed (DenseRiskMap::Finalize's result: any order, duplicates
+  // allowed). Re-examines every vertex whose outgoing edges depend on them ({40''}-{47''}, with
+  // rhs recomputed from the successors since the old costs are not known).
+  void NotifyCellsChanged(std::span<const CellId> cells) {
+    if (!initialized_ || reinit_pending_ || cells.empty()) return;
+    StopWatch watch;
+    const CellId num_cells = graph_->map().geometry().NumCells();
+    affected_.clear();
+    for (CellId c : cells) {
+      if (c < 0 || c >= num_cells) continue;
+      graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) { affected_.push_back(u); });
+    }
+    std::sort(affected_.begin(), affected_.end());
+    affected_.erase(std::unique(affected_.begin(), affected_.end()), affected_.end());
+    for (VertexId u : affected_) {
+      if (IsGoal(u)) continue;
+      const double r = ComputeRhs(u);
+      ++counters_.rhs_updates;
+      const internal::IncrementalNode* seen = records_.Find(u);
+      if (seen == nullptr && std::isinf(r)) continue;  // never reached, still unreachable
+      internal::IncrementalNode& n = records_.Touch(u);
+      if (n.rhs == r) continue;
+      n.rhs = r;
+      UpdateVertex(u, n, counters_);
+    }
+    counters_.changed_cells += static_cast<std::int64_t>(cells.size());
+    counters_.seconds += watch.Seconds();
+  }
+  void NotifyCellsChanged(const std::vector<CellId>& cells) {
+    NotifyCellsChanged(std::span<const CellId>(cells));
+  }
+
+  // The cost model changed (a new graph over the same map with other lambda, turn costs...):
+  // every edge changed, so the next Solve starts over and says so.
+  void ResetCostModel(const Graph& graph) {
+    ResetGraph(graph, "the cost model changed: every edge cost changed, search restarted");
+  }
+  // Another graph object (rebuilt after the map grew, or over another map): vertex ids may have
+  // changed meaning, so the next Solve starts over and reports `reason`.
+  void ResetGraph(const Graph& graph, std::string reason) {
+    graph_ = &graph;
+    RequestReinitialization(std::move(reason));
+  }
+  // Discards the search state; the next Solve searches from scratch and reports `reason`.
+  void RequestReinitialization(std::string reason) {
+    reinit_pending_ = true;
+    reinit_reason_ = std::move(reason);
+    counters_ = internal::RepairCounters{};
+  }
+  // Releases the memory; the next Solve re-initialises.
+  void Clear() {
+    records_.Release();
+    heap_.Release();
+    affected_ = {};
+    RequestReinitialization("state released by Clear()");
+  }
+
+  const SearchQuery& query() const { return query_; }
+  const Graph& graph() const { return *graph_; }
+  double G(VertexId v) const {
+    const internal::IncrementalNode* n = records_.Find(v);
+    return n ? n->g : kInf;
+  }
+  double Rhs(VertexId v) const {
+    if (IsGoal(v)) return 0.0;
+    const internal::IncrementalNode* n = records_.Find(v);
+    return n ? n->rhs : kInf;
+  }
+  double k_m() const { return k_m_; }
+  std::size_t QueueSize() const { return heap_.Size(); }
+
+  // Verifies the invariants of the file comment over every vertex; O(V * degree), for tests.
+  bool CheckInvariants(std::string* error) const {
+    if (reinit_pending_) return true;
+    for (VertexId v = 0; v < graph_->NumVertices(); ++v) {
+      const internal::IncrementalNode* n = records_.Find(v);
+      const double g = n ? n->g : kInf;
+      const double rhs = n ? n->rhs : kInf;
+      const bool queued = n != nullptr && n->heap >= 0;
+      if (!IsGoal(v) && graph_->IsEnterable(graph_->CellIdOf(v))) {
+        const double want = ComputeRhs(v);
+        if (!(want == rhs || std::abs(want - rhs) <= internal::SupportTolerance(want))) {
+          *error = "rhs(" + std::to_string(v) + ") = " + std::to_string(rhs) +
+                   " but the successors give " + std::to_string(want);
+          return false;
+        }
+      }
+      if (queued != (g != rhs)) {
+        *error = "vertex " + std::to_string(v) + (queued ? " is queued but consistent"
+                                                         : " is inconsistent but not queued");
+        return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  using Node = internal::IncrementalNode;
+  struct Positions {
+    internal::LazyRecords<Node>* records;
+    std::int32_t& operator()(VertexId v) const { return records->Raw(v).heap; }
+  };
+
+  bool IsGoal(VertexId v) const { return graph_->CellIdOf(v) == goal_cell_; }
+  double H(VertexId v) const { return heuristic_ ? (*heuristic_)(v) : 0.0; }
+  internal::Key CalculateKey(VertexId v, const Node& n) const {  // {01''}
+    const double m = std::min(n.g, n.rhs);
+    return {m + H(v) + k_m_, m};
+  }
+  internal::Key StartKey() const { return {rhs_start_ + k_m_, rhs_start_}; }
+
+  double ComputeRhs(VertexId u) const {
+    double best = kInf;
+    graph_->ForEachSuccessor(u, [&](VertexId v, double c) {
+      const double t = c + G(v);
+      if (t < best) best = t;
+    });
+    return best;
+  }
+  // rhs(s*) and whether a start vertex supporting it is underconsistent (see the file comment).
+  void UpdateStartRhs() {
+    rhs_start_ = kInf;
+    for (VertexId v : start_vertices_) rhs_start_ = std::min(rhs_start_, G(v));
+    start_underconsistent_ = false;
+    for (VertexId v : start_vertices_) {
+      if (G(v) == rhs_start_ && G(v) < Rhs(v)) start_underconsistent_ = true;
+    }
+    start_dirty_ = false;
+  }
+  void SetStartVertices() {
+    start_vertices_.clear();
+    graph_->ForEachVertexAt(query_.start, query_.start_heading,
+                            [&](VertexId v) { start_vertices_.push_back(v); });
+    start_cell_ = graph_->map().geometry().Id(query_.start);
+  }
+
+  // {07''}-{09''}.
+  template <class Counters>
+  void UpdateVertex(VertexId v, Node& n, Counters& c) {
+    if (graph_->CellIdOf(v) == start_cell_) start_dirty_ = true;
+    if (n.g != n.rhs) {
+      const internal::Key k = CalculateKey(v, n);
+      if (n.heap >= 0) {
+        if (heap_.KeyOf(v) == k) return;
+        heap_.Update(v, k);
+        ++c.heap_updates;
+      } else {
+        heap_.Insert(v, k);
+        ++c.heap_pushes;
+      }
+      ++c.key_updates;
+    } else if (n.heap >= 0) {
+      heap_.Remove(v);
+      ++c.heap_updates;
+    }
+  }
+
+  // Initialize() of the paper ({02''}-{06''}), with lazily reset records. Called by Solve once the
+  // endpoints are known to be inside the graph.
+  void Seed(SearchSummary* s) {
+    records_.Begin(static_cast<std::size_t>(graph_->NumVertices()));
+    heap_.Forget();
+    k_m_ = 0.0;
+    last_start_ = query_.start;
+    goal_cell_ = graph_->map().geometry().Id(query_.goal);
+    if (options_.use_heuristic) {
+      heuristic_.emplace(graph_->MakeHeuristic(query_.start, HeuristicOptions{}, true));
+    } else {
+      heuristic_.reset();
+    }
+    SetStartVertices();
+    graph_->ForEachVertexAt(query_.goal, kAnyHeading, [&](VertexId v) {
+      Node& n = records_.Touch(v);
+      n.rhs = 0.0;
+      UpdateVertex(v, n, *s);
+    });
+    reinit_pending_ = false;
+    reinit_reason_.clear();
+  }
+
+  // {10''}-{28''}. Sets s->status to kSolved when the loop ends by its own condition.
+  void ComputeShortestPath(SearchSummary* s, const StopWatch& watch) {
+    const StopCondition& stop = options_.stop;
+    UpdateStartRhs();
+    if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
+      s->status = SearchStatus::kCancelled;
+      s->message = "cancelled before the first expansion";
+      return;
+    }
+    int until_poll = stop.poll_interval_in_expansions;
+    while (!heap_.Empty()) {
+      const typename Heap::Entry top = heap_.Top();
+      if (start_dirty_) UpdateStartRhs();
+      if (!(top.key < StartKey()) && !start_underconsistent_) break;  // {10''}
+      if (stop.max_expansions > 0 && s->expansions >= stop.max_expansions) {
+        s->status = SearchStatus::kBudgetExhausted;
+        s->message = "expansion budget of " + std::to_string(stop.max_expansions) + " used up";
+        return;
+      }
+      if (--until_poll <= 0) {
+        until_poll = stop.poll_interval_in_expansions;
+        if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
+          s->status = SearchStatus::kCancelled;
+          s->message = "cancelled";
+          return;
+        }
+        if (stop.max_time_in_seconds > 0.0 && watch.Seconds() >= stop.max_time_in_seconds) {
+          s->status = SearchStatus::kTimeLimit;
+          s->message = "time limit reached";
+          return;
+        }
+      }
+      const VertexId u = top.v;
+      Node& n = records_.Raw(u);
+      const internal::Key k_new = CalculateKey(u, n);  // {13''}
+      if (top.key < k_new) {                           // {14''}-{15''}: k_m or h grew
+        heap_.Update(u, k_new);
+        ++s->heap_updates;
+        ++s->key_updates;
+        continue;
+      }
+      ++s->expansions;
+      if (n.g > n.rhs) {  // {16''}-{21''}: overconsistent, becomes consistent
+        n.g = n.rhs;
+        heap_.Pop();
+        ++s->heap_pops;
+        const double gu = n.g;
+        if (graph_->CellIdOf(u) == start_cell_) start_dirty_ = true;
+        graph_->ForEachPredecessor(u, [&](VertexId p, double c) {
+          if (IsGoal(p)) return;
+          Node& m = records_.Touch(p);
+          const double through = c + gu;
+          if (through < m.rhs) {
+            m.rhs = through;
+            ++s->generated;
+            UpdateVertex(p, m, *s);
+          }
+        });
+      } else {  // {22''}-{28''}: underconsistent, g raised to infinity
+        const double g_old = n.g;
+        n.g = kInf;
+        graph_->ForEachPredecessor(u, [&](VertexId p, double c) {
+          if (IsGoal(p)) return;
+          Node& m = records_.Touch(p);
+          const double through = c + g_old;
+          if (m.rhs >= through - internal::SupportTolerance(through)) {  // {26''}
+            m.rhs = ComputeRhs(p);                                      // {27''}
+            ++s->rhs_updates;
+            UpdateVertex(p, m, *s);
+          }
+        });
+        UpdateVertex(u, n, *s);  // {28''} for s = u: rhs(u) does not depend on g(u)
+      }
+    }
+    if (start_dirty_) UpdateStartRhs();
+    s->status = SearchStatus::kSolved;
+  }
+
+  void ExtractPath(SearchSummary* s) const {
+    VertexId v = kInvalidVertex;
+    double best = kInf;
+    for (VertexId w : start_vertices_) {
+      if (G(w) < best) best = G(w), v = w;
+    }
+    std::vector<VertexId> path{v};
+    double cost = 0.0;
+    const std::size_t limit = static_cast<std::size_t>(graph_->NumVertices());
+    while (graph_->CellIdOf(v) != goal_cell_) {
+      VertexId next = kInvalidVertex;
+      double next_total = kInf, next_edge = kInf;
+      graph_->ForEachSuccessor(v, [&](VertexId w, double c) {
+        const double t = c + G(w);
+        if (t < next_total) next_total = t, next_edge = c, next = w;
+      });
+      if (next == kInvalidVertex || path.size() > limit) {
+        s->status = SearchStatus::kNoPath;
+        s->message = "internal error: the g-values do not lead from the start to the goal";
+        return;
+      }
+      cost += next_edge;
+      path.push_back(next);
+      v = next;
+    }
+    internal::FillPath(*graph_, std::move(path), s);
+    s->cost = cost;
+    s->status = SearchStatus::kSolved;
+    s->quality = ResultQuality::kExact;
+  }
+
+  using Heap = internal::IndexedKeyHeap<Positions>;
+
+  const Graph* graph_;
+  DStarLiteOptions options_;
+  SearchQuery query_;
+  bool initialized_ = false;
+  bool reinit_pending_ = true;
+  std::string reinit_reason_;
+
+  internal::LazyRecords<Node> records_;
+  Heap heap_;
+  std::optional<Heuristic> heuristic_;
+  double k_m_ = 0.0;
+  Cell last_start_;
+  CellId goal_cell_ = kInvalidCell;
+  CellId start_cell_ = kInvalidCell;
+  std::vector<VertexId> start_vertices_;
+  double rhs_start_ = kInf;
+  bool start_underconsistent_ = false;
+  bool start_dirty_ = true;
+  std::vector<VertexId> affected_;
+  internal::RepairCounters counters_;
+};
+
+}  // namespace riskplan

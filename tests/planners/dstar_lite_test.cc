@@ -1,0 +1,377 @@
+// D* Lite after any sequence of map changes and start moves must match a fresh search on the
+// current map (style.md), on every graph type, with valid paths; plus the edge cases of issue 4:
+// blocked goal, occupied start, repeated changes at one cell, a change far from the path, a cost
+// model change, a grown map, an interrupted repair.
+#include "planners/dstar_lite.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+#include "planners/best_first_search.h"
+#include "tests/support/change_sequences.h"
+#include "tests/support/graph_cases.h"
+
+namespace riskplan {
+namespace {
+
+using testing::ExpectValidPath;
+using testing::FreshCost;
+using testing::RelativelyEqual;
+
+template <class Graph>
+int HeadingOfVertex(const Graph& g, VertexId v) {
+  if constexpr (Graph::kHasHeadings) {
+    (void)g;
+    return Graph::HeadingOf(v);
+  } else {
+    (void)g;
+    (void)v;
+    return kAnyHeading;
+  }
+}
+
+template <class Case>
+class DStarLiteProperty : public ::testing::Test {
+ protected:
+  using Graph = typename Case::Graph;
+
+  // One random change sequence: solve, then `steps` times change the map and/or move the start
+  // along the path, repair, and compare with a fresh search. Returns the number of repairs.
+  int RunSequence(std::uint64_t seed, int steps, bool check_invariants) {
+    DenseRiskMap map = testing::RandomMap(Case::MapOptions(), seed);
+    auto graph = Case::Make(map);
+    std::mt19937_64 rng(seed * 104729 + 17);
+    SearchQuery q;
+    q.start = testing::RandomEnterableCell(*graph, rng);
+    q.goal = testing::RandomEnterableCell(*graph, rng);
+    if (Graph::kHasHeadings && rng() % 2 == 0) q.start_heading = static_cast<int>(rng() % 10);
+    DStarLite<Graph> dstar(*graph);
+    DStarLiteOptions options;
+    options.use_heuristic = rng() % 4 != 0;
+    dstar.Initialize(q, options);
+    BestFirstSearch<Graph> fresh(*graph);
+    int repairs = 0;
+    std::vector<Cell> path;
+    std::vector<VertexId> vertices;
+    for (int step = 0; step <= steps; ++step) {
+      if (step > 0) {
+        // Move the start one or two steps along the last path, then sense.
+        const SearchQuery& cur = dstar.query();
+        if (path.size() > 1 && rng() % 3 != 0) {
+          const std::size_t k = std::min<std::size_t>(path.size() - 1, 1 + rng() % 2);
+          dstar.MoveStart(path[k], HeadingOfVertex(*graph, vertices[k]));
+        }
+        const int count = 1 + static_cast<int>(rng() % 6);
+        const std::vector<CellId> changed =
+            testing::RandomChanges(*graph, map, rng, count, cur.start, path);
+        dstar.NotifyCellsChanged(changed);
+      }
+      const SearchQuery& cur = dstar.query();
+      const SearchSummary s = dstar.Solve();
+      ++repairs;
+      ++outcomes_[s.status];
+      if (step > 0 && s.expansions > 0) ++nontrivial_;
+      SCOPED_TRACE("seed " + std::to_string(seed) + " step " + std::to_string(step) + ": " +
+                   s.BriefReport());
+      if (check_invariants) {
+        std::string error;
+        EXPECT_TRUE(dstar.CheckInvariants(&error)) << error;
+      }
+      SearchOptions dijkstra;
+      dijkstra.algorithm = SearchAlgorithm::kDijkstra;
+      const SearchSummary f = fresh.Solve(cur, dijkstra);
+      const double oracle = FreshCost(*graph, cur.start, cur.start_heading, cur.goal);
+      EXPECT_EQ(s.status, f.status) << f.message;
+      if (f.status == SearchStatus::kSolved) {
+        EXPECT_TRUE(RelativelyEqual(f.cost, oracle)) << f.cost << " vs " << oracle;
+      }
+      if (s.status != SearchStatus::kSolved) {
+        path.clear();
+        if (f.status == SearchStatus::kInvalidStart) break;  // the drone would stop here
+        continue;
+      }
+      EXPECT_EQ(s.quality, ResultQuality::kExact);
+      EXPECT_TRUE(RelativelyEqual(s.cost, oracle)) << s.cost << " vs oracle " << oracle;
+      ExpectValidPath(*graph, s, cur.start, cur.start_heading, cur.goal);
+      if (::testing::Test::HasFailure()) return repairs;
+      path = s.path;
+      vertices = s.vertices;
+      if (s.path.size() == 1) break;  // at the goal
+    }
+    return repairs;
+  }
+
+  std::map<SearchStatus, int> outcomes_;
+  int nontrivial_ = 0;  // repairs after a change that expanded at least one vertex
+};
+
+using Cases = ::testing::Types<testing::Case2D, testing::Case3D<Connectivity::k10>,
+                               testing::Case3D<Connectivity::k26>, testing::CasePose>;
+TYPED_TEST_SUITE(DStarLiteProperty, Cases);
+
+TYPED_TEST(DStarLiteProperty, RandomChangeSequencesMatchFreshSearch) {
+  int repairs = 0;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    repairs += this->RunSequence(seed, 10, /*check_invariants=*/false);
+    if (::testing::Test::HasFailure()) break;
+  }
+  this->RecordProperty("repairs", repairs);
+  this->RecordProperty("nontrivial_repairs", this->nontrivial_);
+  for (const auto& [status, n] : this->outcomes_) {
+    this->RecordProperty(std::string(EnumToString(status)), n);
+  }
+  EXPECT_GT(repairs, 1000);
+  EXPECT_GT(this->nontrivial_, repairs / 3);
+  EXPECT_GT(this->outcomes_[SearchStatus::kSolved], repairs / 2);
+}
+
+TYPED_TEST(DStarLiteProperty, InvariantsHoldAfterEveryCall) {
+  for (std::uint64_t seed = 1000; seed < 1030; ++seed) {
+    this->RunSequence(seed, 8, /*check_invariants=*/true);
+    if (::testing::Test::HasFailure()) break;
+  }
+}
+
+// --- Edge cases, on a 2-D open field and on the pose graph. ---------------------------------------
+
+DenseRiskMap OpenField(int nx, int ny, int nz) {
+  VoxelGrid grid(GridGeometry(nx, ny, nz, 1.0));
+  grid.FillKnown(0.0f);
+  return DenseRiskMap(grid, RiskModelOptions{});
+}
+
+template <class Graph>
+double Oracle(const Graph& g, const SearchQuery& q) {
+  return FreshCost(g, q.start, q.start_heading, q.goal);
+}
+
+TEST(DStarLite, FirstSolveMatchesFreshSearchAndSecondSolveDoesNoWork) {
+  DenseRiskMap map = testing::RandomMap(testing::CasePose::MapOptions(), 5);
+  auto graph = testing::CasePose::Make(map);
+  std::mt19937_64 rng(5);
+  SearchQuery q{testing::RandomEnterableCell(*graph, rng), 3,
+                testing::RandomEnterableCell(*graph, rng)};
+  DStarLite dstar(*graph);
+  dstar.Initialize(q, {});
+  const SearchSummary a = dstar.Solve();
+  ASSERT_EQ(a.status, SearchStatus::kSolved) << a.message;
+  EXPECT_TRUE(a.reinitialized);
+  EXPECT_TRUE(RelativelyEqual(a.cost, Oracle(*graph, q)));
+  const SearchSummary b = dstar.Solve();
+  EXPECT_FALSE(b.reinitialized);
+  EXPECT_EQ(b.expansions, 0);
+  EXPECT_EQ(b.HeapOperations(), 0);
+  EXPECT_EQ(a.vertices, b.vertices);
+}
+
+TEST(DStarLite, GoalBecomesBlockedThenFreeAgain) {
+  DenseRiskMap map = OpenField(20, 20, 1);
+  GridGraph2D<DenseRiskMap> graph(map, testing::FullCostModel(), 0);
+  SearchQuery q{Cell{2, 2, 0}, kAnyHeading, Cell{15, 12, 0}};
+  DStarLite dstar(graph);
+  dstar.Initialize(q, {});
+  ASSERT_EQ(dstar.Solve().status, SearchStatus::kSolved);
+  const CellId goal = map.geometry().Id(q.goal);
+  map.SetKnown(goal, 1.0f);
+  dstar.NotifyCellsChanged(map.Finalize());
+  const SearchSummary blocked = dstar.Solve();
+  EXPECT_EQ(blocked.status, SearchStatus::kInvalidGoal);
+  EXPECT_NE(blocked.message.find("blocked"), std::string::npos) << blocked.message;
+  map.SetKnown(goal, 0.0f);
+  dstar.NotifyCellsChanged(map.Finalize());
+  const SearchSummary again = dstar.Solve();
+  ASSERT_EQ(again.status, SearchStatus::kSolved);
+  EXPECT_FALSE(again.reinitialized);
+  EXPECT_TRUE(RelativelyEqual(again.cost, Oracle(graph, q)));
+}
+
+TEST(DStarLite, GoalEnclosedGivesNoPathAndOpeningAWallFindsIt) {
+  DenseRiskMap map = OpenField(20, 20, 1);
+  GridGraph2D<DenseRiskMap> graph(map, CostModelOptions::Distance(), 0);
+  SearchQuery q{Cell{2, 2, 0}, kAnyHeading, Cell{15, 12, 0}};
+  DStarLite dstar(graph);
+  dstar.Initialize(q, {});
+  ASSERT_EQ(dstar.Solve().status, SearchStatus::kSolved);
+  const GridGeometry& geo = map.geometry();
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (dx || dy) map.SetKnown(geo.Id(15 + dx, 12 + dy, 0), 1.0f);
+  dstar.NotifyCellsChanged(map.Finalize());
+  EXPECT_EQ(dstar.Solve().status, SearchStatus::kNoPath);
+  map.SetKnown(geo.Id(14, 12, 0), 0.0f);
+  dstar.NotifyCellsChanged(map.Finalize());
+  const SearchSummary s = dstar.Solve();
+  ASSERT_EQ(s.status, SearchStatus::kSolved);
+  EXPECT_TRUE(RelativelyEqual(s.cost, Oracle(graph, q)));
+  EXPECT_EQ(s.path[s.path.size() - 2], (Cell{14, 12, 0}));
+}
+
+TEST(DStarLite, StartCellBecomesOccupiedGivesInvalidStartUntilTheStartMoves) {
+  DenseRiskMap map = OpenField(9, 9, 5);
+  PoseGraph<DenseRiskMap> graph(map, testing::FullCostModel());
+  SearchQuery q{Cell{1, 1, 1}, 0, Cell{7, 6, 3}};
+  DStarLite dstar(graph);
+  dstar.Initialize(q, {});
+  const SearchSummary first = dstar.Solve();
+  ASSERT_EQ(first.status, SearchStatus::kSolved);
+  map.SetKnown(map.geometry().Id(q.start), 1.0f);
+  dstar.NotifyCellsChanged(map.Finalize());
+  const SearchSummary s = dstar.Solve();
+  EXPECT_EQ(s.status, SearchStatus::kInvalidStart);
+  EXPECT_NE(s.message.find("blocked"), std::string::npos) << s.message;
+  dstar.MoveStart(Cell{2, 1, 1}, 0);
+  const SearchSummary moved = dstar.Solve();
+  ASSERT_EQ(moved.status, SearchStatus::kSolved);
+  EXPECT_TRUE(RelativelyEqual(moved.cost, Oracle(graph, dstar.query())));
+  EXPECT_GT(dstar.k_m(), 0.0);
+}
+
+TEST(DStarLite, RepeatedChangesAtTheSameCellMatchFreshSearch) {
+  DenseRiskMap map = testing::RandomMap(testing::CasePose::MapOptions(), 9);
+  auto graph = testing::CasePose::Make(map);
+  std::mt19937_64 rng(9);
+  SearchQuery q{testing::RandomEnterableCell(*graph, rng), kAnyHeading,
+                testing::RandomEnterableCell(*graph, rng)};
+  DStarLite dstar(*graph);
+  dstar.Initialize(q, {});
+  SearchSummary s = dstar.Solve();
+  ASSERT_EQ(s.status, SearchStatus::kSolved);
+  ASSERT_GT(s.path.size(), 2u);
+  const CellId cell = map.geometry().Id(s.path[s.path.size() / 2]);
+  for (int i = 0; i < 40; ++i) {
+    const float occupancy[] = {1.0f, 0.0f, 0.3f, 0.05f, 0.45f};
+    if (i % 7 == 6) {
+      map.SetUnknown(cell);
+    } else {
+      map.SetKnown(cell, occupancy[i % 5]);
+    }
+    dstar.NotifyCellsChanged(map.Finalize());
+    s = dstar.Solve();
+    const double oracle = Oracle(*graph, q);
+    if (std::isinf(oracle)) {
+      EXPECT_EQ(s.status, SearchStatus::kNoPath);
+      continue;
+    }
+    ASSERT_EQ(s.status, SearchStatus::kSolved) << i;
+    EXPECT_TRUE(RelativelyEqual(s.cost, oracle)) << i;
+  }
+  std::string error;
+  EXPECT_TRUE(dstar.CheckInvariants(&error)) << error;
+}
+
+TEST(DStarLite, ChangeFarFromThePathCostsAlmostNothing) {
+  DenseRiskMap map = OpenField(64, 64, 1);
+  GridGraph2D<DenseRiskMap> graph(map, CostModelOptions::Distance(), 0);
+  SearchQuery q{Cell{10, 32, 0}, kAnyHeading, Cell{30, 30, 0}};
+  DStarLite dstar(graph);
+  dstar.Initialize(q, {});
+  const SearchSummary first = dstar.Solve();
+  ASSERT_EQ(first.status, SearchStatus::kSolved);
+  map.SetKnown(map.geometry().Id(60, 60, 0), 1.0f);
+  map.SetKnown(map.geometry().Id(61, 3, 0), 1.0f);
+  const std::vector<CellId> changed = map.Finalize();
+  dstar.NotifyCellsChanged(changed);
+  const SearchSummary s = dstar.Solve();
+  ASSERT_EQ(s.status, SearchStatus::kSolved);
+  EXPECT_EQ(s.changed_cells, 2);
+  EXPECT_EQ(s.expansions, 0);
+  EXPECT_EQ(s.HeapOperations(), 0);
+  EXPECT_LE(s.rhs_updates, 18);  // the two cells' 3x3 neighbourhoods, one lookahead each
+  EXPECT_EQ(s.cost, first.cost);
+}
+
+TEST(DStarLite, CostModelChangeReinitialisesAndSaysSo) {
+  DenseRiskMap map = testing::RandomMap(testing::CasePose::MapOptions(), 21);
+  auto graph = testing::CasePose::Make(map);
+  std::mt19937_64 rng(21);
+  SearchQuery q{testing::RandomEnterableCell(*graph, rng), kAnyHeading,
+                testing::RandomEnterableCell(*graph, rng)};
+  DStarLite dstar(*graph);
+  dstar.Initialize(q, {});
+  ASSERT_TRUE(dstar.Solve().solved());
+  CostModelOptions cost = testing::FullCostModel();
+  cost.risk_weight = 200.0;
+  cost.turn = TurnCosts::Quadratic(0.5);
+  PoseGraph<DenseRiskMap> changed(map, cost);
+  dstar.ResetCostModel(changed);
+  const SearchSummary s = dstar.Solve();
+  ASSERT_TRUE(s.solved());
+  EXPECT_TRUE(s.reinitialized);
+  EXPECT_NE(s.note.find("cost model"), std::string::npos) << s.note;
+  EXPECT_NE(s.FullReport().find("cost model"), std::string::npos);
+  EXPECT_TRUE(RelativelyEqual(s.cost, Oracle(changed, q)));
+}
+
+TEST(DStarLite, GrownMapReinitialisesAndSaysSo) {
+  DenseRiskMap small = OpenField(10, 10, 4);
+  auto graph = std::make_unique<CellGraph3D<DenseRiskMap>>(small, testing::FullCostModel(),
+                                                           Connectivity::k26);
+  SearchQuery q{Cell{1, 1, 1}, kAnyHeading, Cell{8, 8, 2}};
+  DStarLite dstar(*graph);
+  dstar.Initialize(q, {});
+  ASSERT_TRUE(dstar.Solve().solved());
+  DenseRiskMap big = OpenField(16, 12, 5);
+  CellGraph3D<DenseRiskMap> grown(big, testing::FullCostModel(), Connectivity::k26);
+  dstar.ResetGraph(grown, "the map grew");
+  dstar.MoveStart(Cell{2, 1, 1});
+  const SearchSummary s = dstar.Solve();
+  ASSERT_TRUE(s.solved());
+  EXPECT_TRUE(s.reinitialized);
+  EXPECT_EQ(s.note, "the map grew");
+  EXPECT_TRUE(RelativelyEqual(s.cost, Oracle(grown, dstar.query())));
+}
+
+TEST(DStarLite, InterruptedRepairContinuesOnTheNextSolve) {
+  DenseRiskMap map = testing::RandomMap(testing::Case2D::MapOptions(), 4);
+  auto graph = testing::Case2D::Make(map);
+  std::mt19937_64 rng(4);
+  SearchQuery q;
+  double oracle = std::numeric_limits<double>::infinity();
+  while (std::isinf(oracle)) {
+    q = SearchQuery{testing::RandomEnterableCell(*graph, rng), kAnyHeading,
+                    testing::RandomEnterableCell(*graph, rng)};
+    oracle = Oracle(*graph, q);
+  }
+  DStarLiteOptions o;
+  o.stop.max_expansions = 3;
+  DStarLite dstar(*graph);
+  dstar.Initialize(q, o);
+  SearchSummary s;
+  int solves = 0;
+  do {
+    s = dstar.Solve();
+    ++solves;
+    EXPECT_LE(s.expansions, 3);
+  } while (s.status == SearchStatus::kBudgetExhausted && solves < 10000);
+  ASSERT_EQ(s.status, SearchStatus::kSolved);
+  EXPECT_GT(solves, 1);
+  EXPECT_TRUE(RelativelyEqual(s.cost, oracle));
+}
+
+TEST(DStarLite, InvalidUseIsReported) {
+  DenseRiskMap map = OpenField(8, 8, 1);
+  GridGraph2D<DenseRiskMap> graph(map, CostModelOptions::Distance(), 0);
+  DStarLite dstar(graph);
+  EXPECT_EQ(dstar.Solve().status, SearchStatus::kInvalidOptions);
+  DStarLiteOptions bad;
+  bad.stop.max_expansions = -1;
+  dstar.Initialize(SearchQuery{Cell{0, 0, 0}, kAnyHeading, Cell{5, 5, 0}}, bad);
+  const SearchSummary s = dstar.Solve();
+  EXPECT_EQ(s.status, SearchStatus::kInvalidOptions);
+  EXPECT_NE(s.message.find("max_expansions"), std::string::npos) << s.message;
+  dstar.Initialize(SearchQuery{Cell{0, 0, 0}, kAnyHeading, Cell{9, 5, 0}}, {});
+  EXPECT_EQ(dstar.Solve().status, SearchStatus::kInvalidGoal);
+  dstar.Initialize(SearchQuery{Cell{0, 0, 0}, kAnyHeading, Cell{5, 5, 0}}, {});
+  EXPECT_TRUE(dstar.Solve().solved());
+  dstar.MoveStart(Cell{-1, 0, 0});
+  EXPECT_EQ(dstar.Solve().status, SearchStatus::kInvalidStart);
+  dstar.MoveStart(Cell{1, 0, 0});
+  const SearchSummary back = dstar.Solve();
+  ASSERT_TRUE(back.solved());
+  EXPECT_TRUE(RelativelyEqual(back.cost, Oracle(graph, dstar.query())));
+}
+
+}  // namespace
+}  // namespace riskplan
