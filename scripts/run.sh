@@ -17,10 +17,10 @@ if [[ ! -x "$cli" ]]; then
   riskplan_log "build/bin/riskplan was not built: this checkout has no experiments/ CLI yet"
   exit 1
 fi
-cd "$RISKPLAN_ROOT"
 if (($# > 0)); then
-  exec "$cli" "$@"
+  exec "$cli" "$@"  # from the caller's folder, so relative paths mean what they say
 fi
+cd "$RISKPLAN_ROOT"
 mkdir -p results
 exec "$cli" scenarios --map tests/data/movingai/2d/arena.map \
   --scen tests/data/movingai/2d/arena.map.scen --out results/arena.csv
