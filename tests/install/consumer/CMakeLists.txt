@@ -7,3 +7,12 @@ find_package(riskplan 0.1 REQUIRED)
 
 add_executable(riskplan_consumer main.cc)
 target_link_libraries(riskplan_consumer PRIVATE riskplan::planners)
+# Every other installed module is linked too: its imported target must resolve, with the
+# third-party targets it names (riskplan::octomap, PkgConfig::BULLET, Ceres::ceres, ...) found by
+# riskplanConfig.cmake, or this configure step fails.
+foreach(module maps sim calibration experiments)
+  if(TARGET riskplan::${module})
+    message(STATUS "riskplan_consumer: also linking riskplan::${module}")
+    target_link_libraries(riskplan_consumer PRIVATE riskplan::${module})
+  endif()
+endforeach()
