@@ -63,11 +63,13 @@ riskplan_build() {
   cmake --build "$RISKPLAN_ROOT/$1" -j "$RISKPLAN_JOBS"
 }
 
-# Runs the tests of DIR, two at a time (--no-tests=error: an empty suite fails); the output is
-# also kept in DIR/ctest.log for riskplan_summary_line. Returns ctest's status.
+# Runs the tests of DIR, two at a time. An empty suite fails (--no-tests=error), and a test that
+# hangs fails after 10 minutes instead of stalling CI (a test's own TIMEOUT property wins). The
+# output is also kept in DIR/ctest.log for riskplan_summary_line. Returns ctest's status.
 riskplan_ctest() {
   local dir="$RISKPLAN_ROOT/$1"
-  (cd "$dir" && ctest --output-on-failure -j2 --no-tests=error) 2>&1 | tee "$dir/ctest.log"
+  (cd "$dir" && ctest --output-on-failure -j2 --no-tests=error --timeout 600) 2>&1 |
+    tee "$dir/ctest.log"
 }
 
 # ctest's summary line ("100% tests passed, 0 tests failed out of N") of the last riskplan_ctest
