@@ -2,6 +2,9 @@
 # sets. Depends on riskplan::planners, one way: planners never includes maps or OctoMap.
 # riskplan::octomap and yaml-cpp come from cmake/RiskplanDependencies.cmake.
 add_library(riskplan_maps
+  conversions.cc
+  internal/octree_blocks.cc
+  octree_io.cc
   risk_octree.cc
   sensor_model.cc
 )

@@ -1,5 +1,7 @@
 #include "maps/risk_octree.h"
 
+#include "maps/internal/octree_blocks.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -8,9 +10,8 @@
 namespace riskplan::maps {
 namespace {
 
-constexpr int kTreeDepth = 16;
-constexpr int kKeyOffset = 1 << (kTreeDepth - 1);  // OcTree's tree_max_val: key of coordinate 0
-constexpr int kNumKeys = 1 << kTreeDepth;
+using internal::kKeyOffset;
+using internal::kNumKeys;
 
 // True, with *n, when x = n * unit to within a relative 1e-6.
 bool IntegerMultiple(double x, double unit, long long* n) {
@@ -104,10 +105,7 @@ void RiskOcTree::Init() {
   options_.sensor.ApplyTo(this);
   const GridGeometry& g = options_.planning_grid;
   const double res = getResolution();
-  ratio_ = static_cast<int>(std::lround(g.resolution() / res));
-  origin_key_[0] = static_cast<int>(std::lround(g.origin().x / res)) + kKeyOffset;
-  origin_key_[1] = static_cast<int>(std::lround(g.origin().y / res)) + kKeyOffset;
-  origin_key_[2] = static_cast<int>(std::lround(g.origin().z / res)) + kKeyOffset;
+  internal::GridKeyFrame(g, res, origin_key_, &ratio_);
   layer_ = DenseRiskMap(VoxelGrid(g), options_.risk);
   offsets_ = NeighbourhoodOffsets(options_.risk, g.resolution());
   dirty_flag_.assign(static_cast<std::size_t>(g.NumCells()), 0);
@@ -196,42 +194,12 @@ void RiskOcTree::InsertScan(const Scan& scan) {
                    scan.max_range_in_meters);
 }
 
-void RiskOcTree::MaxLogOddsInBox(const octomap::OcTreeNode* node, unsigned depth,
-                                 const int base[3], const int lo[3], const int hi[3],
-                                 float* max_log_odds, bool* any) const {
-  const int size = 1 << (kTreeDepth - depth);
-  const bool inside = base[0] >= lo[0] && base[0] + size - 1 <= hi[0] && base[1] >= lo[1] &&
-                      base[1] + size - 1 <= hi[1] && base[2] >= lo[2] &&
-                      base[2] + size - 1 <= hi[2];
-  if (inside || !nodeHasChildren(node)) {
-    *max_log_odds = *any ? std::max(*max_log_odds, node->getLogOdds()) : node->getLogOdds();
-    *any = true;
-    return;
-  }
-  const int half = size >> 1;
-  for (unsigned i = 0; i < 8; ++i) {
-    if (!nodeChildExists(node, i)) continue;
-    const int child[3] = {base[0] + ((i & 1) ? half : 0), base[1] + ((i & 2) ? half : 0),
-                          base[2] + ((i & 4) ? half : 0)};
-    bool overlaps = true;
-    for (int a = 0; a < 3; ++a) {
-      overlaps = overlaps && child[a] <= hi[a] && child[a] + half - 1 >= lo[a];
-    }
-    if (overlaps) MaxLogOddsInBox(getNodeChild(node, i), depth + 1, child, lo, hi, max_log_odds, any);
-  }
-}
-
 bool RiskOcTree::ComputeCellOccupancy(CellId id, float* occupancy) const {
-  if (root == nullptr) return false;
-  const Cell c = geometry().CellOf(id);
-  const octomap::OcTreeKey k = CellKey(c);
+  const octomap::OcTreeKey k = CellKey(geometry().CellOf(id));
   const int lo[3] = {k[0], k[1], k[2]};
   const int hi[3] = {lo[0] + ratio_ - 1, lo[1] + ratio_ - 1, lo[2] + ratio_ - 1};
-  const int base[3] = {0, 0, 0};
   float max_log_odds = 0.0f;
-  bool any = false;
-  MaxLogOddsInBox(root, 0, base, lo, hi, &max_log_odds, &any);
-  if (!any) return false;
+  if (!internal::MaxLogOddsInKeyBox(*this, lo, hi, &max_log_odds)) return false;
   *occupancy = static_cast<float>(octomap::probability(max_log_odds));
   return true;
 }

@@ -132,11 +132,6 @@ class RiskOcTree : public octomap::OcTree {
     const int k[3] = {key[0], key[1], key[2]};
     MarkKeyBox(k, k);
   }
-  // Max log-odds over the nodes below `node` (covering keys [base, base + 2^(16 - depth))) that
-  // intersect the key box [lo, hi]; inner nodes fully inside the box stand for their subtree
-  // (OcTree keeps an inner node at the maximum of its children).
-  void MaxLogOddsInBox(const octomap::OcTreeNode* node, unsigned depth, const int base[3],
-                       const int lo[3], const int hi[3], float* max_log_odds, bool* any) const;
 
   RiskOcTreeOptions options_;
   int ratio_ = 1;

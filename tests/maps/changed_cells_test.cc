@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,10 @@ struct Config {
 
 std::string Name(const ::testing::TestParamInfo<Config>& info) {
   const Config& c = info.param;
-  const std::string nb(EnumToString(c.neighbourhood));
-  return "m" + std::to_string(c.voxels_per_cell) + "_n" + nb + (c.ground ? "_ground" : "");
+  std::ostringstream name;
+  name << "m" << c.voxels_per_cell << "_n" << EnumToString(c.neighbourhood)
+       << (c.ground ? "_ground" : "");
+  return name.str();
 }
 
 class ChangedCells : public ::testing::TestWithParam<Config> {

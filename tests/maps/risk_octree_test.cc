@@ -109,7 +109,9 @@ TEST(RiskOcTree, PrunedNodesCountForEveryVoxelTheyCover) {
     float oracle = 0.0f;
     const bool known = testing::OracleCellOccupancy(tree, g, g.CellOf(c), &oracle);
     ASSERT_EQ(tree.IsKnown(c), known) << ToString(g.CellOf(c));
-    if (known) EXPECT_EQ(tree.CellOccupancy(c), oracle);
+    if (known) {
+      EXPECT_EQ(tree.CellOccupancy(c), oracle);
+    }
     EXPECT_EQ(tree.Risk(c), testing::OracleRisk(tree, g, tree.options().risk, g.CellOf(c)));
   }
   // Cells (2, 2, 2) and (3, 3, 3) cover [0, 0.75) and [0.75, 1.5): both touch the block.
@@ -266,13 +268,17 @@ TEST_F(SearchOnRiskOcTree, PoseAndLayerGraphsRunUnchanged) {
     const SearchSummary a = BestFirstSearch(pose).Solve(q, SearchOptions{});
     const SearchSummary b = BestFirstSearch(dense_pose).Solve(q, SearchOptions{});
     EXPECT_EQ(a.status, b.status);
-    if (a.solved()) EXPECT_EQ(a.cost, b.cost);
+    if (a.solved()) {
+      EXPECT_EQ(a.cost, b.cost);
+    }
     q.start = testing::RandomEnterableCell(layer, rng);
     q.goal = testing::RandomEnterableCell(layer, rng);
     const SearchSummary c = BestFirstSearch(layer).Solve(q, SearchOptions{});
     const SearchSummary d = BestFirstSearch(dense_layer).Solve(q, SearchOptions{});
     EXPECT_EQ(c.status, d.status);
-    if (c.solved()) EXPECT_EQ(c.cost, d.cost);
+    if (c.solved()) {
+      EXPECT_EQ(c.cost, d.cost);
+    }
   }
 }
 
