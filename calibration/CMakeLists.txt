@@ -1,0 +1,37 @@
+# riskplan::calibration: maximum-likelihood fit of the risk model's p_n and height prior to logged
+# traversals and crashes (calibration/README.md). Ceres is an implementation detail (PRIVATE): no
+# public header includes a Ceres header.
+add_library(riskplan_calibration
+  height_prior_stats.cc
+  internal/atomic_write.cc
+  record_csv.cc
+  records.cc
+  risk_fit.cc
+  risk_params_io.cc
+  synthetic.cc
+)
+add_library(riskplan::calibration ALIAS riskplan_calibration)
+set_target_properties(riskplan_calibration PROPERTIES
+  EXPORT_NAME calibration OUTPUT_NAME riskplan_calibration)
+target_include_directories(riskplan_calibration PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/riskplan>)
+target_compile_features(riskplan_calibration PUBLIC cxx_std_20)
+
+# cmake/RiskplanDependencies.cmake finds Ceres (and yaml-cpp) as soon as calibration/ exists; the
+# find_package calls here only matter if this folder is configured on its own.
+if(NOT TARGET Ceres::ceres)
+  find_package(Ceres REQUIRED)
+endif()
+if(NOT TARGET yaml-cpp)
+  find_package(yaml-cpp REQUIRED)
+endif()
+target_link_libraries(riskplan_calibration
+  PUBLIC riskplan::planners
+  PRIVATE Ceres::ceres yaml-cpp)
+# The flight-log reader (sim/flight_log.h) turns simulator logs into records when sim/ is built
+# and provides it.
+if(TARGET riskplan::sim AND EXISTS ${PROJECT_SOURCE_DIR}/sim/flight_log.h)
+  target_link_libraries(riskplan_calibration PUBLIC riskplan::sim)
+  target_compile_definitions(riskplan_calibration PUBLIC RISKPLAN_CALIBRATION_HAVE_SIM=1)
+endif()

@@ -1,0 +1,753 @@
+#include "calibration/risk_fit.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <numeric>
+#include <sstream>
+
+namespace riskplan::calibration {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Parameter layout and the linear hazard of a row.
+
+constexpr int kNoParam = -1;
+
+struct Layout {
+  int scale = kNoParam;  // model "scaled"
+  int neighbour = kNoParam;
+  std::vector<int> band;  // per band
+  std::vector<std::string> names;
+  std::vector<double> upper;
+};
+
+Layout MakeLayout(const FitOptions& o) {
+  Layout l;
+  if (o.model == RiskFitModel::kScaled) {
+    l.scale = static_cast<int>(l.names.size());
+    l.names.push_back("occupancy_scale");
+    l.upper.push_back(o.max_occupancy_scale);
+  }
+  l.neighbour = static_cast<int>(l.names.size());
+  l.names.push_back("neighbour_risk");
+  l.upper.push_back(o.max_hazard);
+  for (std::size_t b = 0; b < o.band_min_altitude_in_meters.size(); ++b) {
+    l.band.push_back(static_cast<int>(l.names.size()));
+    l.names.push_back("height_prior[" + std::to_string(b) + "]");
+    l.upper.push_back(o.max_hazard);
+  }
+  return l;
+}
+
+// r = offset + sum_k coef[k] * theta[param[k]], at most two free terms (hazard linear in theta).
+struct RowHazard {
+  double offset = 0.0;
+  int num_terms = 0;
+  std::array<int, 2> param{kNoParam, kNoParam};
+  std::array<double, 2> coef{0.0, 0.0};
+  double survived = 0.0;
+  double crashed = 0.0;
+
+  void Add(int p, double c) {
+    param[num_terms] = p;
+    coef[num_terms] = c;
+    ++num_terms;
+  }
+  double Hazard(const std::vector<double>& theta) const {
+    double r = offset;
+    for (int k = 0; k < num_terms; ++k) r += coef[k] * theta[param[k]];
+    return r;
+  }
+};
+
+RowHazard MakeRowHazard(const Layout& l, const AggregatedRow& row) {
+  RowHazard h;
+  h.survived = static_cast<double>(row.survived);
+  h.crashed = static_cast<double>(row.crashed);
+  if (row.unknown) {
+    h.Add(l.band[row.band], 1.0);
+  } else if (row.occupancy > 0.0) {
+    if (l.scale != kNoParam) {
+      h.Add(l.scale, row.occupancy);
+    } else {
+      h.offset = row.occupancy;  // default model: the occupancy enters with weight 1
+    }
+  }
+  if (row.neighbourhood > 0.0) h.Add(l.neighbour, row.neighbourhood);
+  return h;
+}
+
+// log(1 - exp(-r)) without cancellation for small r.
+template <typename T>
+T LogCrashProbability(const T& r) {
+  using std::expm1;
+  using std::log;
+  return log(-expm1(-r));
+}
+
+// nll(r) = n_s r - n_c log(1 - exp(-r)).
+double RowNll(const RowHazard& row, double r) {
+  double nll = row.survived * r;
+  if (row.crashed > 0.0) nll -= row.crashed * LogCrashProbability(r);
+  return nll;
+}
+
+// The saturated model's nll: crash probability n_c / n in this row alone.
+double SaturatedNll(double survived, double crashed) {
+  const double n = survived + crashed;
+  double nll = 0.0;
+  if (survived > 0.0 && crashed > 0.0) {
+    nll = -survived * std::log(survived / n) - crashed * std::log(crashed / n);
+  }
+  return nll;
+}
+
+// Keeps sqrt differentiable where a row's deviance is exactly 0 (e.g. n_c = 0 at r = 0): the
+// squares add a constant rows * kDevianceEpsilon, which moves no minimiser.
+constexpr double kDevianceEpsilon = 1e-12;
+
+// Signed deviance residual of a row: d^2 = 2 (nll(r) - nll_saturated), sign of n_c - n h(r).
+struct DevianceResidual {
+  RowHazard row;
+  double saturated;
+
+  template <typename T>
+  bool Residual(const T& r, T* out) const {
+    using std::expm1;
+    using std::sqrt;
+    // A trial step that puts a crash row at hazard 0 has likelihood 0: report it as a failed
+    // evaluation, so the trust region shrinks (instead of an infinite residual).
+    if (row.crashed > 0.0 && !(r > T(0.0))) return false;
+    T nll = row.survived * r;
+    if (row.crashed > 0.0) nll -= row.crashed * LogCrashProbability(r);
+    T d2 = 2.0 * (nll - saturated);
+    if (d2 < T(0.0)) d2 = T(0.0);
+    const T h = -expm1(-r);
+    const T excess = row.crashed - (row.survived + row.crashed) * h;
+    const T magnitude = sqrt(d2 + kDevianceEpsilon);
+    out[0] = excess < T(0.0) ? -magnitude : magnitude;
+    return true;
+  }
+  template <typename T>
+  bool operator()(const T* a, T* out) const {
+    return Residual(T(row.offset) + row.coef[0] * a[0], out);
+  }
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* out) const {
+    return Residual(T(row.offset) + row.coef[0] * a[0] + row.coef[1] * b[0], out);
+  }
+};
+
+// Pearson residual (n_c - n h(r)) / sqrt(n h0 (1 - h0)) with h0 = h(r(theta_hat)) fixed: the
+// Gauss-Newton J^T J of these residuals is the binomial Fisher information at the optimum.
+struct PearsonResidual {
+  RowHazard row;
+  double inverse_scale;  // 1 / sqrt(n h0 (1 - h0))
+
+  template <typename T>
+  bool Residual(const T& r, T* out) const {
+    using std::expm1;
+    const T h = -expm1(-r);
+    out[0] = (row.crashed - (row.survived + row.crashed) * h) * inverse_scale;
+    return true;
+  }
+  template <typename T>
+  bool operator()(const T* a, T* out) const {
+    return Residual(T(row.offset) + row.coef[0] * a[0], out);
+  }
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* out) const {
+    return Residual(T(row.offset) + row.coef[0] * a[0] + row.coef[1] * b[0], out);
+  }
+};
+
+template <class Functor>
+ceres::CostFunction* MakeCost(Functor f, int num_terms) {
+  if (num_terms == 1) return new ceres::AutoDiffCostFunction<Functor, 1, 1>(new Functor(f));
+  return new ceres::AutoDiffCostFunction<Functor, 1, 1, 1>(new Functor(f));
+}
+
+void AddBlocks(ceres::Problem* problem, ceres::CostFunction* cost, const RowHazard& row,
+               std::vector<double>* theta) {
+  if (row.num_terms == 1) {
+    problem->AddResidualBlock(cost, nullptr, &(*theta)[row.param[0]]);
+  } else {
+    problem->AddResidualBlock(cost, nullptr, &(*theta)[row.param[0]], &(*theta)[row.param[1]]);
+  }
+}
+
+// The rows with free parameters, and the constant part of the NLL from the others.
+struct FitData {
+  Layout layout;
+  std::vector<RowHazard> free_rows;
+  double constant_nll = 0.0;
+  std::vector<bool> identifiable;  // by parameter: some row's hazard depends on it
+};
+
+double TotalNll(const FitData& d, const std::vector<double>& theta) {
+  double nll = d.constant_nll;
+  for (const RowHazard& row : d.free_rows) nll += RowNll(row, row.Hazard(theta));
+  return nll;
+}
+
+void ConfigureSolver(const FitOptions& o, ceres::Solver::Options* s) {
+  s->minimizer_type = ceres::TRUST_REGION;
+  s->trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  s->linear_solver_type = ceres::DENSE_QR;
+  s->max_num_iterations = o.max_num_iterations;
+  s->function_tolerance = o.function_tolerance;
+  s->gradient_tolerance = o.gradient_tolerance;
+  s->parameter_tolerance = o.parameter_tolerance;
+  s->num_threads = o.num_threads;
+  s->logging_type = ceres::SILENT;
+  s->minimizer_progress_to_stdout = false;
+}
+
+// Minimises the NLL over the identifiable parameters not in `fixed` (which keep their values in
+// *theta), within the bounds.
+ceres::Solver::Summary Minimise(const FitData& d, const FitOptions& o,
+                                const std::vector<bool>& fixed, std::vector<double>* theta) {
+  ceres::Problem problem;
+  for (const RowHazard& row : d.free_rows) {
+    DevianceResidual f{row, SaturatedNll(row.survived, row.crashed)};
+    AddBlocks(&problem, MakeCost(f, row.num_terms), row, theta);
+  }
+  for (std::size_t p = 0; p < theta->size(); ++p) {
+    if (!d.identifiable[p]) continue;
+    double* block = &(*theta)[p];
+    problem.SetParameterLowerBound(block, 0, 0.0);
+    problem.SetParameterUpperBound(block, 0, d.layout.upper[p]);
+    if (fixed[p]) problem.SetParameterBlockConstant(block);
+  }
+  ceres::Solver::Options options;
+  ConfigureSolver(o, &options);
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  return summary;
+}
+
+bool Converged(const ceres::Solver::Summary& s) {
+  return s.termination_type == ceres::CONVERGENCE || s.termination_type == ceres::USER_SUCCESS;
+}
+
+// Starting point: per band the crash rate of its unknown cells read as a hazard, p_n from the
+// crash rate of cells with a neighbourhood, s = 1; all strictly inside the bounds.
+std::vector<double> InitialValues(const FitData& d) {
+  const Layout& l = d.layout;
+  std::vector<double> n(l.names.size(), 0.0), y(l.names.size(), 0.0), x(l.names.size(), 0.0);
+  for (const RowHazard& row : d.free_rows) {
+    for (int k = 0; k < row.num_terms; ++k) {
+      n[row.param[k]] += row.survived + row.crashed;
+      y[row.param[k]] += row.crashed;
+      x[row.param[k]] += (row.survived + row.crashed) * row.coef[k];
+    }
+  }
+  std::vector<double> theta(l.names.size(), 0.0);
+  for (std::size_t p = 0; p < theta.size(); ++p) {
+    if (!d.identifiable[p]) continue;
+    if (static_cast<int>(p) == l.scale) {
+      theta[p] = 1.0;
+      continue;
+    }
+    // Rate per unit of exposure (coefficient), with half a pseudo-crash so it is never 0.
+    const double rate = -std::log1p(-std::min(0.5, (y[p] + 0.5) / (n[p] + 1.0)));
+    const double per_unit = n[p] > 0.0 ? rate * n[p] / std::max(x[p], 1e-12) : rate;
+    theta[p] = std::clamp(per_unit, 1e-4, 0.5 * l.upper[p]);
+  }
+  return theta;
+}
+
+std::string Fmt(double v, int precision = 6) {
+  std::ostringstream s;
+  s << std::setprecision(precision) << v;
+  return s.str();
+}
+
+FitSummary Fail(FitSummary s, FitStatus status, std::string message) {
+  s.status = status;
+  s.message = std::move(message);
+  for (ParameterEstimate& p : s.parameters) {
+    p.estimate = p.standard_error = p.lower_95 = p.upper_95 =
+        std::numeric_limits<double>::quiet_NaN();
+    p.status = ParameterStatus::kNotIdentifiable;
+    p.interval_method.clear();
+  }
+  s.log_likelihood = s.aic = std::numeric_limits<double>::quiet_NaN();
+  return s;
+}
+
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+}  // namespace
+
+bool FitOptions::IsValid(std::string* error) const {
+  std::ostringstream msg;
+  if (band_min_altitude_in_meters.empty()) {
+    msg << "band_min_altitude_in_meters is empty; need at least one band";
+  } else if (!(max_hazard > 0.0 && std::isfinite(max_hazard))) {
+    msg << "max_hazard = " << max_hazard << " must be finite and > 0";
+  } else if (!(max_occupancy_scale > 0.0 && std::isfinite(max_occupancy_scale))) {
+    msg << "max_occupancy_scale = " << max_occupancy_scale << " must be finite and > 0";
+  } else if (max_num_iterations < 1) {
+    msg << "max_num_iterations = " << max_num_iterations << " must be >= 1";
+  } else if (!(function_tolerance >= 0.0) || !(gradient_tolerance >= 0.0) ||
+             !(parameter_tolerance >= 0.0)) {
+    msg << "function/gradient/parameter_tolerance must be >= 0 (got " << function_tolerance
+        << ", " << gradient_tolerance << ", " << parameter_tolerance << ")";
+  } else if (!(at_bound_tolerance >= 0.0)) {
+    msg << "at_bound_tolerance = " << at_bound_tolerance << " must be >= 0";
+  } else if (num_threads < 1) {
+    msg << "num_threads = " << num_threads << " must be >= 1";
+  } else {
+    for (std::size_t i = 0; i < band_min_altitude_in_meters.size(); ++i) {
+      const double e = band_min_altitude_in_meters[i];
+      if (!std::isfinite(e) || (i > 0 && !(e > band_min_altitude_in_meters[i - 1]))) {
+        msg << "band_min_altitude_in_meters[" << i << "] = " << e
+            << " must be finite and increasing";
+        break;
+      }
+    }
+  }
+  if (msg.str().empty()) return true;
+  if (error) *error = msg.str();
+  return false;
+}
+
+FitSummary FitRiskModel(const std::vector<TraversalRecord>& records, const FitOptions& options) {
+  std::vector<AggregatedRow> rows;
+  std::string error;
+  if (!options.IsValid(&error)) {
+    FitSummary s;
+    s.options = options;
+    return Fail(s, FitStatus::kInvalidOptions, "invalid fit options: " + error);
+  }
+  if (!AggregateRecords(records, options.band_min_altitude_in_meters, &rows, &error)) {
+    FitSummary s;
+    s.options = options;
+    return Fail(s, FitStatus::kInvalidRecords, "invalid records: " + error);
+  }
+  return FitRiskModel(rows, options);
+}
+
+FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions& options) {
+  const auto start = Clock::now();
+  FitSummary s;
+  s.options = options;
+  std::string error;
+  if (!options.IsValid(&error)) {
+    return Fail(s, FitStatus::kInvalidOptions, "invalid fit options: " + error);
+  }
+
+  FitData d;
+  d.layout = MakeLayout(options);
+  const Layout& l = d.layout;
+  const std::size_t num_params = l.names.size();
+  d.identifiable.assign(num_params, false);
+  s.parameters.resize(num_params);
+  for (std::size_t p = 0; p < num_params; ++p) s.parameters[p].name = l.names[p];
+
+  const int num_bands = static_cast<int>(options.band_min_altitude_in_meters.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const AggregatedRow& row = rows[i];
+    std::ostringstream msg;
+    if (!std::isfinite(row.occupancy) || row.occupancy < 0.0 || row.occupancy > 1.0) {
+      msg << "row " << i << ": occupancy = " << row.occupancy << " is not in [0, 1]";
+    } else if (!std::isfinite(row.neighbourhood) || row.neighbourhood < 0.0) {
+      msg << "row " << i << ": neighbourhood = " << row.neighbourhood
+          << " must be finite and >= 0";
+    } else if (row.band < 0 || row.band >= num_bands) {
+      msg << "row " << i << ": band = " << row.band << " is not in [0, " << num_bands << ")";
+    } else if (row.survived < 0 || row.crashed < 0) {
+      msg << "row " << i << ": negative counts (" << row.survived << ", " << row.crashed << ")";
+    }
+    if (!msg.str().empty()) return Fail(s, FitStatus::kInvalidRecords, msg.str());
+
+    ++s.rows;
+    s.traversals += row.traversals();
+    s.crashes += row.crashed;
+    RowHazard h = MakeRowHazard(l, row);
+    if (h.num_terms == 0) {
+      // Hazard independent of the parameters: a constant of the likelihood, or (r = 0 and a
+      // crash) an observation the model cannot explain.
+      if (h.offset <= 0.0) {
+        s.unexplainable_crashes += row.crashed;
+      } else {
+        d.constant_nll += RowNll(h, h.offset);
+      }
+      continue;
+    }
+    if (row.traversals() > 0) {
+      for (int k = 0; k < h.num_terms; ++k) d.identifiable[h.param[k]] = true;
+      d.free_rows.push_back(h);
+    }
+  }
+  if (s.traversals == 0) return Fail(s, FitStatus::kNoRecords, "no records to fit");
+  if (s.crashes - s.unexplainable_crashes == 0) {
+    return Fail(s, FitStatus::kNoCrashes,
+                "no crash in " + std::to_string(s.traversals) +
+                    " traversals: the hazards are not identifiable (only upper limits are)");
+  }
+  if (s.unexplainable_crashes > 0) {
+    s.message = std::to_string(s.unexplainable_crashes) +
+                " unexplainable crash(es) in known cells with occupancy 0 and no neighbourhood: "
+                "the model gives them hazard 0 for every parameter value; left out of the "
+                "likelihood";
+  }
+
+  // Fit.
+  std::vector<double> theta = InitialValues(d);
+  std::vector<bool> none_fixed(num_params, false);
+  ceres::Solver::Summary solver = Minimise(d, options, none_fixed, &theta);
+  s.solver_brief_report = solver.BriefReport();
+  s.solver_full_report = solver.FullReport();
+  s.solver_iterations = static_cast<int>(solver.iterations.size());
+  s.fit_time_in_seconds = SecondsSince(start);
+  if (solver.termination_type == ceres::NO_CONVERGENCE) {
+    return Fail(s, FitStatus::kNoConvergence,
+                "the fit did not converge in " + std::to_string(options.max_num_iterations) +
+                    " iterations (max_num_iterations): " + solver.message);
+  }
+  if (!Converged(solver)) {
+    return Fail(s, FitStatus::kSolverFailure, "the solver failed: " + solver.message);
+  }
+  const double nll_min = TotalNll(d, theta);
+  if (!std::isfinite(nll_min)) {
+    return Fail(s, FitStatus::kSolverFailure, "non-finite log-likelihood at the solution");
+  }
+
+  s.status = FitStatus::kConverged;
+  s.log_likelihood = -nll_min;
+  for (std::size_t p = 0; p < num_params; ++p) {
+    ParameterEstimate& e = s.parameters[p];
+    if (!d.identifiable[p]) {
+      e.status = ParameterStatus::kNotIdentifiable;
+      if (static_cast<int>(p) == l.scale) {
+        e.note = "no traversal of a known cell with occupancy > 0";
+      } else if (static_cast<int>(p) == l.neighbour) {
+        e.note = "no traversal with a neighbourhood sum > 0";
+      } else {
+        e.note = "no traversal of an unknown cell in this band (never flown blind there)";
+      }
+      continue;
+    }
+    ++s.num_fitted_parameters;
+    e.estimate = theta[p];
+    e.status = theta[p] <= options.at_bound_tolerance ? ParameterStatus::kAtBound
+                                                       : ParameterStatus::kEstimated;
+    if (e.status == ParameterStatus::kAtBound) e.estimate = 0.0;
+  }
+  for (std::size_t p = 0; p < num_params; ++p) {
+    if (s.parameters[p].status == ParameterStatus::kAtBound) theta[p] = 0.0;
+  }
+  s.aic = 2.0 * s.num_fitted_parameters + 2.0 * nll_min;
+  if (!options.compute_uncertainty) return s;
+
+  // Standard errors: Pearson-residual problem at the optimum, at-bound parameters held constant.
+  const auto uncertainty_start = Clock::now();
+  {
+    std::vector<double> at = theta;
+    ceres::Problem problem;
+    std::vector<bool> in_problem(num_params, false);
+    for (const RowHazard& row : d.free_rows) {
+      const double h0 = -std::expm1(-row.Hazard(theta));
+      const double n = row.survived + row.crashed;
+      if (!(h0 > 0.0 && h0 < 1.0)) continue;  // only at-bound parameters enter (h0 = 0)
+      PearsonResidual f{row, 1.0 / std::sqrt(n * h0 * (1.0 - h0))};
+      AddBlocks(&problem, MakeCost(f, row.num_terms), row, &at);
+      for (int k = 0; k < row.num_terms; ++k) in_problem[row.param[k]] = true;
+    }
+    std::vector<const double*> estimated;
+    std::vector<int> estimated_index;
+    for (std::size_t p = 0; p < num_params; ++p) {
+      if (!in_problem[p]) continue;
+      if (s.parameters[p].status == ParameterStatus::kEstimated) {
+        estimated.push_back(&at[p]);
+        estimated_index.push_back(static_cast<int>(p));
+      } else {
+        problem.SetParameterBlockConstant(&at[p]);
+      }
+    }
+    if (!estimated.empty()) {
+      ceres::Covariance::Options co;
+      co.algorithm_type = ceres::DENSE_SVD;
+      co.num_threads = options.num_threads;
+      ceres::Covariance covariance(co);
+      std::vector<std::pair<const double*, const double*>> blocks;
+      for (const double* b : estimated) blocks.emplace_back(b, b);
+      if (covariance.Compute(blocks, &problem)) {
+        for (std::size_t i = 0; i < estimated.size(); ++i) {
+          double var = 0.0;
+          covariance.GetCovarianceBlock(estimated[i], estimated[i], &var);
+          ParameterEstimate& e = s.parameters[estimated_index[i]];
+          e.standard_error = std::sqrt(std::max(var, 0.0));
+          e.lower_95 = std::max(0.0, e.estimate - kNormalQuantile975 * e.standard_error);
+          e.upper_95 = std::min(l.upper[estimated_index[i]],
+                                e.estimate + kNormalQuantile975 * e.standard_error);
+          e.interval_method = "wald-pearson";
+        }
+      } else {
+        for (int p : estimated_index) {
+          s.parameters[p].status = ParameterStatus::kNotIdentifiable;
+          s.parameters[p].note =
+              "singular Fisher information: the data cannot separate it from the others";
+        }
+      }
+    }
+  }
+
+  // Profile likelihood for parameters at their lower bound: the interval [0, u] with
+  // 2 (NLL_profile(u) - NLL_min) = chi2_1(0.95), the others re-optimised for every trial u.
+  const double target = nll_min + 0.5 * kChiSquare1Quantile95;
+  for (std::size_t p = 0; p < num_params; ++p) {
+    ParameterEstimate& e = s.parameters[p];
+    if (e.status != ParameterStatus::kAtBound) continue;
+    std::vector<bool> fixed(num_params, false);
+    fixed[p] = true;
+    bool failed = false;
+    auto profile = [&](double u) {
+      std::vector<double> t = theta;
+      t[p] = u;
+      const ceres::Solver::Summary ps = Minimise(d, options, fixed, &t);
+      ++s.profile_solves;
+      if (!Converged(ps)) failed = true;
+      return TotalNll(d, t);
+    };
+    double lo = 0.0;
+    double hi = 1e-4;
+    while (hi < l.upper[p] && profile(hi) < target) {
+      lo = hi;
+      hi = std::min(l.upper[p], hi * 4.0);
+    }
+    if (hi >= l.upper[p] && profile(l.upper[p]) < target) {
+      e.upper_95 = l.upper[p];
+      e.note = "profile stays within the 95% level up to the upper bound";
+    } else {
+      for (int it = 0; it < 40 && hi - lo > 1e-9 * hi; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (profile(mid) < target ? lo : hi) = mid;
+      }
+      e.upper_95 = hi;
+    }
+    e.lower_95 = 0.0;
+    e.interval_method = "profile-likelihood";
+    if (failed) {
+      e.note += (e.note.empty() ? "" : "; ") + std::string("a profile solve did not converge");
+    }
+  }
+  s.uncertainty_time_in_seconds = SecondsSince(uncertainty_start);
+  return s;
+}
+
+const ParameterEstimate* FitSummary::Find(const std::string& name) const {
+  for (const ParameterEstimate& p : parameters) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+double FitSummary::Value(const std::string& name, double fallback) const {
+  const ParameterEstimate* p = Find(name);
+  if (p == nullptr || p->status == ParameterStatus::kNotIdentifiable) return fallback;
+  return p->estimate;
+}
+
+double PredictedHazard(const FitSummary& fit, const AggregatedRow& row) {
+  const double pn = fit.Value("neighbour_risk", 0.0);
+  double r = pn * row.neighbourhood;
+  if (row.unknown) {
+    r += fit.Value("height_prior[" + std::to_string(row.band) + "]", 0.0);
+  } else {
+    r += fit.Value("occupancy_scale", 1.0) * row.occupancy;
+  }
+  return r;
+}
+
+double PredictedCrashProbability(const FitSummary& fit, const AggregatedRow& row) {
+  return -std::expm1(-PredictedHazard(fit, row));
+}
+
+bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,
+                        RiskModelOptions* out, std::vector<std::string>* notes,
+                        std::string* error) {
+  if (!fit.HasEstimate()) {
+    if (error) {
+      *error = "no usable estimate (" + std::string(EnumToString(fit.status)) + "): " + fit.message;
+    }
+    return false;
+  }
+  *out = fallback;
+  const ParameterEstimate* pn = fit.Find("neighbour_risk");
+  if (pn->status == ParameterStatus::kNotIdentifiable) {
+    if (notes) {
+      notes->push_back("neighbour_risk not identifiable (" + pn->note + "): kept " +
+                       Fmt(fallback.neighbour_risk));
+    }
+  } else {
+    out->neighbour_risk = pn->estimate;
+  }
+  const std::vector<double>& edges = fit.options.band_min_altitude_in_meters;
+  out->height_prior.min_altitude_in_meters = edges;
+  out->height_prior.probability.assign(edges.size(), 0.0);
+  for (std::size_t b = 0; b < edges.size(); ++b) {
+    const ParameterEstimate* p = fit.Find("height_prior[" + std::to_string(b) + "]");
+    if (p->status == ParameterStatus::kNotIdentifiable) {
+      const double v = fallback.height_prior.At(edges[b]);
+      out->height_prior.probability[b] = v;
+      if (notes) {
+        notes->push_back(p->name + " not identifiable (" + p->note + "): kept " + Fmt(v));
+      }
+    } else {
+      // The planner's prior is a per-cell risk in [0, 1]; a fitted hazard above 1 is clipped.
+      out->height_prior.probability[b] = std::min(1.0, p->estimate);
+      if (p->estimate > 1.0 && notes) {
+        notes->push_back(p->name + " = " + Fmt(p->estimate) + " clipped to 1 (planner range)");
+      }
+    }
+  }
+  if (fit.options.model == RiskFitModel::kScaled && notes) {
+    notes->push_back("model 'scaled' fitted occupancy_scale = " +
+                     Fmt(fit.Value("occupancy_scale", 1.0)) +
+                     "; the planner has no such factor (it uses 1)");
+  }
+  return out->IsValid(error);
+}
+
+CalibrationTable ComputeCalibrationTable(const FitSummary& fit,
+                                         const std::vector<AggregatedRow>& rows) {
+  CalibrationTable t;
+  const std::size_t bands = fit.options.band_min_altitude_in_meters.size();
+  t.by_band.resize(bands + 1);
+  for (std::size_t b = 0; b < bands; ++b) {
+    t.by_band[b].label = "unknown, band " + std::to_string(b) + " (from " +
+                         Fmt(fit.options.band_min_altitude_in_meters[b]) + " m)";
+  }
+  t.by_band[bands].label = "known cells";
+  std::vector<std::pair<double, const AggregatedRow*>> ranked;
+  std::int64_t total = 0;
+  for (const AggregatedRow& row : rows) {
+    const double h = PredictedCrashProbability(fit, row);
+    CalibrationBin& bin =
+        row.unknown && static_cast<std::size_t>(row.band) < bands ? t.by_band[row.band]
+                                                                   : t.by_band[bands];
+    bin.traversals += row.traversals();
+    bin.observed_crashes += row.crashed;
+    bin.predicted_crashes += h * row.traversals();
+    ranked.emplace_back(h, &row);
+    total += row.traversals();
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  t.by_decile.resize(10);
+  for (int i = 0; i < 10; ++i) t.by_decile[i].label = "decile " + std::to_string(i + 1);
+  std::int64_t before = 0;
+  for (const auto& [h, row] : ranked) {
+    // A row goes to the decile holding the midpoint of its traversals.
+    const double mid = before + 0.5 * row->traversals();
+    const int decile =
+        std::clamp(static_cast<int>(10.0 * mid / std::max<std::int64_t>(total, 1)), 0, 9);
+    CalibrationBin& bin = t.by_decile[decile];
+    bin.traversals += row->traversals();
+    bin.observed_crashes += row->crashed;
+    bin.predicted_crashes += h * row->traversals();
+    before += row->traversals();
+  }
+  return t;
+}
+
+std::string CalibrationTable::ToString() const {
+  std::ostringstream out;
+  auto table = [&](const char* title, const std::vector<CalibrationBin>& bins) {
+    out << title << "\n";
+    out << "  " << std::left << std::setw(30) << "bin" << std::right << std::setw(12)
+        << "traversals" << std::setw(12) << "observed" << std::setw(12) << "predicted"
+        << std::setw(14) << "obs. rate" << std::setw(14) << "pred. rate" << "\n";
+    for (const CalibrationBin& b : bins) {
+      if (b.traversals == 0) continue;
+      out << "  " << std::left << std::setw(30) << b.label << std::right << std::setw(12)
+          << b.traversals << std::setw(12) << b.observed_crashes << std::setw(12)
+          << std::fixed << std::setprecision(1) << b.predicted_crashes << std::setw(14)
+          << std::scientific << std::setprecision(3) << b.observed_rate() << std::setw(14)
+          << b.mean_predicted_probability() << std::defaultfloat << "\n";
+    }
+  };
+  table("Calibration by altitude band (crashes per traversal):", by_band);
+  table("Calibration by decile of predicted crash probability:", by_decile);
+  return out.str();
+}
+
+std::string FitSummary::BriefReport() const {
+  std::ostringstream out;
+  out << "model " << EnumToString(options.model) << ": " << EnumToString(status);
+  if (HasEstimate()) {
+    out << ", log-likelihood " << Fmt(log_likelihood, 10) << ", AIC " << Fmt(aic, 10) << ", "
+        << num_fitted_parameters << " parameters, " << solver_iterations << " iterations";
+  }
+  if (!message.empty()) out << " (" << message << ")";
+  return out.str();
+}
+
+std::string FitSummary::FullReport() const {
+  std::ostringstream out;
+  out << BriefReport() << "\n";
+  out << "data: " << rows << " aggregated rows, " << traversals << " traversals, " << crashes
+      << " crashes";
+  if (unexplainable_crashes > 0) out << " (" << unexplainable_crashes << " unexplainable)";
+  out << "\n";
+  if (!solver_brief_report.empty()) out << "solver: " << solver_brief_report << "\n";
+  if (!HasEstimate()) return out.str();
+  out << "  " << std::left << std::setw(20) << "parameter" << std::setw(18) << "status"
+      << std::right << std::setw(14) << "estimate" << std::setw(14) << "std. error"
+      << std::setw(28) << "95% interval" << "  method\n";
+  for (const ParameterEstimate& p : parameters) {
+    out << "  " << std::left << std::setw(20) << p.name << std::setw(18)
+        << EnumToString(p.status) << std::right;
+    if (p.status == ParameterStatus::kNotIdentifiable) {
+      out << std::setw(14) << "-" << std::setw(14) << "-" << std::setw(28) << "-"
+          << "  " << p.note << "\n";
+      continue;
+    }
+    std::string interval = "[" + Fmt(p.lower_95, 4) + ", " + Fmt(p.upper_95, 4) + "]";
+    out << std::setw(14) << Fmt(p.estimate, 6) << std::setw(14)
+        << (std::isnan(p.standard_error) ? std::string("-") : Fmt(p.standard_error, 4))
+        << std::setw(28) << interval << "  " << p.interval_method;
+    if (!p.note.empty()) out << " (" << p.note << ")";
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string ModelComparisonReport(const std::vector<FitSummary>& fits) {
+  std::ostringstream out;
+  out << "  " << std::left << std::setw(10) << "model" << std::setw(16) << "status" << std::right
+      << std::setw(8) << "k" << std::setw(20) << "log-likelihood" << std::setw(18) << "AIC"
+      << std::setw(12) << "dAIC" << "\n";
+  double best = std::numeric_limits<double>::infinity();
+  const FitSummary* best_fit = nullptr;
+  for (const FitSummary& f : fits) {
+    if (f.HasEstimate() && f.aic < best) {
+      best = f.aic;
+      best_fit = &f;
+    }
+  }
+  for (const FitSummary& f : fits) {
+    out << "  " << std::left << std::setw(10) << EnumToString(f.options.model) << std::setw(16)
+        << EnumToString(f.status) << std::right << std::setw(8) << f.num_fitted_parameters
+        << std::setw(20) << Fmt(f.log_likelihood, 10) << std::setw(18) << Fmt(f.aic, 10)
+        << std::setw(12) << (f.HasEstimate() ? Fmt(f.aic - best, 4) : std::string("-")) << "\n";
+  }
+  if (best_fit != nullptr) {
+    out << "lowest AIC: " << EnumToString(best_fit->options.model)
+        << " (a difference below 2 is not evidence either way)\n";
+  }
+  return out.str();
+}
+
+}  // namespace riskplan::calibration

@@ -1,0 +1,212 @@
+// Maximum-likelihood fit of the planner's risk model (thesis ch. 5.1.3, planners/risk_model.h) to
+// traversal records (calibration/records.h), with Ceres.
+//
+// Model "default" reads the planner's cell risk as a per-traversal hazard:
+//   r = occ + p_n * neighbourhood                    for a known cell,
+//   r =       p_n * neighbourhood + p_prior(band)    for an unknown cell,
+//   P(crash in the cell) = h(r) = 1 - exp(-r)        (thesis eq. 3.26: 1 - exp(-R_E)).
+// Model "scaled" adds a free factor s on the occupancy term (r = s * occ + ...; "default" is s = 1):
+// it tests whether the map's occupancy probabilities are calibrated as crash hazards.
+//
+// Negative log-likelihood of an aggregated row with n_s survivals and n_c crashes:
+//   nll(r) = n_s * r - n_c * log(1 - exp(-r)),
+// summed over rows. The hazard is linear in the parameters, so every row depends on at most two of
+// them. Every parameter is bounded (hazards in [0, max_hazard], s in [0, max_occupancy_scale]) and
+// the fit uses Ceres' trust-region (Levenberg-Marquardt) minimizer, which is the one that honours
+// bounds (design.md section 5). The residual of a row is its signed deviance residual
+//   d = sign(n_c - n h) * sqrt(2 * (nll(r) - nll_saturated)),
+// whose sum of squares is 2 * (NLL - constant): the same minimiser, and residuals that are small
+// near a good fit, so Gauss-Newton steps are close to Newton (as in IRLS).
+//
+// Uncertainty (design.md section 5; README.md "Intervals"):
+// - a parameter estimated in the interior gets a standard error from ceres::Covariance on a second
+//   problem of Pearson residuals (n_c - n h(theta)) / sqrt(n h0 (1 - h0)), h0 = h(theta_hat) held
+//   fixed: its J^T J is exactly the binomial Fisher information sum n h'^2 / (h (1 - h)), and its
+//   95% interval is estimate +- 1.96 SE (clipped at the lower bound). Covariance on the deviance
+//   residuals themselves overstates the errors.
+// - a parameter at its lower bound 0 gets the profile-likelihood interval [0, u] with
+//   2 * (NLL_profile(u) - NLL_min) = 3.841 (chi-square, 1 dof, 0.95), the other parameters
+//   re-optimised at every trial u.
+// - a parameter with no exposure in the data (a band with no unknown-cell traversals, no
+//   neighbourhood exposure, no occupancy exposure for s) is reported not identifiable, not set.
+// No crash at all makes every hazard unidentifiable: status kNoCrashes, no estimate.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "calibration/records.h"
+#include "planners/enum_names.h"
+#include "planners/risk_model.h"
+
+namespace riskplan::calibration {
+
+enum class RiskFitModel { kDefault, kScaled };
+
+enum class FitStatus {
+  kConverged,       // an estimate exists (parameters may still be at-bound / not identifiable)
+  kInvalidOptions,
+  kInvalidRecords,  // NaN or out-of-range features
+  kNoRecords,
+  kNoCrashes,       // nothing to learn a hazard from
+  kNoConvergence,   // iteration limit reached before a convergence criterion
+  kSolverFailure,
+};
+
+enum class ParameterStatus { kEstimated, kAtBound, kNotIdentifiable };
+
+}  // namespace riskplan::calibration
+
+namespace riskplan {
+template <>
+struct EnumNames<calibration::RiskFitModel> {
+  static constexpr std::array<std::pair<calibration::RiskFitModel, std::string_view>, 2> kNames{
+      {{calibration::RiskFitModel::kDefault, "default"},
+       {calibration::RiskFitModel::kScaled, "scaled"}}};
+};
+template <>
+struct EnumNames<calibration::FitStatus> {
+  static constexpr std::array<std::pair<calibration::FitStatus, std::string_view>, 7> kNames{
+      {{calibration::FitStatus::kConverged, "converged"},
+       {calibration::FitStatus::kInvalidOptions, "invalid-options"},
+       {calibration::FitStatus::kInvalidRecords, "invalid-records"},
+       {calibration::FitStatus::kNoRecords, "no-records"},
+       {calibration::FitStatus::kNoCrashes, "no-crashes"},
+       {calibration::FitStatus::kNoConvergence, "no-convergence"},
+       {calibration::FitStatus::kSolverFailure, "solver-failure"}}};
+};
+template <>
+struct EnumNames<calibration::ParameterStatus> {
+  static constexpr std::array<std::pair<calibration::ParameterStatus, std::string_view>, 3> kNames{
+      {{calibration::ParameterStatus::kEstimated, "estimated"},
+       {calibration::ParameterStatus::kAtBound, "at-bound"},
+       {calibration::ParameterStatus::kNotIdentifiable, "not-identifiable"}}};
+};
+}  // namespace riskplan
+
+namespace riskplan::calibration {
+
+// z and chi-square quantiles of the 95% intervals.
+inline constexpr double kNormalQuantile975 = 1.959963984540054;
+inline constexpr double kChiSquare1Quantile95 = 3.841458820694124;
+
+struct FitOptions {
+  RiskFitModel model = RiskFitModel::kDefault;
+  // Lower edges of the height-prior bands, metres above the grid origin, increasing (HeightPrior
+  // semantics). Default: the thesis's fig. 5.1 bands (below 10 m, from 10 m).
+  std::vector<double> band_min_altitude_in_meters{0.0, 10.0};
+  // Upper bound of p_n and of every p_prior (per-traversal hazard; h(20) = 1 - 2e-9).
+  double max_hazard = 20.0;
+  // Upper bound of the occupancy scale s of model "scaled".
+  double max_occupancy_scale = 100.0;
+  // Ceres trust-region limits and tolerances (Solver::Options of the same names).
+  int max_num_iterations = 200;
+  double function_tolerance = 1e-12;
+  double gradient_tolerance = 1e-14;
+  double parameter_tolerance = 1e-12;
+  // A parameter whose estimate is within this (absolute) of its lower bound 0 is at-bound.
+  double at_bound_tolerance = 1e-7;
+  // Standard errors, intervals and profiles; off gives point estimates only.
+  bool compute_uncertainty = true;
+  // Threads for Ceres' residual and Jacobian evaluation.
+  int num_threads = 1;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct ParameterEstimate {
+  std::string name;  // "occupancy_scale", "neighbour_risk", "height_prior[i]"
+  ParameterStatus status = ParameterStatus::kNotIdentifiable;
+  double estimate = std::numeric_limits<double>::quiet_NaN();
+  double standard_error = std::numeric_limits<double>::quiet_NaN();  // interior estimates only
+  double lower_95 = std::numeric_limits<double>::quiet_NaN();
+  double upper_95 = std::numeric_limits<double>::quiet_NaN();
+  std::string interval_method;  // "wald-pearson", "profile-likelihood" or "" (none)
+  std::string note;             // why not identifiable, or what limited an interval
+};
+
+struct FitSummary {
+  FitStatus status = FitStatus::kNoRecords;
+  std::string message;  // the cause, for anything but kConverged; warnings otherwise
+  FitOptions options;
+
+  // Parameters in this order: occupancy_scale (model "scaled" only), neighbour_risk,
+  // height_prior[0 .. bands - 1].
+  std::vector<ParameterEstimate> parameters;
+  double log_likelihood = std::numeric_limits<double>::quiet_NaN();  // sum of binomial log-lik.
+  int num_fitted_parameters = 0;  // identifiable ones (estimated or at-bound)
+  double aic = std::numeric_limits<double>::quiet_NaN();  // 2 k - 2 log L
+
+  std::int64_t rows = 0;         // aggregated rows
+  std::int64_t traversals = 0;
+  std::int64_t crashes = 0;
+  // Crashes in cells whose hazard is 0 for every parameter value (known, occupancy 0, empty
+  // neighbourhood): the model cannot explain them; they are left out of the likelihood and
+  // reported here.
+  std::int64_t unexplainable_crashes = 0;
+
+  std::string solver_brief_report;  // ceres::Solver::Summary::BriefReport() of the fit
+  std::string solver_full_report;
+  int solver_iterations = 0;
+  int profile_solves = 0;
+  double fit_time_in_seconds = 0.0;
+  double uncertainty_time_in_seconds = 0.0;
+
+  bool HasEstimate() const { return status == FitStatus::kConverged; }
+  const ParameterEstimate* Find(const std::string& name) const;
+  // The fitted value of a parameter; the model's fixed value (s = 1 for "default") if absent.
+  double Value(const std::string& name, double fallback) const;
+
+  std::string BriefReport() const;
+  // Status, counts, solver report and the table of estimates with intervals.
+  std::string FullReport() const;
+};
+
+// Fits `options.model` to aggregated rows (AggregateRecords with the same band edges).
+FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions& options);
+// Validates and aggregates records, then fits.
+FitSummary FitRiskModel(const std::vector<TraversalRecord>& records, const FitOptions& options);
+
+// The model's hazard r and crash probability 1 - exp(-r) of a row under a fit with an estimate.
+// Unidentifiable parameters count as 0.
+double PredictedHazard(const FitSummary& fit, const AggregatedRow& row);
+double PredictedCrashProbability(const FitSummary& fit, const AggregatedRow& row);
+
+// The planner's options with the fitted p_n and height prior; parameters that are not identifiable
+// keep the value `fallback` gives them (its p_n; its prior at the band's lower edge), and
+// `notes` (optional) gets one line per such substitution. False without an estimate.
+bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,
+                        RiskModelOptions* out, std::vector<std::string>* notes,
+                        std::string* error);
+
+// Predicted vs observed crashes by altitude band and by decile of predicted crash probability
+// (deciles of traversals; a row is never split, so deciles are approximate with few rows).
+struct CalibrationBin {
+  std::string label;
+  std::int64_t traversals = 0;
+  std::int64_t observed_crashes = 0;
+  double predicted_crashes = 0.0;  // sum of n * h
+  double mean_predicted_probability() const {
+    return traversals > 0 ? predicted_crashes / traversals : 0.0;
+  }
+  double observed_rate() const {
+    return traversals > 0 ? static_cast<double>(observed_crashes) / traversals : 0.0;
+  }
+};
+struct CalibrationTable {
+  std::vector<CalibrationBin> by_band;    // unknown cells per band, then "known" cells
+  std::vector<CalibrationBin> by_decile;  // of predicted crash probability, low to high
+  std::string ToString() const;
+};
+CalibrationTable ComputeCalibrationTable(const FitSummary& fit,
+                                         const std::vector<AggregatedRow>& rows);
+
+// A table comparing fits of different models on the same data: parameters, log-likelihood, AIC,
+// and which has the lowest AIC.
+std::string ModelComparisonReport(const std::vector<FitSummary>& fits);
+
+}  // namespace riskplan::calibration

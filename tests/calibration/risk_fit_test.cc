@@ -1,0 +1,252 @@
+// The calibration fit against known truth: closed-form estimates and standard errors of one-row
+// problems, the profile-likelihood limit of a band without crashes, and recovery of synthetic
+// parameters with nominal coverage of the 95% intervals.
+#include "calibration/risk_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "calibration/records.h"
+#include "calibration/synthetic.h"
+
+namespace riskplan::calibration {
+namespace {
+
+FitOptions OneBand() {
+  FitOptions o;
+  o.band_min_altitude_in_meters = {0.0};
+  return o;
+}
+
+AggregatedRow UnknownRow(int band, std::int64_t survived, std::int64_t crashed) {
+  AggregatedRow r;
+  r.unknown = true;
+  r.band = band;
+  r.survived = survived;
+  r.crashed = crashed;
+  return r;
+}
+
+// One unknown row of n traversals with y crashes: the MLE is h = y / n, i.e.
+// p = -log(1 - y / n), and the Fisher information of p is n (1 - h) / h
+// (h' = exp(-p) = 1 - h, I = n h'^2 / (h (1 - h))), so SE = sqrt(h / (n (1 - h))).
+TEST(RiskFit, OneRowEstimateAndStandardErrorMatchClosedForm) {
+  const std::vector<AggregatedRow> rows{UnknownRow(0, 970, 30)};
+  const FitSummary fit = FitRiskModel(rows, OneBand());
+  ASSERT_EQ(fit.status, FitStatus::kConverged) << fit.FullReport();
+  const ParameterEstimate* p = fit.Find("height_prior[0]");
+  ASSERT_NE(p, nullptr);
+  const double h = 30.0 / 1000.0;
+  EXPECT_EQ(p->status, ParameterStatus::kEstimated);
+  EXPECT_NEAR(p->estimate, -std::log(1.0 - h), 1e-7);
+  EXPECT_NEAR(p->standard_error, std::sqrt(h / (1000.0 * (1.0 - h))), 1e-6);
+  EXPECT_EQ(p->interval_method, "wald-pearson");
+  EXPECT_NEAR(p->lower_95, p->estimate - kNormalQuantile975 * p->standard_error, 1e-9);
+  // log L = n_s log(1 - h) + n_c log h at the MLE.
+  EXPECT_NEAR(fit.log_likelihood, 970.0 * std::log(1.0 - h) + 30.0 * std::log(h), 1e-6);
+  EXPECT_NEAR(fit.aic, 2.0 * 1 - 2.0 * fit.log_likelihood, 1e-9);
+  // No neighbourhood exposure: p_n is not identifiable, and reported so.
+  EXPECT_EQ(fit.Find("neighbour_risk")->status, ParameterStatus::kNotIdentifiable);
+}
+
+// A band flown blind n times without a crash, next to one with crashes: its MLE is at the bound
+// 0 and its NLL is n p, independent of the other band, so the profile limit solves
+// 2 n u = chi2_1(0.95): u = 1.9207 / n.
+TEST(RiskFit, BandWithoutCrashesIsAtBoundWithProfileUpperLimit) {
+  FitOptions o;
+  o.band_min_altitude_in_meters = {0.0, 10.0};
+  const std::vector<AggregatedRow> rows{UnknownRow(0, 950, 50), UnknownRow(1, 2000, 0)};
+  const FitSummary fit = FitRiskModel(rows, o);
+  ASSERT_EQ(fit.status, FitStatus::kConverged) << fit.FullReport();
+  const ParameterEstimate* p = fit.Find("height_prior[1]");
+  EXPECT_EQ(p->status, ParameterStatus::kAtBound) << fit.FullReport();
+  EXPECT_EQ(p->estimate, 0.0);
+  EXPECT_EQ(p->interval_method, "profile-likelihood");
+  EXPECT_EQ(p->lower_95, 0.0);
+  EXPECT_NEAR(p->upper_95, 0.5 * kChiSquare1Quantile95 / 2000.0, 1e-7);
+  EXPECT_TRUE(std::isnan(p->standard_error));
+  EXPECT_EQ(fit.Find("height_prior[0]")->status, ParameterStatus::kEstimated);
+  EXPECT_EQ(fit.num_fitted_parameters, 2);
+}
+
+TEST(RiskFit, BandNeverFlownIsNotIdentifiableAndNotSet) {
+  SyntheticTruth truth;
+  truth.band_min_altitude_in_meters = {0.0, 10.0, 20.0};
+  truth.height_prior = {0.02, 0.01, 0.005};
+  SyntheticOptions so;
+  so.seed = 7;
+  so.band_weights = {1.0, 1.0, 0.0};  // band 2 never flown
+  FitOptions o;
+  o.band_min_altitude_in_meters = truth.band_min_altitude_in_meters;
+  const FitSummary fit = FitRiskModel(GenerateSyntheticFlights(truth, so), o);
+  ASSERT_EQ(fit.status, FitStatus::kConverged) << fit.FullReport();
+  const ParameterEstimate* p = fit.Find("height_prior[2]");
+  EXPECT_EQ(p->status, ParameterStatus::kNotIdentifiable);
+  EXPECT_TRUE(std::isnan(p->estimate));
+  EXPECT_FALSE(p->note.empty());
+  // Converting to planner options keeps the fallback's value and says so.
+  RiskModelOptions fallback;
+  fallback.height_prior = HeightPrior::ThesisFigure51();
+  RiskModelOptions out;
+  std::vector<std::string> notes;
+  std::string error;
+  ASSERT_TRUE(ToRiskModelOptions(fit, fallback, &out, &notes, &error)) << error;
+  EXPECT_EQ(out.height_prior.probability[2], 0.2);  // thesis prior from 10 m
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes.back().find("height_prior[2] not identifiable"), std::string::npos);
+}
+
+TEST(RiskFit, NoCrashesGivesNoEstimate) {
+  const FitSummary fit = FitRiskModel({UnknownRow(0, 5000, 0)}, OneBand());
+  EXPECT_EQ(fit.status, FitStatus::kNoCrashes);
+  EXPECT_FALSE(fit.HasEstimate());
+  EXPECT_NE(fit.message.find("no crash"), std::string::npos);
+  EXPECT_TRUE(std::isnan(fit.Find("height_prior[0]")->estimate));
+  RiskModelOptions out;
+  std::string error;
+  EXPECT_FALSE(ToRiskModelOptions(fit, RiskModelOptions{}, &out, nullptr, &error));
+}
+
+TEST(RiskFit, EmptyRecordsGiveNoEstimate) {
+  const FitSummary fit = FitRiskModel(std::vector<TraversalRecord>{}, FitOptions{});
+  EXPECT_EQ(fit.status, FitStatus::kNoRecords);
+  EXPECT_FALSE(fit.HasEstimate());
+  EXPECT_FALSE(fit.message.empty());
+}
+
+TEST(RiskFit, NanFeatureIsRejectedNamingTheRecord) {
+  std::vector<TraversalRecord> records(3);
+  records[1].neighbourhood = std::numeric_limits<double>::quiet_NaN();
+  records[2].crashed = true;
+  const FitSummary fit = FitRiskModel(records, FitOptions{});
+  EXPECT_EQ(fit.status, FitStatus::kInvalidRecords);
+  EXPECT_NE(fit.message.find("record 1"), std::string::npos) << fit.message;
+  EXPECT_NE(fit.message.find("neighbourhood"), std::string::npos) << fit.message;
+}
+
+TEST(RiskFit, IterationLimitGivesNoConvergenceAndNoEstimate) {
+  SyntheticOptions so;
+  so.seed = 3;
+  FitOptions o;
+  o.max_num_iterations = 1;
+  const FitSummary fit = FitRiskModel(GenerateSyntheticFlights(SyntheticTruth{}, so), o);
+  EXPECT_EQ(fit.status, FitStatus::kNoConvergence) << fit.FullReport();
+  EXPECT_FALSE(fit.HasEstimate());
+  EXPECT_NE(fit.message.find("max_num_iterations"), std::string::npos);
+  EXPECT_TRUE(std::isnan(fit.Find("neighbour_risk")->estimate));
+}
+
+TEST(RiskFit, InvalidOptionsNameTheField) {
+  FitOptions o;
+  o.band_min_altitude_in_meters = {0.0, 10.0, 5.0};
+  const FitSummary fit = FitRiskModel({UnknownRow(0, 10, 1)}, o);
+  EXPECT_EQ(fit.status, FitStatus::kInvalidOptions);
+  EXPECT_NE(fit.message.find("band_min_altitude_in_meters[2]"), std::string::npos);
+}
+
+TEST(RiskFit, CrashInZeroRiskCellIsReportedNotFitted) {
+  AggregatedRow known;  // occupancy 0, no neighbourhood: hazard 0 for every parameter value
+  known.survived = 100;
+  known.crashed = 2;
+  const FitSummary fit = FitRiskModel({known, UnknownRow(0, 900, 20)}, OneBand());
+  ASSERT_EQ(fit.status, FitStatus::kConverged);
+  EXPECT_EQ(fit.unexplainable_crashes, 2);
+  EXPECT_NE(fit.message.find("unexplainable"), std::string::npos);
+  EXPECT_NEAR(fit.Find("height_prior[0]")->estimate, -std::log(1.0 - 20.0 / 920.0), 1e-7);
+}
+
+TEST(RiskFit, ModelNamesRoundTrip) {
+  for (RiskFitModel m : {RiskFitModel::kDefault, RiskFitModel::kScaled}) {
+    RiskFitModel back;
+    ASSERT_TRUE(EnumFromString(EnumToString(m), &back, nullptr));
+    EXPECT_EQ(back, m);
+  }
+  RiskFitModel m;
+  std::string error;
+  EXPECT_FALSE(EnumFromString("logit", &m, &error, "model"));
+  EXPECT_EQ(error, "unknown model 'logit' (valid: default, scaled)");
+}
+
+// Data drawn from the scaled model with s = 2: "scaled" recovers s and wins on AIC by far;
+// on data from the default model (s = 1) its s interval covers 1.
+TEST(RiskFit, ScaledModelDetectsMiscalibratedOccupancy) {
+  SyntheticTruth truth;
+  truth.occupancy_scale = 2.0;
+  SyntheticOptions so;
+  so.seed = 11;
+  so.num_flights = 3000;
+  so.known_occupancies = {0.005, 0.01, 0.03};
+  const std::vector<TraversalRecord> records = GenerateSyntheticFlights(truth, so);
+  FitOptions o;
+  const FitSummary fit_default = FitRiskModel(records, o);
+  o.model = RiskFitModel::kScaled;
+  const FitSummary fit_scaled = FitRiskModel(records, o);
+  ASSERT_TRUE(fit_default.HasEstimate());
+  ASSERT_TRUE(fit_scaled.HasEstimate());
+  const ParameterEstimate* s = fit_scaled.Find("occupancy_scale");
+  EXPECT_LE(s->lower_95, 2.0);
+  EXPECT_GE(s->upper_95, 2.0);
+  EXPECT_GT(s->lower_95, 1.0) << fit_scaled.FullReport();
+  EXPECT_LT(fit_scaled.aic, fit_default.aic - 10.0);
+  EXPECT_NE(ModelComparisonReport({fit_default, fit_scaled}).find("lowest AIC: scaled"),
+            std::string::npos);
+}
+
+// Synthetic recovery: 100 seeds of 1000 flights from known parameters (default model). Every
+// parameter's 95% interval covers the truth in 88-99 of 100 fits, and the mean estimate is within
+// one (mean) standard error of the truth and within 3 standard errors of the mean of it.
+TEST(RiskFit, SyntheticRecoveryCoversTruthAtNominalRate) {
+  SyntheticTruth truth;
+  truth.neighbour_risk = 0.01;
+  truth.band_min_altitude_in_meters = {0.0, 10.0, 20.0};
+  truth.height_prior = {0.02, 0.008, 0.004};
+  const std::vector<double> true_values{truth.neighbour_risk, truth.height_prior[0],
+                                        truth.height_prior[1], truth.height_prior[2]};
+  const char* names[] = {"neighbour_risk", "height_prior[0]", "height_prior[1]",
+                         "height_prior[2]"};
+  FitOptions o;
+  o.band_min_altitude_in_meters = truth.band_min_altitude_in_meters;
+  constexpr int kSeeds = 100;
+  std::vector<int> covered(true_values.size(), 0);
+  std::vector<double> sum(true_values.size(), 0.0), sum_sq(true_values.size(), 0.0),
+      sum_se(true_values.size(), 0.0);
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    SyntheticOptions so;
+    so.seed = static_cast<std::uint64_t>(seed);
+    so.num_flights = 1000;
+    const FitSummary fit = FitRiskModel(GenerateSyntheticFlights(truth, so), o);
+    ASSERT_EQ(fit.status, FitStatus::kConverged) << "seed " << seed << ": " << fit.FullReport();
+    ASSERT_EQ(fit.parameters.size(), true_values.size());
+    for (std::size_t p = 0; p < true_values.size(); ++p) {
+      const ParameterEstimate& e = fit.parameters[p];
+      ASSERT_EQ(e.status, ParameterStatus::kEstimated) << "seed " << seed << ": " << e.name;
+      if (e.lower_95 <= true_values[p] && true_values[p] <= e.upper_95) ++covered[p];
+      sum[p] += e.estimate;
+      sum_sq[p] += e.estimate * e.estimate;
+      sum_se[p] += e.standard_error;
+    }
+  }
+  for (std::size_t p = 0; p < true_values.size(); ++p) {
+    const double mean = sum[p] / kSeeds;
+    const double sd = std::sqrt(std::max(0.0, sum_sq[p] / kSeeds - mean * mean));
+    const double mean_se = sum_se[p] / kSeeds;
+    SCOPED_TRACE("parameter " + std::to_string(p) + " truth " + std::to_string(true_values[p]) +
+                 " mean " + std::to_string(mean) + " sd " + std::to_string(sd) + " mean SE " +
+                 std::to_string(mean_se) + " covered " + std::to_string(covered[p]));
+    std::printf("%-16s truth %.5f  mean %.5f  sd %.5f  mean SE %.5f  covered %d/%d\n",
+                names[p], true_values[p], mean, sd, mean_se, covered[p], kSeeds);
+    EXPECT_GE(covered[p], 88);
+    EXPECT_LE(covered[p], 99);
+    EXPECT_LT(std::abs(mean - true_values[p]), mean_se);
+    EXPECT_LT(std::abs(mean - true_values[p]), 3.0 * sd / std::sqrt(kSeeds));
+    // The Pearson standard error matches the spread of the estimates (within 25%).
+    EXPECT_NEAR(mean_se / sd, 1.0, 0.25);
+  }
+}
+
+}  // namespace
+}  // namespace riskplan::calibration
