@@ -1,0 +1,37 @@
+# riskplan::sim — the Bullet flight simulator: static collision scene, quadrotor + cascaded
+# controller, depth camera and distance sensor, missions closing the loop with maps/ and planners/,
+# and the flight-log format. Depends on riskplan::planners and riskplan::maps (one way).
+#
+# Bullet: cmake/RiskplanDependencies.cmake provides riskplan::bullet (an alias of the pkg-config
+# target, since Debian's BulletConfig.cmake gives relative include paths, design.md section 5).
+# When this folder is configured without it, fall back to pkg-config directly.
+if(NOT TARGET riskplan::bullet)
+  find_package(PkgConfig REQUIRED)
+  if(NOT TARGET PkgConfig::BULLET)
+    pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+  endif()
+  set(riskplan_sim_bullet_target PkgConfig::BULLET)
+else()
+  set(riskplan_sim_bullet_target riskplan::bullet)
+endif()
+
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
+
+add_library(riskplan_sim
+  collision_scene.cc
+  controller.cc
+  obstacles.cc
+  quadrotor.cc
+)
+add_library(riskplan::sim ALIAS riskplan_sim)
+set_target_properties(riskplan_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME riskplan_sim)
+target_include_directories(riskplan_sim PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/riskplan>)
+target_compile_features(riskplan_sim PUBLIC cxx_std_20)
+target_link_libraries(riskplan_sim PUBLIC riskplan::planners Eigen3::Eigen ${riskplan_sim_bullet_target})
+if(TARGET riskplan::maps)
+  target_link_libraries(riskplan_sim PUBLIC riskplan::maps)
+endif()

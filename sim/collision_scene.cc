@@ -1,0 +1,150 @@
+#include "sim/collision_scene.h"
+
+#include <btBulletCollisionCommon.h>
+#include <btBulletDynamicsCommon.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace riskplan::sim {
+namespace {
+
+// Keeps the closest hit along a ray cast straight into the mesh's BVH. Returning the hit fraction
+// from reportHit shortens the ray, so triangles behind the first hit are culled.
+class ClosestHitCallback : public btTriangleRaycastCallback {
+ public:
+  ClosestHitCallback(const btVector3& from, const btVector3& to)
+      : btTriangleRaycastCallback(from, to) {}
+  btScalar reportHit(const btVector3& /*normal*/, btScalar fraction, int /*part*/,
+                     int /*triangle*/) override {
+    hit_ = true;
+    return fraction;
+  }
+  bool hit() const { return hit_; }
+  btScalar fraction() const { return m_hitFraction; }
+
+ private:
+  bool hit_ = false;
+};
+
+btVector3 ToBt(const Eigen::Vector3d& v) {
+  return btVector3(static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()),
+                   static_cast<btScalar>(v.z()));
+}
+
+}  // namespace
+
+bool CollisionSceneOptions::IsValid(std::string* error) const {
+  std::ostringstream msg;
+  if (cylinder_segments < 3) {
+    msg << "cylinder_segments = " << cylinder_segments << " must be >= 3";
+  } else if (!(gravity_in_meters_per_second2 >= 0.0) ||
+             !std::isfinite(gravity_in_meters_per_second2)) {
+    msg << "gravity_in_meters_per_second2 = " << gravity_in_meters_per_second2
+        << " must be finite and >= 0";
+  }
+  if (msg.str().empty()) return true;
+  if (error) *error = msg.str();
+  return false;
+}
+
+std::unique_ptr<CollisionScene> CollisionScene::Create(const Obstacles& obstacles,
+                                                       const CollisionSceneOptions& options,
+                                                       std::string* error) {
+  if (!obstacles.IsValid(error) || !options.IsValid(error)) return nullptr;
+  std::unique_ptr<CollisionScene> s(new CollisionScene());
+  s->obstacles_ = obstacles;
+  s->options_ = options;
+  for (const BoxObstacle& b : obstacles.boxes) AppendBox(b, &s->mesh_);
+  for (const CylinderObstacle& c : obstacles.cylinders) {
+    AppendCylinder(c, options.cylinder_segments, &s->mesh_);
+  }
+
+  s->config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  s->dispatcher_ = std::make_unique<btCollisionDispatcher>(s->config_.get());
+  s->broadphase_ = std::make_unique<btDbvtBroadphase>();
+  s->solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
+  s->world_ = std::make_unique<btDiscreteDynamicsWorld>(s->dispatcher_.get(), s->broadphase_.get(),
+                                                        s->solver_.get(), s->config_.get());
+  s->world_->setGravity(
+      btVector3(0, 0, -static_cast<btScalar>(options.gravity_in_meters_per_second2)));
+
+  if (s->mesh_.NumTriangles() > 0) {
+    s->bullet_vertices_.reserve(3 * s->mesh_.vertices.size());
+    for (const Eigen::Vector3d& v : s->mesh_.vertices) {
+      for (int k = 0; k < 3; ++k) s->bullet_vertices_.push_back(static_cast<float>(v[k]));
+    }
+    static_assert(sizeof(btScalar) == sizeof(float), "Debian's Bullet uses single precision");
+    s->mesh_interface_ = std::make_unique<btTriangleIndexVertexArray>(
+        s->mesh_.NumTriangles(), s->mesh_.indices.data(), 3 * static_cast<int>(sizeof(int)),
+        static_cast<int>(s->mesh_.vertices.size()), s->bullet_vertices_.data(),
+        3 * static_cast<int>(sizeof(float)));
+    s->mesh_shape_ = std::make_unique<btBvhTriangleMeshShape>(s->mesh_interface_.get(),
+                                                              /*useQuantizedAabbCompression=*/true);
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, s->mesh_shape_.get());
+    s->mesh_body_ = std::make_unique<btRigidBody>(info);
+    s->world_->addRigidBody(s->mesh_body_.get());
+  }
+  if (obstacles.has_ground) {
+    s->ground_shape_ = std::make_unique<btStaticPlaneShape>(
+        btVector3(0, 0, 1), static_cast<btScalar>(obstacles.ground_z_in_meters));
+    btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, s->ground_shape_.get());
+    s->ground_body_ = std::make_unique<btRigidBody>(info);
+    s->world_->addRigidBody(s->ground_body_.get());
+  }
+  return s;
+}
+
+CollisionScene::~CollisionScene() {
+  // Remove every body (the vehicle's too, if its owner forgot) before the world goes.
+  if (world_) {
+    for (int i = world_->getNumCollisionObjects() - 1; i >= 0; --i) {
+      world_->removeCollisionObject(world_->getCollisionObjectArray()[i]);
+    }
+  }
+}
+
+double CollisionScene::CastRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                               double max_range_in_meters) const {
+  double best = std::numeric_limits<double>::infinity();
+  if (mesh_shape_) {
+    const btVector3 from = ToBt(origin);
+    const btVector3 to = ToBt(origin + max_range_in_meters * direction);
+    ClosestHitCallback cb(from, to);
+    mesh_shape_->performRaycast(&cb, from, to);
+    if (cb.hit()) best = static_cast<double>(cb.fraction()) * max_range_in_meters;
+  }
+  if (obstacles_.has_ground && direction.z() < 0.0) {
+    const double t = (obstacles_.ground_z_in_meters - origin.z()) / direction.z();
+    if (t >= 0.0 && t <= max_range_in_meters && t < best) best = t;
+  }
+  return best;
+}
+
+void CollisionScene::CastRays(const Eigen::Vector3d& origin,
+                              std::span<const Eigen::Vector3d> directions,
+                              double max_range_in_meters, std::span<double> ranges) const {
+  for (std::size_t i = 0; i < directions.size(); ++i) {
+    ranges[i] = CastRay(origin, directions[i], max_range_in_meters);
+  }
+}
+
+void CollisionScene::Step(double dt_in_seconds) {
+  world_->stepSimulation(static_cast<btScalar>(dt_in_seconds), 0);
+}
+
+bool CollisionScene::InContact(const btCollisionObject* body) const {
+  const int n = dispatcher_->getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* m = dispatcher_->getManifoldByIndexInternal(i);
+    if (m->getBody0() != body && m->getBody1() != body) continue;
+    for (int j = 0; j < m->getNumContacts(); ++j) {
+      if (m->getContactPoint(j).getDistance() <= 0.0f) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace riskplan::sim
