@@ -16,6 +16,7 @@
 
 #include "planners/internal/endpoints.h"
 #include "planners/internal/open_list.h"
+#include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
 #include "planners/search_state.h"
 #include "planners/search_summary.h"
@@ -60,7 +61,6 @@ class BestFirstSearch {
     const bool reopen = exact;
     const double g_weight = greedy ? 0.0 : 1.0;
     const CellId goal = graph_->map().geometry().Id(q.goal);
-    const StopCondition& stop = o.stop;
 
     state_.Begin(static_cast<std::size_t>(graph_->NumVertices()));
     open_.Clear();
@@ -73,12 +73,8 @@ class BestFirstSearch {
       ++s->heap_pushes;
     });
 
-    if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-      s->status = SearchStatus::kCancelled;
-      s->message = "cancelled before the first expansion";
-      return;
-    }
-    int until_poll = stop.poll_interval_in_expansions;
+    internal::StopChecker stop(o.stop, watch);
+    if (stop.CancelledAtStart(s)) return;
     while (!open_.Empty()) {
       const internal::OpenEntry top = open_.Pop();
       ++s->heap_pops;
@@ -89,24 +85,7 @@ class BestFirstSearch {
         Finish(top.v, o, exact, s);
         return;
       }
-      if (stop.max_expansions > 0 && s->expansions >= stop.max_expansions) {
-        s->status = SearchStatus::kBudgetExhausted;
-        s->message = "expansion budget of " + std::to_string(stop.max_expansions) + " used up";
-        return;
-      }
-      if (--until_poll <= 0) {
-        until_poll = stop.poll_interval_in_expansions;
-        if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-          s->status = SearchStatus::kCancelled;
-          s->message = "cancelled";
-          return;
-        }
-        if (stop.max_time_in_seconds > 0.0 && watch.Seconds() >= stop.max_time_in_seconds) {
-          s->status = SearchStatus::kTimeLimit;
-          s->message = "time limit reached";
-          return;
-        }
-      }
+      if (stop.ShouldStop(s->expansions, s)) return;
       state_.Close(top.v);
       ++s->expansions;
       if (o.record_expanded) s->expanded.push_back(top.v);

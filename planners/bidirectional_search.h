@@ -13,6 +13,7 @@
 
 #include "planners/internal/endpoints.h"
 #include "planners/internal/open_list.h"
+#include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
 #include "planners/search_state.h"
 #include "planners/search_summary.h"
@@ -92,33 +93,11 @@ class BidirectionalSearch {
       }
     });
 
-    const StopCondition& stop = o.stop;
-    if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-      s->status = SearchStatus::kCancelled;
-      s->message = "cancelled before the first expansion";
-      return;
-    }
-    int until_poll = stop.poll_interval_in_expansions;
+    internal::StopChecker stop(o.stop, watch);
+    if (stop.CancelledAtStart(s)) return;
     while (!fwd_.open.Empty() && !bwd_.open.Empty()) {
       if (mu <= std::max(fwd_.open.Top().f, bwd_.open.Top().f)) break;
-      if (stop.max_expansions > 0 && s->expansions >= stop.max_expansions) {
-        s->status = SearchStatus::kBudgetExhausted;
-        s->message = "expansion budget of " + std::to_string(stop.max_expansions) + " used up";
-        return;
-      }
-      if (--until_poll <= 0) {
-        until_poll = stop.poll_interval_in_expansions;
-        if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-          s->status = SearchStatus::kCancelled;
-          s->message = "cancelled";
-          return;
-        }
-        if (stop.max_time_in_seconds > 0.0 && watch.Seconds() >= stop.max_time_in_seconds) {
-          s->status = SearchStatus::kTimeLimit;
-          s->message = "time limit reached";
-          return;
-        }
-      }
+      if (stop.ShouldStop(s->expansions, s)) return;
       const bool forward = fwd_.open.Size() <= bwd_.open.Size();
       Side& me = forward ? fwd_ : bwd_;
       Side& other = forward ? bwd_ : fwd_;
