@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
 #include <random>
 
 #include "planners/best_first_search.h"
 #include "tests/support/change_sequences.h"
 #include "tests/support/graph_cases.h"
+#include "tests/support/replanning_sequence.h"
 
 namespace riskplan {
 namespace {
@@ -20,117 +20,64 @@ using testing::ExpectValidPath;
 using testing::FreshCost;
 using testing::RelativelyEqual;
 
-template <class Graph>
-int HeadingOfVertex(const Graph& g, VertexId v) {
-  if constexpr (Graph::kHasHeadings) {
-    (void)g;
-    return Graph::HeadingOf(v);
-  } else {
-    (void)g;
-    (void)v;
-    return kAnyHeading;
-  }
-}
-
 template <class Case>
 class DStarLiteProperty : public ::testing::Test {
  protected:
   using Graph = typename Case::Graph;
-
-  // One random change sequence: solve, then `steps` times change the map and/or move the start
-  // along the path, repair, and compare with a fresh search. Returns the number of repairs.
-  int RunSequence(std::uint64_t seed, int steps, bool check_invariants) {
-    DenseRiskMap map = testing::RandomMap(Case::MapOptions(), seed);
-    auto graph = Case::Make(map);
-    std::mt19937_64 rng(seed * 104729 + 17);
-    SearchQuery q;
-    q.start = testing::RandomEnterableCell(*graph, rng);
-    q.goal = testing::RandomEnterableCell(*graph, rng);
-    if (Graph::kHasHeadings && rng() % 2 == 0) q.start_heading = static_cast<int>(rng() % 10);
-    DStarLite<Graph> dstar(*graph);
-    DStarLiteOptions options;
-    options.use_heuristic = rng() % 4 != 0;
-    dstar.Initialize(q, options);
-    BestFirstSearch<Graph> fresh(*graph);
-    int repairs = 0;
-    std::vector<Cell> path;
-    std::vector<VertexId> vertices;
-    for (int step = 0; step <= steps; ++step) {
-      if (step > 0) {
-        // Move the start one or two steps along the last path, then sense.
-        const SearchQuery& cur = dstar.query();
-        if (path.size() > 1 && rng() % 3 != 0) {
-          const std::size_t k = std::min<std::size_t>(path.size() - 1, 1 + rng() % 2);
-          dstar.MoveStart(path[k], HeadingOfVertex(*graph, vertices[k]));
-        }
-        const int count = 1 + static_cast<int>(rng() % 6);
-        const std::vector<CellId> changed =
-            testing::RandomChanges(*graph, map, rng, count, cur.start, path);
-        dstar.NotifyCellsChanged(changed);
-      }
-      const SearchQuery& cur = dstar.query();
-      const SearchSummary s = dstar.Solve();
-      ++repairs;
-      ++outcomes_[s.status];
-      if (step > 0 && s.expansions > 0) ++nontrivial_;
-      SCOPED_TRACE("seed " + std::to_string(seed) + " step " + std::to_string(step) + ": " +
-                   s.BriefReport());
-      if (check_invariants) {
-        std::string error;
-        EXPECT_TRUE(dstar.CheckInvariants(&error)) << error;
-      }
-      SearchOptions dijkstra;
-      dijkstra.algorithm = SearchAlgorithm::kDijkstra;
-      const SearchSummary f = fresh.Solve(cur, dijkstra);
-      const double oracle = FreshCost(*graph, cur.start, cur.start_heading, cur.goal);
-      EXPECT_EQ(s.status, f.status) << f.message;
-      if (f.status == SearchStatus::kSolved) {
-        EXPECT_TRUE(RelativelyEqual(f.cost, oracle)) << f.cost << " vs " << oracle;
-      }
-      if (s.status != SearchStatus::kSolved) {
-        path.clear();
-        if (f.status == SearchStatus::kInvalidStart) break;  // the drone would stop here
-        continue;
-      }
-      EXPECT_EQ(s.quality, ResultQuality::kExact);
-      EXPECT_TRUE(RelativelyEqual(s.cost, oracle)) << s.cost << " vs oracle " << oracle;
-      ExpectValidPath(*graph, s, cur.start, cur.start_heading, cur.goal);
-      if (::testing::Test::HasFailure()) return repairs;
-      path = s.path;
-      vertices = s.vertices;
-      if (s.path.size() == 1) break;  // at the goal
-    }
-    return repairs;
+  static auto Make() {
+    return [](const Graph& g, const SearchQuery& q, std::mt19937_64& rng) {
+      auto d = std::make_unique<DStarLite<Graph>>(g);
+      DStarLiteOptions o;
+      o.use_heuristic = rng() % 4 != 0;
+      d->Initialize(q, o);
+      return d;
+    };
   }
-
-  std::map<SearchStatus, int> outcomes_;
-  int nontrivial_ = 0;  // repairs after a change that expanded at least one vertex
 };
 
-using Cases = ::testing::Types<testing::Case2D, testing::Case3D<Connectivity::k10>,
-                               testing::Case3D<Connectivity::k26>, testing::CasePose>;
+// Small maps for the many sequences, the contract tests' maps for a few longer ones.
+template <class Small, class Large>
+struct CasePair {
+  using SmallCase = Small;
+  using LargeCase = Large;
+  using Graph = typename Small::Graph;
+};
+using Cases = ::testing::Types<CasePair<testing::Small2D, testing::Case2D>,
+                               CasePair<testing::Small3D10, testing::Case3D<Connectivity::k10>>,
+                               CasePair<testing::Small3D26, testing::Case3D<Connectivity::k26>>,
+                               CasePair<testing::SmallPose, testing::CasePose>>;
 TYPED_TEST_SUITE(DStarLiteProperty, Cases);
 
 TYPED_TEST(DStarLiteProperty, RandomChangeSequencesMatchFreshSearch) {
-  int repairs = 0;
-  for (std::uint64_t seed = 0; seed < 300; ++seed) {
-    repairs += this->RunSequence(seed, 10, /*check_invariants=*/false);
-    if (::testing::Test::HasFailure()) break;
+  testing::SequenceStats stats;
+  for (std::uint64_t seed = 0; seed < 1000 && !this->HasFailure(); ++seed) {
+    testing::RunReplanningSequence<typename TypeParam::SmallCase>(seed, 8, this->Make(),
+                                                                  testing::NoCheck(), &stats);
   }
-  this->RecordProperty("repairs", repairs);
-  this->RecordProperty("nontrivial_repairs", this->nontrivial_);
-  for (const auto& [status, n] : this->outcomes_) {
-    this->RecordProperty(std::string(EnumToString(status)), n);
+  stats.Record(*this);
+  EXPECT_GT(stats.repairs, 4000);
+  stats.ExpectCoverage();
+}
+
+TYPED_TEST(DStarLiteProperty, LongerSequencesOnLargerMapsMatchFreshSearch) {
+  testing::SequenceStats stats;
+  for (std::uint64_t seed = 0; seed < 60 && !this->HasFailure(); ++seed) {
+    testing::RunReplanningSequence<typename TypeParam::LargeCase>(seed, 12, this->Make(),
+                                                                  testing::NoCheck(), &stats);
   }
-  EXPECT_GT(repairs, 1000);
-  EXPECT_GT(this->nontrivial_, repairs / 3);
-  EXPECT_GT(this->outcomes_[SearchStatus::kSolved], repairs / 2);
+  stats.Record(*this);
+  stats.ExpectCoverage();
 }
 
 TYPED_TEST(DStarLiteProperty, InvariantsHoldAfterEveryCall) {
-  for (std::uint64_t seed = 1000; seed < 1030; ++seed) {
-    this->RunSequence(seed, 8, /*check_invariants=*/true);
-    if (::testing::Test::HasFailure()) break;
+  testing::SequenceStats stats;
+  auto check = [](const auto& d) {
+    std::string error;
+    EXPECT_TRUE(d.CheckInvariants(&error)) << error;
+  };
+  for (std::uint64_t seed = 1000; seed < 1060 && !this->HasFailure(); ++seed) {
+    testing::RunReplanningSequence<typename TypeParam::SmallCase>(seed, 8, this->Make(), check,
+                                                                  &stats);
   }
 }
 
