@@ -30,6 +30,7 @@ struct Point3 {
   double x = 0.0;
   double y = 0.0;
   double z = 0.0;
+  friend bool operator==(const Point3& a, const Point3& b) = default;
 };
 
 // The planning grid: cell (x, y, z) covers [origin + i * resolution, origin + (i + 1) * resolution)
