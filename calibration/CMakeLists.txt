@@ -2,6 +2,7 @@
 # traversals and crashes (calibration/README.md). Ceres is an implementation detail (PRIVATE): no
 # public header includes a Ceres header.
 add_library(riskplan_calibration
+  flight_log_records.cc
   height_prior_stats.cc
   internal/atomic_write.cc
   record_csv.cc
@@ -29,9 +30,13 @@ endif()
 target_link_libraries(riskplan_calibration
   PUBLIC riskplan::planners
   PRIVATE Ceres::ceres yaml-cpp)
-# The flight-log reader (sim/flight_log.h) turns simulator logs into records when sim/ is built
-# and provides it.
-if(TARGET riskplan::sim AND EXISTS ${PROJECT_SOURCE_DIR}/sim/flight_log.h)
-  target_link_libraries(riskplan_calibration PUBLIC riskplan::sim)
-  target_compile_definitions(riskplan_calibration PUBLIC RISKPLAN_CALIBRATION_HAVE_SIM=1)
+# The simulator's flight-log reader (sim/flight_log.h) turns its logs into records
+# (flight_log_records.cc) when riskplan::sim is built and contains the reader.
+if(TARGET riskplan_sim)
+  get_target_property(_riskplan_sim_sources riskplan_sim SOURCES)
+  if(_riskplan_sim_sources MATCHES "flight_log\\.cc" AND EXISTS ${PROJECT_SOURCE_DIR}/sim/flight_log.h)
+    target_link_libraries(riskplan_calibration PUBLIC riskplan::sim)
+    target_compile_definitions(riskplan_calibration PUBLIC RISKPLAN_CALIBRATION_HAVE_SIM=1)
+  endif()
+  unset(_riskplan_sim_sources)
 endif()

@@ -1,0 +1,43 @@
+// Simulator flight logs (sim/flight_log.h, "riskplan-flight-log" version 1) -> traversal records.
+//
+// One log is one mission, and a crash ends it (sim/mission.h). Every `cell` record (entering a
+// planning cell, with the map's belief then: known, occupancy, neighbourhood sum, centre
+// altitude) becomes a TraversalRecord; the cell the vehicle was in at the `crash` record's time
+// (the last cell entered at or before it) is marked crashed, and cells logged after the crash are
+// dropped. A log without crash is censored: all its cells survived. A log without its `end` record
+// (a killed run) or with a truncated last line keeps its complete records — censoring at the cut
+// (records.h) — and says so.
+//
+// Available when the build has the simulator's reader (RISKPLAN_CALIBRATION_HAVE_SIM, set by
+// calibration/CMakeLists.txt); otherwise the functions report that they are not built in.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "calibration/records.h"
+
+namespace riskplan::calibration {
+
+struct FlightLogFileReport {
+  std::string path;
+  int format_version = 0;
+  std::int64_t records = 0;         // cell traversals kept
+  std::int64_t crashes = 0;         // crash records matched to a cell
+  std::int64_t dropped_after_crash = 0;
+  bool truncated = false;
+  bool complete = false;            // `end` record present
+  std::vector<std::string> messages;  // integrity report, reader warnings, drops
+};
+
+// True if the file starts with the flight-log magic line (cheap probe, no parse).
+bool LooksLikeFlightLog(const std::string& path);
+
+// Reads one flight log; the flight id of its records is `flight`. False on a fatal reader error
+// (*error names the file and line), or when the simulator reader is not built in.
+bool ReadFlightLogRecords(const std::string& path, std::int64_t flight,
+                          std::vector<TraversalRecord>* records, FlightLogFileReport* report,
+                          std::string* error);
+
+}  // namespace riskplan::calibration
