@@ -1,0 +1,209 @@
+// ARA* and Anytime D*: after random change sequences every answer lies within its reported bound
+// of a fresh optimum (and equals it when the bound is 1), paths are valid; the stages reuse the
+// search; an interrupted schedule returns the last completed stage's answer.
+#include "planners/anytime_dstar.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "planners/ara_star.h"
+#include "planners/best_first_search.h"
+#include "tests/support/change_sequences.h"
+#include "tests/support/graph_cases.h"
+#include "tests/support/replanning_sequence.h"
+
+namespace riskplan {
+namespace {
+
+using testing::RelativelyEqual;
+
+AnytimeOptions RandomSchedule(std::mt19937_64& rng) {
+  AnytimeOptions o;
+  switch (rng() % 4) {
+    case 0:
+      o.weight_schedule = {2.0, 1.25, 1.0625, 1.0};
+      break;
+    case 1:
+      o.weight_schedule = {8.0, 4.0, 2.0};  // ends inflated: bounded answers only
+      break;
+    case 2:
+      o.weight_schedule = {3.0, 1.5};
+      break;
+    default:
+      o.weight_schedule = {1.0};
+      break;
+  }
+  o.inflate_distance_only = rng() % 2 == 0;
+  o.smoothness_heuristic = rng() % 2 == 0;
+  o.restart_schedule_after_changes = rng() % 3 != 0;
+  return o;
+}
+
+template <class Case>
+class AnytimeProperty : public ::testing::Test {
+ protected:
+  using Graph = typename Case::Graph;
+  template <template <class> class Planner>
+  void Run(int sequences) {
+    auto make = [](const Graph& g, const SearchQuery& q, std::mt19937_64& rng) {
+      auto p = std::make_unique<Planner<Graph>>(g);
+      p->Initialize(q, RandomSchedule(rng));
+      return p;
+    };
+    testing::SequenceStats stats;
+    for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(sequences) && !this->HasFailure();
+         ++seed) {
+      testing::RunReplanningSequence<Case>(seed, 8, make, testing::NoCheck(), &stats);
+    }
+    stats.Record(*this);
+    stats.ExpectCoverage();
+  }
+};
+
+using Cases = ::testing::Types<testing::Small2D, testing::Small3D10, testing::Small3D26,
+                               testing::SmallPose>;
+TYPED_TEST_SUITE(AnytimeProperty, Cases);
+
+TYPED_TEST(AnytimeProperty, AraStarStaysWithinItsBoundAfterChanges) {
+  this->template Run<AraStar>(150);
+}
+TYPED_TEST(AnytimeProperty, AnytimeDStarStaysWithinItsBoundAfterChanges) {
+  this->template Run<AnytimeDStar>(500);
+}
+
+TEST(AraStar, StagesReuseTheSearchAndEndExact) {
+  DenseRiskMap map = testing::RandomMap(testing::RiskyMapOptions(24, 24, 6), 12);
+  PoseGraph<DenseRiskMap> graph(map, testing::FullCostModel());
+  std::mt19937_64 rng(12);
+  SearchQuery q{Cell{1, 1, 1}, kAnyHeading, Cell{22, 21, 4}};
+  for (const Cell& c : {q.start, q.goal}) {
+    map.SetKnown(map.geometry().Id(c), 0.0f);
+  }
+  map.Finalize();
+  AnytimeOptions o;
+  o.weight_schedule = {4.0, 2.0, 1.5, 1.25, 1.0};
+  AraStar ara(graph);
+  ara.Initialize(q, o);
+  const SearchSummary s = ara.Solve();
+  ASSERT_EQ(s.status, SearchStatus::kSolved) << s.message;
+  EXPECT_EQ(s.quality, ResultQuality::kExact);
+  const double oracle = testing::FreshCost(graph, q.start, q.start_heading, q.goal);
+  EXPECT_TRUE(RelativelyEqual(s.cost, oracle));
+  ASSERT_EQ(s.stages.size(), o.weight_schedule.size());
+  // The same schedule from scratch (the thesis's pipeline on one graph): weighted A* per stage.
+  BestFirstSearch<PoseGraph<DenseRiskMap>> search(graph);
+  std::int64_t from_scratch = 0;
+  for (double alpha : o.weight_schedule) {
+    SearchOptions so;
+    so.algorithm = SearchAlgorithm::kWeightedAStar;
+    so.heuristic_weight = alpha;
+    from_scratch += search.Solve(q, so).expansions;
+  }
+  EXPECT_LT(s.expansions, from_scratch);
+  for (std::size_t i = 1; i < s.stages.size(); ++i) {
+    EXPECT_LE(s.stages[i].cost, s.stages[i - 1].cost + 1e-9);  // costs only improve
+  }
+}
+
+TEST(AraStar, InterruptedScheduleReturnsTheLastCompletedStage) {
+  DenseRiskMap map = testing::RandomMap(testing::RiskyMapOptions(30, 30, 1), 2);
+  GridGraph2D<DenseRiskMap> graph(map, testing::FullCostModel(), 0);
+  SearchQuery q{Cell{0, 0, 0}, kAnyHeading, Cell{29, 29, 0}};
+  for (const Cell& c : {q.start, q.goal}) map.SetKnown(map.geometry().Id(c), 0.0f);
+  map.Finalize();
+  AnytimeOptions o;
+  o.weight_schedule = {3.0, 1.0};
+  AraStar ara(graph);
+  ara.Initialize(q, o);
+  const SearchSummary full = ara.Solve();
+  if (!full.solved()) GTEST_SKIP() << "seed gives an unreachable goal";
+  ASSERT_EQ(full.stages.size(), 2u);
+  o.stop.max_expansions = full.stages[0].expansions + 1;
+  ara.Initialize(q, o);
+  const SearchSummary cut = ara.Solve();
+  ASSERT_EQ(cut.status, SearchStatus::kSolved) << cut.message;
+  EXPECT_EQ(cut.quality, ResultQuality::kBoundedSuboptimal);
+  EXPECT_LE(cut.suboptimality_bound, 3.0);
+  EXPECT_NE(cut.note.find("stopped"), std::string::npos) << cut.note;
+  EXPECT_LE(cut.cost, cut.suboptimality_bound * full.cost + 1e-9);
+}
+
+TEST(AnytimeDStar, ScheduleRunsIncrementallyAcrossChanges) {
+  DenseRiskMap map = testing::RandomMap(testing::RiskyMapOptions(20, 20, 5), 31);
+  PoseGraph<DenseRiskMap> graph(map, testing::FullCostModel());
+  SearchQuery q{Cell{1, 1, 1}, kAnyHeading, Cell{18, 17, 3}};
+  for (const Cell& c : {q.start, q.goal}) map.SetKnown(map.geometry().Id(c), 0.0f);
+  map.Finalize();
+  AnytimeOptions o;
+  AnytimeDStar ad(graph);
+  ad.Initialize(q, o);
+  const SearchSummary first = ad.Solve();
+  ASSERT_EQ(first.status, SearchStatus::kSolved) << first.message;
+  EXPECT_EQ(first.stages.size(), o.weight_schedule.size());
+  EXPECT_EQ(first.quality, ResultQuality::kExact);
+  EXPECT_TRUE(RelativelyEqual(first.cost, testing::FreshCost(graph, q.start, kAnyHeading, q.goal)));
+  // Nothing changed: nothing to do.
+  const SearchSummary idle = ad.Solve();
+  EXPECT_EQ(idle.expansions, 0);
+  EXPECT_EQ(idle.cost, first.cost);
+  // A change near the start: the whole schedule runs again, incrementally.
+  ad.MoveStart(first.path[1], PoseGraph<DenseRiskMap>::HeadingOf(first.vertices[1]));
+  const GridGeometry& geo = map.geometry();
+  map.SetKnown(geo.Id(first.path[2]), 1.0f);
+  ad.NotifyCellsChanged(map.Finalize());
+  const SearchSummary repair = ad.Solve();
+  ASSERT_EQ(repair.status, SearchStatus::kSolved) << repair.message;
+  EXPECT_EQ(repair.stages.size(), o.weight_schedule.size());
+  EXPECT_EQ(repair.quality, ResultQuality::kExact);
+  EXPECT_TRUE(RelativelyEqual(
+      repair.cost, testing::FreshCost(graph, ad.query().start, ad.query().start_heading, q.goal)));
+  EXPECT_LT(repair.expansions, first.expansions);
+}
+
+TEST(AnytimeDStar, InterruptedRepairAnswersAndContinues) {
+  DenseRiskMap map = testing::RandomMap(testing::RiskyMapOptions(16, 16, 4), 8);
+  CellGraph3D<DenseRiskMap> graph(map, testing::FullCostModel(), Connectivity::k26);
+  SearchQuery q{Cell{0, 0, 0}, kAnyHeading, Cell{15, 15, 3}};
+  for (const Cell& c : {q.start, q.goal}) map.SetKnown(map.geometry().Id(c), 0.0f);
+  map.Finalize();
+  const double oracle = testing::FreshCost(graph, q.start, kAnyHeading, q.goal);
+  if (std::isinf(oracle)) GTEST_SKIP() << "seed gives an unreachable goal";
+  AnytimeOptions o;
+  o.weight_schedule = {3.0, 1.0};
+  o.stop.max_expansions = 4;
+  AnytimeDStar ad(graph);
+  ad.Initialize(q, o);
+  SearchSummary s;
+  int solves = 0;
+  bool saw_bounded = false;
+  do {
+    s = ad.Solve();
+    ++solves;
+    if (s.solved() && s.quality == ResultQuality::kBoundedSuboptimal) {
+      saw_bounded = true;
+      EXPECT_LE(s.cost, 3.0 * oracle + 1e-9);
+    }
+  } while (!(s.solved() && s.quality == ResultQuality::kExact) && solves < 100000);
+  EXPECT_TRUE(saw_bounded);
+  EXPECT_TRUE(RelativelyEqual(s.cost, oracle));
+}
+
+TEST(AnytimeOptions, InvalidSchedulesNameTheField) {
+  AnytimeOptions o;
+  std::string error;
+  o.weight_schedule = {};
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("weight_schedule"), std::string::npos);
+  o.weight_schedule = {2.0, 0.5};
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("weight_schedule[1]"), std::string::npos) << error;
+  o.weight_schedule = {2.0, 2.0};
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("decreasing"), std::string::npos) << error;
+  o.weight_schedule = {2.0, 1.0};
+  EXPECT_TRUE(o.IsValid(&error));
+}
+
+}  // namespace
+}  // namespace riskplan
