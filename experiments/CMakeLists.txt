@@ -1,0 +1,40 @@
+# riskplan::experiments: the programs behind the command line (experiments/README.md), and the
+# `riskplan` executable itself (experiments/cli/). Library sources are the experiments/*.cc files
+# and the executable's are experiments/cli/*.cc, both picked up by glob, so adding an experiment
+# or a subcommand (cli/<name>_command.cc + one Register line in cli/main.cc) touches no CMake file.
+
+file(GLOB riskplan_experiments_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(riskplan_experiments ${riskplan_experiments_sources})
+add_library(riskplan::experiments ALIAS riskplan_experiments)
+set_target_properties(riskplan_experiments PROPERTIES
+  EXPORT_NAME experiments OUTPUT_NAME riskplan_experiments)
+target_include_directories(riskplan_experiments PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/riskplan>)
+target_compile_features(riskplan_experiments PUBLIC cxx_std_20)
+# Experiments that need maps/, sim/ or calibration/ add them here (guarded by if(TARGET ...)).
+target_link_libraries(riskplan_experiments PUBLIC riskplan::planners)
+
+# The revision the build was configured from, for the self-describing headers of every record
+# (experiments/run_info.h). Re-run CMake to refresh it; only run_info.cc sees it.
+set(RISKPLAN_GIT_REVISION "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _riskplan_revision OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _riskplan_git_result ERROR_QUIET)
+  if(_riskplan_git_result EQUAL 0 AND _riskplan_revision)
+    set(RISKPLAN_GIT_REVISION ${_riskplan_revision})
+  endif()
+endif()
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/run_info.cc APPEND PROPERTY COMPILE_DEFINITIONS
+  RISKPLAN_VERSION="${PROJECT_VERSION}" RISKPLAN_GIT_REVISION="${RISKPLAN_GIT_REVISION}")
+
+# build/bin/riskplan (CMAKE_RUNTIME_OUTPUT_DIRECTORY is set at the top level).
+file(GLOB riskplan_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
+add_executable(riskplan ${riskplan_cli_sources})
+target_link_libraries(riskplan PRIVATE riskplan::experiments riskplan::planners CLI11::CLI11)
+if(TARGET riskplan::maps)
+  target_link_libraries(riskplan PRIVATE riskplan::maps)
+endif()

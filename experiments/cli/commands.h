@@ -1,0 +1,17 @@
+// The subcommands of build/bin/riskplan. Each lives in its own <name>_command.cc and is added to
+// the app by one Register<Name>Command line in main.cc; experiments/CMakeLists.txt picks the file
+// up by glob.
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace riskplan::cli {
+
+// riskplan scenarios: a MovingAI scenario file -> CSV of costs vs published optima.
+void RegisterScenariosCommand(CLI::App& app);
+// riskplan plan: one query on a map with a chosen graph, cost model, risk model and planner.
+void RegisterPlanCommand(CLI::App& app);
+
+}  // namespace riskplan::cli

@@ -1,0 +1,121 @@
+# End-to-end tests of build/bin/riskplan (included by tests/CMakeLists.txt). Each test runs the
+# binary through tests/cli/run_cli.cmake, which checks the exit status, the message and what is
+# left on disk: a failed run must leave no output file, no temporary, and an existing file
+# untouched. `ctest -L cli` runs just these.
+if(NOT TARGET riskplan)
+  return()
+endif()
+
+set(RISKPLAN_CLI_DRIVER ${CMAKE_CURRENT_LIST_DIR}/run_cli.cmake)
+set(RISKPLAN_CLI_DATA ${CMAKE_CURRENT_LIST_DIR}/../data)
+set(RISKPLAN_CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${RISKPLAN_CLI_WORK})
+
+# riskplan_cli_test(<name> EXPECT success|failure|<code> [REGEX <re>] [OUT <file>
+#                   OUT_STATE created|absent|unchanged] [CSV_ROWS <n>] ARGS <riskplan args...>)
+function(riskplan_cli_test name)
+  cmake_parse_arguments(T "" "EXPECT;REGEX;OUT;OUT_STATE;CSV_ROWS" "ARGS" ${ARGN})
+  string(JOIN "@@" joined ${T_ARGS})
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCLI=$<TARGET_FILE:riskplan>" "-DARGS=${joined}"
+                   "-DEXPECT=${T_EXPECT}" "-DREGEX=${T_REGEX}" "-DOUT=${T_OUT}"
+                   "-DOUT_STATE=${T_OUT_STATE}" "-DCSV_ROWS=${T_CSV_ROWS}"
+                   -P ${RISKPLAN_CLI_DRIVER})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+
+set(_m ${RISKPLAN_CLI_DATA}/movingai)
+set(_d ${RISKPLAN_CLI_DATA}/cli)
+set(_w ${RISKPLAN_CLI_WORK})
+set(_valid_planners "dijkstra, astar, weighted-astar, greedy, bidirectional, safest, staged")
+
+# --- scenarios -------------------------------------------------------------------------------
+riskplan_cli_test(scenarios_arena_matches_the_published_optima
+  EXPECT success
+  REGEX "solved 160/160, max \\|cost - optimal\\| [0-9.e-]+, within printed precision 160/160"
+  OUT ${_w}/arena.csv OUT_STATE created CSV_ROWS 160
+  ARGS scenarios --map ${_m}/2d/arena.map --scen ${_m}/2d/arena.map.scen --out ${_w}/arena.csv --check)
+riskplan_cli_test(scenarios_3d_defaults_to_26_connectivity
+  EXPECT success
+  REGEX "solved 40/40, max \\|cost - optimal\\| [0-9.e-]+, within printed precision 40/40"
+  OUT ${_w}/simple.csv OUT_STATE created CSV_ROWS 40
+  ARGS scenarios --map ${_m}/3d/Simple.3dmap --scen ${_m}/3d/Simple.3dmap.3dscen --limit 40 --out ${_w}/simple.csv --check)
+riskplan_cli_test(scenarios_unknown_planner_lists_the_valid_names
+  EXPECT failure
+  REGEX "--planner: unknown planner 'fastest' \\(valid: ${_valid_planners}\\)"
+  OUT ${_w}/unknown_planner.csv OUT_STATE absent
+  ARGS scenarios --map ${_m}/2d/arena.map --scen ${_m}/2d/arena.map.scen --planner fastest --out ${_w}/unknown_planner.csv)
+riskplan_cli_test(scenarios_map_with_a_short_row_names_file_and_line
+  EXPECT 2 REGEX "short_row.map:6: map row 1 has 2 characters, expected width 4"
+  OUT ${_w}/short_row.csv OUT_STATE unchanged
+  ARGS scenarios --map ${_d}/short_row.map --scen ${_m}/2d/arena.map.scen --out ${_w}/short_row.csv)
+riskplan_cli_test(scenarios_truncated_map_names_file_and_line
+  EXPECT 2 REGEX "truncated.map:7: file ends after 2 of 4 map rows"
+  OUT ${_w}/truncated.csv OUT_STATE absent
+  ARGS scenarios --map ${_d}/truncated.map --scen ${_m}/2d/arena.map.scen --out ${_w}/truncated.csv)
+riskplan_cli_test(scenarios_bad_map_character_names_file_line_and_column
+  EXPECT 2 REGEX "bad_character.map:6: bad character 'x' at column 2"
+  ARGS scenarios --map ${_d}/bad_character.map --scen ${_m}/2d/arena.map.scen)
+riskplan_cli_test(scenarios_non_numeric_optimal_names_file_and_line
+  EXPECT 2 REGEX "bad_number.map.scen:2: optimal cost 'one' is not a number"
+  OUT ${_w}/bad_number.csv OUT_STATE absent
+  ARGS scenarios --map ${_m}/2d/arena.map --scen ${_d}/bad_number.map.scen --out ${_w}/bad_number.csv)
+riskplan_cli_test(scenarios_missing_map_file_is_named
+  EXPECT 2 REGEX "no-such.map: cannot open: No such file or directory"
+  OUT ${_w}/missing.csv OUT_STATE absent
+  ARGS scenarios --map ${_w}/no-such.map --scen ${_m}/2d/arena.map.scen --out ${_w}/missing.csv)
+riskplan_cli_test(scenarios_for_another_map_are_rejected_with_their_line
+  EXPECT 2 REGEX "arena.map.scen:2: the scenario is for a 49 x 49 map, but the map is 194 x 194"
+  ARGS scenarios --map ${_m}/2d/lak303d.map --scen ${_m}/2d/arena.map.scen)
+riskplan_cli_test(scenarios_2d_rejects_3d_connectivity
+  EXPECT 2 REGEX "--connectivity 26: 2-D maps are searched 8-connected"
+  ARGS scenarios --map ${_m}/2d/arena.map --scen ${_m}/2d/arena.map.scen --connectivity 26)
+riskplan_cli_test(scenarios_unwritable_output_is_reported
+  EXPECT 2 REGEX "no-such-dir/out.csv: cannot create"
+  ARGS scenarios --map ${_m}/2d/arena.map --scen ${_m}/2d/arena.map.scen --out ${_w}/no-such-dir/out.csv)
+
+# --- plan ------------------------------------------------------------------------------------
+riskplan_cli_test(plan_solves_a_2d_query_and_writes_the_path
+  EXPECT success REGEX "status solved, cost 1 \\(exact\\), 2 cells"
+  OUT ${_w}/path.csv OUT_STATE created
+  ARGS plan --map ${_m}/2d/arena.map --start 1,11 --goal 1,12 --out ${_w}/path.csv)
+riskplan_cli_test(plan_pose_graph_with_the_reference_cost_model
+  EXPECT success REGEX "graph pose.*status solved.*cost breakdown: total"
+  ARGS plan --map ${_m}/3d/Simple.3dmap --graph pose --cost reference --p-n 0.05
+       --height-prior reference --start 56,76,52 --goal 48,85,45)
+riskplan_cli_test(plan_reads_the_riskplan_voxel_map_format
+  EXPECT success REGEX "voxmap, 4 x 3 x 2 cells of 0.5 m.*status solved"
+  ARGS plan --map ${_d}/small.voxmap --start 0,0,0 --goal 3,2,1 --lambda 10 --height-prior thesis)
+riskplan_cli_test(plan_blocked_start_fails_with_its_status
+  EXPECT 1 REGEX "invalid-start: start \\(0, 0, 0\\) is blocked"
+  OUT ${_w}/blocked.csv OUT_STATE absent
+  ARGS plan --map ${_m}/2d/arena.map --start 0,0 --goal 1,12 --out ${_w}/blocked.csv)
+riskplan_cli_test(plan_start_outside_the_map_fails_with_its_status
+  EXPECT 1 REGEX "invalid-start: start \\(60, 1, 0\\) is outside the map"
+  ARGS plan --map ${_m}/2d/arena.map --start 60,1 --goal 1,12)
+riskplan_cli_test(plan_negative_cost_names_the_flag_and_field
+  EXPECT 2 REGEX "--c-h: horizontal_cost_per_meter = -1 must be finite and >= 0"
+  ARGS plan --map ${_m}/2d/arena.map --start 1,11 --goal 1,12 --c-h -1)
+riskplan_cli_test(plan_nan_lambda_names_the_flag_and_field
+  EXPECT 2 REGEX "--lambda: risk_weight = nan must be finite and >= 0"
+  ARGS plan --map ${_m}/2d/arena.map --start 1,11 --goal 1,12 --lambda nan)
+riskplan_cli_test(plan_alpha_below_one_names_the_flag
+  EXPECT 2 REGEX "--alpha: heuristic_weight \\(alpha\\) = 0.5 must be finite and >= 1"
+  ARGS plan --map ${_m}/2d/arena.map --start 1,11 --goal 1,12 --planner weighted-astar --alpha 0.5)
+riskplan_cli_test(plan_malformed_cell_names_the_flag
+  EXPECT failure REGEX "--start: '1,a' is not a cell: expected x,y,z"
+  ARGS plan --map ${_m}/2d/arena.map --start 1,a --goal 1,12)
+riskplan_cli_test(plan_unknown_graph_is_rejected
+  EXPECT failure REGEX "--graph: .*hex"
+  ARGS plan --map ${_m}/2d/arena.map --start 1,11 --goal 1,12 --graph hex)
+
+# --- help ------------------------------------------------------------------------------------
+riskplan_cli_test(help_lists_the_subcommands
+  EXPECT success REGEX "scenarios.*plan"
+  ARGS --help)
+riskplan_cli_test(scenarios_help_lists_planners_and_defaults
+  EXPECT success REGEX "--planner TEXT:\\{${_valid_planners}\\}.*astar.*--connectivity.*--limit"
+  ARGS scenarios --help)
+riskplan_cli_test(plan_help_lists_units_and_presets
+  EXPECT success REGEX "--c-h.*metre.*--lambda.*--height-prior.*thesis"
+  ARGS plan --help)
