@@ -106,10 +106,79 @@ void RiskOcTree::Init() {
   const GridGeometry& g = options_.planning_grid;
   const double res = getResolution();
   internal::GridKeyFrame(g, res, origin_key_, &ratio_);
-  layer_ = DenseRiskMap(VoxelGrid(g), options_.risk);
-  offsets_ = NeighbourhoodOffsets(options_.risk, g.resolution());
-  dirty_flag_.assign(static_cast<std::size_t>(g.NumCells()), 0);
+  const std::size_t n = static_cast<std::size_t>(g.NumCells());
+  occupancy_.assign(n, 0.0f);
+  known_.assign(n, 0);
+  flags_.assign(n, 0);
   dirty_.clear();
+  prior_by_layer_.resize(static_cast<std::size_t>(g.nz()));
+  for (int z = 0; z < g.nz(); ++z) {
+    prior_by_layer_[static_cast<std::size_t>(z)] =
+        options_.risk.height_prior.At(g.origin().z + (z + 0.5) * g.resolution());
+  }
+  offsets_ = NeighbourhoodOffsets(options_.risk, g.resolution());
+  linear_offsets_.clear();
+  margin_ = 0;
+  for (const Cell& d : offsets_) {
+    linear_offsets_.push_back(g.Id(d.x, d.y, d.z));
+    margin_ = std::max({margin_, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+  }
+  pending_log_odds_.assign(ratio_ == 1 ? n : 0, 0.0f);
+  risk_.resize(n);
+  for (CellId id = 0; id < g.NumCells(); ++id) risk_[static_cast<std::size_t>(id)] = LayerRisk(id);
+}
+
+VoxelGrid RiskOcTree::PlanningGrid() const {
+  VoxelGrid grid(geometry());
+  for (CellId id = 0; id < geometry().NumCells(); ++id) {
+    if (IsKnown(id)) grid.SetKnown(id, CellOccupancy(id));
+  }
+  return grid;
+}
+
+template <class F>
+void RiskOcTree::ForEachNeighbour(CellId id, F&& f) const {
+  const GridGeometry& g = geometry();
+  const Cell c = g.CellOf(id);
+  if (c.x >= margin_ && c.y >= margin_ && c.z >= margin_ && c.x < g.nx() - margin_ &&
+      c.y < g.ny() - margin_ && c.z < g.nz() - margin_) {
+    for (CellId d : linear_offsets_) f(id + d);
+    return;
+  }
+  for (const Cell& d : offsets_) {
+    const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
+    if (g.Contains(n)) f(g.Id(n));
+  }
+}
+
+float RiskOcTree::LayerRisk(CellId id) const {
+  // DenseRiskMap::ComputeRisk's terms in its order, so that the result is bit-identical to it
+  // and to ComputeRisk below.
+  const GridGeometry& g = geometry();
+  const Cell c = g.CellOf(id);
+  const std::size_t i = static_cast<std::size_t>(id);
+  double r = known_[i] ? occupancy_[i] : prior_by_layer_[static_cast<std::size_t>(c.z)];
+  if (options_.risk.neighbour_risk > 0.0) {
+    double sum = 0.0;
+    if (c.x >= margin_ && c.y >= margin_ && c.z >= margin_ && c.x < g.nx() - margin_ &&
+        c.y < g.ny() - margin_ && c.z < g.nz() - margin_) {
+      // Unknown cells hold occupancy 0, and adding 0.0 leaves the sum bit for bit.
+      for (CellId d : linear_offsets_) sum += occupancy_[static_cast<std::size_t>(id + d)];
+    } else {
+      for (const Cell& d : offsets_) {
+        const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
+        if (n.z < 0 && options_.risk.ground_is_occupied && n.x >= 0 && n.y >= 0 &&
+            n.x < g.nx() && n.y < g.ny()) {
+          sum += 1.0;
+        } else if (g.Contains(n)) {
+          const std::size_t k = static_cast<std::size_t>(g.Id(n));
+          if (known_[k]) sum += occupancy_[k];
+        }
+      }
+    }
+    r += options_.risk.neighbour_risk * sum;
+  }
+  return static_cast<float>(r);
 }
 
 octomap::OcTreeKey RiskOcTree::CellKey(const Cell& c) const {
@@ -118,41 +187,47 @@ octomap::OcTreeKey RiskOcTree::CellKey(const Cell& c) const {
                             static_cast<octomap::key_type>(origin_key_[2] + c.z * ratio_));
 }
 
-void RiskOcTree::MarkKeyBox(const int lo[3], const int hi[3]) {
+void RiskOcTree::Touched(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node) {
   if (all_dirty_) return;
   const GridGeometry& g = geometry();
+  int c[3];
   const int n[3] = {g.nx(), g.ny(), g.nz()};
-  int clo[3], chi[3];
   for (int i = 0; i < 3; ++i) {
-    const int a = lo[i] - origin_key_[i], b = hi[i] - origin_key_[i];
-    if (b < 0 || a >= n[i] * ratio_) return;  // outside the planning grid: no cell depends on it
-    clo[i] = std::max(a, 0) / ratio_;
-    chi[i] = std::min(b / ratio_, n[i] - 1);
+    const int a = key[i] - origin_key_[i];
+    if (a < 0 || a >= n[i] * ratio_) return;  // outside the planning grid: no cell depends on it
+    c[i] = a / ratio_;
   }
-  for (int z = clo[2]; z <= chi[2]; ++z)
-    for (int y = clo[1]; y <= chi[1]; ++y)
-      for (int x = clo[0]; x <= chi[0]; ++x) {
-        const CellId id = g.Id(x, y, z);
-        std::uint8_t& flag = dirty_flag_[static_cast<std::size_t>(id)];
-        if (!flag) {
-          flag = 1;
-          dirty_.push_back(id);
-        }
-      }
+  const CellId id = g.Id(c[0], c[1], c[2]);
+  std::uint8_t& flag = flags_[static_cast<std::size_t>(id)];
+  if (!(flag & kDirty)) {
+    flag |= kDirty;
+    dirty_.push_back(id);
+  }
+  if (ratio_ != 1) return;
+  // One voxel per cell: the node OcTree returns (the leaf, or the pruned parent that now stands
+  // for it) holds the voxel's new value, so Finalize need not search the tree for it.
+  if (node != nullptr) {
+    pending_log_odds_[static_cast<std::size_t>(id)] = node->getLogOdds();
+    flag |= kPendingValue;
+  } else {
+    flag &= static_cast<std::uint8_t>(~kPendingValue);
+  }
 }
 
 octomap::OcTreeNode* RiskOcTree::updateNode(const octomap::OcTreeKey& key, float log_odds_update,
                                             bool lazy_eval) {
-  MarkKey(key);
   lazy_pending_ = lazy_pending_ || lazy_eval;
-  return octomap::OcTree::updateNode(key, log_odds_update, lazy_eval);
+  octomap::OcTreeNode* node = octomap::OcTree::updateNode(key, log_odds_update, lazy_eval);
+  Touched(key, node);
+  return node;
 }
 
 octomap::OcTreeNode* RiskOcTree::setNodeValue(const octomap::OcTreeKey& key, float log_odds_value,
                                               bool lazy_eval) {
-  MarkKey(key);
   lazy_pending_ = lazy_pending_ || lazy_eval;
-  return octomap::OcTree::setNodeValue(key, log_odds_value, lazy_eval);
+  octomap::OcTreeNode* node = octomap::OcTree::setNodeValue(key, log_odds_value, lazy_eval);
+  Touched(key, node);
+  return node;
 }
 
 void RiskOcTree::toMaxLikelihood() {
@@ -233,25 +308,57 @@ std::vector<CellId> RiskOcTree::Finalize() {
     updateInnerOccupancy();  // inner nodes must hold the maximum of their children
     lazy_pending_ = false;
   }
-  const VoxelGrid& grid = layer_.grid();
+  // 1. The occupancy of every marked cell, from the tree; keep those that changed.
+  std::vector<CellId> changed_occupancy;
   auto refresh = [&](CellId id) {
+    const std::size_t i = static_cast<std::size_t>(id);
+    const bool pending = !all_dirty_ && (flags_[i] & kPendingValue);
+    flags_[i] &= static_cast<std::uint8_t>(~(kDirty | kPendingValue));
     float occ = 0.0f;
-    const bool known = ComputeCellOccupancy(id, &occ);
-    if (known) {
-      if (!grid.IsKnown(id) || grid.Occupancy(id) != occ) layer_.SetKnown(id, occ);
-    } else if (grid.IsKnown(id)) {
-      layer_.SetUnknown(id);
+    bool known = true;
+    if (pending) {
+      occ = static_cast<float>(octomap::probability(pending_log_odds_[i]));
+    } else {
+      known = ComputeCellOccupancy(id, &occ);
     }
+    if (known == (known_[i] != 0) && (!known || occ == occupancy_[i])) return;
+    known_[i] = known ? 1 : 0;
+    occupancy_[i] = known ? occ : 0.0f;
+    changed_occupancy.push_back(id);
   };
   if (all_dirty_) {
     for (CellId id = 0; id < geometry().NumCells(); ++id) refresh(id);
   } else {
     for (CellId id : dirty_) refresh(id);
   }
-  for (CellId id : dirty_) dirty_flag_[static_cast<std::size_t>(id)] = 0;
   dirty_.clear();
   all_dirty_ = false;
-  return layer_.Finalize();
+  // 2. A cell's risk depends on its own occupancy and, when p_n > 0, on its neighbourhood's; the
+  // neighbourhood is symmetric, so the affected cells are the changed ones and their neighbours.
+  std::vector<CellId> affected;
+  auto touch = [&](CellId id) {
+    std::uint8_t& f = flags_[static_cast<std::size_t>(id)];
+    if (f & kAffected) return;
+    f |= kAffected;
+    affected.push_back(id);
+  };
+  for (CellId id : changed_occupancy) {
+    touch(id);
+    if (options_.risk.neighbour_risk > 0.0) ForEachNeighbour(id, touch);
+  }
+  // 3. Their risk, anew; report those that differ.
+  std::vector<CellId> changed;
+  for (CellId id : affected) {
+    const std::size_t i = static_cast<std::size_t>(id);
+    flags_[i] &= static_cast<std::uint8_t>(~kAffected);
+    const float r = LayerRisk(id);
+    if (r != risk_[i]) {
+      risk_[i] = r;
+      changed.push_back(id);
+    }
+  }
+  std::sort(changed.begin(), changed.end());
+  return changed;
 }
 
 }  // namespace riskplan::maps

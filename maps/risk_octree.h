@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "maps/sensor_model.h"
-#include "planners/dense_risk_map.h"
 #include "planners/risk_model.h"
+#include "planners/voxel_grid.h"
 #include "planners/types.h"
 
 namespace riskplan::maps {
@@ -77,18 +77,19 @@ class RiskOcTree : public octomap::OcTree {
                                             const RiskOcTreeOptions& options, std::string* error);
 
   // --- riskplan::PlanningMap (values as of the last Finalize) ---
-  const GridGeometry& geometry() const { return layer_.geometry(); }
-  float Risk(CellId c) const { return layer_.Risk(c); }
-  bool IsKnown(CellId c) const { return layer_.IsKnown(c); }
-  double PriorRisk(int z) const { return layer_.PriorRisk(z); }
+  const GridGeometry& geometry() const { return options_.planning_grid; }
+  float Risk(CellId c) const { return risk_[static_cast<std::size_t>(c)]; }
+  bool IsKnown(CellId c) const { return known_[static_cast<std::size_t>(c)] != 0; }
+  double PriorRisk(int z) const { return prior_by_layer_[static_cast<std::size_t>(z)]; }
 
   // occ(c) of the file comment as of the last Finalize; meaningful where IsKnown(c).
-  float CellOccupancy(CellId c) const { return layer_.grid().Occupancy(c); }
+  float CellOccupancy(CellId c) const { return occupancy_[static_cast<std::size_t>(c)]; }
   // m: voxels per planning-cell edge.
   int voxels_per_cell_edge() const { return ratio_; }
   const RiskOcTreeOptions& options() const { return options_; }
-  // The planning-cell occupancies and risks as of the last Finalize (a VoxelGrid + DenseRiskMap).
-  const DenseRiskMap& planning_layer() const { return layer_; }
+  // The planning-cell occupancies as of the last Finalize, e.g. for a DenseRiskMap with the same
+  // risks (its formula is the same, term for term).
+  VoxelGrid PlanningGrid() const;
 
   // --- Batch updates ---
   // Inserts one frame (OcTree::insertPointCloud; no-return rays end beyond the maximum range, since
@@ -126,19 +127,30 @@ class RiskOcTree : public octomap::OcTree {
 
  private:
   void Init();
-  // Marks the planning cells overlapping voxel keys [lo, hi] (inclusive, per axis).
-  void MarkKeyBox(const int lo[3], const int hi[3]);
-  void MarkKey(const octomap::OcTreeKey& key) {
-    const int k[3] = {key[0], key[1], key[2]};
-    MarkKeyBox(k, k);
-  }
+  // r(c) from the layer's occupancies (planners/risk_model.h, DenseRiskMap's order of terms).
+  float LayerRisk(CellId c) const;
+  // f(n) for every cell n of the grid in c's neighbourhood.
+  template <class F>
+  void ForEachNeighbour(CellId c, F&& f) const;
+  // Marks the planning cell of a voxel the tree just updated to `node`'s value.
+  void Touched(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node);
 
   RiskOcTreeOptions options_;
   int ratio_ = 1;
   int origin_key_[3] = {0, 0, 0};
-  DenseRiskMap layer_;
+  // The risk layer, dense over the planning grid (10 bytes per cell).
+  std::vector<float> occupancy_;
+  std::vector<std::uint8_t> known_;
+  std::vector<float> risk_;
+  std::vector<double> prior_by_layer_;
   std::vector<Cell> offsets_;
-  std::vector<std::uint8_t> dirty_flag_;
+  std::vector<CellId> linear_offsets_;  // offsets_ as id differences
+  int margin_ = 0;                      // largest |component| of an offset
+  // Bit kDirty: queued in dirty_ for Finalize; kPendingValue: pending_log_odds_ holds the cell's
+  // voxel's value (m = 1 only); kAffected: scratch of Finalize.
+  static constexpr std::uint8_t kDirty = 1, kPendingValue = 2, kAffected = 4;
+  std::vector<float> pending_log_odds_;  // m = 1 only
+  std::vector<std::uint8_t> flags_;
   std::vector<CellId> dirty_;
   bool all_dirty_ = false;
   bool lazy_pending_ = false;

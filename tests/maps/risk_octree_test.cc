@@ -10,6 +10,7 @@
 
 #include "planners/best_first_search.h"
 #include "planners/cell_graph_3d.h"
+#include "planners/dense_risk_map.h"
 #include "planners/grid_graph_2d.h"
 #include "planners/planning_map.h"
 #include "planners/pose_graph.h"
@@ -220,7 +221,7 @@ class SearchOnRiskOcTree : public ::testing::Test {
       tree_->setNodeValue(p.x, p.y, p.z, octomap::logodds(occ));
     }
     tree_->Finalize();
-    dense_ = std::make_unique<DenseRiskMap>(tree_->planning_layer().grid(), ro.risk);
+    dense_ = std::make_unique<DenseRiskMap>(tree_->PlanningGrid(), ro.risk);
   }
   std::unique_ptr<RiskOcTree> tree_;
   std::unique_ptr<DenseRiskMap> dense_;
