@@ -182,6 +182,7 @@ void PathFollower::SetPath(std::vector<Eigen::Vector3d> waypoints) {
   }
   progress_ = 0.0;
   segment_ = 0;
+  scan_rate_ = 0.0;
   if (!path_.empty()) carrot_ = path_.front();
 }
 
@@ -235,6 +236,10 @@ Setpoint PathFollower::Update(const VehicleState& state, double dt) {
   if (path_.size() == 1) {
     carrot_ = path_.front();
     sp.position_in_meters = path_.front();
+    if (scan_rate_ != 0.0) {
+      yaw_ = WrapAngle(yaw_ + scan_rate_ * dt);
+      sp.yaw_in_radians = yaw_;
+    }
     return sp;
   }
 

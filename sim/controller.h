@@ -119,6 +119,13 @@ class PathFollower {
   void SetPath(std::vector<Eigen::Vector3d> waypoints);
   // Keep position at `point` (a path of one point).
   void Hold(const Eigen::Vector3d& point) { SetPath({point}); }
+  // Keep position at `point` and turn the nose (and the camera) at `yaw_rate` (rad/s, positive
+  // counter-clockwise) to look around; a new path ends the scan.
+  void HoldAndScan(const Eigen::Vector3d& point, double yaw_rate_in_radians_per_second) {
+    SetPath({point});
+    scan_rate_ = yaw_rate_in_radians_per_second;
+  }
+  bool scanning() const { return scan_rate_ != 0.0; }
   const std::vector<Eigen::Vector3d>& path() const { return path_; }
 
   Setpoint Update(const VehicleState& state, double dt);
@@ -142,6 +149,7 @@ class PathFollower {
   Eigen::Vector3d carrot_ = Eigen::Vector3d::Zero();
   bool yaw_initialised_ = false;
   double yaw_ = 0.0;
+  double scan_rate_ = 0.0;
 };
 
 // Wraps an angle to (-pi, pi].
