@@ -301,10 +301,17 @@ class AnytimeDStar {
   }
 
   // UpdateState's membership part: OPEN if inconsistent and not closed in this iteration, INCONS
-  // if inconsistent and closed, neither if consistent.
+  // if inconsistent and closed, neither if consistent. One deviation: a closed vertex that became
+  // underconsistent is taken out of CLOSED and goes back into OPEN. In exact arithmetic that
+  // cannot happen (the support whose g rose is keyed below it, by the second key component, and
+  // expanded first), but on unit-cost grids the first components tie up to rounding, the order
+  // can flip, and a vertex left in INCONS with its stale, too-low g breaks the bound (the g-values
+  // then lead in a circle). Re-opening it, for the underconsistent and then the overconsistent
+  // expansion, gives what the exact order would have.
   template <class Counters>
   void UpdateState(VertexId v, Node& n, Counters& c) {
     if (graph_->CellIdOf(v) == start_cell_) start_dirty_ = true;
+    if (n.g < n.rhs && n.closed == iteration_) n.closed = 0;
     if (n.g != n.rhs) {
       if (n.closed != iteration_) {
         const internal::Key k = KeyOf(v, n);
@@ -387,7 +394,11 @@ class AnytimeDStar {
     while (!heap_.Empty()) {
       const typename Heap::Entry top = heap_.Top();
       if (start_dirty_) UpdateStartRhs();
-      if (!(top.key < StartKey()) && !start_underconsistent_) break;
+      // As D* Lite's {10''}, robust to rounding ties (dstar_lite.h, "Floating point").
+      if (top.key.k1 > StartKey().k1 + internal::KeyTieTolerance(rhs_start_ + k_m_) &&
+          !start_underconsistent_) {
+        break;
+      }
       if (stop.max_expansions > 0 && s->expansions >= stop.max_expansions) {
         s->status = SearchStatus::kBudgetExhausted;
         s->message = "expansion budget of " + std::to_string(stop.max_expansions) + " used up";

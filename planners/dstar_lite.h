@@ -18,8 +18,9 @@
 // by zero-cost edges. The start is a pose, or a cell with kAnyHeading; either way it is a virtual
 // start vertex s* with zero-cost edges to its vertices (ForEachVertexAt), so rhs(s*) = min g over
 // them. s* has no predecessors, so g(s*) is kept equal to rhs(s*) (always consistent, never in U).
-// The termination test {10''} then reads: continue while U.TopKey() < [rhs(s*) + k_m; rhs(s*)],
-// or while a start vertex v with g(v) = rhs(s*) is underconsistent (g(v) < rhs(v)). The second
+// The termination test {10''} then reads: continue while U.TopKey() < [rhs(s*) + k_m; rhs(s*)]
+// (made robust to rounding, below), or while a start vertex v with g(v) = rhs(s*) is
+// underconsistent (g(v) < rhs(v)). The second
 // clause is the paper's "rhs(s_start) > g(s_start)" moved onto the start vertices: over the
 // zero-cost edge s* -> v the keys of s* and v tie in both components, so the key test alone
 // would accept a stale g(v) after a cost increase.
@@ -48,10 +49,19 @@
 // vertex, the successor s' minimising c(s, s') + g(s') traces an optimal path (Koenig & Likhachev,
 // LPA* Theorem on tracing shortest paths, mirrored).
 //
-// Floating point. {26''} asks whether rhs(s) was supported by u, "rhs(s) = c(s, u) + g_old". The
-// predecessor and successor enumerations of a graph may add the same cost terms in a different
-// order (the pose graph does), so that test is made with a relative tolerance of 1e-12: a false
-// positive only costs one extra rhs recomputation, never correctness.
+// Floating point. Two places of the paper assume exact arithmetic.
+//  * {26''} asks whether rhs(s) was supported by u, "rhs(s) = c(s, u) + g_old". The predecessor
+//    and successor enumerations of a graph may add the same cost terms in a different order (the
+//    pose graph does), so that test is made with a relative tolerance of 1e-12: a false positive
+//    only costs one extra rhs recomputation, never correctness.
+//  * {10''} relies on the second key component to order vertices whose first components tie. On
+//    unit-cost grids mathematically equal first components (g + h along different octile paths)
+//    differ in their last bits, so a stale underconsistent vertex tying with the start can look
+//    larger and the repair stops early (seen on MovingAI maps: the g-values then lead in a
+//    circle). The loop therefore runs until U.TopKey().k1 exceeds the start's k1 by more than a
+//    relative 1e-10 -- later than the paper's test, never earlier. The extra expansions are the
+//    vertices tied with the start's k1 and with k2 >= rhs(s*), i.e. with h = 0: the start cell's.
+//    The heap is still ordered by the exact keys, so every remaining entry is beyond the tie.
 //
 // Lifecycle (OMPL): construct on a graph; Initialize(query, options) (setup); Solve() any number
 // of times -- between calls, MoveStart and NotifyCellsChanged describe what changed, and Solve
@@ -128,6 +138,8 @@ struct RepairCounters {
 };
 
 inline double SupportTolerance(double value) { return 1e-12 * std::max(1.0, std::abs(value)); }
+// Relative noise below which two first key components count as tied (see dstar_lite.h).
+inline double KeyTieTolerance(double k1) { return 1e-10 * std::max(1.0, std::abs(k1)); }
 
 }  // namespace internal
 
@@ -416,7 +428,11 @@ class DStarLite {
     while (!heap_.Empty()) {
       const typename Heap::Entry top = heap_.Top();
       if (start_dirty_) UpdateStartRhs();
-      if (!(top.key < StartKey()) && !start_underconsistent_) break;  // {10''}
+      // {10''}, robust to ties: see "Floating point" in the file comment.
+      if (top.key.k1 > StartKey().k1 + internal::KeyTieTolerance(rhs_start_ + k_m_) &&
+          !start_underconsistent_) {
+        break;
+      }
       if (stop.max_expansions > 0 && s->expansions >= stop.max_expansions) {
         s->status = SearchStatus::kBudgetExhausted;
         s->message = "expansion budget of " + std::to_string(stop.max_expansions) + " used up";

@@ -45,7 +45,7 @@ class AnytimeProperty : public ::testing::Test {
  protected:
   using Graph = typename Case::Graph;
   template <template <class> class Planner>
-  void Run(int sequences) {
+  void Run(int sequences, int min_nontrivial_percent = 25) {
     auto make = [](const Graph& g, const SearchQuery& q, std::mt19937_64& rng) {
       auto p = std::make_unique<Planner<Graph>>(g);
       p->Initialize(q, RandomSchedule(rng));
@@ -57,7 +57,7 @@ class AnytimeProperty : public ::testing::Test {
       testing::RunReplanningSequence<Case>(seed, 8, make, testing::NoCheck(), &stats);
     }
     stats.Record(*this);
-    stats.ExpectCoverage();
+    stats.ExpectCoverage(min_nontrivial_percent);
   }
 };
 
@@ -70,6 +70,16 @@ TYPED_TEST(AnytimeProperty, AraStarStaysWithinItsBoundAfterChanges) {
 }
 TYPED_TEST(AnytimeProperty, AnytimeDStarStaysWithinItsBoundAfterChanges) {
   this->template Run<AnytimeDStar>(500);
+}
+
+template <class Case>
+class AnytimeTies : public AnytimeProperty<Case> {};
+using TieCases =
+    ::testing::Types<testing::TieHeavy2D, testing::TieHeavy3D26, testing::TieHeavyPose>;
+TYPED_TEST_SUITE(AnytimeTies, TieCases);
+
+TYPED_TEST(AnytimeTies, AnytimeDStarStaysWithinItsBoundWithExactCostTies) {
+  this->template Run<AnytimeDStar>(150, 10);
 }
 
 TEST(AraStar, StagesReuseTheSearchAndEndExact) {

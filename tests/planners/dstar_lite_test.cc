@@ -69,6 +69,23 @@ TYPED_TEST(DStarLiteProperty, LongerSequencesOnLargerMapsMatchFreshSearch) {
   stats.ExpectCoverage();
 }
 
+template <class Case>
+class DStarLiteTies : public DStarLiteProperty<Case> {};
+using TieCases =
+    ::testing::Types<testing::TieHeavy2D, testing::TieHeavy3D26, testing::TieHeavyPose>;
+TYPED_TEST_SUITE(DStarLiteTies, TieCases);
+
+// Keys that tie mathematically differ in their last bits; the termination test must not let
+// that noise skip a stale vertex whose key ties with the start's (found on MovingAI maps).
+TYPED_TEST(DStarLiteTies, ExactCostTiesDoNotEndTheRepairEarly) {
+  testing::SequenceStats stats;
+  for (std::uint64_t seed = 0; seed < 300 && !this->HasFailure(); ++seed) {
+    testing::RunReplanningSequence<TypeParam>(seed, 12, this->Make(), testing::NoCheck(), &stats);
+  }
+  stats.Record(*this);
+  stats.ExpectCoverage(/*min_nontrivial_percent=*/10);
+}
+
 TYPED_TEST(DStarLiteProperty, InvariantsHoldAfterEveryCall) {
   testing::SequenceStats stats;
   auto check = [](const auto& d) {

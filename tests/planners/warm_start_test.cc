@@ -72,6 +72,16 @@ TYPED_TEST(WarmStartProperty, RepeatedBackwardSearchMatchesFreshSearch) {
   this->Run(this->MakeRepeated(SearchDirection::kBackward), 200);
 }
 
+template <class Case>
+class WarmStartTies : public WarmStartProperty<Case> {};
+using TieCases =
+    ::testing::Types<testing::TieHeavy2D, testing::TieHeavy3D26, testing::TieHeavyPose>;
+TYPED_TEST_SUITE(WarmStartTies, TieCases);
+
+TYPED_TEST(WarmStartTies, MultipathAdaptiveAStarMatchesFreshSearchWithExactCostTies) {
+  this->Run(this->MakeWarm(WarmStart::kMultipath), 150, 5);
+}
+
 DenseRiskMap OpenField(int nx, int ny, int nz) {
   VoxelGrid grid(GridGeometry(nx, ny, nz, 1.0));
   grid.FillKnown(0.0f);

@@ -129,6 +129,37 @@ using Small3D10 = SmallMap<Case3D<Connectivity::k10>, 6, 6, 4>;
 using Small3D26 = SmallMap<Case3D<Connectivity::k26>, 6, 6, 4>;
 using SmallPose = SmallMap<CasePose, 6, 6, 3>;
 
+// Unit distance costs on sparse obstacles: exact cost ties everywhere (octile paths are highly
+// degenerate), which is where floating-point noise in the keys bites.
+inline RandomMapOptions TieHeavyMapOptions(int nx, int ny, int nz) {
+  RandomMapOptions o;
+  o.nx = nx;
+  o.ny = ny;
+  o.nz = nz;
+  o.blocked_fraction = 0.12;
+  o.unknown_fraction = 0.2;
+  return o;
+}
+template <class Base, int kNx, int kNy, int kNz>
+struct TieHeavy {
+  using Graph = typename Base::Graph;
+  static RandomMapOptions MapOptions() { return TieHeavyMapOptions(kNx, kNy, kNz); }
+  static std::unique_ptr<Graph> Make(const DenseRiskMap& m) {
+    CostModelOptions unit = CostModelOptions::Distance();
+    if constexpr (Graph::kHasHeadings) {
+      unit.turn = TurnCosts::Quadratic(1.0);
+      return std::make_unique<Graph>(m, unit);
+    } else if constexpr (requires(const Graph& g) { g.layer(); }) {
+      return std::make_unique<Graph>(m, unit, 0);
+    } else {
+      return std::make_unique<Graph>(m, unit, Connectivity::k26);
+    }
+  }
+};
+using TieHeavy2D = TieHeavy<Case2D, 24, 24, 1>;
+using TieHeavy3D26 = TieHeavy<Case3D<Connectivity::k26>, 8, 8, 4>;
+using TieHeavyPose = TieHeavy<CasePose, 8, 8, 3>;
+
 inline auto NoCheck() {
   return [](const auto&) {};
 }
