@@ -38,3 +38,7 @@ target_link_libraries(riskplan PRIVATE riskplan::experiments riskplan::planners 
 if(TARGET riskplan::maps)
   target_link_libraries(riskplan PRIVATE riskplan::maps)
 endif()
+# riskplan calibrate (cli/calibrate_command.cc).
+if(TARGET riskplan::calibration)
+  target_link_libraries(riskplan PRIVATE riskplan::calibration)
+endif()
