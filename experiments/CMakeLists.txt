@@ -38,6 +38,10 @@ target_link_libraries(riskplan PRIVATE riskplan::experiments riskplan::planners 
 if(TARGET riskplan::maps)
   target_link_libraries(riskplan PRIVATE riskplan::maps)
 endif()
+# riskplan fly (cli/fly_command.cc).
+if(TARGET riskplan::sim)
+  target_link_libraries(riskplan PRIVATE riskplan::sim)
+endif()
 # riskplan calibrate (cli/calibrate_command.cc).
 if(TARGET riskplan::calibration)
   target_link_libraries(riskplan PRIVATE riskplan::calibration)

@@ -13,6 +13,8 @@ namespace riskplan::cli {
 void RegisterScenariosCommand(CLI::App& app);
 // riskplan plan: one query on a map with a chosen graph, cost model, risk model and planner.
 void RegisterPlanCommand(CLI::App& app);
+// riskplan fly: one simulated mission -> flight log, final OctoMap, summary, plots (sim/).
+void RegisterFlyCommand(CLI::App& app);
 // riskplan calibrate: flight logs / records -> fitted p_n and height prior (YAML), intervals,
 // calibration table, reliability plot (calibration/README.md).
 void RegisterCalibrateCommand(CLI::App& app);

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
 
   riskplan::cli::RegisterScenariosCommand(app);
   riskplan::cli::RegisterPlanCommand(app);
+  riskplan::cli::RegisterFlyCommand(app);
   riskplan::cli::RegisterCalibrateCommand(app);
 
   try {

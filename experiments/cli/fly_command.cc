@@ -1,0 +1,290 @@
+// riskplan fly: one simulated mission (sim/mission.h) -- a world, a planner strategy, a search
+// algorithm, N goals -- with a summary on stdout and an output folder:
+//
+//   DIR/flight.log       the flight log (sim/flight_log.h), appended and flushed as it flies
+//   DIR/map.bt           the OctoMap the vehicle built, at the end
+//   DIR/summary.txt      the mission summary (metrics, time split) and how it was run
+//   DIR/trajectory.png   the trajectory over the world's top view  } experiments/plots/
+//   DIR/altitude.png     altitude over time                        } plot_flight.py
+//
+// Nothing is written for bad input (unknown preset or strategy, a goal or start inside an
+// obstacle...): everything is checked before the folder is made. The run writes into DIR.tmp and
+// renames it to DIR at the end, so DIR is either absent or complete; a killed run leaves DIR.tmp
+// with the flight log up to its last record. Exit status: 0 mission completed, 1 the vehicle
+// crashed (the output is complete), 2 bad input or an output error.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiments/cli/cli_support.h"
+#include "experiments/cli/commands.h"
+#include "experiments/run_info.h"
+#include "maps/world_file.h"
+#include "sim/flight_log.h"
+#include "sim/mission.h"
+
+namespace riskplan::cli {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kCommand = "fly";
+
+struct FlyArgs {
+  std::string world = "default";
+  std::string strategy = "smooth";
+  std::string planner = "staged";
+  std::string vehicle = "iris";
+  int goals = 25;
+  std::vector<std::string> goal_points;
+  std::string start;
+  std::uint64_t seed = 1;
+  std::string out;
+  bool overwrite = false;
+  std::int64_t max_expansions = sim::PlannerChoice{}.max_expansions;
+  double replan_rate = 1.0;
+  double cruise_speed = sim::PathFollowerOptions{}.cruise_speed_in_meters_per_second;
+  int camera_width = 64;
+  int camera_height = 48;
+  double camera_rate = 10.0;
+  double camera_range = 10.0;
+  double camera_fov_degrees = 90.0;
+  std::string wind = "0,0,0";
+  double gusts = 0.0;
+  double log_rate = 20.0;
+  double goal_timeout = sim::MissionOptions{}.goal_timeout_in_seconds;
+  double p_n = sim::StrategyParameters{}.neighbour_risk;
+  double lambda = sim::StrategyParameters{}.risk_weight;
+  bool progress = true;
+  bool no_plots = false;
+  std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  std::string script =
+      (fs::path(__FILE__).parent_path().parent_path() / "plots" / "plot_flight.py").string();
+  std::string command_line;
+};
+
+// "x,y,z" in metres.
+bool ParsePoint(const std::string& text, Eigen::Vector3d* p) {
+  std::istringstream in(text);
+  char c1 = 0, c2 = 0;
+  double x, y, z;
+  if (!(in >> x >> c1 >> y >> c2 >> z) || c1 != ',' || c2 != ',') return false;
+  in >> std::ws;
+  if (!in.eof()) return false;
+  *p = {x, y, z};
+  return true;
+}
+
+CLI::Validator PointValidator() {
+  return CLI::Validator(
+      [](std::string& text) {
+        Eigen::Vector3d p;
+        return ParsePoint(text, &p) ? std::string()
+                                    : "'" + text + "' is not a point: expected x,y,z (metres)";
+      },
+      "X,Y,Z");
+}
+
+std::string Quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string UtcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+sim::MissionOptions Options(const FlyArgs& a) {
+  sim::MissionOptions o;
+  std::string error;
+  o.strategy = EnumOf<sim::Strategy>(a.strategy);
+  if (!sim::QuadrotorOptions::FromPresetName(a.vehicle, &o.vehicle, &error)) {
+    Fail(kCommand, kExitBadInput, "--vehicle: " + error);
+  }
+  o.planner.planner = a.planner;
+  o.planner.max_expansions = a.max_expansions;
+  o.planner.rate_in_hertz = a.replan_rate;
+  o.follower.cruise_speed_in_meters_per_second = a.cruise_speed;
+  o.camera.width_in_pixels = a.camera_width;
+  o.camera.height_in_pixels = a.camera_height;
+  o.camera.rate_in_hertz = a.camera_rate;
+  o.camera.max_range_in_meters = a.camera_range;
+  o.camera.horizontal_fov_in_radians = a.camera_fov_degrees * M_PI / 180.0;
+  Eigen::Vector3d wind;
+  ParsePoint(a.wind, &wind);  // validated
+  o.wind.mean_in_meters_per_second = wind;
+  o.wind.gust_sigma_in_meters_per_second = a.gusts;
+  o.log_rate_in_hertz = a.log_rate;
+  o.goal_timeout_in_seconds = a.goal_timeout;
+  o.strategy_parameters.neighbour_risk = a.p_n;
+  o.strategy_parameters.risk_weight = a.lambda;
+  o.num_goals = a.goals;
+  o.seed = a.seed;
+  for (const std::string& g : a.goal_points) {
+    Eigen::Vector3d p;
+    ParsePoint(g, &p);
+    o.goals.push_back(p);
+  }
+  if (!a.start.empty()) {
+    Eigen::Vector3d p;
+    ParsePoint(a.start, &p);
+    o.start = p;
+  }
+  if (!o.IsValid(&error)) Fail(kCommand, kExitBadInput, "invalid option: " + error);
+  return o;
+}
+
+void Run(const FlyArgs& a) {
+  // 1. Everything that can be wrong with the input, before anything is written.
+  const sim::MissionOptions options = Options(a);
+  maps::World world;
+  std::string error;
+  if (!maps::LoadWorld(a.world, &world, &error)) Fail(kCommand, kExitBadInput, "--world: " + error);
+  std::unique_ptr<sim::Mission> mission = sim::Mission::Create(world, options, &error);
+  if (!mission) Fail(kCommand, kExitBadInput, error);
+  const fs::path out(a.out);
+  const fs::path tmp(a.out + ".tmp");
+  std::error_code ec;
+  if (fs::exists(out) && !a.overwrite) {
+    Fail(kCommand, kExitBadInput,
+         "--out: '" + a.out + "' exists; remove it or pass --overwrite");
+  }
+  fs::remove_all(tmp, ec);
+  if (!fs::create_directories(tmp, ec)) {
+    Fail(kCommand, kExitBadInput, "--out: cannot create '" + tmp.string() + "': " + ec.message());
+  }
+  auto fail_output = [&](const std::string& message) {
+    fs::remove_all(tmp, ec);
+    Fail(kCommand, kExitBadInput, message);
+  };
+
+  // 2. Fly, logging as we go.
+  const experiments::RunInfo info = experiments::CurrentRunInfo("riskplan fly");
+  const std::string log_path = (tmp / "flight.log").string();
+  std::unique_ptr<sim::FlightLogWriter> log = sim::FlightLogWriter::Open(log_path, &error);
+  if (!log) fail_output(error);
+  mission->WriteLogHeader(log.get(), {{"program", "riskplan fly"},
+                                      {"version", info.version},
+                                      {"command_line", a.command_line},
+                                      {"wall_clock_start_utc", UtcNow()}});
+  const bool show_progress = a.progress && isatty(STDOUT_FILENO);
+  auto progress = [&](const sim::MissionProgress& p) {
+    if (!show_progress) return;
+    std::printf("\r[fly] goal %d/%d, %d reached, %.0f s simulated, %.1f s wall (%.0fx)   ",
+                p.goal + 1, p.num_goals, p.goals_reached, p.simulated_time_in_seconds,
+                p.wall_time_in_seconds,
+                p.wall_time_in_seconds > 0 ? p.simulated_time_in_seconds / p.wall_time_in_seconds
+                                           : 0.0);
+    std::fflush(stdout);
+  };
+  const sim::MissionSummary summary = mission->Run(log.get(), progress);
+  if (show_progress) std::printf("\n");
+  if (!log->ok()) fail_output(log->error());
+  log.reset();
+
+  // 3. The map, the summary and the plots.
+  if (!mission->map().writeBinaryConst((tmp / "map.bt").string())) {
+    fail_output("cannot write '" + (tmp / "map.bt").string() + "'");
+  }
+  {
+    std::ofstream s(tmp / "summary.txt");
+    s << "# riskplan fly\n# version " << info.version << "\n# git_revision " << info.git_revision
+      << "\n# host " << info.host << "\n# cpu " << info.cpu << "\n# started_utc "
+      << info.started_utc << "\n# command_line " << a.command_line << "\n# world " << world.name
+      << " (" << world.source << ")\n# strategy " << mission->strategy().Describe() << "\n";
+    s << summary.FullReport();
+    if (!s) fail_output("cannot write '" + (tmp / "summary.txt").string() + "'");
+  }
+  if (!a.no_plots) {
+    const std::string cmd = Quote(a.python) + " " + Quote(a.script) + " " + Quote(log_path) + " " +
+                            Quote(tmp.string());
+    if (std::system(cmd.c_str()) != 0) {
+      std::cerr << "riskplan fly: warning: the plots failed (" << cmd
+                << "); the log, map and summary are written\n";
+    }
+  }
+  if (fs::exists(out)) fs::remove_all(out, ec);
+  fs::rename(tmp, out, ec);
+  if (ec) fail_output("cannot rename '" + tmp.string() + "' to '" + a.out + "': " + ec.message());
+
+  std::cout << "world " << world.name << ", strategy " << a.strategy << ", planner " << a.planner
+            << ", " << mission->goals().size() << " goals, seed " << a.seed << "\n"
+            << summary.FullReport() << "wrote " << a.out << "/ (flight.log, map.bt, summary.txt"
+            << (a.no_plots ? "" : ", trajectory.png, altitude.png") << ")\n";
+  if (summary.status == sim::MissionStatus::kCrashed) throw CLI::RuntimeError(kExitNotSolved);
+}
+
+}  // namespace
+
+void RegisterFlyCommand(CLI::App& app) {
+  auto a = std::make_shared<FlyArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "fly",
+      "Fly a simulated mission (thesis ch. 6.1): N random goals reachable from the start, each "
+      "planned for when the previous one is reached, with depth-camera mapping into an OctoMap, "
+      "Bullet physics and a cascaded controller. Writes DIR/flight.log, map.bt, summary.txt and "
+      "PNG plots. Exit 0: completed, 1: crashed, 2: bad input.");
+  sub->add_option("--world", a->world, "A built-in world (default, two-houses) or a world YAML");
+  sub->add_option("--strategy", a->strategy, "Planner strategy (thesis fig. 6.2)")
+      ->check(EnumValidator<sim::Strategy>("strategy"));
+  sub->add_option("--planner", a->planner,
+                  "Search algorithm, replanned from scratch at --replan-rate: " +
+                      sim::ValidPlannerNames())
+      ->check(EnumValidator<PlannerKind>("planner"));
+  sub->add_option("--vehicle", a->vehicle, "Vehicle preset: iris, crazyflie");
+  sub->add_option("--goals", a->goals, "Number of random goals")->check(CLI::Range(1, 100000));
+  sub->add_option("--goal", a->goal_points, "An explicit goal x,y,z in metres (repeat; replaces "
+                                            "the random goals)")
+      ->check(PointValidator());
+  sub->add_option("--start", a->start, "Start x,y,z in metres (default: near the world's centre)")
+      ->check(PointValidator());
+  sub->add_option("--seed", a->seed, "Seed of every random stream (goals, noise, gusts)");
+  sub->add_option("--out", a->out, "Output folder (written as DIR.tmp, renamed at the end)")
+      ->required();
+  sub->add_flag("--overwrite", a->overwrite, "Replace an existing output folder");
+  sub->add_option("--max-expansions", a->max_expansions,
+                  "Expansion budget per planning call (0: none)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--replan-rate", a->replan_rate, "Plans per simulated second (Hz)");
+  sub->add_option("--cruise-speed", a->cruise_speed, "Path-following speed, m/s");
+  sub->add_option("--camera-width", a->camera_width, "Depth camera width, pixels");
+  sub->add_option("--camera-height", a->camera_height, "Depth camera height, pixels");
+  sub->add_option("--camera-rate", a->camera_rate, "Depth frames per second (Hz)");
+  sub->add_option("--camera-range", a->camera_range, "Depth camera range, m");
+  sub->add_option("--camera-fov", a->camera_fov_degrees, "Horizontal field of view, degrees");
+  sub->add_option("--wind", a->wind, "Mean wind x,y,z in m/s (world frame)")
+      ->check(PointValidator());
+  sub->add_option("--gusts", a->gusts, "Gust standard deviation per axis, m/s");
+  sub->add_option("--log-rate", a->log_rate, "State records per simulated second (0: every step)");
+  sub->add_option("--goal-timeout", a->goal_timeout, "Seconds before a goal is given up");
+  sub->add_option("--p-n", a->p_n, "Neighbourhood risk p_n of the risk strategies");
+  sub->add_option("--lambda", a->lambda, "Cost of one expected failure (risk strategies)");
+  sub->add_flag("!--no-progress", a->progress, "No progress line (it shows only on a terminal)");
+  sub->add_flag("--no-plots", a->no_plots, "Skip the PNG plots");
+  sub->add_option("--python", a->python, "Python 3 interpreter with matplotlib");
+  sub->add_option("--plot-script", a->script, "The plotting script");
+  sub->callback([a, sub]() {
+    std::string line = "riskplan fly";
+    for (const CLI::Option* opt : sub->get_options()) {
+      if (opt->count() == 0 || opt->get_name() == "--help") continue;
+      for (const std::string& v : opt->results()) line += " " + opt->get_name() + " " + v;
+    }
+    a->command_line = line;
+    Run(*a);
+  });
+}
+
+}  // namespace riskplan::cli
