@@ -29,6 +29,7 @@
 #include "experiments/cli/cli_support.h"
 #include "experiments/cli/commands.h"
 #include "experiments/run_info.h"
+#include "maps/octree_io.h"
 #include "maps/world_file.h"
 #include "sim/flight_log.h"
 #include "sim/mission.h"
@@ -196,9 +197,7 @@ void Run(const FlyArgs& a) {
   log.reset();
 
   // 3. The map, the summary and the plots.
-  if (!mission->map().writeBinaryConst((tmp / "map.bt").string())) {
-    fail_output("cannot write '" + (tmp / "map.bt").string() + "'");
-  }
+  if (!maps::WriteOcTree(mission->map(), (tmp / "map.bt").string(), &error)) fail_output(error);
   {
     std::ofstream s(tmp / "summary.txt");
     s << "# riskplan fly\n# version " << info.version << "\n# git_revision " << info.git_revision
