@@ -168,7 +168,8 @@ void RegisterScenariosCommand(CLI::App& app) {
       "optimal cost and ours as CSV (index = position among the scenario lines, from 0); then "
       "print: solved/total, max |cost - optimal|, expansions per second.");
   sub->add_option("--map", args->map,
-                  "Map file: MovingAI 2-D (.map), 3-D (.3dmap) or riskplan .voxmap; cells are 1 m")
+                  "Map file: MovingAI 2-D (.map) or 3-D (.3dmap), 1 m cells, or riskplan .voxmap; "
+                  "the format is recognised by the first line")
       ->required();
   sub->add_option("--scen", args->scen, "MovingAI scenario file for that map")->required();
   sub->add_option("--planner", args->planner, "Planner")

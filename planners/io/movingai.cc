@@ -128,7 +128,7 @@ void SetTolerances(const std::vector<PrintedNumber>& printed, MovingAiScenarioFi
   }
   // The 2-D optima were computed with sqrt(2) rounded to a float, 2.42e-8 below sqrt(2): a path
   // of b diagonal moves is published up to b * 2.42e-8 low, and b <= optimal / sqrt(2). (Found by
-  // matching all 4860 scenarios of the shipped 2-D files: each prints as "%.6g" of
+  // matching all 14 590 scenarios of the shipped 2-D files: each prints as "%.6g" of
   // straight + diagonal * float(sqrt 2); 1.2 % of them differ in the last digit from the exact
   // cost rounded, e.g. 100 + 96 sqrt 2 = 235.7645020, published 235.764.)
   constexpr double kSqrt2 = 1.41421356237309504880;
