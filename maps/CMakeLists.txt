@@ -18,6 +18,7 @@ add_library(riskplan_maps
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_worlds.cc
   conversions.cc
   internal/octree_blocks.cc
+  map_statistics.cc
   octree_io.cc
   risk_octree.cc
   sensor_model.cc

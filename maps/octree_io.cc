@@ -181,6 +181,24 @@ class StructureCheck {
   unsigned long long nodes_ = 0;
 };
 
+// OccupancyOcTreeBase::writeBinaryNode's encoding, written here because Debian's liboctomap is
+// built with debug output and prints to stderr from writeBinaryConst.
+void WriteBinaryNode(const octomap::OcTree& t, const octomap::OcTreeNode* node, std::ostream& s) {
+  unsigned char bytes[2] = {0, 0};
+  for (unsigned i = 0; i < 8; ++i) {
+    if (!t.nodeChildExists(node, i)) continue;
+    const octomap::OcTreeNode* child = t.getNodeChild(node, i);
+    const unsigned code = t.nodeHasChildren(child) ? 3u : t.isNodeOccupied(child) ? 2u : 1u;
+    bytes[i / 4] = static_cast<unsigned char>(bytes[i / 4] | (code << (2 * (i % 4))));
+  }
+  s.write(reinterpret_cast<const char*>(bytes), 2);
+  for (unsigned i = 0; i < 8; ++i) {
+    if (t.nodeChildExists(node, i) && t.nodeHasChildren(t.getNodeChild(node, i))) {
+      WriteBinaryNode(t, t.getNodeChild(node, i), s);
+    }
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<octomap::OcTree> ReadOcTree(const std::string& path,
@@ -253,7 +271,11 @@ bool WriteOcTree(const octomap::OcTree& tree, const std::string& path, OcTreeFil
     octomap::OcTree copy(tree);
     copy.toMaxLikelihood();
     copy.prune();
-    copy.writeBinaryConst(out.stream());
+    std::ostream& s = out.stream();
+    s << kBinaryHeader << "\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+      << "id " << copy.getTreeType() << "\nsize " << copy.size() << "\nres "
+      << copy.getResolution() << "\ndata\n";
+    if (copy.getRoot() != nullptr) WriteBinaryNode(copy, copy.getRoot(), s);
   } else {
     tree.write(out.stream());
   }

@@ -15,6 +15,8 @@ void RegisterScenariosCommand(CLI::App& app);
 void RegisterPlanCommand(CLI::App& app);
 // riskplan fly: one simulated mission -> flight log, final OctoMap, summary, plots (sim/).
 void RegisterFlyCommand(CLI::App& app);
+// riskplan map: voxelise worlds, convert maps, statistics, renderings (maps/).
+void RegisterMapCommand(CLI::App& app);
 // riskplan calibrate: flight logs / records -> fitted p_n and height prior (YAML), intervals,
 // calibration table, reliability plot (calibration/README.md).
 void RegisterCalibrateCommand(CLI::App& app);

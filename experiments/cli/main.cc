@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   riskplan::cli::RegisterScenariosCommand(app);
   riskplan::cli::RegisterPlanCommand(app);
   riskplan::cli::RegisterFlyCommand(app);
+  riskplan::cli::RegisterMapCommand(app);
   riskplan::cli::RegisterCalibrateCommand(app);
 
   try {
