@@ -503,12 +503,20 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
     }
   }
 
-  // Profile likelihood for parameters at their lower bound: the interval [0, u] with
-  // 2 (NLL_profile(u) - NLL_min) = chi2_1(0.95), the others re-optimised for every trial u.
+  // Profile likelihood for parameters at their lower bound, and for interior estimates whose
+  // Wald interval reaches the bound (estimate < 1.96 SE: the normal approximation is poor there):
+  // the interval {u : 2 (NLL_profile(u) - NLL_min) <= chi2_1(0.95)}, the other parameters
+  // re-optimised for every trial u. Upper end: bracket from max(estimate, 1e-4) by factors of 4,
+  // then bisect; lower end: 0 if the profile at 0 is within the level, else bisect on
+  // [0, estimate].
   const double target = nll_min + 0.5 * kChiSquare1Quantile95;
   for (std::size_t p = 0; p < num_params; ++p) {
     ParameterEstimate& e = s.parameters[p];
-    if (e.status != ParameterStatus::kAtBound) continue;
+    const bool at_bound = e.status == ParameterStatus::kAtBound;
+    const bool near_bound = e.status == ParameterStatus::kEstimated &&
+                            e.interval_method == "wald-pearson" &&
+                            e.estimate < kNormalQuantile975 * e.standard_error;
+    if (!at_bound && !near_bound) continue;
     std::vector<bool> fixed(num_params, false);
     fixed[p] = true;
     bool failed = false;
@@ -520,8 +528,8 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
       if (!Converged(ps)) failed = true;
       return TotalNll(d, t);
     };
-    double lo = 0.0;
-    double hi = 1e-4;
+    double lo = at_bound ? 0.0 : e.estimate;
+    double hi = std::max(lo, 1e-4);
     while (hi < l.upper[p] && profile(hi) < target) {
       lo = hi;
       hi = std::min(l.upper[p], hi * 4.0);
@@ -537,7 +545,18 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
       e.upper_95 = hi;
     }
     e.lower_95 = 0.0;
+    if (near_bound && profile(0.0) >= target) {
+      double a = 0.0, b = e.estimate;  // profile(a) >= target > profile(b)
+      for (int it = 0; it < 40 && b - a > 1e-9 * b; ++it) {
+        const double mid = 0.5 * (a + b);
+        (profile(mid) >= target ? a : b) = mid;
+      }
+      e.lower_95 = a;
+    }
     e.interval_method = "profile-likelihood";
+    if (near_bound) {
+      e.note = "Wald interval reached the bound; profile interval instead (SE kept)";
+    }
     if (failed) {
       e.note += (e.note.empty() ? "" : "; ") + std::string("a profile solve did not converge");
     }

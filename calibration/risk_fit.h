@@ -26,7 +26,8 @@
 //   residuals themselves overstates the errors.
 // - a parameter at its lower bound 0 gets the profile-likelihood interval [0, u] with
 //   2 * (NLL_profile(u) - NLL_min) = 3.841 (chi-square, 1 dof, 0.95), the other parameters
-//   re-optimised at every trial u.
+//   re-optimised at every trial u; so does an interior estimate whose Wald interval would reach
+//   the bound (estimate < 1.96 SE), where the normal approximation is poor (its SE is kept).
 // - a parameter with no exposure in the data (a band with no unknown-cell traversals, no
 //   neighbourhood exposure, no occupancy exposure for s) is reported not identifiable, not set.
 // No crash at all makes every hazard unidentifiable: status kNoCrashes, no estimate.

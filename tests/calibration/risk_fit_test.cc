@@ -196,6 +196,26 @@ TEST(RiskFit, ScaledModelDetectsMiscalibratedOccupancy) {
             std::string::npos);
 }
 
+// One row with a single crash in 2000 traversals: the estimate (-log(1 - 1/2000)) is below 1.96
+// SE, so the interval is the profile one. For one binomial row the profile is the likelihood
+// itself: the limits solve 2 (nll(u) - nll(p_hat)) = 3.841, checked here by evaluating it.
+TEST(RiskFit, EstimateNearBoundGetsProfileInterval) {
+  const std::vector<AggregatedRow> rows{UnknownRow(0, 1999, 1)};
+  const FitSummary fit = FitRiskModel(rows, OneBand());
+  ASSERT_EQ(fit.status, FitStatus::kConverged) << fit.FullReport();
+  const ParameterEstimate* p = fit.Find("height_prior[0]");
+  EXPECT_EQ(p->status, ParameterStatus::kEstimated);
+  EXPECT_EQ(p->interval_method, "profile-likelihood") << fit.FullReport();
+  auto nll = [](double r) { return 1999.0 * r - std::log(-std::expm1(-r)); };
+  const double p_hat = -std::log1p(-1.0 / 2000.0);
+  EXPECT_NEAR(p->estimate, p_hat, 1e-8);
+  EXPECT_NEAR(2.0 * (nll(p->upper_95) - nll(p_hat)), kChiSquare1Quantile95, 1e-4);
+  EXPECT_GT(p->lower_95, 0.0);
+  EXPECT_NEAR(2.0 * (nll(p->lower_95) - nll(p_hat)), kChiSquare1Quantile95, 1e-4);
+  EXPECT_LT(p->lower_95, p_hat);
+  EXPECT_GT(p->upper_95, p_hat);
+}
+
 // Synthetic recovery: 100 seeds of 1000 flights from known parameters (default model). Every
 // parameter's 95% interval covers the truth in 88-99 of 100 fits, and the mean estimate is within
 // one (mean) standard error of the truth and within 3 standard errors of the mean of it.
