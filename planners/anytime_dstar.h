@@ -49,6 +49,7 @@ struct AnytimeNode {
   double g;
   double rhs;
   std::int32_t heap;
+  VertexId bp;           // a successor achieving rhs, as in D* Lite
   std::uint32_t closed;  // iteration in which it was expanded as overconsistent
   std::uint32_t incons;  // iteration in which it was put into INCONS
   std::uint32_t stamp;
@@ -56,6 +57,7 @@ struct AnytimeNode {
     n.g = std::numeric_limits<double>::infinity();
     n.rhs = std::numeric_limits<double>::infinity();
     n.heap = -1;
+    n.bp = kInvalidVertex;
     n.closed = 0;
     n.incons = 0;
   }
@@ -200,20 +202,22 @@ class AnytimeDStar {
     changed_ = true;
     const CellId num_cells = graph_->map().geometry().NumCells();
     affected_.clear();
+    seen_.Clear(static_cast<std::size_t>(graph_->NumVertices()));
     for (CellId c : cells) {
       if (c < 0 || c >= num_cells) continue;
-      graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) { affected_.push_back(u); });
+      graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) {
+        if (seen_.Insert(u)) affected_.push_back(u);
+      });
     }
-    std::sort(affected_.begin(), affected_.end());
-    affected_.erase(std::unique(affected_.begin(), affected_.end()), affected_.end());
     for (VertexId u : affected_) {
       if (IsGoal(u)) continue;
-      const double r = ComputeRhs(u);
+      const internal::Lookahead r = ComputeRhs(u);
       ++counters_.rhs_updates;
-      if (records_.Find(u) == nullptr && std::isinf(r)) continue;
+      if (records_.Find(u) == nullptr && std::isinf(r.rhs)) continue;
       Node& n = records_.Touch(u);
-      if (n.rhs == r) continue;
-      n.rhs = r;
+      n.bp = r.bp;
+      if (n.rhs == r.rhs) continue;
+      n.rhs = r.rhs;
       UpdateState(u, n, counters_);
     }
     counters_.changed_cells += static_cast<std::int64_t>(cells.size());
@@ -240,6 +244,7 @@ class AnytimeDStar {
     heap_.Release();
     incons_ = {};
     affected_ = {};
+    seen_.Release();
     RequestReinitialization("state released by Clear()");
   }
 
@@ -272,11 +277,11 @@ class AnytimeDStar {
     return {n.g + H(v) + k_m_, n.g};
   }
   internal::Key StartKey() const { return {rhs_start_ + k_m_, rhs_start_}; }
-  double ComputeRhs(VertexId u) const {
-    double best = kInf;
+  internal::Lookahead ComputeRhs(VertexId u) const {
+    internal::Lookahead best{kInf, kInvalidVertex};
     graph_->ForEachSuccessor(u, [&](VertexId v, double c) {
       const double t = c + G(v);
-      if (t < best) best = t;
+      if (t < best.rhs) best = {t, v};
     });
     return best;
   }
@@ -440,6 +445,7 @@ class AnytimeDStar {
           const double through = c + gu;
           if (through < m.rhs) {
             m.rhs = through;
+            m.bp = u;
             ++s->generated;
             UpdateState(p, m, *s);
           }
@@ -452,7 +458,9 @@ class AnytimeDStar {
           Node& m = records_.Touch(p);
           const double through = c + g_old;
           if (m.rhs >= through - internal::SupportTolerance(through)) {
-            m.rhs = ComputeRhs(p);
+            const internal::Lookahead r = ComputeRhs(p);
+            m.rhs = r.rhs;
+            m.bp = r.bp;
             ++s->rhs_updates;
             UpdateState(p, m, *s);
           }
@@ -465,30 +473,48 @@ class AnytimeDStar {
     return true;
   }
 
+  // Back-pointers first (O(length)), accepted when the path costs no more than rhs(s*); else the
+  // paper's walk over argmin c(s, s') + g(s').
   bool ExtractPath(SearchSummary* s) const {
-    VertexId v = kInvalidVertex;
+    VertexId first = kInvalidVertex;
     double best = kInf;
     for (VertexId w : start_vertices_) {
-      if (G(w) < best) best = G(w), v = w;
+      if (G(w) < best) best = G(w), first = w;
     }
-    if (v == kInvalidVertex) return false;
-    std::vector<VertexId> path{v};
-    double cost = 0.0;
+    if (first == kInvalidVertex) return false;
     const std::size_t limit = static_cast<std::size_t>(graph_->NumVertices());
-    while (graph_->CellIdOf(v) != goal_cell_) {
+    std::vector<VertexId> path{first};
+    for (VertexId v = first; graph_->CellIdOf(v) != goal_cell_;) {
+      const Node* n = records_.Find(v);
+      if (n == nullptr || n->bp == kInvalidVertex || path.size() > limit) {
+        path.clear();
+        break;
+      }
+      v = n->bp;
+      path.push_back(v);
+    }
+    if (!path.empty()) {
+      internal::FillPath(*graph_, std::move(path), s);
+      if (s->breakdown.total <= rhs_start_ + 1e-9 * std::max(1.0, rhs_start_)) {
+        s->cost = s->breakdown.total;
+        s->status = SearchStatus::kSolved;
+        return true;
+      }
+    }
+    path = {first};
+    for (VertexId v = first; graph_->CellIdOf(v) != goal_cell_;) {
       VertexId next = kInvalidVertex;
-      double next_total = kInf, next_edge = kInf;
+      double next_total = kInf;
       graph_->ForEachSuccessor(v, [&](VertexId w, double c) {
         const double t = c + G(w);
-        if (t < next_total) next_total = t, next_edge = c, next = w;
+        if (t < next_total) next_total = t, next = w;
       });
       if (next == kInvalidVertex || path.size() > limit) return false;
-      cost += next_edge;
       path.push_back(next);
       v = next;
     }
     internal::FillPath(*graph_, std::move(path), s);
-    s->cost = cost;
+    s->cost = s->breakdown.total;
     s->status = SearchStatus::kSolved;
     return true;
   }
@@ -518,6 +544,7 @@ class AnytimeDStar {
   bool start_underconsistent_ = false;
   bool start_dirty_ = true;
   std::vector<VertexId> affected_;
+  internal::EpochSet seen_;
   internal::RepairCounters counters_;
 };
 

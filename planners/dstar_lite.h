@@ -100,18 +100,26 @@ struct DStarLiteOptions {
 
 namespace internal {
 
-// Per-vertex record of the incremental searches: 24 bytes, g and rhs side by side (every
-// expansion reads both), the heap position in the same cache line.
+// Per-vertex record of the incremental searches: 32 bytes, g and rhs side by side (every
+// expansion reads both), the heap position and the back-pointer in the same cache line.
 struct IncrementalNode {
   double g;
   double rhs;
   std::int32_t heap;  // position in U, -1 when absent
+  VertexId bp;        // a successor achieving rhs (kInvalidVertex at the goal or rhs = inf)
   std::uint32_t stamp;
   static void Init(IncrementalNode& n) {
     n.g = std::numeric_limits<double>::infinity();
     n.rhs = std::numeric_limits<double>::infinity();
     n.heap = -1;
+    n.bp = kInvalidVertex;
   }
+};
+
+// rhs and the successor achieving it.
+struct Lookahead {
+  double rhs;
+  VertexId bp;
 };
 
 // Counters accumulated by MoveStart / NotifyCellsChanged and reported by the next Solve, so a
@@ -242,21 +250,23 @@ class DStarLite {
     StopWatch watch;
     const CellId num_cells = graph_->map().geometry().NumCells();
     affected_.clear();
+    seen_.Clear(static_cast<std::size_t>(graph_->NumVertices()));
     for (CellId c : cells) {
       if (c < 0 || c >= num_cells) continue;
-      graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) { affected_.push_back(u); });
+      graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) {
+        if (seen_.Insert(u)) affected_.push_back(u);
+      });
     }
-    std::sort(affected_.begin(), affected_.end());
-    affected_.erase(std::unique(affected_.begin(), affected_.end()), affected_.end());
     for (VertexId u : affected_) {
       if (IsGoal(u)) continue;
-      const double r = ComputeRhs(u);
+      const internal::Lookahead r = ComputeRhs(u);
       ++counters_.rhs_updates;
       const internal::IncrementalNode* seen = records_.Find(u);
-      if (seen == nullptr && std::isinf(r)) continue;  // never reached, still unreachable
+      if (seen == nullptr && std::isinf(r.rhs)) continue;  // never reached, still unreachable
       internal::IncrementalNode& n = records_.Touch(u);
-      if (n.rhs == r) continue;
-      n.rhs = r;
+      n.bp = r.bp;  // even if rhs is unchanged: the old back-pointer's edge may be gone
+      if (n.rhs == r.rhs) continue;
+      n.rhs = r.rhs;
       UpdateVertex(u, n, counters_);
     }
     counters_.changed_cells += static_cast<std::int64_t>(cells.size());
@@ -288,6 +298,7 @@ class DStarLite {
     records_.Release();
     heap_.Release();
     affected_ = {};
+    seen_.Release();
     RequestReinitialization("state released by Clear()");
   }
 
@@ -314,7 +325,7 @@ class DStarLite {
       const double rhs = n ? n->rhs : kInf;
       const bool queued = n != nullptr && n->heap >= 0;
       if (!IsGoal(v) && graph_->IsEnterable(graph_->CellIdOf(v))) {
-        const double want = ComputeRhs(v);
+        const double want = ComputeRhs(v).rhs;
         if (!(want == rhs || std::abs(want - rhs) <= internal::SupportTolerance(want))) {
           *error = "rhs(" + std::to_string(v) + ") = " + std::to_string(rhs) +
                    " but the successors give " + std::to_string(want);
@@ -346,11 +357,11 @@ class DStarLite {
   }
   internal::Key StartKey() const { return {rhs_start_ + k_m_, rhs_start_}; }
 
-  double ComputeRhs(VertexId u) const {
-    double best = kInf;
+  internal::Lookahead ComputeRhs(VertexId u) const {
+    internal::Lookahead best{kInf, kInvalidVertex};
     graph_->ForEachSuccessor(u, [&](VertexId v, double c) {
       const double t = c + G(v);
-      if (t < best) best = t;
+      if (t < best.rhs) best = {t, v};
     });
     return best;
   }
@@ -473,6 +484,7 @@ class DStarLite {
           const double through = c + gu;
           if (through < m.rhs) {
             m.rhs = through;
+            m.bp = u;
             ++s->generated;
             UpdateVertex(p, m, *s);
           }
@@ -485,7 +497,9 @@ class DStarLite {
           Node& m = records_.Touch(p);
           const double through = c + g_old;
           if (m.rhs >= through - internal::SupportTolerance(through)) {  // {26''}
-            m.rhs = ComputeRhs(p);                                      // {27''}
+            const internal::Lookahead r = ComputeRhs(p);                // {27''}
+            m.rhs = r.rhs;
+            m.bp = r.bp;
             ++s->rhs_updates;
             UpdateVertex(p, m, *s);
           }
@@ -497,33 +511,53 @@ class DStarLite {
     s->status = SearchStatus::kSolved;
   }
 
+  // The path from the best start vertex: back-pointers (O(length)); if their sum disagrees with
+  // rhs(s*) (rounding ties can leave a back-pointer on an equally good but different successor,
+  // never on a worse one), the paper's walk over argmin c(s, s') + g(s') (O(length x degree)).
   void ExtractPath(SearchSummary* s) const {
-    VertexId v = kInvalidVertex;
+    VertexId first = kInvalidVertex;
     double best = kInf;
     for (VertexId w : start_vertices_) {
-      if (G(w) < best) best = G(w), v = w;
+      if (G(w) < best) best = G(w), first = w;
     }
-    std::vector<VertexId> path{v};
-    double cost = 0.0;
     const std::size_t limit = static_cast<std::size_t>(graph_->NumVertices());
-    while (graph_->CellIdOf(v) != goal_cell_) {
+    std::vector<VertexId> path{first};
+    for (VertexId v = first; graph_->CellIdOf(v) != goal_cell_;) {
+      const internal::IncrementalNode* n = records_.Find(v);
+      if (n == nullptr || n->bp == kInvalidVertex || path.size() > limit) {
+        path.clear();
+        break;
+      }
+      v = n->bp;
+      path.push_back(v);
+    }
+    if (!path.empty()) {
+      internal::FillPath(*graph_, std::move(path), s);
+      if (std::abs(s->breakdown.total - rhs_start_) <= 1e-9 * std::max(1.0, rhs_start_)) {
+        s->cost = s->breakdown.total;
+        s->status = SearchStatus::kSolved;
+        s->quality = ResultQuality::kExact;
+        return;
+      }
+    }
+    path = {first};
+    for (VertexId v = first; graph_->CellIdOf(v) != goal_cell_;) {
       VertexId next = kInvalidVertex;
-      double next_total = kInf, next_edge = kInf;
+      double next_total = kInf;
       graph_->ForEachSuccessor(v, [&](VertexId w, double c) {
         const double t = c + G(w);
-        if (t < next_total) next_total = t, next_edge = c, next = w;
+        if (t < next_total) next_total = t, next = w;
       });
       if (next == kInvalidVertex || path.size() > limit) {
         s->status = SearchStatus::kNoPath;
         s->message = "internal error: the g-values do not lead from the start to the goal";
         return;
       }
-      cost += next_edge;
       path.push_back(next);
       v = next;
     }
     internal::FillPath(*graph_, std::move(path), s);
-    s->cost = cost;
+    s->cost = s->breakdown.total;
     s->status = SearchStatus::kSolved;
     s->quality = ResultQuality::kExact;
   }
@@ -549,6 +583,7 @@ class DStarLite {
   bool start_underconsistent_ = false;
   bool start_dirty_ = true;
   std::vector<VertexId> affected_;
+  internal::EpochSet seen_;
   internal::RepairCounters counters_;
 };
 

@@ -95,22 +95,24 @@ class PoseGraph {
     for (int h = 0; h < kNumHeadings; ++h) f(source * kNumHeadings + h, base + turn_[h][t]);
   }
 
-  // Every vertex with an outgoing edge whose cost or existence depends on cell `c` (edges into c,
-  // out of c, and moves whose bounding box holds c): what an incremental search must re-examine
-  // when c's risk changes. A superset is allowed.
+  // Every vertex with an outgoing edge whose cost or existence depends on cell `c`: what an
+  // incremental search must re-examine when c's risk changes. Edges into c come from the cells
+  // c - move(h) of the ten headings; c is a side cell of a diagonal only from its horizontal
+  // neighbours, which are among them; c's own vertices are added because they are predecessors
+  // only while c is enterable. 11 cells x 10 headings (a 27-cell box would be 270 vertices).
   template <class F>
   void ForEachSourceAffectedByCell(CellId c, F&& f) const {
     const GridGeometry& g = map_->geometry();
     const Cell p = g.CellOf(c);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Cell a{p.x + dx, p.y + dy, p.z + dz};
-          if (g.Contains(a)) {
-            for (int h = 0; h < kNumHeadings; ++h) f(VertexOf(g.Id(a), h));
-          };
-        }
+    for (int h = 0; h <= kNumHeadings; ++h) {
+      const Move m = h < kNumHeadings ? kHeadingMoves[static_cast<std::size_t>(h)] : Move{};
+      const Cell a{p.x - m.dx, p.y - m.dy, p.z - m.dz};
+      if (!g.Contains(a)) continue;
+      const CellId id = g.Id(a);
+      for (int t = 0; t < kNumHeadings; ++t) f(VertexOf(id, t));
+    }
   }
+
 
   void AccumulateEdge(VertexId u, VertexId v, CostBreakdown* b) const {
     const int t = HeadingOf(v);

@@ -149,12 +149,13 @@ class WarmStartAStar {
     StopWatch watch;
     const CellId num_cells = graph_->map().geometry().NumCells();
     affected_.clear();
+    seen_.Clear(static_cast<std::size_t>(graph_->NumVertices()));
     for (CellId c : cells) {
       if (c < 0 || c >= num_cells) continue;
-      graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) { affected_.push_back(u); });
+      graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) {
+        if (seen_.Insert(u)) affected_.push_back(u);
+      });
     }
-    std::sort(affected_.begin(), affected_.end());
-    affected_.erase(std::unique(affected_.begin(), affected_.end()), affected_.end());
     Queue queue;
     for (VertexId u : affected_) {
       if (graph_->CellIdOf(u) == goal_cell_) continue;
@@ -409,6 +410,7 @@ class WarmStartAStar {
   std::vector<VertexId> expanded_;
   std::vector<VertexId> walked_;
   std::vector<VertexId> affected_;
+  internal::EpochSet seen_;
   Pending pending_;
 };
 

@@ -70,4 +70,42 @@ class LazyRecords {
   std::uint32_t generation_ = 0;
 };
 
+// A set of vertices with O(1) insert and O(1) clear (epoch stamps over a calloc'd array), for
+// deduplicating the vertices affected by a batch of changed cells without sorting them.
+class EpochSet {
+ public:
+  // Empties the set; `size` is the number of vertices.
+  void Clear(std::size_t size) {
+    if (size != size_) {
+      marks_.reset(static_cast<std::uint32_t*>(std::calloc(size, sizeof(std::uint32_t))));
+      if (!marks_ && size > 0) throw std::bad_alloc();
+      size_ = size;
+      epoch_ = 0;
+    }
+    if (++epoch_ == 0) {
+      for (std::size_t i = 0; i < size_; ++i) marks_[i] = 0;
+      epoch_ = 1;
+    }
+  }
+  // Adds v; false if it was already in the set.
+  bool Insert(VertexId v) {
+    std::uint32_t& m = marks_[static_cast<std::size_t>(v)];
+    if (m == epoch_) return false;
+    m = epoch_;
+    return true;
+  }
+  void Release() {
+    marks_.reset();
+    size_ = 0;
+  }
+
+ private:
+  struct FreeDeleter {
+    void operator()(std::uint32_t* p) const { std::free(p); }
+  };
+  std::unique_ptr<std::uint32_t[], FreeDeleter> marks_;
+  std::size_t size_ = 0;
+  std::uint32_t epoch_ = 0;
+};
+
 }  // namespace riskplan::internal
