@@ -26,8 +26,9 @@ bool ReadFlightLogRecords(const std::string& path, std::int64_t flight,
   (void)flight;
   (void)records;
   if (error) {
-    *error = path + ": a simulator flight log, but this build has no flight-log reader "
-                    "(sim/flight_log.h); convert it to a record CSV (calibration/record_csv.h)";
+    *error = path +
+             ": a simulator flight log, but this build has no flight-log reader "
+             "(sim/flight_log.h); convert it to a record CSV (calibration/record_csv.h)";
   }
   return false;
 #else

@@ -23,11 +23,11 @@ namespace riskplan::calibration {
 struct FlightLogFileReport {
   std::string path;
   int format_version = 0;
-  std::int64_t records = 0;         // cell traversals kept
-  std::int64_t crashes = 0;         // crash records matched to a cell
+  std::int64_t records = 0;  // cell traversals kept
+  std::int64_t crashes = 0;  // crash records matched to a cell
   std::int64_t dropped_after_crash = 0;
   bool truncated = false;
-  bool complete = false;            // `end` record present
+  bool complete = false;              // `end` record present
   std::vector<std::string> messages;  // integrity report, reader warnings, drops
 };
 

@@ -86,12 +86,12 @@ std::string MapBandStatisticsTable(const std::vector<MapBandStatistics>& bands) 
   std::ostringstream out;
   out << "  " << std::left << std::setw(14) << "band from (m)" << std::right << std::setw(12)
       << "known" << std::setw(12) << "occupied" << std::setw(12) << "unknown" << std::setw(16)
-      << "occ. fraction" << "\n";
+      << "occ. fraction"
+      << "\n";
   for (const MapBandStatistics& b : bands) {
     out << "  " << std::left << std::setw(14) << b.min_altitude_in_meters << std::right
         << std::setw(12) << b.known_cells << std::setw(12) << b.occupied_cells << std::setw(12)
-        << b.unknown_cells << std::setw(16) << std::setprecision(4) << b.occupied_fraction
-        << "\n";
+        << b.unknown_cells << std::setw(16) << std::setprecision(4) << b.occupied_fraction << "\n";
   }
   return out.str();
 }

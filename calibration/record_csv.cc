@@ -95,8 +95,8 @@ bool ReadRecordCsv(const std::string& path, std::vector<TraversalRecord>* record
       if (f.size() != 2 || f[0] != kFormatName || !ParseInt(f[1], &version)) {
         if (error) {
           *error = path + ":" + std::to_string(line_number) + ": expected the format line '" +
-                   kFormatName + "," + std::to_string(kRecordCsvFormatVersion) + "', got '" +
-                   line + "'";
+                   kFormatName + "," + std::to_string(kRecordCsvFormatVersion) + "', got '" + line +
+                   "'";
         }
         return false;
       }
@@ -115,8 +115,8 @@ bool ReadRecordCsv(const std::string& path, std::vector<TraversalRecord>* record
     if (stage == 1) {
       if (line != kHeader) {
         if (error) {
-          *error = path + ":" + std::to_string(line_number) + ": expected the header '" +
-                   kHeader + "', got '" + line + "'";
+          *error = path + ":" + std::to_string(line_number) + ": expected the header '" + kHeader +
+                   "', got '" + line + "'";
         }
         return false;
       }
@@ -150,8 +150,9 @@ bool ReadRecordCsv(const std::string& path, std::vector<TraversalRecord>* record
     out.push_back(r);
   }
   if (stage < 2) {
-    if (error) *error = path + ": no column header (file ends after line " +
-                        std::to_string(line_number) + ")";
+    if (error)
+      *error =
+          path + ": no column header (file ends after line " + std::to_string(line_number) + ")";
     return false;
   }
   report->records = static_cast<std::int64_t>(out.size());

@@ -33,7 +33,7 @@ struct RecordFileReport {
   int format_version = 0;
   std::int64_t records = 0;  // kept
   std::int64_t dropped_lines = 0;
-  bool truncated = false;  // last line without newline (dropped)
+  bool truncated = false;             // last line without newline (dropped)
   std::vector<std::string> messages;  // "path:line: why", the first few drops
 };
 

@@ -36,9 +36,8 @@ bool ValidateRecords(const std::vector<TraversalRecord>& records, std::string* e
   return true;
 }
 
-bool AggregateRecords(const std::vector<TraversalRecord>& records,
-                      const std::vector<double>& edges, std::vector<AggregatedRow>* rows,
-                      std::string* error) {
+bool AggregateRecords(const std::vector<TraversalRecord>& records, const std::vector<double>& edges,
+                      std::vector<AggregatedRow>* rows, std::string* error) {
   rows->clear();
   if (edges.empty()) {
     if (error) *error = "band_min_altitude_in_meters is empty";

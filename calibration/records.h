@@ -38,12 +38,12 @@ struct TraversalRecord {
 // AggregateRecords (HeightPrior semantics: band i covers [edge_i, edge_{i+1}), the last extends
 // upwards, altitudes below the first edge use band 0).
 struct AggregatedRow {
-  double occupancy = 0.0;      // 0 for unknown rows
+  double occupancy = 0.0;  // 0 for unknown rows
   double neighbourhood = 0.0;
   bool unknown = false;
   int band = 0;
-  std::int64_t survived = 0;   // traversals that did not crash
-  std::int64_t crashed = 0;    // traversals that crashed
+  std::int64_t survived = 0;  // traversals that did not crash
+  std::int64_t crashed = 0;   // traversals that crashed
   std::int64_t traversals() const { return survived + crashed; }
 };
 

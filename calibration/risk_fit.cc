@@ -300,8 +300,8 @@ bool FitOptions::IsValid(std::string* error) const {
     msg << "max_num_iterations = " << max_num_iterations << " must be >= 1";
   } else if (!(function_tolerance >= 0.0) || !(gradient_tolerance >= 0.0) ||
              !(parameter_tolerance >= 0.0)) {
-    msg << "function/gradient/parameter_tolerance must be >= 0 (got " << function_tolerance
-        << ", " << gradient_tolerance << ", " << parameter_tolerance << ")";
+    msg << "function/gradient/parameter_tolerance must be >= 0 (got " << function_tolerance << ", "
+        << gradient_tolerance << ", " << parameter_tolerance << ")";
   } else if (!(at_bound_tolerance >= 0.0)) {
     msg << "at_bound_tolerance = " << at_bound_tolerance << " must be >= 0";
   } else if (num_threads < 1) {
@@ -361,8 +361,7 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
     if (!std::isfinite(row.occupancy) || row.occupancy < 0.0 || row.occupancy > 1.0) {
       msg << "row " << i << ": occupancy = " << row.occupancy << " is not in [0, 1]";
     } else if (!std::isfinite(row.neighbourhood) || row.neighbourhood < 0.0) {
-      msg << "row " << i << ": neighbourhood = " << row.neighbourhood
-          << " must be finite and >= 0";
+      msg << "row " << i << ": neighbourhood = " << row.neighbourhood << " must be finite and >= 0";
     } else if (row.band < 0 || row.band >= num_bands) {
       msg << "row " << i << ": band = " << row.band << " is not in [0, " << num_bands << ")";
     } else if (row.survived < 0 || row.crashed < 0) {
@@ -441,7 +440,7 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
     ++s.num_fitted_parameters;
     e.estimate = theta[p];
     e.status = theta[p] <= options.at_bound_tolerance ? ParameterStatus::kAtBound
-                                                       : ParameterStatus::kEstimated;
+                                                      : ParameterStatus::kEstimated;
     if (e.status == ParameterStatus::kAtBound) e.estimate = 0.0;
   }
   for (std::size_t p = 0; p < num_params; ++p) {
@@ -632,9 +631,9 @@ bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,
     }
   }
   if (fit.options.model == RiskFitModel::kScaled && notes) {
-    notes->push_back("model 'scaled' fitted occupancy_scale = " +
-                     Fmt(fit.Value("occupancy_scale", 1.0)) +
-                     "; the planner has no such factor (it uses 1)");
+    notes->push_back(
+        "model 'scaled' fitted occupancy_scale = " + Fmt(fit.Value("occupancy_scale", 1.0)) +
+        "; the planner has no such factor (it uses 1)");
   }
   return out->IsValid(error);
 }
@@ -653,9 +652,9 @@ CalibrationTable ComputeCalibrationTable(const FitSummary& fit,
   std::int64_t total = 0;
   for (const AggregatedRow& row : rows) {
     const double h = PredictedCrashProbability(fit, row);
-    CalibrationBin& bin =
-        row.unknown && static_cast<std::size_t>(row.band) < bands ? t.by_band[row.band]
-                                                                   : t.by_band[bands];
+    CalibrationBin& bin = row.unknown && static_cast<std::size_t>(row.band) < bands
+                              ? t.by_band[row.band]
+                              : t.by_band[bands];
     bin.traversals += row.traversals();
     bin.observed_crashes += row.crashed;
     bin.predicted_crashes += h * row.traversals();
@@ -687,13 +686,14 @@ std::string CalibrationTable::ToString() const {
     out << title << "\n";
     out << "  " << std::left << std::setw(30) << "bin" << std::right << std::setw(12)
         << "traversals" << std::setw(12) << "observed" << std::setw(12) << "predicted"
-        << std::setw(14) << "obs. rate" << std::setw(14) << "pred. rate" << "\n";
+        << std::setw(14) << "obs. rate" << std::setw(14) << "pred. rate"
+        << "\n";
     for (const CalibrationBin& b : bins) {
       if (b.traversals == 0) continue;
       out << "  " << std::left << std::setw(30) << b.label << std::right << std::setw(12)
-          << b.traversals << std::setw(12) << b.observed_crashes << std::setw(12)
-          << std::fixed << std::setprecision(1) << b.predicted_crashes << std::setw(14)
-          << std::scientific << std::setprecision(3) << b.observed_rate() << std::setw(14)
+          << b.traversals << std::setw(12) << b.observed_crashes << std::setw(12) << std::fixed
+          << std::setprecision(1) << b.predicted_crashes << std::setw(14) << std::scientific
+          << std::setprecision(3) << b.observed_rate() << std::setw(14)
           << b.mean_predicted_probability() << std::defaultfloat << "\n";
     }
   };
@@ -723,11 +723,12 @@ std::string FitSummary::FullReport() const {
   if (!solver_brief_report.empty()) out << "solver: " << solver_brief_report << "\n";
   if (!HasEstimate()) return out.str();
   out << "  " << std::left << std::setw(20) << "parameter" << std::setw(18) << "status"
-      << std::right << std::setw(14) << "estimate" << std::setw(14) << "std. error"
-      << std::setw(28) << "95% interval" << "  method\n";
+      << std::right << std::setw(14) << "estimate" << std::setw(14) << "std. error" << std::setw(28)
+      << "95% interval"
+      << "  method\n";
   for (const ParameterEstimate& p : parameters) {
-    out << "  " << std::left << std::setw(20) << p.name << std::setw(18)
-        << EnumToString(p.status) << std::right;
+    out << "  " << std::left << std::setw(20) << p.name << std::setw(18) << EnumToString(p.status)
+        << std::right;
     if (p.status == ParameterStatus::kNotIdentifiable) {
       out << std::setw(14) << "-" << std::setw(14) << "-" << std::setw(28) << "-"
           << "  " << p.note << "\n";
@@ -747,7 +748,8 @@ std::string ModelComparisonReport(const std::vector<FitSummary>& fits) {
   std::ostringstream out;
   out << "  " << std::left << std::setw(10) << "model" << std::setw(16) << "status" << std::right
       << std::setw(8) << "k" << std::setw(20) << "log-likelihood" << std::setw(18) << "AIC"
-      << std::setw(12) << "dAIC" << "\n";
+      << std::setw(12) << "dAIC"
+      << "\n";
   double best = std::numeric_limits<double>::infinity();
   const FitSummary* best_fit = nullptr;
   for (const FitSummary& f : fits) {

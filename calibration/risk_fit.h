@@ -5,8 +5,8 @@
 //   r = occ + p_n * neighbourhood                    for a known cell,
 //   r =       p_n * neighbourhood + p_prior(band)    for an unknown cell,
 //   P(crash in the cell) = h(r) = 1 - exp(-r)        (thesis eq. 3.26: 1 - exp(-R_E)).
-// Model "scaled" adds a free factor s on the occupancy term (r = s * occ + ...; "default" is s = 1):
-// it tests whether the map's occupancy probabilities are calibrated as crash hazards.
+// Model "scaled" adds a free factor s on the occupancy term (r = s * occ + ...; "default" has
+// s = 1): it tests whether the map's occupancy probabilities are calibrated as crash hazards.
 //
 // Negative log-likelihood of an aggregated row with n_s survivals and n_c crashes:
 //   nll(r) = n_s * r - n_c * log(1 - exp(-r)),
@@ -49,12 +49,12 @@ namespace riskplan::calibration {
 enum class RiskFitModel { kDefault, kScaled };
 
 enum class FitStatus {
-  kConverged,       // an estimate exists (parameters may still be at-bound / not identifiable)
+  kConverged,  // an estimate exists (parameters may still be at-bound / not identifiable)
   kInvalidOptions,
   kInvalidRecords,  // NaN or out-of-range features
   kNoRecords,
-  kNoCrashes,       // nothing to learn a hazard from
-  kNoConvergence,   // iteration limit reached before a convergence criterion
+  kNoCrashes,      // nothing to learn a hazard from
+  kNoConvergence,  // iteration limit reached before a convergence criterion
   kSolverFailure,
 };
 
@@ -142,7 +142,7 @@ struct FitSummary {
   int num_fitted_parameters = 0;  // identifiable ones (estimated or at-bound)
   double aic = std::numeric_limits<double>::quiet_NaN();  // 2 k - 2 log L
 
-  std::int64_t rows = 0;         // aggregated rows
+  std::int64_t rows = 0;  // aggregated rows
   std::int64_t traversals = 0;
   std::int64_t crashes = 0;
   // Crashes in cells whose hazard is 0 for every parameter value (known, occupancy 0, empty
@@ -181,8 +181,7 @@ double PredictedCrashProbability(const FitSummary& fit, const AggregatedRow& row
 // keep the value `fallback` gives them (its p_n; its prior at the band's lower edge), and
 // `notes` (optional) gets one line per such substitution. False without an estimate.
 bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,
-                        RiskModelOptions* out, std::vector<std::string>* notes,
-                        std::string* error);
+                        RiskModelOptions* out, std::vector<std::string>* notes, std::string* error);
 
 // Predicted vs observed crashes by altitude band and by decile of predicted crash probability
 // (deciles of traversals; a row is never split, so deciles are approximate with few rows).

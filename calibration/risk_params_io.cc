@@ -55,7 +55,8 @@ bool RiskParamsToYaml(const FitSummary& fit, const RiskModelOptions& fallback,
   if (!ToRiskModelOptions(fit, fallback, &fitted, &notes, error)) return false;
   std::ostringstream out;
   out << "# riskplan risk-model parameters fitted by maximum likelihood (calibration/README.md).\n"
-      << "# Read by calibration::LoadRiskParams; the planner uses neighbour_risk and height_prior,\n"
+      << "# Read by calibration::LoadRiskParams; the planner uses neighbour_risk and "
+         "height_prior,\n"
       << "# everything under fit: is metadata.\n";
   for (const std::string& n : notes) out << "# NOTE: " << n << "\n";
   out << "neighbour_risk: " << Num(fitted.neighbour_risk) << "\n";
@@ -183,8 +184,9 @@ bool LoadRiskParams(const std::string& path, RiskModelOptions* options, std::str
             return false;
           }
           if (!field.second.IsSequence()) {
-            if (error) *error = Where(path, field.second.Mark()) + ": height_prior." + name +
-                                " must be a list of numbers";
+            if (error)
+              *error = Where(path, field.second.Mark()) + ": height_prior." + name +
+                       " must be a list of numbers";
             return false;
           }
           for (const auto& v : field.second) target->push_back(v.as<double>());

@@ -28,7 +28,7 @@ namespace riskplan::calibration {
 inline constexpr int kRiskParamsFormatVersion = 1;
 
 struct RiskParamsProvenance {
-  std::string command_line;  // how the fit was run
+  std::string command_line;         // how the fit was run
   std::vector<std::string> inputs;  // log files
   std::string git_revision;
   std::string created_utc;  // ISO 8601

@@ -28,9 +28,9 @@ std::vector<TraversalRecord> GenerateSyntheticFlights(const SyntheticTruth& trut
       r.altitude_in_meters = truth.band_min_altitude_in_meters[band] + 0.5;
       r.occupancy = r.unknown ? 0.0 : o.known_occupancies[occupancy_of(rng)];
       r.neighbourhood = neighbours_of(rng) * o.occupied_neighbour_occupancy;
-      const double hazard = truth.neighbour_risk * r.neighbourhood +
-                            (r.unknown ? truth.height_prior[band]
-                                       : truth.occupancy_scale * r.occupancy);
+      const double hazard =
+          truth.neighbour_risk * r.neighbourhood +
+          (r.unknown ? truth.height_prior[band] : truth.occupancy_scale * r.occupancy);
       r.crashed = uniform(rng) < -std::expm1(-hazard);
       records.push_back(r);
       if (r.crashed) break;

@@ -4,9 +4,9 @@
 // A flight is `cells_per_flight` traversals; before each, the cell's features are drawn (unknown
 // with probability unknown_fraction; a band by band_weights; a known occupancy from
 // known_occupancies; k occupied neighbours with probability occupied_neighbour_weights[k], each
-// contributing occupied_neighbour_occupancy to the neighbourhood sum), then the flight crashes there
-// with probability 1 - exp(-r) under the truth (calibration/risk_fit.h). A crash ends the flight;
-// a flight that reaches its last cell is censored.
+// contributing occupied_neighbour_occupancy to the neighbourhood sum), then the flight crashes
+// there with probability 1 - exp(-r) under the truth (calibration/risk_fit.h). A crash ends the
+// flight; a flight that reaches its last cell is censored.
 #pragma once
 
 #include <cstdint>

@@ -8,8 +8,7 @@
 
 namespace riskplan::calibration::internal {
 
-bool WriteFileAtomically(const std::string& path, const std::string& contents,
-                         std::string* error) {
+bool WriteFileAtomically(const std::string& path, const std::string& contents, std::string* error) {
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   if (f == nullptr) {
@@ -21,7 +20,8 @@ bool WriteFileAtomically(const std::string& path, const std::string& contents,
   const bool synced = written && std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
   const bool closed = std::fclose(f) == 0;
   if (!written || !synced || !closed) {
-    if (error) *error = path + ": cannot write " + temp + ": " + std::strerror(written ? errno : saved);
+    if (error)
+      *error = path + ": cannot write " + temp + ": " + std::strerror(written ? errno : saved);
     std::remove(temp.c_str());
     return false;
   }

@@ -7,7 +7,6 @@
 
 namespace riskplan::calibration::internal {
 
-bool WriteFileAtomically(const std::string& path, const std::string& contents,
-                         std::string* error);
+bool WriteFileAtomically(const std::string& path, const std::string& contents, std::string* error);
 
 }  // namespace riskplan::calibration::internal

@@ -24,9 +24,9 @@ class CalibrationIo : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("riskplan_calibration_io_" + std::to_string(::testing::UnitTest::GetInstance()
-                                                            ->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           ("riskplan_calibration_io_" +
+            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -97,8 +97,7 @@ TEST_F(CalibrationIo, EmptyAndUnknownVersionFilesAreFatal) {
   EXPECT_FALSE(ReadRecordCsv(Write("empty.csv", ""), &records, &report, &error));
   EXPECT_NE(error.find("empty file"), std::string::npos) << error;
   EXPECT_FALSE(ReadRecordCsv(Write("v2.csv", "riskplan-records,2\n"), &records, &report, &error));
-  EXPECT_NE(error.find("v2.csv:1: format version 2 is not supported"), std::string::npos)
-      << error;
+  EXPECT_NE(error.find("v2.csv:1: format version 2 is not supported"), std::string::npos) << error;
   EXPECT_FALSE(ReadRecordCsv(Write("hdr.csv", "riskplan-records,1\nflight,occ\n"), &records,
                              &report, &error));
   EXPECT_NE(error.find("hdr.csv:2: expected the header"), std::string::npos) << error;
@@ -162,8 +161,8 @@ TEST_F(CalibrationIo, LoadErrorsNameFileAndLine) {
   const std::string bad_key = Write("k.yaml", "neighbour_risk: 0.1\nneighbor_risk: 0.2\n");
   EXPECT_FALSE(LoadRiskParams(bad_key, &options, &error));
   EXPECT_NE(error.find("k.yaml:2: unknown key 'neighbor_risk'"), std::string::npos) << error;
-  const std::string bad_prior = Write(
-      "p.yaml", "height_prior:\n  min_altitude_in_meters: [0, 10]\n  probability: [0.5]\n");
+  const std::string bad_prior =
+      Write("p.yaml", "height_prior:\n  min_altitude_in_meters: [0, 10]\n  probability: [0.5]\n");
   EXPECT_FALSE(LoadRiskParams(bad_prior, &options, &error));
   EXPECT_NE(error.find("p.yaml:2:"), std::string::npos) << error;
   const std::string syntax = Write("s.yaml", "neighbour_risk: [0.1\n");

@@ -226,8 +226,7 @@ TEST(RiskFit, SyntheticRecoveryCoversTruthAtNominalRate) {
   truth.height_prior = {0.02, 0.008, 0.004};
   const std::vector<double> true_values{truth.neighbour_risk, truth.height_prior[0],
                                         truth.height_prior[1], truth.height_prior[2]};
-  const char* names[] = {"neighbour_risk", "height_prior[0]", "height_prior[1]",
-                         "height_prior[2]"};
+  const char* names[] = {"neighbour_risk", "height_prior[0]", "height_prior[1]", "height_prior[2]"};
   FitOptions o;
   o.band_min_altitude_in_meters = truth.band_min_altitude_in_meters;
   constexpr int kSeeds = 100;
@@ -257,8 +256,8 @@ TEST(RiskFit, SyntheticRecoveryCoversTruthAtNominalRate) {
     SCOPED_TRACE("parameter " + std::to_string(p) + " truth " + std::to_string(true_values[p]) +
                  " mean " + std::to_string(mean) + " sd " + std::to_string(sd) + " mean SE " +
                  std::to_string(mean_se) + " covered " + std::to_string(covered[p]));
-    std::printf("%-16s truth %.5f  mean %.5f  sd %.5f  mean SE %.5f  covered %d/%d\n",
-                names[p], true_values[p], mean, sd, mean_se, covered[p], kSeeds);
+    std::printf("%-16s truth %.5f  mean %.5f  sd %.5f  mean SE %.5f  covered %d/%d\n", names[p],
+                true_values[p], mean, sd, mean_se, covered[p], kSeeds);
     EXPECT_GE(covered[p], 88);
     EXPECT_LE(covered[p], 99);
     EXPECT_LT(std::abs(mean - true_values[p]), mean_se);
