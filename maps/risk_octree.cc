@@ -108,6 +108,7 @@ void RiskOcTree::Init() {
   internal::GridKeyFrame(g, res, origin_key_, &ratio_);
   const std::size_t n = static_cast<std::size_t>(g.NumCells());
   occupancy_.assign(n, 0.0f);
+  cell_log_odds_.assign(n, 0.0f);
   known_.assign(n, 0);
   flags_.assign(n, 0);
   dirty_.clear();
@@ -269,12 +270,16 @@ void RiskOcTree::InsertScan(const Scan& scan) {
                    scan.max_range_in_meters);
 }
 
-bool RiskOcTree::ComputeCellOccupancy(CellId id, float* occupancy) const {
+bool RiskOcTree::CellMaxLogOdds(CellId id, float* log_odds) const {
   const octomap::OcTreeKey k = CellKey(geometry().CellOf(id));
   const int lo[3] = {k[0], k[1], k[2]};
   const int hi[3] = {lo[0] + ratio_ - 1, lo[1] + ratio_ - 1, lo[2] + ratio_ - 1};
+  return internal::MaxLogOddsInKeyBox(*this, lo, hi, log_odds);
+}
+
+bool RiskOcTree::ComputeCellOccupancy(CellId id, float* occupancy) const {
   float max_log_odds = 0.0f;
-  if (!internal::MaxLogOddsInKeyBox(*this, lo, hi, &max_log_odds)) return false;
+  if (!CellMaxLogOdds(id, &max_log_odds)) return false;
   *occupancy = static_cast<float>(octomap::probability(max_log_odds));
   return true;
 }
@@ -314,16 +319,21 @@ std::vector<CellId> RiskOcTree::Finalize() {
     const std::size_t i = static_cast<std::size_t>(id);
     const bool pending = !all_dirty_ && (flags_[i] & kPendingValue);
     flags_[i] &= static_cast<std::uint8_t>(~(kDirty | kPendingValue));
-    float occ = 0.0f;
+    float log_odds = 0.0f;
     bool known = true;
     if (pending) {
-      occ = static_cast<float>(octomap::probability(pending_log_odds_[i]));
+      log_odds = pending_log_odds_[i];
     } else {
-      known = ComputeCellOccupancy(id, &occ);
+      known = CellMaxLogOdds(id, &log_odds);
     }
-    if (known == (known_[i] != 0) && (!known || occ == occupancy_[i])) return;
+    const bool was_known = known_[i] != 0;
+    // Most updates re-observe clamped free space: the same log-odds, no need for exp().
+    if (known == was_known && (!known || log_odds == cell_log_odds_[i])) return;
+    const float occ = known ? static_cast<float>(octomap::probability(log_odds)) : 0.0f;
+    cell_log_odds_[i] = log_odds;
+    if (known == was_known && occ == occupancy_[i]) return;
     known_[i] = known ? 1 : 0;
-    occupancy_[i] = known ? occ : 0.0f;
+    occupancy_[i] = occ;
     changed_occupancy.push_back(id);
   };
   if (all_dirty_) {

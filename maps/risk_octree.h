@@ -132,14 +132,17 @@ class RiskOcTree : public octomap::OcTree {
   // f(n) for every cell n of the grid in c's neighbourhood.
   template <class F>
   void ForEachNeighbour(CellId c, F&& f) const;
+  // Max log-odds over the cell's observed voxels; false when none is observed.
+  bool CellMaxLogOdds(CellId c, float* log_odds) const;
   // Marks the planning cell of a voxel the tree just updated to `node`'s value.
   void Touched(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node);
 
   RiskOcTreeOptions options_;
   int ratio_ = 1;
   int origin_key_[3] = {0, 0, 0};
-  // The risk layer, dense over the planning grid (10 bytes per cell).
+  // The risk layer, dense over the planning grid (14 bytes per cell; 18 when m = 1).
   std::vector<float> occupancy_;
+  std::vector<float> cell_log_odds_;  // what occupancy_ was computed from, where known
   std::vector<std::uint8_t> known_;
   std::vector<float> risk_;
   std::vector<double> prior_by_layer_;
