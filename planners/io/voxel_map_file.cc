@@ -61,9 +61,11 @@ bool ParseProbability(const TextFile& file, std::string_view token, const std::s
   if (!(p >= 0.0 && p <= 1.0)) {
     return file.Fail(error, what + " " + Quote(token) + " is not a probability in [0, 1]");
   }
-  // Parsed as float directly, so the writer's shortest float text reads back bit-exactly.
+  // Parsed as float directly, so the writer's shortest float text reads back bit-exactly; a value
+  // below the float range (e.g. 1e-50) is out of range for from_chars and rounds via the double.
   const char* end = token.data() + token.size();
-  std::from_chars(token.data(), end, *value);
+  const auto r = std::from_chars(token.data(), end, *value);
+  if (r.ec != std::errc() || r.ptr != end) *value = static_cast<float>(p);
   return true;
 }
 

@@ -187,6 +187,8 @@ TEST_F(MovingAiFiles, MissingFileSaysCannotOpen) {
   const std::string path = (dir_ / "no-such.map").string();
   EXPECT_FALSE(LoadMovingAiMap(path, &grid, &error));
   EXPECT_EQ(error, path + ": cannot open: No such file or directory");
+  EXPECT_FALSE(LoadMovingAiMap(dir_.string(), &grid, &error));
+  EXPECT_EQ(error, dir_.string() + ": cannot open: Is a directory");
 }
 
 // --- 3-D maps ---------------------------------------------------------------------------------

@@ -136,6 +136,11 @@ TEST_F(VoxelMapFile, ReaderSkipsCommentsAndBlankLines) {
   EXPECT_FALSE(grid.IsKnown(0));
   EXPECT_TRUE(grid.IsKnown(1));
   EXPECT_EQ(grid.Occupancy(1), 0.75f);
+  // Below the float range: rounds to 0 instead of failing (or leaving garbage).
+  const std::string tiny = Write("tiny.voxmap", Header("1 1 0 1e-50\n"));
+  ASSERT_TRUE(LoadVoxelMap(tiny, &grid, &error)) << error;
+  EXPECT_EQ(grid.Occupancy(grid.geometry().Id(1, 1, 0)), 0.0f);
+  EXPECT_TRUE(grid.IsKnown(grid.geometry().Id(1, 1, 0)));
   MapFormat format;
   ASSERT_TRUE(LoadMap(path, &grid, &format, &error)) << error;
   EXPECT_EQ(format, MapFormat::kVoxelMap);
