@@ -21,4 +21,8 @@ void RegisterMapCommand(CLI::App& app);
 // calibration table, reliability plot (calibration/README.md).
 void RegisterCalibrateCommand(CLI::App& app);
 
+// riskplan navigate: unknown-terrain navigation on a MovingAI 2-D map with any subset of the
+// replanning searches; CSV per scenario x planner and ratios against repeated A*.
+void RegisterNavigateCommand(CLI::App& app);
+
 }  // namespace riskplan::cli

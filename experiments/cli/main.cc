@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   riskplan::cli::RegisterFlyCommand(app);
   riskplan::cli::RegisterMapCommand(app);
   riskplan::cli::RegisterCalibrateCommand(app);
+  riskplan::cli::RegisterNavigateCommand(app);
 
   try {
     app.parse(argc, argv);  // runs the chosen subcommand

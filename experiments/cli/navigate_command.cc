@@ -1,0 +1,185 @@
+// riskplan navigate: unknown-terrain navigation on a MovingAI 2-D map (issue 4, section 3): per
+// scenario and planner, an agent that knows nothing (free-space assumption) senses the true map
+// within a radius after every move, replans and moves one cell, until it reaches the goal or
+// proves it unreachable. Writes a CSV row per problem x planner (self-describing header), then a
+// summary table of ratios against the repeated forward A* baseline. The logic lives in
+// experiments/navigation_experiment.h; this file parses options and writes records.
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiments/cli/cli_support.h"
+#include "experiments/cli/commands.h"
+#include "experiments/navigation_experiment.h"
+#include "experiments/run_info.h"
+#include "planners/io/atomic_file.h"
+#include "planners/io/map_file.h"
+#include "planners/io/movingai.h"
+
+namespace riskplan::cli {
+namespace {
+
+constexpr const char* kCommand = "navigate";
+
+struct NavigateArgs {
+  std::string map;
+  std::string scen;  // empty: <map>.scen
+  std::vector<std::string> planners{"astar", "dstar-lite"};
+  int count = 5;
+  int stride = 1;
+  int sensor_radius = 10;
+  std::int64_t max_moves = 0;
+  bool verify = false;
+  std::string out;
+};
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
+void Run(const NavigateArgs& a) {
+  std::string error;
+  VoxelGrid truth;
+  MapFormat format;
+  if (!LoadMap(a.map, &truth, &format, &error)) Fail(kCommand, kExitBadInput, error);
+  if (format != MapFormat::kMovingAi2D || truth.geometry().nz() != 1) {
+    Fail(kCommand, kExitBadInput,
+         a.map + ": navigate runs on 2-D maps (MovingAI .map); this one is " +
+             std::string(EnumToString(format)));
+  }
+  const std::string scen_path = a.scen.empty() ? a.map + ".scen" : a.scen;
+  MovingAiScenarioFile scen;
+  if (!LoadMovingAiScenarios(scen_path, &scen, &error)) Fail(kCommand, kExitBadInput, error);
+  if (scen.dimensions != 2) Fail(kCommand, kExitBadInput, scen_path + ": not a 2-D scenario file");
+  if (!CheckScenariosFitMap(scen, scen_path, truth.geometry(), &error)) {
+    Fail(kCommand, kExitBadInput, error);
+  }
+  if (scen.scenarios.empty()) Fail(kCommand, kExitBadInput, scen_path + ": no scenarios");
+
+  experiments::NavigationExperimentOptions o;
+  o.planners.clear();
+  for (const std::string& p : a.planners) o.planners.push_back(EnumOf<ReplannerKind>(p));
+  if (std::find(o.planners.begin(), o.planners.end(), ReplannerKind::kRepeatedAStar) ==
+      o.planners.end()) {
+    o.planners.insert(o.planners.begin(), ReplannerKind::kRepeatedAStar);  // the baseline
+  }
+  o.sensor_radius_in_cells = a.sensor_radius;
+  o.max_moves = a.max_moves;
+  o.verify = a.verify;
+  if (!o.IsValid(&error)) Fail(kCommand, kExitBadInput, error);
+
+  // The last scenarios of a MovingAI file are the longest (buckets ascend): take `count` of
+  // them, `stride` apart, counting back from the end.
+  std::vector<std::size_t> chosen;
+  for (int i = 0; i < a.count; ++i) {
+    const long idx = static_cast<long>(scen.scenarios.size()) - 1 - static_cast<long>(i) * a.stride;
+    if (idx < 0) break;
+    chosen.push_back(static_cast<std::size_t>(idx));
+  }
+
+  const bool to_stdout = a.out.empty() || a.out == "-";
+  AtomicFileWriter writer;
+  if (!to_stdout && !writer.Open(a.out, &error)) Fail(kCommand, kExitBadInput, error);
+  std::ostream& out = to_stdout ? std::cout : writer.stream();
+  std::vector<std::string> planner_names;
+  for (ReplannerKind k : o.planners) planner_names.emplace_back(EnumToString(k));
+  out << experiments::RunInfoComment(experiments::CurrentRunInfo("riskplan navigate"))
+      << "# map " << a.map << "\n"
+      << "# map_size " << truth.geometry().nx() << " x " << truth.geometry().ny() << "\n"
+      << "# scen " << scen_path << "\n"
+      << "# scenarios " << chosen.size() << " (count " << a.count << ", stride " << a.stride
+      << ", from the end of the file)\n"
+      << "# planners " << Join(planner_names) << "\n"
+      << "# baseline astar (forward A*, from scratch every replan, lazily reset state)\n"
+      << "# sensor_radius_in_cells " << a.sensor_radius << " (disc, Euclidean)\n"
+      << "# max_moves " << a.max_moves << " (0: 4 x cells)\n"
+      << "# verify " << (a.verify ? "true" : "false") << "\n"
+      << "# seed none (the experiment is deterministic)\n"
+      << "# knowledge free-space assumption: unknown cells cost as free; cost model distance "
+         "(1 per cell, sqrt 2 diagonal, no corner cutting)\n"
+      << "# time: the searches' own timers (move + change processing + solve), microseconds\n"
+      << "index,line,start_x,start_y,goal_x,goal_y,optimal,planner,outcome,moves,distance,"
+         "cost_travelled,replans,expansions,heap_ops,key_updates,changed_cells,search_us_total,"
+         "replan_us_median,replan_us_p95,replan_us_max,mismatches\n";
+
+  std::vector<experiments::PlannerTotals> totals(o.planners.size());
+  for (std::size_t i = 0; i < o.planners.size(); ++i) totals[i].planner = o.planners[i];
+  std::int64_t mismatches = 0;
+  for (std::size_t index : chosen) {
+    const MovingAiScenario& s = scen.scenarios[index];
+    const SearchQuery q{s.start, kAnyHeading, s.goal};
+    const std::vector<experiments::PlannerRun> runs = experiments::RunNavigation2D(truth, q, o);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const experiments::PlannerRun& r = runs[i];
+      const NavigationResult& n = r.result;
+      out << index << ',' << s.line << ',' << s.start.x << ',' << s.start.y << ',' << s.goal.x
+          << ',' << s.goal.y << ',' << FormatNumber(s.optimal) << ',' << EnumToString(r.planner)
+          << ',' << EnumToString(n.outcome) << ',' << n.moves << ','
+          << FormatNumber(n.distance_in_meters) << ',' << FormatNumber(n.cost_travelled) << ','
+          << n.replans.size() << ',' << r.expansions << ',' << r.heap_operations << ','
+          << r.key_updates << ',' << r.changed_cells << ','
+          << FormatNumber(r.times.total * 1e6) << ',' << FormatNumber(r.times.median * 1e6)
+          << ',' << FormatNumber(r.times.p95 * 1e6) << ',' << FormatNumber(r.times.max * 1e6)
+          << ',' << n.mismatches << '\n';
+      experiments::PlannerTotals& t = totals[i];
+      ++t.problems;
+      t.reached += n.outcome == NavigationOutcome::kReachedGoal;
+      t.replans += static_cast<std::int64_t>(n.replans.size());
+      t.mismatches += n.mismatches;
+      t.search_seconds += r.times.total;
+      t.expansions += r.expansions;
+      t.heap_operations += r.heap_operations;
+      for (const ReplanRecord& rr : n.replans) t.replan_seconds.push_back(rr.time_in_seconds);
+      mismatches += n.mismatches;
+    }
+    out.flush();
+  }
+  const std::string table = experiments::SummaryTable(
+      experiments::Summarize(totals, ReplannerKind::kRepeatedAStar), ReplannerKind::kRepeatedAStar);
+  out << experiments::CommentLines("summary\n" + table);
+  if (!to_stdout && !writer.Commit(&error)) Fail(kCommand, kExitBadInput, error);
+  (to_stdout ? std::cerr : std::cout) << table;
+  if (a.verify && mismatches > 0) {
+    Fail(kCommand, kExitNotSolved,
+         "verify: " + std::to_string(mismatches) + " replans differ from a fresh search");
+  }
+}
+
+}  // namespace
+
+void RegisterNavigateCommand(CLI::App& app) {
+  auto args = std::make_shared<NavigateArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "navigate",
+      "Navigation in unknown terrain on a MovingAI 2-D map: per scenario and planner an agent "
+      "starts knowing nothing (free-space assumption), senses the true map within a radius after "
+      "every move, replans and moves one cell, until it reaches the goal or proves it "
+      "unreachable. CSV per scenario x planner, then ratios against repeated forward A*.");
+  sub->add_option("--map", args->map, "MovingAI 2-D map (.map)")->required();
+  sub->add_option("--scen", args->scen, "Scenario file (default: <map>.scen)");
+  sub->add_option("--planners", args->planners,
+                  "Replanning searches, comma-separated; astar (the baseline) is always run")
+      ->delimiter(',')
+      ->check(EnumValidator<ReplannerKind>("planner"));
+  sub->add_option("--count", args->count, "Number of scenarios, counted back from the file's end")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--stride", args->stride, "Take every stride-th scenario from the end")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--sensor-radius", args->sensor_radius, "Sensing radius in cells (>= 1)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--max-moves", args->max_moves, "Give up after this many moves (0: 4 x cells)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--verify", args->verify,
+                "Check every replan against a fresh A* on the agent's map; exit 1 on a mismatch");
+  sub->add_option("--out", args->out,
+                  "CSV file (written atomically); '-' or empty: standard output, the summary "
+                  "then goes to stderr");
+  sub->callback([args] { Run(*args); });
+}
+
+}  // namespace riskplan::cli
