@@ -276,10 +276,16 @@ void RegisterFlyCommand(CLI::App& app) {
   sub->add_option("--python", a->python, "Python 3 interpreter with matplotlib");
   sub->add_option("--plot-script", a->script, "The plotting script");
   sub->callback([a, sub]() {
+    // The options that shape the flight (not --out, so runs into different folders log the same
+    // bytes).
     std::string line = "riskplan fly";
     for (const CLI::Option* opt : sub->get_options()) {
-      if (opt->count() == 0 || opt->get_name() == "--help") continue;
-      for (const std::string& v : opt->results()) line += " " + opt->get_name() + " " + v;
+      const std::string name = opt->get_name();
+      if (opt->count() == 0 || name == "--help" || name == "--out" || name == "--overwrite" ||
+          name == "--no-progress") {
+        continue;
+      }
+      for (const std::string& v : opt->results()) line += " " + name + " " + v;
     }
     a->command_line = line;
     Run(*a);
