@@ -34,7 +34,8 @@ std::unique_ptr<octomap::OcTree> OcTreeFromVoxelGrid(const VoxelGrid& grid,
     const CellId id = g.Id(lo[0] - origin[0], lo[1] - origin[1], lo[2] - origin[2]);
     if (!grid.IsKnown(id)) return b;
     b.content = internal::BlockContent::kUniform;
-    b.log_odds = std::clamp(octomap::logodds(static_cast<double>(grid.Occupancy(id))), lo_lo, hi_lo);
+    b.log_odds =
+        std::clamp(octomap::logodds(static_cast<double>(grid.Occupancy(id))), lo_lo, hi_lo);
     return b;
   };
   internal::BuildOcTree(tree.get(), classify);

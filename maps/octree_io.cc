@@ -41,8 +41,7 @@ bool ReadWholeFile(const std::string& path, std::string* out, std::string* error
 
 // Parses the text header (AbstractOcTree::readHeader's grammar: "id", "size", "res" lines,
 // comments, then "data").
-bool ParseHeader(const std::string& path, const std::string& bytes, Header* h,
-                 std::string* error) {
+bool ParseHeader(const std::string& path, const std::string& bytes, Header* h, std::string* error) {
   std::size_t pos = 0;
   int line_number = 0;
   auto next_line = [&](std::string* line) {
@@ -272,9 +271,10 @@ bool WriteOcTree(const octomap::OcTree& tree, const std::string& path, OcTreeFil
     copy.toMaxLikelihood();
     copy.prune();
     std::ostream& s = out.stream();
-    s << kBinaryHeader << "\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
-      << "id " << copy.getTreeType() << "\nsize " << copy.size() << "\nres "
-      << copy.getResolution() << "\ndata\n";
+    s << kBinaryHeader
+      << "\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+      << "id " << copy.getTreeType() << "\nsize " << copy.size() << "\nres " << copy.getResolution()
+      << "\ndata\n";
     if (copy.getRoot() != nullptr) WriteBinaryNode(copy, copy.getRoot(), s);
   } else {
     tree.write(out.stream());

@@ -1,11 +1,11 @@
 #include "maps/risk_octree.h"
 
-#include "maps/internal/octree_blocks.h"
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <sstream>
+
+#include "maps/internal/octree_blocks.h"
 
 namespace riskplan::maps {
 namespace {
@@ -35,20 +35,19 @@ bool RiskOcTreeOptions::IsValid(double octomap_resolution, std::string* error) c
         << " cells; need at least one on each axis";
   } else if (!IntegerMultiple(g.resolution(), octomap_resolution, &ratio) || ratio < 1) {
     msg << "planning_grid.resolution = " << g.resolution()
-        << " m is not an integer multiple of the octomap resolution " << octomap_resolution
-        << " m";
+        << " m is not an integer multiple of the octomap resolution " << octomap_resolution << " m";
   } else if (!IntegerMultiple(g.origin().x, octomap_resolution, &ox) ||
              !IntegerMultiple(g.origin().y, octomap_resolution, &oy) ||
              !IntegerMultiple(g.origin().z, octomap_resolution, &oz)) {
     msg << "planning_grid.origin = (" << g.origin().x << ", " << g.origin().y << ", "
-        << g.origin().z << ") m is not on the octomap voxel grid of " << octomap_resolution
-        << " m";
+        << g.origin().z << ") m is not on the octomap voxel grid of " << octomap_resolution << " m";
   } else {
     const long long lo[3] = {ox, oy, oz};
     const long long n[3] = {g.nx(), g.ny(), g.nz()};
     for (int i = 0; i < 3; ++i) {
       if (lo[i] + kKeyOffset < 0 || lo[i] + kKeyOffset + n[i] * ratio > kNumKeys) {
-        msg << "planning_grid axis " << "xyz"[i] << " reaches beyond the octree's extent of +-"
+        msg << "planning_grid axis "
+            << "xyz"[i] << " reaches beyond the octree's extent of +-"
             << kKeyOffset * octomap_resolution << " m";
         break;
       }
@@ -168,8 +167,8 @@ float RiskOcTree::LayerRisk(CellId id) const {
     } else {
       for (const Cell& d : offsets_) {
         const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
-        if (n.z < 0 && options_.risk.ground_is_occupied && n.x >= 0 && n.y >= 0 &&
-            n.x < g.nx() && n.y < g.ny()) {
+        if (n.z < 0 && options_.risk.ground_is_occupied && n.x >= 0 && n.y >= 0 && n.x < g.nx() &&
+            n.y < g.ny()) {
           sum += 1.0;
         } else if (g.Contains(n)) {
           const std::size_t k = static_cast<std::size_t>(g.Id(n));
@@ -249,8 +248,8 @@ void RiskOcTree::InsertScan(const Scan& scan) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
   };
   for (const Point3& p : scan.hits) {
-    if (finite(p)) cloud.push_back(static_cast<float>(p.x), static_cast<float>(p.y),
-                                   static_cast<float>(p.z));
+    if (finite(p))
+      cloud.push_back(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
   }
   // OctoMap inserts a ray whose endpoint is at most max_range away as a hit, and truncates longer
   // ones to free rays of length max_range: put no-return endpoints safely beyond it.
@@ -263,11 +262,11 @@ void RiskOcTree::InsertScan(const Scan& scan) {
                     static_cast<float>(scan.origin.y + s * d.y),
                     static_cast<float>(scan.origin.z + s * d.z));
   }
-  insertPointCloud(cloud,
-                   octomap::point3d(static_cast<float>(scan.origin.x),
-                                    static_cast<float>(scan.origin.y),
-                                    static_cast<float>(scan.origin.z)),
-                   scan.max_range_in_meters);
+  insertPointCloud(
+      cloud,
+      octomap::point3d(static_cast<float>(scan.origin.x), static_cast<float>(scan.origin.y),
+                       static_cast<float>(scan.origin.z)),
+      scan.max_range_in_meters);
 }
 
 bool RiskOcTree::CellMaxLogOdds(CellId id, float* log_odds) const {

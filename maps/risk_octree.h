@@ -29,8 +29,8 @@
 
 #include "maps/sensor_model.h"
 #include "planners/risk_model.h"
-#include "planners/voxel_grid.h"
 #include "planners/types.h"
+#include "planners/voxel_grid.h"
 
 namespace riskplan::maps {
 

@@ -63,8 +63,10 @@ std::unique_ptr<octomap::OcTree> VoxeliseWorld(const World& world, const Voxelis
   const double hi[3] = {world.bounds.max.x, world.bounds.max.y, world.bounds.max.z};
   for (int a = 0; a < 3; ++a) {
     CentreRange(lo[a], hi[a], r, &first[a], &last[a]);
-    if (first[a] + internal::kKeyOffset < 0 || last[a] + internal::kKeyOffset >= internal::kNumKeys) {
-      if (error) *error = world.source + ": the bounds reach beyond the octree's extent at this resolution";
+    if (first[a] + internal::kKeyOffset < 0 ||
+        last[a] + internal::kKeyOffset >= internal::kNumKeys) {
+      if (error)
+        *error = world.source + ": the bounds reach beyond the octree's extent at this resolution";
       return nullptr;
     }
   }
@@ -84,11 +86,11 @@ std::unique_ptr<octomap::OcTree> VoxeliseWorld(const World& world, const Voxelis
       b.content = internal::BlockContent::kMixed;
       return b;
     }
-    const Bounds block{{(key[0] - internal::kKeyOffset) * r, (key[1] - internal::kKeyOffset) * r,
-                        (key[2] - internal::kKeyOffset) * r},
-                       {(key[0] + size - internal::kKeyOffset) * r,
-                        (key[1] + size - internal::kKeyOffset) * r,
-                        (key[2] + size - internal::kKeyOffset) * r}};
+    const Bounds block{
+        {(key[0] - internal::kKeyOffset) * r, (key[1] - internal::kKeyOffset) * r,
+         (key[2] - internal::kKeyOffset) * r},
+        {(key[0] + size - internal::kKeyOffset) * r, (key[1] + size - internal::kKeyOffset) * r,
+         (key[2] + size - internal::kKeyOffset) * r}};
     const Solids s = TestSolids(world, block);
     if (s.contains || (s.overlaps && size == 1)) {
       b.content = internal::BlockContent::kUniform;

@@ -90,17 +90,20 @@ class Parser {
   // `box` (of an obstacle or surface) inside the world's bounds.
   bool Inside(const YAML::Node& at, const std::string& field, const Bounds& box,
               const Bounds& world) {
-    const double tol = 1e-9 * (1.0 + std::abs(world.max.x) + std::abs(world.max.y) +
-                               std::abs(world.max.z));
-    const double lo[3] = {box.min.x, box.min.y, box.min.z}, hi[3] = {box.max.x, box.max.y, box.max.z};
+    const double tol =
+        1e-9 * (1.0 + std::abs(world.max.x) + std::abs(world.max.y) + std::abs(world.max.z));
+    const double lo[3] = {box.min.x, box.min.y, box.min.z},
+                 hi[3] = {box.max.x, box.max.y, box.max.z};
     const double wlo[3] = {world.min.x, world.min.y, world.min.z},
                  whi[3] = {world.max.x, world.max.y, world.max.z};
     for (int a = 0; a < 3; ++a) {
       std::ostringstream m;
       if (lo[a] < wlo[a] - tol) {
-        m << "reaches outside the bounds: " << "xyz"[a] << " = " << lo[a] << " < " << wlo[a];
+        m << "reaches outside the bounds: "
+          << "xyz"[a] << " = " << lo[a] << " < " << wlo[a];
       } else if (hi[a] > whi[a] + tol) {
-        m << "reaches outside the bounds: " << "xyz"[a] << " = " << hi[a] << " > " << whi[a];
+        m << "reaches outside the bounds: "
+          << "xyz"[a] << " = " << hi[a] << " > " << whi[a];
       }
       if (!m.str().empty()) return Fail(at, field, m.str());
     }
@@ -110,11 +113,11 @@ class Parser {
   bool Obstacle(const YAML::Node& n, const std::string& field, World* w) {
     if (!n.IsMap()) return Fail(n, field, "must be a mapping");
     const YAML::Node shape_node = n["shape"];
-    if (!shape_node.IsDefined()) return Fail(n, field + ".shape", "missing (valid: " + EnumValidValues<ShapeKind>() + ")");
+    if (!shape_node.IsDefined())
+      return Fail(n, field + ".shape", "missing (valid: " + EnumValidValues<ShapeKind>() + ")");
     ShapeKind shape;
     std::string msg;
-    if (!shape_node.IsScalar() ||
-        !EnumFromString(shape_node.Scalar(), &shape, &msg, "shape")) {
+    if (!shape_node.IsScalar() || !EnumFromString(shape_node.Scalar(), &shape, &msg, "shape")) {
       return Fail(shape_node, field + ".shape",
                   shape_node.IsScalar() ? msg : "must be one of " + EnumValidValues<ShapeKind>());
     }
@@ -182,7 +185,8 @@ class Parser {
     for (int a = 0; a < 3; ++a) {
       if (!(hi[a] > lo[a])) {
         std::ostringstream m;
-        m << "max " << "xyz"[a] << " = " << hi[a] << " must be > min " << lo[a];
+        m << "max "
+          << "xyz"[a] << " = " << hi[a] << " must be > min " << lo[a];
         return Fail(b["max"], "bounds.max", m.str());
       }
     }
@@ -202,7 +206,8 @@ class Parser {
       if (!seq.IsSequence()) return Fail(seq, list, "must be a list");
       for (std::size_t i = 0; i < seq.size(); ++i) {
         const std::string field = std::string(list) + "[" + std::to_string(i) + "]";
-        const bool ok = list[0] == 'o' ? Obstacle(seq[i], field, w) : SurfaceEntry(seq[i], field, w);
+        const bool ok =
+            list[0] == 'o' ? Obstacle(seq[i], field, w) : SurfaceEntry(seq[i], field, w);
         if (!ok) return false;
       }
     }
@@ -273,8 +278,7 @@ bool LoadWorld(const std::string& name_or_path, World* out, std::string* error) 
   for (const internal::BuiltinWorld& w : internal::BuiltinWorlds()) {
     if (w.name == name_or_path) return LoadBuiltinWorld(name_or_path, out, error);
   }
-  if (name_or_path.find('/') == std::string::npos &&
-      name_or_path.find('.') == std::string::npos) {
+  if (name_or_path.find('/') == std::string::npos && name_or_path.find('.') == std::string::npos) {
     return LoadBuiltinWorld(name_or_path, out, error);  // looks like a name: list the valid ones
   }
   return LoadWorldFile(name_or_path, out, error);

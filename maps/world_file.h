@@ -24,8 +24,7 @@
 namespace riskplan::maps {
 
 // Parses `text`; `source` names it in messages (a path or "<built-in default>").
-bool ParseWorld(const std::string& text, const std::string& source, World* out,
-                std::string* error);
+bool ParseWorld(const std::string& text, const std::string& source, World* out, std::string* error);
 bool LoadWorldFile(const std::string& path, World* out, std::string* error);
 
 // The worlds shipped in maps/worlds/*.yaml (compiled in): "default" (thesis ch. 6.1, fig. 6.1)

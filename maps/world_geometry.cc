@@ -132,8 +132,8 @@ BlockTest TestBlock(const Box& b, const Bounds& k, double eps) {
       Overlap(bb.min.y, bb.max.y, k.min.y, k.max.y) <= eps) {
     return t;
   }
-  const double corners[4][2] = {{k.min.x, k.min.y}, {k.max.x, k.min.y}, {k.min.x, k.max.y},
-                                {k.max.x, k.max.y}};
+  const double corners[4][2] = {
+      {k.min.x, k.min.y}, {k.max.x, k.min.y}, {k.min.x, k.max.y}, {k.max.x, k.max.y}};
   double umin = kInf, umax = -kInf, vmin = kInf, vmax = -kInf;
   bool all_inside = true;
   for (const auto& p : corners) {

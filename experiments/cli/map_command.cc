@@ -43,7 +43,8 @@ struct MapArgs {
   double cell = 0.0;  // render: 0 = the map's resolution, coarsened to at most 400 cells a side
   std::string csv_prefix;
   std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string script = (fs::path(__FILE__).parent_path().parent_path() / "plots" / "render_map.py").string();
+  std::string script =
+      (fs::path(__FILE__).parent_path().parent_path() / "plots" / "render_map.py").string();
 };
 
 bool EndsWith(const std::string& s, const char* suffix) {
@@ -100,8 +101,8 @@ void WriteTree(const std::string& command, const octomap::OcTree& tree, const st
   if (!maps::WriteOcTree(tree, out, &error)) Fail(command, kExitBadInput, error);
   const maps::MapStatistics s = maps::ComputeStatistics(tree, 1e9, 0.5);
   std::cout << "wrote " << out << ": " << s.known_voxels << " known voxels of "
-            << tree.getResolution() << " m (" << s.occupied_voxels << " occupied), "
-            << tree.size() << " nodes\n";
+            << tree.getResolution() << " m (" << s.occupied_voxels << " occupied), " << tree.size()
+            << " nodes\n";
 }
 
 void RunVoxelise(const MapArgs& a) {
@@ -153,14 +154,16 @@ bool WriteRenderCsvs(const maps::MapProjections& p, const maps::World* world,
   const GridGeometry& g = p.grid;
   const double r = g.resolution();
   AtomicFileWriter top, side, shapes;
-  if (!top.Open(prefix + ".top.csv", error) || !side.Open(prefix + ".side.csv", error)) return false;
+  if (!top.Open(prefix + ".top.csv", error) || !side.Open(prefix + ".side.csv", error))
+    return false;
   top.stream() << header << "x_m,y_m,top_m,known_fraction\n";
   for (int y = 0; y < g.ny(); ++y)
     for (int x = 0; x < g.nx(); ++x) {
       const std::size_t i = static_cast<std::size_t>(x + g.nx() * y);
       top.stream() << FormatNumber(g.origin().x + (x + 0.5) * r) << ','
                    << FormatNumber(g.origin().y + (y + 0.5) * r) << ','
-                   << (std::isnan(p.top_height[i]) ? std::string("nan") : FormatNumber(p.top_height[i]))
+                   << (std::isnan(p.top_height[i]) ? std::string("nan")
+                                                   : FormatNumber(p.top_height[i]))
                    << ',' << FormatNumber(p.top_known_fraction[i]) << '\n';
     }
   side.stream() << header << "x_m,z_m,occupied_fraction,known_fraction\n";
@@ -204,7 +207,8 @@ std::string Quote(const std::string& s) {
 
 void RunRender(const MapArgs& a) {
   const std::string command = "map render";
-  if (!EndsWith(a.out, ".png")) Fail(command, kExitBadInput, "--out: " + a.out + " must end in .png");
+  if (!EndsWith(a.out, ".png"))
+    Fail(command, kExitBadInput, "--out: " + a.out + " must end in .png");
   if (!fs::exists(a.script)) Fail(command, kExitBadInput, "--script: " + a.script + " not found");
   maps::World world;
   const auto tree = LoadInput(command, a, &world);
@@ -220,14 +224,16 @@ void RunRender(const MapArgs& a) {
   }
   maps::MapProjections p;
   if (!maps::ComputeProjections(*tree, cell, a.threshold, &p, &error)) {
-    Fail(command, kExitBadInput, (error.rfind("render", 0) == 0 ? "--cell: " : a.input + ": ") + error);
+    Fail(command, kExitBadInput,
+         (error.rfind("render", 0) == 0 ? "--cell: " : a.input + ": ") + error);
   }
   static std::atomic<int> counter{0};
   const bool keep = !a.csv_prefix.empty();
-  const std::string prefix = keep ? a.csv_prefix
-                                  : (fs::temp_directory_path() /
-                                     ("riskplan-render-" + std::to_string(::getpid()) + "-" +
-                                      std::to_string(counter++))).string();
+  const std::string prefix =
+      keep ? a.csv_prefix
+           : (fs::temp_directory_path() /
+              ("riskplan-render-" + std::to_string(::getpid()) + "-" + std::to_string(counter++)))
+                 .string();
   const std::string header =
       experiments::RunInfoComment(experiments::CurrentRunInfo("riskplan map render")) + "# map " +
       a.input + "\n# cell_m " + FormatNumber(cell) + "\n";
@@ -241,8 +247,9 @@ void RunRender(const MapArgs& a) {
   }
   // The script writes a temporary next to --out; it is renamed only when the plot succeeded.
   const std::string temp = a.out + ".tmp." + std::to_string(::getpid()) + ".png";
-  std::string cmd = Quote(a.python) + " " + Quote(a.script) + " --top " + Quote(prefix + ".top.csv") +
-                    " --side " + Quote(prefix + ".side.csv") + " --title " +
+  std::string cmd = Quote(a.python) + " " + Quote(a.script) + " --top " +
+                    Quote(prefix + ".top.csv") + " --side " + Quote(prefix + ".side.csv") +
+                    " --title " +
                     Quote((is_world ? "world " + world.name : a.input) + " (cells of " +
                           FormatNumber(cell) + " m)") +
                     " --out " + Quote(temp);
@@ -281,12 +288,14 @@ void RegisterMapCommand(CLI::App& app) {
       "map", "OctoMap maps and worlds: voxelise a world, convert maps, statistics, renderings");
   map->require_subcommand(1);
   const char* input_help =
-      "Map: .bt / .ot file, a world (built-in name: " "default, two-houses; or a .yaml file), or "
+      "Map: .bt / .ot file, a world (built-in name: "
+      "default, two-houses; or a .yaml file), or "
       "a MovingAI .map / .3dmap or .voxmap file";
 
   CLI::App* vox = map->add_subcommand(
       "voxelise", "Voxelise a world into a fully known OctoMap (.bt or .ot by extension)");
-  vox->add_option("--world", a->input, "World: a built-in name (default, two-houses) or a YAML file")
+  vox->add_option("--world", a->input,
+                  "World: a built-in name (default, two-houses) or a YAML file")
       ->required();
   vox->add_option("--resolution", a->resolution, "Voxel edge in metres (> 0)");
   vox->add_option("--sensor", a->sensor, "Sensor model (free / occupied values), see 'map stats'")
@@ -300,17 +309,19 @@ void RegisterMapCommand(CLI::App& app) {
   conv->callback([a] { RunConvert(*a); });
 
   CLI::App* stats = map->add_subcommand(
-      "stats", "Print size and known / occupied voxels per altitude band (the empirical height "
-               "prior, thesis fig. 5.1)");
+      "stats",
+      "Print size and known / occupied voxels per altitude band (the empirical height "
+      "prior, thesis fig. 5.1)");
   AddInputOptions(stats, a.get(), input_help);
   stats->add_option("--band", a->band, "Altitude band height in metres (> 0)");
   stats->add_option("--threshold", a->threshold, "A voxel is occupied at or above this occupancy");
   stats->add_option("--out", a->out, "Also write the bands as CSV");
   stats->callback([a] { RunStats(*a); });
 
-  CLI::App* render = map->add_subcommand(
-      "render", "Render a top view (height of the highest occupied cell) and a side view "
-                "(occupied fraction along y) as one PNG, with matplotlib");
+  CLI::App* render =
+      map->add_subcommand("render",
+                          "Render a top view (height of the highest occupied cell) and a side view "
+                          "(occupied fraction along y) as one PNG, with matplotlib");
   AddInputOptions(render, a.get(), input_help);
   render->add_option("--out", a->out, "Output .png")->required();
   render->add_option("--cell", a->cell,

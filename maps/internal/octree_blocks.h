@@ -59,7 +59,8 @@ namespace detail {
 template <class Classify>
 class Builder : public octomap::OcTree {
  public:
-  Builder(double resolution, Classify& classify) : octomap::OcTree(resolution), classify_(classify) {}
+  Builder(double resolution, Classify& classify)
+      : octomap::OcTree(resolution), classify_(classify) {}
 
   void Build() {
     const int base[3] = {0, 0, 0};

@@ -80,13 +80,15 @@ std::vector<SearchQuery> Queries(const CellGraph3D<DenseRiskMap>& g) {
 template <class TreeGraph, class DenseGraph>
 void RunAStar(benchmark::State& state, const TreeGraph& on_tree, const DenseGraph& on_dense) {
   const Maps& m = TheMaps();
-  const std::vector<SearchQuery> queries = Queries(CellGraph3D<DenseRiskMap>(*m.dense, m.cost, Connectivity::k10));
+  const std::vector<SearchQuery> queries =
+      Queries(CellGraph3D<DenseRiskMap>(*m.dense, m.cost, Connectivity::k10));
   BestFirstSearch tree_search(on_tree);
   BestFirstSearch dense_search(on_dense);
   double tree_seconds = 0.0, dense_seconds = 0.0, tree_expansions = 0.0, dense_expansions = 0.0;
   auto run = [&](auto& search, double* seconds, double* expansions) {
     const double t0 = CpuSeconds();
-    for (const SearchQuery& q : queries) *expansions += static_cast<double>(search.Solve(q, SearchOptions{}).expansions);
+    for (const SearchQuery& q : queries)
+      *expansions += static_cast<double>(search.Solve(q, SearchOptions{}).expansions);
     const double t = CpuSeconds() - t0;
     *seconds += t;
     return t;
@@ -120,7 +122,8 @@ void BM_AStarCellGraph10(benchmark::State& state) {
 // The pose-lifted graph with turn costs ("search4D").
 void BM_AStarPoseGraph(benchmark::State& state) {
   const Maps& m = TheMaps();
-  RunAStar(state, PoseGraph<RiskOcTree>(*m.tree, m.cost), PoseGraph<DenseRiskMap>(*m.dense, m.cost));
+  RunAStar(state, PoseGraph<RiskOcTree>(*m.tree, m.cost),
+           PoseGraph<DenseRiskMap>(*m.dense, m.cost));
 }
 BENCHMARK(BM_AStarCellGraph10)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_AStarPoseGraph)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);

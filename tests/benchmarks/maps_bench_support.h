@@ -69,7 +69,8 @@ inline octomap::Pointcloud ToPointcloud(const Scan& s, double resolution) {
   for (const Point3& p : s.hits) cloud.push_back(p.x, p.y, p.z);
   const double beyond = s.max_range_in_meters * 1.01 + 2.0 * resolution;
   for (const Point3& d : s.no_return_directions) {
-    cloud.push_back(s.origin.x + beyond * d.x, s.origin.y + beyond * d.y, s.origin.z + beyond * d.z);
+    cloud.push_back(s.origin.x + beyond * d.x, s.origin.y + beyond * d.y,
+                    s.origin.z + beyond * d.z);
   }
   return cloud;
 }

@@ -41,7 +41,8 @@ const Setup& TheSetup(Neighbourhood nb) {
   s.dense = std::make_unique<DenseRiskMap>(s.tree->PlanningGrid(), o.risk);
   std::mt19937_64 rng(7);
   for (int i = 0; i < 4096; ++i) {
-    s.cells.push_back(static_cast<CellId>(rng() % static_cast<std::uint64_t>(s.tree->geometry().NumCells())));
+    s.cells.push_back(
+        static_cast<CellId>(rng() % static_cast<std::uint64_t>(s.tree->geometry().NumCells())));
   }
   return s;
 }

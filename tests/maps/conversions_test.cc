@@ -124,7 +124,8 @@ TEST(OcTreeFromVoxelGrid, MovingAiMapBecomesAKnownTree) {
   const GridGeometry& g = map.geometry();
   for (CellId c = 0; c < g.NumCells(); ++c) {
     EXPECT_TRUE(map.IsKnown(c));
-    EXPECT_NEAR(map.Risk(c), grid.Occupancy(c) > 0.5f ? 0.999 : 0.001, 1e-6) << ToString(g.CellOf(c));
+    EXPECT_NEAR(map.Risk(c), grid.Occupancy(c) > 0.5f ? 0.999 : 0.001, 1e-6)
+        << ToString(g.CellOf(c));
   }
   EXPECT_GT(map.Risk(g.Id(2, 0, 0)), 0.5f);  // the '@' in row 0
 }

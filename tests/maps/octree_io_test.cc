@@ -40,9 +40,10 @@ void WriteBytes(const fs::path& p, const std::string& bytes) {
 class OcTreeFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("riskplan_octree_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::path(::testing::TempDir()) /
+        ("riskplan_octree_io_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -51,7 +52,8 @@ class OcTreeFiles : public ::testing::Test {
   // Nothing but `keep` in the folder (no temporaries left behind).
   void ExpectOnly(const std::vector<std::string>& keep) const {
     std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(dir_))
+      names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
     EXPECT_EQ(names, keep);
   }
@@ -171,7 +173,8 @@ TEST_F(OcTreeFiles, EveryTruncationIsAnErrorNamingTheFile) {
     for (std::size_t n : cuts) {
       WriteBytes(cut_path, bytes.substr(0, n));
       error.clear();
-      EXPECT_EQ(ReadOcTree(cut_path, SensorModelOptions{}, &error), nullptr) << name << " cut at " << n;
+      EXPECT_EQ(ReadOcTree(cut_path, SensorModelOptions{}, &error), nullptr)
+          << name << " cut at " << n;
       EXPECT_EQ(error.rfind(cut_path, 0), 0u) << error;
     }
   }

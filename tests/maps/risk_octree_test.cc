@@ -101,8 +101,8 @@ TEST(RiskOcTree, PrunedNodesCountForEveryVoxelTheyCover) {
   for (int k = 0; k < 4; ++k)
     for (int j = 0; j < 4; ++j)
       for (int i = 0; i < 4; ++i) {
-        tree.setNodeValue(octomap::point3d(0.125f + 0.25f * i, 0.125f + 0.25f * j,
-                                           0.125f + 0.25f * k), v);
+        tree.setNodeValue(
+            octomap::point3d(0.125f + 0.25f * i, 0.125f + 0.25f * j, 0.125f + 0.25f * k), v);
       }
   tree.Finalize();
   ASSERT_LT(tree.getNumLeafNodes(), 64u) << "the 1 m block should have been pruned";
@@ -134,7 +134,8 @@ TEST(RiskOcTree, RiskMatchesTheFormulaForEveryNeighbourhoodAndTheGround) {
       std::mt19937_64 rng(17);
       std::uniform_real_distribution<float> u(-1.0f, 1.5f), p(0.05f, 0.95f);
       for (int i = 0; i < 60; ++i) {
-        tree.setNodeValue(octomap::point3d(u(rng), u(rng), 0.5f + u(rng)), octomap::logodds(p(rng)));
+        tree.setNodeValue(octomap::point3d(u(rng), u(rng), 0.5f + u(rng)),
+                          octomap::logodds(p(rng)));
       }
       tree.Finalize();
       const GridGeometry& g = tree.geometry();
@@ -159,8 +160,8 @@ TEST(RiskOcTree, RaysWithoutReturnClearSpaceAndMarkNothingOccupied) {
   for (octomap::OcTree::leaf_iterator it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
     EXPECT_FALSE(tree.isNodeOccupied(*it)) << it.getCoordinate();
   }
-  EXPECT_NE(tree.search(4.8, 0.1, 0.1), nullptr);   // cleared up to the maximum range
-  EXPECT_EQ(tree.search(5.6, 0.1, 0.1), nullptr);   // nothing beyond it
+  EXPECT_NE(tree.search(4.8, 0.1, 0.1), nullptr);  // cleared up to the maximum range
+  EXPECT_EQ(tree.search(5.6, 0.1, 0.1), nullptr);  // nothing beyond it
   // The same ray given as a hit exactly at max range becomes an obstacle (the pitfall avoided).
   octomap::OcTree bare(0.25);
   octomap::Pointcloud cloud;
@@ -183,7 +184,7 @@ TEST(RiskOcTree, HitsAreOccupiedAndTheRayBeforeThemFree) {
   Cell hit;
   ASSERT_TRUE(g.CellAt({3.1, 0.1, 0.1}, &hit));
   EXPECT_TRUE(tree.IsKnown(g.Id(hit)));
-  EXPECT_FLOAT_EQ(tree.CellOccupancy(g.Id(hit)), 0.7f);  // one hit: p_hit
+  EXPECT_FLOAT_EQ(tree.CellOccupancy(g.Id(hit)), 0.7f);      // one hit: p_hit
   EXPECT_FLOAT_EQ(tree.CellOccupancy(g.Id(2, 2, 2)), 0.4f);  // one miss: p_miss
 }
 
@@ -197,8 +198,8 @@ TEST(RiskOcTree, CopiesASourceTreeAndItsRisk) {
   EXPECT_EQ(tree.size(), source.size());
   EXPECT_FALSE(tree.HasPendingChanges());
   for (CellId c = 0; c < tree.geometry().NumCells(); ++c) {
-    EXPECT_EQ(tree.Risk(c), testing::OracleRisk(source, tree.geometry(), o.risk,
-                                                tree.geometry().CellOf(c)));
+    EXPECT_EQ(tree.Risk(c),
+              testing::OracleRisk(source, tree.geometry(), o.risk, tree.geometry().CellOf(c)));
   }
 }
 

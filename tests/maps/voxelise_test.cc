@@ -42,8 +42,8 @@ TEST(VoxeliseWorld, FlushBoxOccupiesExactlyTheVoxelsInsideIt) {
   ASSERT_NE(tree, nullptr) << error;
   double occupied, free;
   CountVoxels(*tree, &occupied, &free);
-  EXPECT_EQ(occupied, 64.0);  // 2 m / 0.5 m = 4 voxels per axis
-  EXPECT_EQ(occupied + free, 512.0);  // the 4 m cube, fully known
+  EXPECT_EQ(occupied, 64.0);                 // 2 m / 0.5 m = 4 voxels per axis
+  EXPECT_EQ(occupied + free, 512.0);         // the 4 m cube, fully known
   EXPECT_LT(tree->getNumLeafNodes(), 100u);  // pruned
 }
 

@@ -1,5 +1,7 @@
 // Worlds: the built-in worlds' properties (thesis ch. 6.1, fig. 6.4), the loader's errors, and
 // the geometry queries (signed distance, ray casts, block tests) against sampled oracles.
+#include "maps/world.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <numbers>
 #include <random>
 
-#include "maps/world.h"
 #include "maps/world_file.h"
 
 namespace riskplan::maps {
@@ -103,8 +104,7 @@ TEST_P(WorldFileErrors, NameFileLineAndField) {
   World w;
   std::string error;
   ASSERT_FALSE(ParseWorld(GetParam().yaml, "bad.yaml", &w, &error));
-  EXPECT_NE(error.find(std::string("bad.yaml:") + GetParam().expected), std::string::npos)
-      << error;
+  EXPECT_NE(error.find(std::string("bad.yaml:") + GetParam().expected), std::string::npos) << error;
 }
 
 constexpr const char* kHead = "bounds: {min: [0, 0, 0], max: [10, 10, 5]}\nobstacles:\n";
@@ -115,14 +115,17 @@ const std::string kUnknownShape = WithObstacle("  - {shape: sphere, center: [1, 
 const std::string kNegative = WithObstacle(
     "  - {shape: box, center: [5, 5, 1], size: [1, 1, 1]}\n"
     "  - {shape: box, center: [5, 5, 1], size: [1, -2, 1]}");
-const std::string kNan = WithObstacle("  - {shape: cylinder, center: [5, .nan, 1], radius: 1, height: 1}");
+const std::string kNan =
+    WithObstacle("  - {shape: cylinder, center: [5, .nan, 1], radius: 1, height: 1}");
 const std::string kOutside = WithObstacle("  - {shape: box, center: [9.5, 5, 1], size: [2, 1, 1]}");
-const std::string kYawOutside =
-    WithObstacle("  - {shape: box, center: [5, 9, 1], size: [1, 1, 1], yaw_degrees: 45}\n"
-                 "  - {shape: box, center: [5, 9.4, 1], size: [1, 1, 1], yaw_degrees: 45}");
-const std::string kUnknownKey = WithObstacle("  - {shape: box, center: [5, 5, 1], size: [1, 1, 1], colour: red}");
+const std::string kYawOutside = WithObstacle(
+    "  - {shape: box, center: [5, 9, 1], size: [1, 1, 1], yaw_degrees: 45}\n"
+    "  - {shape: box, center: [5, 9.4, 1], size: [1, 1, 1], yaw_degrees: 45}");
+const std::string kUnknownKey =
+    WithObstacle("  - {shape: box, center: [5, 5, 1], size: [1, 1, 1], colour: red}");
 const std::string kMissing = WithObstacle("  - {shape: cylinder, center: [5, 5, 1], radius: 1}");
-const std::string kNotNumber = WithObstacle("  - {shape: cylinder, center: [5, 5, 1], radius: wide, height: 1}");
+const std::string kNotNumber =
+    WithObstacle("  - {shape: cylinder, center: [5, 5, 1], radius: wide, height: 1}");
 const std::string kShortVector = WithObstacle("  - {shape: box, center: [5, 5], size: [1, 1, 1]}");
 
 INSTANTIATE_TEST_SUITE_P(
@@ -137,19 +140,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadWorld{"outside by yaw", kYawOutside.c_str(), "4: obstacles[1]: reaches outside"},
         BadWorld{"unknown key", kUnknownKey.c_str(), "3: obstacles[0]: unknown key 'colour'"},
         BadWorld{"missing field", kMissing.c_str(), "3: obstacles[0].height: missing"},
-        BadWorld{"not a number", kNotNumber.c_str(), "3: obstacles[0].radius: 'wide' is not a number"},
-        BadWorld{"short vector", kShortVector.c_str(), "3: obstacles[0].center: must be a list of 3"},
+        BadWorld{"not a number", kNotNumber.c_str(),
+                 "3: obstacles[0].radius: 'wide' is not a number"},
+        BadWorld{"short vector", kShortVector.c_str(),
+                 "3: obstacles[0].center: must be a list of 3"},
         BadWorld{"no bounds", "name: x\n", "1: bounds: missing"},
         BadWorld{"empty bounds", "bounds: {min: [0, 0, 0], max: [10, 0, 5]}\n",
                  "1: bounds.max: max y = 0 must be > min 0"},
         BadWorld{"unknown top key", "bounds: {min: [0, 0, 0], max: [1, 1, 1]}\nwind: 3\n",
                  "2: unknown key 'wind'"},
-        BadWorld{"ground outside", "bounds: {min: [0, 0, 0], max: [1, 1, 1]}\nground: {height: 4}\n",
+        BadWorld{"ground outside",
+                 "bounds: {min: [0, 0, 0], max: [1, 1, 1]}\nground: {height: 4}\n",
                  "2: ground.height: must lie within"},
         BadWorld{"syntax", "bounds: {min: [0, 0, 0], max: [1, 1, 1]\nobstacles: [\n",
                  "2: YAML syntax error"},
         BadWorld{"surface outside",
-                 "bounds: {min: [0, 0, 0], max: [10, 10, 1]}\nsurfaces:\n  - {center: [5, 5], size: [12, 1]}\n",
+                 "bounds: {min: [0, 0, 0], max: [10, 10, 1]}\nsurfaces:\n  - {center: [5, 5], "
+                 "size: [12, 1]}\n",
                  "3: surfaces[0]: reaches outside the bounds: x = -1 < 0"}),
     [](const ::testing::TestParamInfo<BadWorld>& info) {
       std::string n = info.param.what;
@@ -174,9 +181,9 @@ World OneBoxWorld(double yaw_degrees) {
 
 TEST(WorldGeometry, SignedDistanceOfKnownPoints) {
   const World w = OneBoxWorld(90.0);  // the box's 4 m side now runs along y
-  EXPECT_NEAR(w.SignedDistance({1.0, 2.0, 0.5}), -0.5, 1e-12);  // centre: half the 1 m height
-  EXPECT_NEAR(w.SignedDistance({3.0, 2.0, 0.5}), 1.0, 1e-12);   // 1 m beyond the x face
-  EXPECT_NEAR(w.SignedDistance({1.0, 5.0, 0.5}), 1.0, 1e-12);   // 1 m beyond the y face
+  EXPECT_NEAR(w.SignedDistance({1.0, 2.0, 0.5}), -0.5, 1e-12);   // centre: half the 1 m height
+  EXPECT_NEAR(w.SignedDistance({3.0, 2.0, 0.5}), 1.0, 1e-12);    // 1 m beyond the x face
+  EXPECT_NEAR(w.SignedDistance({1.0, 5.0, 0.5}), 1.0, 1e-12);    // 1 m beyond the y face
   EXPECT_NEAR(w.SignedDistance({-5.0, -3.0, 0.0}), 1.0, 1e-12);  // 1 m from the cylinder
   EXPECT_NEAR(w.SignedDistance({-5.0, -5.0, 3.0}), 1.0, 1e-12);  // 1 m above its cap
   World g = w;
@@ -225,14 +232,15 @@ TEST(WorldGeometry, BlockTestsAgreeWithSampling) {
   std::uniform_real_distribution<double> u(-3.0, 3.0), s(0.05, 1.5), yaw(0.0, 6.3);
   for (int i = 0; i < 3000; ++i) {
     World w;
-    w.boxes.push_back({"", {u(rng), u(rng), u(rng)}, {3 * s(rng), 3 * s(rng), 3 * s(rng)}, yaw(rng)});
+    w.boxes.push_back(
+        {"", {u(rng), u(rng), u(rng)}, {3 * s(rng), 3 * s(rng), 3 * s(rng)}, yaw(rng)});
     w.cylinders.push_back({"", {u(rng), u(rng), u(rng)}, 2 * s(rng), 3 * s(rng)});
     const Point3 lo{u(rng), u(rng), u(rng)};
     const double e = s(rng);
     const Bounds block{lo, {lo.x + e, lo.y + e, lo.z + e}};
     for (int which = 0; which < 2; ++which) {
-      const BlockTest t = which == 0 ? TestBlock(w.boxes[0], block, 1e-9)
-                                     : TestBlock(w.cylinders[0], block, 1e-9);
+      const BlockTest t =
+          which == 0 ? TestBlock(w.boxes[0], block, 1e-9) : TestBlock(w.cylinders[0], block, 1e-9);
       World one;
       if (which == 0) {
         one.boxes = w.boxes;
