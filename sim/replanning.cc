@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "planners/moves.h"
+#include "planners/navigation.h"
 
 namespace riskplan::sim {
 namespace {
@@ -36,56 +37,24 @@ std::vector<Eigen::Vector3d> DropCollinear(const std::vector<Eigen::Vector3d>& p
   return out;
 }
 
+std::string Number(double v);
+
+// What every policy does with its map view: legality, the vehicle's cell, endpoint repair, and
+// turning a solved search into waypoints.
 template <PlanningMap Map>
-class FixedRateReplanner final : public ReplanningPolicy {
+class ViewTools {
  public:
-  // `layer_offset`: the view's layer 0 is layer `layer_offset` of the full map (0 unless 2d).
-  FixedRateReplanner(const Map& view, int layer_offset, const PlannerOptions& planner,
-                     const PlannerChoice& choice)
+  ViewTools(const Map& view, int layer_offset, double max_cell_risk, int repair_radius)
       : view_(&view),
         layer_offset_(layer_offset),
-        options_(planner),
-        choice_(choice),
-        planner_(view, planner) {}
+        max_cell_risk_(max_cell_risk),
+        repair_radius_(repair_radius) {}
 
-  std::string Name() const override {
-    return std::string(EnumToString(options_.planner)) + "@" + Number(choice_.rate_in_hertz) +
-           "Hz";
-  }
-
-  void SetGoal(const Eigen::Vector3d& goal) override {
-    goal_ = goal;
-    goal_pending_ = true;
-    path_cells_.clear();
-    path_set_.clear();
-  }
-
-  std::optional<PlanResult> OnMapUpdate(const ReplanInput& in) override {
-    PlanTrigger trigger;
-    if (goal_pending_) {
-      trigger = PlanTrigger::kNewGoal;
-    } else if (in.time_in_seconds - last_plan_time_ >= 1.0 / choice_.rate_in_hertz - 1e-9) {
-      trigger = PlanTrigger::kRate;
-    } else if (choice_.replan_when_path_blocked && PathBlocked(in)) {
-      trigger = PlanTrigger::kPathBlocked;
-    } else {
-      return std::nullopt;
-    }
-    goal_pending_ = false;
-    last_plan_time_ = in.time_in_seconds;
-    return Plan(in, trigger);
-  }
-
- private:
-  static std::string Number(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  }
+  const Map& view() const { return *view_; }
 
   bool Legal(const Cell& c) const {
     const GridGeometry& g = view_->geometry();
-    return g.Contains(c) && view_->Risk(g.Id(c)) <= options_.cost.max_cell_risk;
+    return g.Contains(c) && view_->Risk(g.Id(c)) <= max_cell_risk_;
   }
 
   // The view's cell containing p, clamped into the grid.
@@ -102,7 +71,7 @@ class FixedRateReplanner final : public ReplanningPolicy {
   // The legal cell nearest to p (by centre distance) within the repair radius of c; false if none.
   bool NearestLegal(const Cell& c, const Eigen::Vector3d& p, Cell* out) const {
     const GridGeometry& g = view_->geometry();
-    const int r = choice_.repair_radius_in_cells;
+    const int r = repair_radius_;
     double best = std::numeric_limits<double>::infinity();
     bool found = false;
     for (int dz = -r; dz <= r; ++dz) {
@@ -123,15 +92,117 @@ class FixedRateReplanner final : public ReplanningPolicy {
     return found;
   }
 
+  // The query from the vehicle's state to the goal, endpoints repaired (recorded in *r).
+  SearchQuery Query(const ReplanInput& in, const Eigen::Vector3d& goal, PlanResult* r) const {
+    SearchQuery q;
+    q.start = ClampedCell(in.position_in_meters);
+    q.goal = ClampedCell(goal);
+    q.start_heading = HeadingOf(in.velocity_in_meters_per_second);
+    if (!Legal(q.start) && NearestLegal(q.start, in.position_in_meters, &q.start)) {
+      r->start_repaired = true;
+      q.start_heading = kAnyHeading;
+    }
+    if (!Legal(q.goal) && NearestLegal(q.goal, goal, &q.goal)) r->goal_repaired = true;
+    r->start_cell = FullCell(q.start);
+    r->goal_cell = FullCell(q.goal);
+    return q;
+  }
+
+  // Waypoints and full-grid cells of a solved summary (PlanResult's contract).
+  void FillPath(const ReplanInput& in, const SearchQuery& q, PlanResult* r) const {
+    if (!r->summary.solved()) return;
+    const GridGeometry& g = view_->geometry();
+    std::vector<Eigen::Vector3d> points{in.position_in_meters};
+    for (std::size_t i = r->start_repaired ? 0 : 1; i < r->summary.path.size(); ++i) {
+      const Point3 c = g.Center(r->summary.path[i]);
+      points.emplace_back(c.x, c.y, c.z);
+    }
+    if (points.size() == 1) {  // already in the goal cell: fly to its centre
+      const Point3 c = g.Center(q.goal);
+      points.emplace_back(c.x, c.y, c.z);
+    }
+    r->waypoints = DropCollinear(points);
+    for (const Cell& c : r->summary.path) r->cells.push_back(FullCell(c));
+  }
+
+  Cell FullCell(const Cell& c) const { return {c.x, c.y, c.z + layer_offset_}; }
+  // The changed cells of the full map that lie in the view, as view ids.
+  std::vector<CellId> ToView(std::span<const CellId> full) const {
+    const GridGeometry& g = view_->geometry();
+    const CellId offset = static_cast<CellId>(g.nx()) * g.ny() * layer_offset_;
+    std::vector<CellId> out;
+    out.reserve(full.size());
+    for (CellId c : full) {
+      if (c - offset >= 0 && c - offset < g.NumCells()) out.push_back(c - offset);
+    }
+    return out;
+  }
+
+ private:
+  const Map* view_;
+  int layer_offset_;
+  double max_cell_risk_;
+  int repair_radius_;
+};
+
+template <PlanningMap Map>
+class FixedRateReplanner final : public ReplanningPolicy {
+ public:
+  // `layer_offset`: the view's layer 0 is layer `layer_offset` of the full map (0 unless 2d).
+  FixedRateReplanner(const Map& view, int layer_offset, const PlannerOptions& planner,
+                     const PlannerChoice& choice)
+      : tools_(view, layer_offset, planner.cost.max_cell_risk, choice.repair_radius_in_cells),
+        options_(planner),
+        choice_(choice),
+        planner_(view, planner) {}
+
+  std::string Name() const override {
+    return std::string(EnumToString(options_.planner)) + "@" + Number(choice_.rate_in_hertz) +
+           "Hz";
+  }
+
+  void SetGoal(const Eigen::Vector3d& goal) override {
+    goal_ = goal;
+    goal_pending_ = true;
+    path_cells_.clear();
+  }
+
+  std::optional<PlanResult> OnMapUpdate(const ReplanInput& in) override {
+    PlanTrigger trigger;
+    if (goal_pending_) {
+      trigger = PlanTrigger::kNewGoal;
+    } else if (in.time_in_seconds - last_plan_time_ >= 1.0 / choice_.rate_in_hertz - 1e-9) {
+      trigger = PlanTrigger::kRate;
+    } else if (choice_.replan_when_path_blocked && PathBlocked(in)) {
+      trigger = PlanTrigger::kPathBlocked;
+    } else {
+      return std::nullopt;
+    }
+    goal_pending_ = false;
+    last_plan_time_ = in.time_in_seconds;
+    const auto wall_start = std::chrono::steady_clock::now();
+    PlanResult r;
+    r.trigger = trigger;
+    const SearchQuery q = tools_.Query(in, goal_, &r);
+    r.summary = planner_.Solve(q);
+    tools_.FillPath(in, q, &r);
+    path_cells_ = r.summary.solved() ? r.summary.path : std::vector<Cell>{};
+    r.wall_time_in_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return r;
+  }
+
+ private:
+  // A changed cell on the path ahead of the vehicle (from the path cell nearest to it) is now
+  // above the ceiling.
   bool PathBlocked(const ReplanInput& in) const {
-    if (path_set_.empty() || in.changed_cells.empty()) return false;
-    const CellId offset = LayerOffsetCells();
-    const CellId n = view_->geometry().NumCells();
-    // Cells behind the vehicle do not matter: look from the path cell nearest to it onwards.
+    if (path_cells_.empty() || in.changed_cells.empty()) return false;
+    const Map& view = tools_.view();
+    const GridGeometry& g = view.geometry();
     std::size_t from = 0;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < path_cells_.size(); ++i) {
-      const Point3 q = view_->geometry().Center(path_cells_[i]);
+      const Point3 q = g.Center(path_cells_[i]);
       const double d = (Eigen::Vector3d(q.x, q.y, q.z) - in.position_in_meters).squaredNorm();
       if (d < best) {
         best = d;
@@ -139,65 +210,14 @@ class FixedRateReplanner final : public ReplanningPolicy {
       }
     }
     std::unordered_set<CellId> ahead;
-    for (std::size_t i = from; i < path_cells_.size(); ++i) {
-      ahead.insert(view_->geometry().Id(path_cells_[i]));
-    }
-    for (CellId full : in.changed_cells) {
-      const CellId c = full - offset;
-      if (c < 0 || c >= n || !ahead.count(c)) continue;
-      if (view_->Risk(c) > options_.cost.max_cell_risk) return true;
+    for (std::size_t i = from; i < path_cells_.size(); ++i) ahead.insert(g.Id(path_cells_[i]));
+    for (CellId c : tools_.ToView(in.changed_cells)) {
+      if (ahead.count(c) && view.Risk(c) > options_.cost.max_cell_risk) return true;
     }
     return false;
   }
 
-  CellId LayerOffsetCells() const {
-    const GridGeometry& g = view_->geometry();
-    return static_cast<CellId>(g.nx()) * g.ny() * layer_offset_;
-  }
-
-  PlanResult Plan(const ReplanInput& in, PlanTrigger trigger) {
-    const auto wall_start = std::chrono::steady_clock::now();
-    PlanResult r;
-    r.trigger = trigger;
-    const GridGeometry& g = view_->geometry();
-    SearchQuery q;
-    q.start = ClampedCell(in.position_in_meters);
-    q.goal = ClampedCell(goal_);
-    q.start_heading = HeadingOf(in.velocity_in_meters_per_second);
-    if (!Legal(q.start) && NearestLegal(q.start, in.position_in_meters, &q.start)) {
-      r.start_repaired = true;
-      q.start_heading = kAnyHeading;
-    }
-    if (!Legal(q.goal) && NearestLegal(q.goal, goal_, &q.goal)) r.goal_repaired = true;
-    r.start_cell = {q.start.x, q.start.y, q.start.z + layer_offset_};
-    r.goal_cell = {q.goal.x, q.goal.y, q.goal.z + layer_offset_};
-    r.summary = planner_.Solve(q);
-    path_cells_.clear();
-    path_set_.clear();
-    if (r.summary.solved()) {
-      std::vector<Eigen::Vector3d> points{in.position_in_meters};
-      for (std::size_t i = r.start_repaired ? 0 : 1; i < r.summary.path.size(); ++i) {
-        const Point3 c = g.Center(r.summary.path[i]);
-        points.emplace_back(c.x, c.y, c.z);
-      }
-      if (points.size() == 1) {  // already in the goal cell: fly to its centre
-        const Point3 c = g.Center(q.goal);
-        points.emplace_back(c.x, c.y, c.z);
-      }
-      r.waypoints = DropCollinear(points);
-      path_cells_ = r.summary.path;
-      for (const Cell& c : path_cells_) {
-        path_set_.insert(g.Id(c));
-        r.cells.push_back({c.x, c.y, c.z + layer_offset_});
-      }
-    }
-    r.wall_time_in_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    return r;
-  }
-
-  const Map* view_;
-  int layer_offset_;
+  ViewTools<Map> tools_;
   PlannerOptions options_;
   PlannerChoice choice_;
   Planner<Map> planner_;
@@ -205,34 +225,128 @@ class FixedRateReplanner final : public ReplanningPolicy {
   bool goal_pending_ = false;
   double last_plan_time_ = -std::numeric_limits<double>::infinity();
   std::vector<Cell> path_cells_;
-  std::unordered_set<CellId> path_set_;
 };
 
-// Owns the one-layer view the 2d strategy's planner searches.
-class SlicedReplanner final : public ReplanningPolicy {
+// An incremental (or warm-started, or anytime) search from planners/navigation.h, repaired on
+// every map update: a new goal (or a goal cell moved by the repair) starts a new search; otherwise
+// the start moves to the vehicle's cell, the changed cells are fed in, and Solve continues the
+// previous search. An interrupted Solve (budget) continues at the next update.
+template <PlanningMap Map, class Graph>
+class IncrementalReplanner final : public ReplanningPolicy {
  public:
-  SlicedReplanner(const maps::RiskOcTree& map, int layer, const PlannerOptions& planner,
-                  const PlannerChoice& choice)
-      : slice_(map, layer), inner_(slice_, layer, planner, choice) {}
-  std::string Name() const override { return inner_.Name() + " on layer " +
-                                             std::to_string(slice_.layer()); }
-  void SetGoal(const Eigen::Vector3d& goal) override { inner_.SetGoal(goal); }
+  IncrementalReplanner(const Map& view, int layer_offset, std::unique_ptr<Graph> graph,
+                       ReplannerKind kind, const ReplannerOptions& options, double max_cell_risk,
+                       int repair_radius)
+      : tools_(view, layer_offset, max_cell_risk, repair_radius),
+        graph_(std::move(graph)),
+        kind_(kind),
+        options_(options) {}
+
+  std::string Name() const override {
+    return std::string(EnumToString(kind_)) + " on the " + Graph::kName +
+           " graph, every map update";
+  }
+
+  void SetGoal(const Eigen::Vector3d& goal) override {
+    goal_ = goal;
+    goal_pending_ = true;
+  }
+
   std::optional<PlanResult> OnMapUpdate(const ReplanInput& in) override {
-    return inner_.OnMapUpdate(in);
+    const auto wall_start = std::chrono::steady_clock::now();
+    PlanResult r;
+    const SearchQuery q = tools_.Query(in, goal_, &r);
+    if (goal_pending_ || !planner_ || !(planner_->query().goal == q.goal)) {
+      r.trigger = PlanTrigger::kNewGoal;
+      planner_ = MakeReplanningPlanner(kind_, *graph_, q, options_);
+      goal_pending_ = false;
+    } else {
+      r.trigger = PlanTrigger::kMapUpdate;
+      planner_->MoveStart(q.start, q.start_heading);
+      const std::vector<CellId> changed = tools_.ToView(in.changed_cells);
+      planner_->NotifyCellsChanged(changed);
+    }
+    r.summary = planner_->Solve();
+    tools_.FillPath(in, q, &r);
+    r.wall_time_in_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return r;
   }
 
  private:
-  LayerSlice<maps::RiskOcTree> slice_;
-  FixedRateReplanner<LayerSlice<maps::RiskOcTree>> inner_;
+  ViewTools<Map> tools_;
+  std::unique_ptr<Graph> graph_;
+  ReplannerKind kind_;
+  ReplannerOptions options_;
+  std::unique_ptr<ReplanningPlanner> planner_;
+  Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
+  bool goal_pending_ = false;
 };
+
+std::string Number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Owns the one-layer view the 2d strategy's planner searches, and the policy on it.
+class SlicedPolicy final : public ReplanningPolicy {
+ public:
+  SlicedPolicy(const maps::RiskOcTree& map, int layer)
+      : slice_(std::make_unique<LayerSlice<maps::RiskOcTree>>(map, layer)) {}
+  const LayerSlice<maps::RiskOcTree>& slice() const { return *slice_; }
+  void SetInner(std::unique_ptr<ReplanningPolicy> inner) { inner_ = std::move(inner); }
+  std::string Name() const override {
+    return inner_->Name() + " (on layer " + std::to_string(slice_->layer()) + ")";
+  }
+  void SetGoal(const Eigen::Vector3d& goal) override { inner_->SetGoal(goal); }
+  std::optional<PlanResult> OnMapUpdate(const ReplanInput& in) override {
+    return inner_->OnMapUpdate(in);
+  }
+
+ private:
+  std::unique_ptr<LayerSlice<maps::RiskOcTree>> slice_;
+  std::unique_ptr<ReplanningPolicy> inner_;
+};
+
+// An incremental policy name (planners/navigation.h's ReplannerKind) that is not also a static
+// planner's name ("astar" is both: the static one wins, replanned at the fixed rate).
+bool IncrementalKind(const std::string& name, ReplannerKind* kind) {
+  PlannerKind static_kind;
+  if (EnumFromString(name, &static_kind, nullptr)) return false;
+  return EnumFromString(name, kind, nullptr);
+}
+
+template <PlanningMap Map>
+std::unique_ptr<ReplanningPolicy> MakePolicyOn(const Map& view, int layer_offset,
+                                               const StrategyConfig& strategy,
+                                               const PlannerOptions& po,
+                                               const PlannerChoice& choice) {
+  ReplannerKind kind;
+  if (!IncrementalKind(choice.planner, &kind)) {
+    return std::make_unique<FixedRateReplanner<Map>>(view, layer_offset, po, choice);
+  }
+  ReplannerOptions ro;
+  ro.stop.max_expansions = choice.max_expansions;
+  if (strategy.graph == GraphKind::kPose) {
+    using G = PoseGraph<Map>;
+    return std::make_unique<IncrementalReplanner<Map, G>>(
+        view, layer_offset, std::make_unique<G>(view, strategy.cost), kind, ro,
+        strategy.cost.max_cell_risk, choice.repair_radius_in_cells);
+  }
+  using G = CellGraph3D<Map>;
+  return std::make_unique<IncrementalReplanner<Map, G>>(
+      view, layer_offset, std::make_unique<G>(view, strategy.cost, Connectivity::k10), kind, ro,
+      strategy.cost.max_cell_risk, choice.repair_radius_in_cells);
+}
 
 }  // namespace
 
 bool PlannerChoice::IsValid(std::string* error) const {
   std::ostringstream m;
   PlannerKind kind;
-  std::string parse_error;
-  if (!EnumFromString(planner, &kind, &parse_error, "planner")) {
+  ReplannerKind incremental;
+  if (!EnumFromString(planner, &kind, nullptr) && !IncrementalKind(planner, &incremental)) {
     m << "planner: unknown planner '" << planner << "' (valid: " << ValidPlannerNames() << ")";
   } else if (max_expansions < 0) {
     m << "max_expansions = " << max_expansions << " must be >= 0 (0: no limit)";
@@ -248,7 +362,20 @@ bool PlannerChoice::IsValid(std::string* error) const {
   return false;
 }
 
-std::string ValidPlannerNames() { return EnumValidValues<PlannerKind>(); }
+std::string ValidPlannerNames() {
+  std::string names = EnumValidValues<PlannerKind>();
+  for (const auto& [kind, name] : EnumNames<ReplannerKind>::kNames) {
+    ReplannerKind k;
+    if (IncrementalKind(std::string(name), &k)) names += ", " + std::string(name);
+  }
+  return names;
+}
+
+bool IsPlannerName(const std::string& name) {
+  PlannerKind kind;
+  ReplannerKind incremental;
+  return EnumFromString(name, &kind, nullptr) || IncrementalKind(name, &incremental);
+}
 
 std::unique_ptr<ReplanningPolicy> MakeReplanningPolicy(const maps::RiskOcTree& map,
                                                        const StrategyConfig& strategy,
@@ -256,7 +383,7 @@ std::unique_ptr<ReplanningPolicy> MakeReplanningPolicy(const maps::RiskOcTree& m
                                                        std::string* error) {
   if (!choice.IsValid(error)) return nullptr;
   PlannerOptions po;
-  EnumFromString(choice.planner, &po.planner, nullptr);
+  if (!EnumFromString(choice.planner, &po.planner, nullptr)) po.planner = PlannerKind::kAStar;
   po.graph = strategy.graph;
   po.connectivity = Connectivity::k10;
   po.cost = strategy.cost;
@@ -280,9 +407,11 @@ std::unique_ptr<ReplanningPolicy> MakeReplanningPolicy(const maps::RiskOcTree& m
       }
       return nullptr;
     }
-    return std::make_unique<SlicedReplanner>(map, strategy.layer, po, choice);
+    auto sliced = std::make_unique<SlicedPolicy>(map, strategy.layer);
+    sliced->SetInner(MakePolicyOn(sliced->slice(), strategy.layer, strategy, po, choice));
+    return sliced;
   }
-  return std::make_unique<FixedRateReplanner<maps::RiskOcTree>>(map, 0, po, choice);
+  return MakePolicyOn(map, 0, strategy, po, choice);
 }
 
 }  // namespace riskplan::sim

@@ -2,12 +2,15 @@
 // (each depth frame, after the OctoMap's Finalize) with the cells whose risk changed. It decides
 // whether to plan, plans, and returns the path to fly.
 //
-// FixedRateReplanner is the thesis's and the reference implementation's policy: a static planner
-// (planners/planner.h: the staged pipeline or any single search) run from scratch at a fixed rate
-// (1 Hz), immediately for a new goal, and, optionally, as soon as a changed cell makes the path
-// being flown illegal. Incremental planners (D* Lite and friends, planners/dstar_lite.h) implement
-// ReplanningPolicy themselves: SetGoal -> Initialize, OnMapUpdate -> MoveStart +
-// NotifyCellsChanged + Solve, and plug into MakeReplanningPolicy by name.
+// Two policies, chosen by the planner's name (MakeReplanningPolicy):
+// * a static planner (planners/planner.h: the staged pipeline or any single search; names of
+//   PlannerKind) run from scratch at a fixed rate (1 Hz) -- the thesis's and the reference
+//   implementation's policy --, immediately for a new goal, and, optionally, as soon as a changed
+//   cell makes the path ahead illegal;
+// * an incremental, warm-started or anytime search (planners/navigation.h's ReplannerKind:
+//   dstar-lite, anytime-dstar, adaptive-astar, mpgaa, ara, backward-astar) repaired on every map
+//   update: a new goal starts a search; then MoveStart + NotifyCellsChanged + Solve.
+// Another policy implements ReplanningPolicy and adds its name to MakeReplanningPolicy.
 //
 // Endpoint repair (both directions): when the vehicle's own cell is illegal (its believed risk is
 // above the ceiling -- it flew close to a newly seen wall) the plan starts from the nearest legal
@@ -32,17 +35,23 @@
 
 namespace riskplan::sim {
 
-enum class PlanTrigger { kNewGoal, kRate, kPathBlocked };
+enum class PlanTrigger {
+  kNewGoal,     // the first plan for a goal
+  kRate,        // the fixed rate came round
+  kPathBlocked, // a changed cell made the path ahead illegal
+  kMapUpdate,   // an incremental policy repairs on every map update
+};
 
 }  // namespace riskplan::sim
 
 namespace riskplan {
 template <>
 struct EnumNames<sim::PlanTrigger> {
-  static constexpr std::array<std::pair<sim::PlanTrigger, std::string_view>, 3> kNames{
+  static constexpr std::array<std::pair<sim::PlanTrigger, std::string_view>, 4> kNames{
       {{sim::PlanTrigger::kNewGoal, "new-goal"},
        {sim::PlanTrigger::kRate, "rate"},
-       {sim::PlanTrigger::kPathBlocked, "path-blocked"}}};
+       {sim::PlanTrigger::kPathBlocked, "path-blocked"},
+       {sim::PlanTrigger::kMapUpdate, "map-update"}}};
 };
 }  // namespace riskplan
 
@@ -83,8 +92,9 @@ class ReplanningPolicy {
 };
 
 // The planning choices of a mission: the search algorithm and its budget. `planner` names a
-// PlannerKind (dijkstra, astar, weighted-astar, greedy, bidirectional, safest, staged);
-// incremental policies add their names in MakeReplanningPolicy.
+// PlannerKind (dijkstra, astar, weighted-astar, greedy, bidirectional, safest, staged; fixed rate)
+// or an incremental ReplannerKind (dstar-lite, anytime-dstar, adaptive-astar, mpgaa, ara,
+// backward-astar; every map update).
 struct PlannerChoice {
   std::string planner = "staged";
   // Expansion budget of one planning call (0: none). Staged: shared by its stages (the reference
@@ -95,7 +105,8 @@ struct PlannerChoice {
   // with lambda 500 the distance heuristic alone is a weak guide through priced unknown space.
   bool risk_heuristic = true;
   // Fixed-rate policies: plans per second of simulated time, and whether a changed cell that
-  // makes the remaining path illegal triggers a plan at once.
+  // makes the remaining path illegal triggers a plan at once. (Incremental policies repair on
+  // every map update.)
   double rate_in_hertz = 1.0;
   bool replan_when_path_blocked = true;
   // Endpoint repair radius (file comment).
@@ -105,6 +116,7 @@ struct PlannerChoice {
 };
 // The names MakeReplanningPolicy accepts, comma-separated (for messages and --help).
 std::string ValidPlannerNames();
+bool IsPlannerName(const std::string& name);
 
 // The policy for a strategy over `map` (which must outlive it). nullptr and a message naming the
 // field on bad input (an unknown planner name lists the valid ones).

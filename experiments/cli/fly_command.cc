@@ -240,9 +240,16 @@ void RegisterFlyCommand(CLI::App& app) {
   sub->add_option("--strategy", a->strategy, "Planner strategy (thesis fig. 6.2)")
       ->check(EnumValidator<sim::Strategy>("strategy"));
   sub->add_option("--planner", a->planner,
-                  "Search algorithm, replanned from scratch at --replan-rate: " +
+                  "Search algorithm: a static one replanned from scratch at --replan-rate, or an "
+                  "incremental one repaired on every map update: " +
                       sim::ValidPlannerNames())
-      ->check(EnumValidator<PlannerKind>("planner"));
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            return sim::IsPlannerName(text) ? std::string()
+                                            : "unknown planner '" + text +
+                                                  "' (valid: " + sim::ValidPlannerNames() + ")";
+          },
+          "PLANNER"));
   sub->add_option("--vehicle", a->vehicle, "Vehicle preset: iris, crazyflie");
   sub->add_option("--goals", a->goals, "Number of random goals")->check(CLI::Range(1, 100000));
   sub->add_option("--goal", a->goal_points, "An explicit goal x,y,z in metres (repeat; replaces "

@@ -43,10 +43,16 @@ std::string ReadAll(const std::string& path) {
   return s.str();
 }
 
+// Both kinds of replanning policy: the staged pipeline at 1 Hz, and D* Lite repaired on every map
+// update (sim/replanning.h).
 TEST(Mission, EmptyWorldReachesEveryGoal) {
-  for (const Strategy strategy : {Strategy::k2D, Strategy::kSmooth}) {
+  const std::pair<Strategy, const char*> runs[] = {
+      {Strategy::k2D, "staged"}, {Strategy::kSmooth, "staged"}, {Strategy::kSmooth, "dstar-lite"}};
+  for (const auto& [strategy, planner] : runs) {
+    SCOPED_TRACE(std::string(EnumToString(strategy)) + " / " + planner);
     MissionOptions o = FastOptions();
     o.strategy = strategy;
+    o.planner.planner = planner;
     std::string error;
     auto mission = Mission::Create(EmptyWorld(), o, &error);
     ASSERT_NE(mission, nullptr) << error;
@@ -62,11 +68,12 @@ TEST(Mission, EmptyWorldReachesEveryGoal) {
       EXPECT_EQ(g.outcome, GoalOutcome::kReached);
       // Free space: 2d flies close to the straight line; smooth (with the height prior) may climb
       // from the 2.5 m goal layer to the 9.5 m top layer, where unknown space is cheapest, and
-      // back down: at most 2 x 7 m more.
-      const double allowance = strategy == Strategy::k2D ? 0.0 : 2 * 7.0 + 4.0;
+      // back down (2 x 7 m more); replanning detours stay within half that again.
+      const double climb = strategy == Strategy::k2D ? 0.0 : 2 * 7.0;
+      const double factor = strategy == Strategy::k2D ? 1.3 : 1.5;
       EXPECT_LT(g.distance_flown_in_meters,
-                1.3 * g.straight_distance_in_meters + 2.0 + allowance)
-          << EnumToString(strategy) << " goal " << g.index;
+                factor * (g.straight_distance_in_meters + climb) + 2.0)
+          << " goal " << g.index;
     }
   }
 }

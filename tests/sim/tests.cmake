@@ -37,3 +37,6 @@ riskplan_fly_test(goal_inside_an_obstacle_is_rejected
 riskplan_fly_test(start_inside_an_obstacle_is_rejected
   EXPECT 2 REGEX "the vehicle cannot start there"
   ARGS --world default --start 20,60,2.5)
+riskplan_fly_test(unknown_planner_lists_static_and_incremental_names
+  EXPECT 105 REGEX "unknown planner 'foo' \\(valid: dijkstra, astar, .*staged, backward-astar, dstar-lite"
+  ARGS --planner foo)
