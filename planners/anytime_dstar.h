@@ -202,23 +202,38 @@ class AnytimeDStar {
     changed_ = true;
     const CellId num_cells = graph_->map().geometry().NumCells();
     affected_.clear();
-    seen_.Clear(static_cast<std::size_t>(graph_->NumVertices()));
-    for (CellId c : cells) {
-      if (c < 0 || c >= num_cells) continue;
-      graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) {
-        if (seen_.Insert(u)) affected_.push_back(u);
-      });
-    }
-    for (VertexId u : affected_) {
-      if (IsGoal(u)) continue;
-      const internal::Lookahead r = ComputeRhs(u);
+    auto apply = [&](VertexId u, const internal::Lookahead& r) {
+      if (IsGoal(u)) return;
       ++counters_.rhs_updates;
-      if (records_.Find(u) == nullptr && std::isinf(r.rhs)) continue;
+      if (records_.Find(u) == nullptr && std::isinf(r.rhs)) return;
       Node& n = records_.Touch(u);
       n.bp = r.bp;
-      if (n.rhs == r.rhs) continue;
+      if (n.rhs == r.rhs) return;
       n.rhs = r.rhs;
       UpdateState(u, n, counters_);
+    };
+    if constexpr (internal::HasCellLookahead<Graph>) {  // as in D* Lite
+      seen_.Clear(static_cast<std::size_t>(num_cells));
+      for (CellId c : cells) {
+        if (c < 0 || c >= num_cells) continue;
+        graph_->ForEachSourceCellAffectedByCell(c, [&](CellId a) {
+          if (seen_.Insert(static_cast<VertexId>(a))) affected_.push_back(static_cast<VertexId>(a));
+        });
+      }
+      for (VertexId a : affected_) {
+        graph_->ForEachLookaheadAtCell(
+            a, [&](VertexId w) { return G(w); },
+            [&](VertexId u, double rhs, VertexId bp) { apply(u, {rhs, bp}); });
+      }
+    } else {
+      seen_.Clear(static_cast<std::size_t>(graph_->NumVertices()));
+      for (CellId c : cells) {
+        if (c < 0 || c >= num_cells) continue;
+        graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) {
+          if (seen_.Insert(u)) affected_.push_back(u);
+        });
+      }
+      for (VertexId u : affected_) apply(u, ComputeRhs(u));
     }
     counters_.changed_cells += static_cast<std::int64_t>(cells.size());
     counters_.seconds += watch.Seconds();

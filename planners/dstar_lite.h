@@ -37,7 +37,9 @@
 // old edge costs are gone by then, so instead of {43''}-{46''} each such vertex gets its rhs
 // recomputed from its successors and UpdateVertex ({47''}): the same invariant, one lookahead per
 // affected vertex. A change no search ever reached (all successors at g = infinity) leaves rhs at
-// infinity and costs one successor scan, no heap operation.
+// infinity and costs one successor scan, no heap operation. Affected vertices are deduplicated
+// with epoch marks; a graph that offers a batched lookahead per cell (HasCellLookahead: the pose
+// graph, whose ten headings share their successors) is served cell by cell.
 //
 // Invariants after every public call (CheckInvariants verifies them, for tests):
 //   * rhs(s) = min_{s'} c(s, s') + g(s') for every s not at the goal whose cell is enterable
@@ -145,6 +147,14 @@ struct RepairCounters {
   }
 };
 
+// Graphs that offer a batched lookahead over all vertices of a cell (the pose graph: its ten
+// headings share successors, so one mask and one g lookup per target serve them all).
+template <class G>
+concept HasCellLookahead = requires(const G& g, CellId c) {
+  g.ForEachSourceCellAffectedByCell(c, [](CellId) {});
+  g.ForEachLookaheadAtCell(c, [](VertexId) { return 0.0; }, [](VertexId, double, VertexId) {});
+};
+
 inline double SupportTolerance(double value) { return 1e-12 * std::max(1.0, std::abs(value)); }
 // Relative noise below which two first key components count as tied (see dstar_lite.h).
 inline double KeyTieTolerance(double k1) { return 1e-10 * std::max(1.0, std::abs(k1)); }
@@ -250,24 +260,39 @@ class DStarLite {
     StopWatch watch;
     const CellId num_cells = graph_->map().geometry().NumCells();
     affected_.clear();
-    seen_.Clear(static_cast<std::size_t>(graph_->NumVertices()));
-    for (CellId c : cells) {
-      if (c < 0 || c >= num_cells) continue;
-      graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) {
-        if (seen_.Insert(u)) affected_.push_back(u);
-      });
-    }
-    for (VertexId u : affected_) {
-      if (IsGoal(u)) continue;
-      const internal::Lookahead r = ComputeRhs(u);
+    auto apply = [&](VertexId u, const internal::Lookahead& r) {
+      if (IsGoal(u)) return;
       ++counters_.rhs_updates;
       const internal::IncrementalNode* seen = records_.Find(u);
-      if (seen == nullptr && std::isinf(r.rhs)) continue;  // never reached, still unreachable
+      if (seen == nullptr && std::isinf(r.rhs)) return;  // never reached, still unreachable
       internal::IncrementalNode& n = records_.Touch(u);
       n.bp = r.bp;  // even if rhs is unchanged: the old back-pointer's edge may be gone
-      if (n.rhs == r.rhs) continue;
+      if (n.rhs == r.rhs) return;
       n.rhs = r.rhs;
       UpdateVertex(u, n, counters_);
+    };
+    if constexpr (internal::HasCellLookahead<Graph>) {
+      seen_.Clear(static_cast<std::size_t>(num_cells));
+      for (CellId c : cells) {
+        if (c < 0 || c >= num_cells) continue;
+        graph_->ForEachSourceCellAffectedByCell(c, [&](CellId a) {
+          if (seen_.Insert(static_cast<VertexId>(a))) affected_.push_back(static_cast<VertexId>(a));
+        });
+      }
+      for (VertexId a : affected_) {
+        graph_->ForEachLookaheadAtCell(
+            a, [&](VertexId w) { return G(w); },
+            [&](VertexId u, double rhs, VertexId bp) { apply(u, {rhs, bp}); });
+      }
+    } else {
+      seen_.Clear(static_cast<std::size_t>(graph_->NumVertices()));
+      for (CellId c : cells) {
+        if (c < 0 || c >= num_cells) continue;
+        graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) {
+          if (seen_.Insert(u)) affected_.push_back(u);
+        });
+      }
+      for (VertexId u : affected_) apply(u, ComputeRhs(u));
     }
     counters_.changed_cells += static_cast<std::int64_t>(cells.size());
     counters_.seconds += watch.Seconds();

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 
 #include "planners/cost_model.h"
 #include "planners/heuristics.h"
@@ -102,14 +103,51 @@ class PoseGraph {
   // only while c is enterable. 11 cells x 10 headings (a 27-cell box would be 270 vertices).
   template <class F>
   void ForEachSourceAffectedByCell(CellId c, F&& f) const {
+    ForEachSourceCellAffectedByCell(c, [&](CellId id) {
+      for (int t = 0; t < kNumHeadings; ++t) f(VertexOf(id, t));
+    });
+  }
+  // The cells of those vertices (all ten headings of each), for ForEachLookaheadAtCell.
+  template <class F>
+  void ForEachSourceCellAffectedByCell(CellId c, F&& f) const {
     const GridGeometry& g = map_->geometry();
     const Cell p = g.CellOf(c);
     for (int h = 0; h <= kNumHeadings; ++h) {
       const Move m = h < kNumHeadings ? kHeadingMoves[static_cast<std::size_t>(h)] : Move{};
       const Cell a{p.x - m.dx, p.y - m.dy, p.z - m.dz};
-      if (!g.Contains(a)) continue;
-      const CellId id = g.Id(a);
-      for (int t = 0; t < kNumHeadings; ++t) f(VertexOf(id, t));
+      if (g.Contains(a)) f(g.Id(a));
+    }
+  }
+  // Batched one-step lookahead for the incremental searches: f(v, best, arg) for the ten vertices
+  // v = (c, h) in heading order, best = min over edges v -> w of (edge cost + value(w)) and arg
+  // the first minimising w (+inf and kInvalidVertex if none). The same terms added in the same
+  // order, and the same tie rule, as scanning ForEachSuccessor(v) per vertex, so the results are
+  // bit-identical; but one legality mask and one value(w) per target serve all ten headings.
+  template <class Value, class F>
+  void ForEachLookaheadAtCell(CellId c, Value&& value, F&& f) const {
+    const std::uint32_t mask = EnterableMask(static_cast<VertexId>(c));
+    std::array<int, kNumHeadings> moves{};
+    std::array<VertexId, kNumHeadings> targets{};
+    std::array<double, kNumHeadings> risk{}, rest{};
+    int n = 0;
+    for (int t = 0; t < kNumHeadings; ++t) {
+      if ((mask & required_[t]) != required_[t]) continue;
+      const VertexId target = static_cast<VertexId>(c) + cell_offset_[t];
+      moves[n] = t;
+      targets[n] = target * kNumHeadings + t;
+      risk[n] = cost_.RiskCost(map_->Risk(target));
+      rest[n] = value(targets[n]);
+      ++n;
+    }
+    for (int h = 0; h < kNumHeadings; ++h) {
+      double best = std::numeric_limits<double>::infinity();
+      VertexId arg = kInvalidVertex;
+      for (int i = 0; i < n; ++i) {
+        const int t = moves[i];
+        const double total = (move_cost_[t] + turn_[h][t] + risk[i]) + rest[i];
+        if (total < best) best = total, arg = targets[i];
+      }
+      f(VertexOf(c, h), best, arg);
     }
   }
 

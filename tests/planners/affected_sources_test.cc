@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <set>
 #include <utility>
@@ -56,6 +57,44 @@ TYPED_TEST(AffectedSources, EveryVertexWhoseEdgesChangedIsNamed) {
                                       << ")";
         }
       }
+    }
+  }
+}
+
+// The pose graph's batched lookahead must give exactly (bit for bit, same argmin) what a
+// successor scan per vertex gives, since D* Lite mixes the two.
+TEST(PoseGraphLookahead, EqualsTheSuccessorScanOfEveryHeading) {
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    DenseRiskMap map = testing::RandomMap(testing::CasePose::MapOptions(), seed);
+    auto graph = testing::CasePose::Make(map);
+    std::mt19937_64 rng(seed);
+    std::vector<double> value(static_cast<std::size_t>(graph->NumVertices()));
+    for (double& v : value) v = rng() % 5 == 0 ? std::numeric_limits<double>::infinity()
+                                               : static_cast<double>(rng() % 1000) / 7.0;
+    auto g = [&](VertexId w) { return value[static_cast<std::size_t>(w)]; };
+    for (CellId c = 0; c < map.geometry().NumCells(); ++c) {
+      int calls = 0;
+      graph->ForEachLookaheadAtCell(c, g, [&](VertexId u, double best, VertexId arg) {
+        EXPECT_EQ(graph->CellIdOf(u), c);
+        EXPECT_EQ(PoseGraph<DenseRiskMap>::HeadingOf(u), calls);
+        ++calls;
+        double want = std::numeric_limits<double>::infinity();
+        VertexId want_arg = kInvalidVertex;
+        graph->ForEachSuccessor(u, [&](VertexId w, double cost) {
+          const double t = cost + g(w);
+          if (t < want) want = t, want_arg = w;
+        });
+        EXPECT_EQ(best, want) << "vertex " << u;
+        EXPECT_EQ(arg, want_arg) << "vertex " << u;
+      });
+      EXPECT_EQ(calls, kNumHeadings);
+      std::set<VertexId> by_vertex, by_cell;
+      graph->ForEachSourceAffectedByCell(c, [&](VertexId u) { by_vertex.insert(u); });
+      graph->ForEachSourceCellAffectedByCell(c, [&](CellId a) {
+        graph->ForEachVertexAt(map.geometry().CellOf(a), kAnyHeading,
+                               [&](VertexId u) { by_cell.insert(u); });
+      });
+      EXPECT_EQ(by_vertex, by_cell);
     }
   }
 }
