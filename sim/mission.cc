@@ -250,6 +250,15 @@ std::unique_ptr<Mission> Mission::Create(const maps::World& world, const Mission
         if (error) *error = "goal " + std::to_string(i) + " (" + Vec(p) + ") is outside the planning grid";
         return nullptr;
       }
+      if (m->strategy_.single_layer && c.z != m->strategy_.layer) {
+        if (error) {
+          *error = "goal " + std::to_string(i) + " (" + Vec(p) + ") is not on the layer the " +
+                   std::string(EnumToString(options.strategy)) + " strategy flies (" +
+                   Num(origin.z + m->strategy_.layer * res) + " to " +
+                   Num(origin.z + (m->strategy_.layer + 1) * res) + " m)";
+        }
+        return nullptr;
+      }
       const NearestObstacle n = Nearest(m->obstacles_, p);
       if (n.signed_distance_in_meters < options.goal_clearance_in_meters) {
         if (error) {
@@ -377,6 +386,12 @@ MissionSummary Mission::Run(FlightLogWriter* log,
   const double cpu_start = ThreadCpuSeconds();
   const MissionOptions& o = options_;
   MissionSummary summary;
+  if (ran_) {
+    summary.status = MissionStatus::kInvalid;
+    summary.message = "a mission flies once (its map and planner keep the first flight's state)";
+    return summary;
+  }
+  ran_ = true;
   TimeSplit& split = summary.time_split;
   const double dt = 1.0 / o.physics_rate_in_hertz;
   const GridGeometry& g = map_->geometry();

@@ -204,8 +204,8 @@ class Mission {
   // records. `extra` header entries (e.g. the command line) come first.
   void WriteLogHeader(FlightLogWriter* log,
                       const std::vector<std::pair<std::string, std::string>>& extra) const;
-  // Flies the mission to its end. `log` may be null; `progress` (may be empty) is called every
-  // `progress_interval` simulated seconds.
+  // Flies the mission to its end, once (a second call returns kInvalid). `log` may be null;
+  // `progress` (may be empty) is called every `progress_interval` simulated seconds.
   MissionSummary Run(FlightLogWriter* log, const std::function<void(const MissionProgress&)>& progress,
                      double progress_interval_in_seconds = 5.0);
 
@@ -229,6 +229,7 @@ class Mission {
   std::vector<Eigen::Vector3d> goals_;
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero();
   std::vector<Cell> neighbour_offsets_;
+  bool ran_ = false;
 };
 
 // Every option of a mission as (key, value) pairs, "option.<component>.<field>", for log headers.

@@ -60,6 +60,7 @@ TEST(Mission, EmptyWorldReachesEveryGoal) {
     for (const Eigen::Vector3d& g : mission->goals()) EXPECT_NEAR(g.z(), 2.5, 1e-9);
     const MissionSummary s = mission->Run(nullptr, {});
     EXPECT_EQ(s.status, MissionStatus::kCompleted) << s.FullReport();
+    EXPECT_EQ(mission->Run(nullptr, {}).status, MissionStatus::kInvalid);  // flies once
     EXPECT_EQ(s.goals_reached, 3) << s.FullReport();
     EXPECT_EQ(s.crashes, 0);
     EXPECT_GT(s.energy_in_joules, 0.0);
@@ -173,6 +174,13 @@ TEST(Mission, BadInputIsRejectedWithTheCause) {
   o.start = Eigen::Vector3d(50, 10, 2.5);
   EXPECT_EQ(Mission::Create(w, o, &error), nullptr);
   EXPECT_NE(error.find("outside the planning grid"), std::string::npos) << error;
+
+  o = FastOptions();
+  o.strategy = Strategy::k2D;
+  o.goals = {Eigen::Vector3d(20, 20, 5.5)};
+  EXPECT_EQ(Mission::Create(w, o, &error), nullptr);
+  EXPECT_NE(error.find("not on the layer the 2d strategy flies (2 to 3 m)"), std::string::npos)
+      << error;
 
   o = FastOptions();
   o.planner.planner = "dstar-light";
