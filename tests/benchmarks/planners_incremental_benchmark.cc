@@ -7,7 +7,8 @@
 // recorded pose, the map senses there (not timed: the map's cost, the same for every planner),
 // and the planner under test gets MoveStart + NotifyCellsChanged + Solve (timed). So all planners
 // answer exactly the same sequence of problems; at the end of the track the replay starts over
-// (not timed). Counters are per repair: expansions, heap operations, key updates, changed cells.
+// (not timed). Counters are per repair: expansions, heap operations, key updates, changed cells,
+// and the median and 95th percentile of the repairs' thread CPU times.
 //
 //   2-D: MovingAI random512-20-0, its last scenario (the longest bucket), sensor radius 10.
 //   pose: a seeded 48 x 48 x 10 city of box buildings, pose-lifted graph with asymmetric vertical
@@ -16,6 +17,8 @@
 // Run: build-dstar/bin/planners_incremental_benchmark --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <ctime>
 #include <memory>
 #include <random>
 #include <string>
@@ -114,6 +117,12 @@ const Track& TrackPose() {
   return track;
 }
 
+double ThreadCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 template <class Graph>
 void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKind kind) {
   const Track& t = track_fn();
@@ -138,16 +147,19 @@ void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKin
   };
   restart();
   double expansions = 0, heap = 0, keys = 0, changed = 0, rhs = 0, repairs = 0;
+  std::vector<double> repair_cpu;
   for (auto _ : state) {
     state.PauseTiming();
     if (next >= t.poses.size()) restart();
     const auto& [cell, heading] = t.poses[next++];
     const std::vector<CellId> cells = SenseBall(t.truth, *believed, cell, t.sensor_radius, t.layer_only);
     state.ResumeTiming();
+    const double cpu0 = ThreadCpuSeconds();
     planner->MoveStart(cell, heading);
     planner->NotifyCellsChanged(cells);
     const SearchSummary s = planner->Solve();
     benchmark::DoNotOptimize(s.cost);
+    repair_cpu.push_back(ThreadCpuSeconds() - cpu0);
     expansions += static_cast<double>(s.expansions);
     heap += static_cast<double>(s.HeapOperations());
     keys += static_cast<double>(s.key_updates);
@@ -161,6 +173,12 @@ void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKin
   state.counters["rhs_updates"] = benchmark::Counter(rhs / repairs);
   state.counters["changed_cells"] = benchmark::Counter(changed / repairs);
   state.counters["track_moves"] = benchmark::Counter(static_cast<double>(t.poses.size() - 1));
+  // Per-repair CPU time of this thread (robust to other processes on the machine), in us.
+  std::sort(repair_cpu.begin(), repair_cpu.end());
+  if (!repair_cpu.empty()) {
+    state.counters["median_cpu_us"] = 1e6 * repair_cpu[repair_cpu.size() / 2];
+    state.counters["p95_cpu_us"] = 1e6 * repair_cpu[repair_cpu.size() * 95 / 100];
+  }
 }
 
 void BM_Repair2D(benchmark::State& state, ReplannerKind kind) {
