@@ -82,6 +82,7 @@ RiskOcTree::RiskOcTree(const octomap::OcTree& source, const RiskOcTreeOptions& o
     : octomap::OcTree(source), options_(options) {
   Init();
   all_dirty_ = true;
+  lazy_pending_ = true;  // the source may have been updated lazily: fix its inner nodes first
   Finalize();
 }
 
