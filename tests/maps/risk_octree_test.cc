@@ -203,6 +203,20 @@ TEST(RiskOcTree, CopiesASourceTreeAndItsRisk) {
   }
 }
 
+// A source updated lazily has stale inner nodes; the copy must not read them.
+TEST(RiskOcTree, CopiesALazilyUpdatedSource) {
+  octomap::OcTree source(0.25);
+  for (int i = 0; i < 4; ++i) {
+    source.updateNode(octomap::point3d(0.1f + 0.25f * i, 0.1f, 0.1f), true, /*lazy_eval=*/true);
+  }
+  RiskOcTreeOptions o = Options(GridGeometry(2, 2, 2, 1.0));
+  RiskOcTree tree(source, o);
+  float oracle = 0.0f;
+  ASSERT_TRUE(testing::OracleCellOccupancy(source, tree.geometry(), {0, 0, 0}, &oracle));
+  EXPECT_EQ(tree.CellOccupancy(tree.geometry().Id(0, 0, 0)), oracle);
+  EXPECT_FLOAT_EQ(oracle, 0.7f);
+}
+
 // A dense grid converted voxel by voxel into the tree (m = 1): the graphs and searches must give
 // the same answers on both maps, and match the reference Dijkstra.
 class SearchOnRiskOcTree : public ::testing::Test {
