@@ -1,8 +1,8 @@
 #include "sim/collision_scene.h"
 
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <btBulletCollisionCommon.h>
 #include <btBulletDynamicsCommon.h>
-#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 
 #include <cmath>
 #include <limits>

@@ -11,11 +11,10 @@
 // Threading: a scene is not thread-safe; one ray caster per scene (design.md section 5).
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <span>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "sim/obstacles.h"
 

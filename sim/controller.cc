@@ -106,9 +106,9 @@ std::array<double, 4> CascadedController::Update(const VehicleState& s, const Se
 
   // Acceleration -> thrust vector, tilt-limited.
   const double m = vehicle_.mass_in_kg;
-  Eigen::Vector3d f = m * (a_sp + gravity_ * Eigen::Vector3d::UnitZ()) +
-                      vehicle_.linear_drag_in_newton_second_per_meter *
-                          s.velocity_in_meters_per_second;
+  Eigen::Vector3d f =
+      m * (a_sp + gravity_ * Eigen::Vector3d::UnitZ()) +
+      vehicle_.linear_drag_in_newton_second_per_meter * s.velocity_in_meters_per_second;
   f.z() = std::max(f.z(), 0.2 * m * gravity_);
   const double f_xy = std::hypot(f.x(), f.y());
   const double f_xy_max = f.z() * std::tan(o.max_tilt_in_radians);

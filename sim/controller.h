@@ -25,31 +25,30 @@
 // 0.8 (s^2 + K_v s + K_v K_p), so a step overshoots by a few per cent.
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "sim/quadrotor.h"
 
 namespace riskplan::sim {
 
 struct ControllerOptions {
-  double position_gain_per_second = 1.0;                 // K_p
-  double velocity_gain_per_second = 2.5;                 // K_v
-  double velocity_integral_gain_per_second2 = 1.5;       // K_i
+  double position_gain_per_second = 1.0;            // K_p
+  double velocity_gain_per_second = 2.5;            // K_v
+  double velocity_integral_gain_per_second2 = 1.5;  // K_i
   double max_integral_acceleration_in_meters_per_second2 = 2.0;
   double max_horizontal_speed_in_meters_per_second = 4.0;
   double max_up_speed_in_meters_per_second = 2.0;
   double max_down_speed_in_meters_per_second = 1.5;
-  double max_tilt_in_radians = 0.6;                      // about 34 degrees
-  double attitude_gain_per_second = 7.0;                 // K_rp
-  double yaw_gain_per_second = 2.5;                      // K_yaw
+  double max_tilt_in_radians = 0.6;       // about 34 degrees
+  double attitude_gain_per_second = 7.0;  // K_rp
+  double yaw_gain_per_second = 2.5;       // K_yaw
   double max_roll_pitch_rate_in_radians_per_second = 4.0;
   double max_yaw_rate_in_radians_per_second = 1.5;
-  double rate_gain_per_second = 20.0;                    // K_w
+  double rate_gain_per_second = 20.0;  // K_w
 
   bool IsValid(std::string* error) const;
 };

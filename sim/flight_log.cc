@@ -27,17 +27,19 @@ struct FieldDef {
 template <class R>
 struct Schema;
 
-#define RP_D(R, f, dec) FieldDef<R>{#f, &R::f, dec}
-#define RP_F(R, f) FieldDef<R>{#f, &R::f, 0}
+#define RP_D(R, f, dec) \
+  FieldDef<R> { #f, &R::f, dec }
+#define RP_F(R, f) \
+  FieldDef<R> { #f, &R::f, 0 }
 
 template <>
 struct Schema<BoxRecord> {
   static constexpr const char* kType = "box";
   static const std::vector<FieldDef<BoxRecord>>& Fields() {
     using R = BoxRecord;
-    static const std::vector<FieldDef<R>> f{RP_F(R, label),     RP_D(R, cx_m, 4),   RP_D(R, cy_m, 4),
-                                            RP_D(R, cz_m, 4),   RP_D(R, sx_m, 4),   RP_D(R, sy_m, 4),
-                                            RP_D(R, sz_m, 4),   RP_D(R, yaw_rad, 6)};
+    static const std::vector<FieldDef<R>> f{RP_F(R, label),   RP_D(R, cx_m, 4),   RP_D(R, cy_m, 4),
+                                            RP_D(R, cz_m, 4), RP_D(R, sx_m, 4),   RP_D(R, sy_m, 4),
+                                            RP_D(R, sz_m, 4), RP_D(R, yaw_rad, 6)};
     return f;
   }
 };
@@ -46,9 +48,9 @@ struct Schema<CylinderRecord> {
   static constexpr const char* kType = "cylinder";
   static const std::vector<FieldDef<CylinderRecord>>& Fields() {
     using R = CylinderRecord;
-    static const std::vector<FieldDef<R>> f{RP_F(R, label),        RP_D(R, base_x_m, 4),
-                                            RP_D(R, base_y_m, 4),  RP_D(R, base_z_m, 4),
-                                            RP_D(R, radius_m, 4),  RP_D(R, height_m, 4)};
+    static const std::vector<FieldDef<R>> f{RP_F(R, label),       RP_D(R, base_x_m, 4),
+                                            RP_D(R, base_y_m, 4), RP_D(R, base_z_m, 4),
+                                            RP_D(R, radius_m, 4), RP_D(R, height_m, 4)};
     return f;
   }
 };
@@ -57,8 +59,9 @@ struct Schema<SurfaceRecord> {
   static constexpr const char* kType = "surface";
   static const std::vector<FieldDef<SurfaceRecord>>& Fields() {
     using R = SurfaceRecord;
-    static const std::vector<FieldDef<R>> f{RP_F(R, label),   RP_D(R, cx_m, 4), RP_D(R, cy_m, 4),
-                                            RP_D(R, sx_m, 4), RP_D(R, sy_m, 4), RP_D(R, yaw_rad, 6)};
+    static const std::vector<FieldDef<R>> f{RP_F(R, label),   RP_D(R, cx_m, 4),
+                                            RP_D(R, cy_m, 4), RP_D(R, sx_m, 4),
+                                            RP_D(R, sy_m, 4), RP_D(R, yaw_rad, 6)};
     return f;
   }
 };
@@ -78,16 +81,16 @@ struct Schema<StateRecord> {
   static const std::vector<FieldDef<StateRecord>>& Fields() {
     using R = StateRecord;
     static const std::vector<FieldDef<R>> f{
-        RP_D(R, time_s, 6),     RP_D(R, x_m, 4),         RP_D(R, y_m, 4),
-        RP_D(R, z_m, 4),        RP_D(R, vx_mps, 4),      RP_D(R, vy_mps, 4),
-        RP_D(R, vz_mps, 4),     RP_D(R, roll_rad, 5),    RP_D(R, pitch_rad, 5),
-        RP_D(R, yaw_rad, 5),    RP_D(R, sp_x_m, 4),      RP_D(R, sp_y_m, 4),
-        RP_D(R, sp_z_m, 4),     RP_D(R, sp_vx_mps, 4),   RP_D(R, sp_vy_mps, 4),
-        RP_D(R, sp_vz_mps, 4),  RP_D(R, sp_yaw_rad, 5),  RP_F(R, goal),
-        RP_F(R, cell_x),        RP_F(R, cell_y),         RP_F(R, cell_z),
-        RP_F(R, known),         RP_D(R, occupancy, 6),   RP_D(R, neighbourhood, 6),
-        RP_F(R, band),          RP_D(R, risk, 6),        RP_D(R, hull_distance_m, 4),
-        RP_D(R, power_w, 3),    RP_D(R, energy_j, 3)};
+        RP_D(R, time_s, 6),    RP_D(R, x_m, 4),        RP_D(R, y_m, 4),
+        RP_D(R, z_m, 4),       RP_D(R, vx_mps, 4),     RP_D(R, vy_mps, 4),
+        RP_D(R, vz_mps, 4),    RP_D(R, roll_rad, 5),   RP_D(R, pitch_rad, 5),
+        RP_D(R, yaw_rad, 5),   RP_D(R, sp_x_m, 4),     RP_D(R, sp_y_m, 4),
+        RP_D(R, sp_z_m, 4),    RP_D(R, sp_vx_mps, 4),  RP_D(R, sp_vy_mps, 4),
+        RP_D(R, sp_vz_mps, 4), RP_D(R, sp_yaw_rad, 5), RP_F(R, goal),
+        RP_F(R, cell_x),       RP_F(R, cell_y),        RP_F(R, cell_z),
+        RP_F(R, known),        RP_D(R, occupancy, 6),  RP_D(R, neighbourhood, 6),
+        RP_F(R, band),         RP_D(R, risk, 6),       RP_D(R, hull_distance_m, 4),
+        RP_D(R, power_w, 3),   RP_D(R, energy_j, 3)};
     return f;
   }
 };
@@ -97,10 +100,9 @@ struct Schema<CellRecord> {
   static const std::vector<FieldDef<CellRecord>>& Fields() {
     using R = CellRecord;
     static const std::vector<FieldDef<R>> f{
-        RP_D(R, time_s, 6),       RP_F(R, goal),          RP_F(R, cell_x),
-        RP_F(R, cell_y),          RP_F(R, cell_z),        RP_F(R, known),
-        RP_D(R, occupancy, 6),    RP_D(R, neighbourhood, 6), RP_D(R, altitude_m, 4),
-        RP_F(R, band),            RP_D(R, risk, 6),       RP_F(R, truth_occupied)};
+        RP_D(R, time_s, 6),     RP_F(R, goal),  RP_F(R, cell_x),       RP_F(R, cell_y),
+        RP_F(R, cell_z),        RP_F(R, known), RP_D(R, occupancy, 6), RP_D(R, neighbourhood, 6),
+        RP_D(R, altitude_m, 4), RP_F(R, band),  RP_D(R, risk, 6),      RP_F(R, truth_occupied)};
     return f;
   }
 };
@@ -109,11 +111,12 @@ struct Schema<PlanRecord> {
   static constexpr const char* kType = "plan";
   static const std::vector<FieldDef<PlanRecord>>& Fields() {
     using R = PlanRecord;
-    static const std::vector<FieldDef<R>> f{
-        RP_D(R, time_s, 6),       RP_F(R, goal),           RP_F(R, trigger),
-        RP_F(R, status),          RP_D(R, cost, 4),        RP_F(R, expansions),
-        RP_F(R, path_cells),      RP_F(R, waypoints),      RP_F(R, start_repaired),
-        RP_F(R, goal_repaired),   RP_D(R, wall_latency_s, 6)};
+    static const std::vector<FieldDef<R>> f{RP_D(R, time_s, 6),        RP_F(R, goal),
+                                            RP_F(R, trigger),          RP_F(R, status),
+                                            RP_D(R, cost, 4),          RP_F(R, expansions),
+                                            RP_F(R, path_cells),       RP_F(R, waypoints),
+                                            RP_F(R, start_repaired),   RP_F(R, goal_repaired),
+                                            RP_D(R, wall_latency_s, 6)};
     return f;
   }
 };
@@ -123,9 +126,9 @@ struct Schema<GoalEventRecord> {
   static const std::vector<FieldDef<GoalEventRecord>>& Fields() {
     using R = GoalEventRecord;
     static const std::vector<FieldDef<R>> f{
-        RP_D(R, time_s, 6),     RP_F(R, goal),         RP_F(R, outcome),
-        RP_D(R, duration_s, 6), RP_D(R, energy_j, 3),  RP_D(R, distance_m, 4),
-        RP_F(R, plans),         RP_F(R, expansions),   RP_D(R, first_plan_cost, 4)};
+        RP_D(R, time_s, 6),     RP_F(R, goal),        RP_F(R, outcome),
+        RP_D(R, duration_s, 6), RP_D(R, energy_j, 3), RP_D(R, distance_m, 4),
+        RP_F(R, plans),         RP_F(R, expansions),  RP_D(R, first_plan_cost, 4)};
     return f;
   }
 };
@@ -134,9 +137,14 @@ struct Schema<CrashRecord> {
   static constexpr const char* kType = "crash";
   static const std::vector<FieldDef<CrashRecord>>& Fields() {
     using R = CrashRecord;
-    static const std::vector<FieldDef<R>> f{RP_D(R, time_s, 6), RP_F(R, goal),     RP_F(R, cause),
-                                            RP_D(R, x_m, 4),    RP_D(R, y_m, 4),   RP_D(R, z_m, 4),
-                                            RP_D(R, hull_distance_m, 4), RP_F(R, nearest)};
+    static const std::vector<FieldDef<R>> f{RP_D(R, time_s, 6),
+                                            RP_F(R, goal),
+                                            RP_F(R, cause),
+                                            RP_D(R, x_m, 4),
+                                            RP_D(R, y_m, 4),
+                                            RP_D(R, z_m, 4),
+                                            RP_D(R, hull_distance_m, 4),
+                                            RP_F(R, nearest)};
     return f;
   }
 };
@@ -145,12 +153,19 @@ struct Schema<EndRecord> {
   static constexpr const char* kType = "end";
   static const std::vector<FieldDef<EndRecord>>& Fields() {
     using R = EndRecord;
-    static const std::vector<FieldDef<R>> f{
-        RP_D(R, time_s, 6),        RP_F(R, status),          RP_F(R, goals_reached),
-        RP_F(R, goals_total),      RP_F(R, crashes),         RP_D(R, energy_j, 3),
-        RP_D(R, distance_m, 4),    RP_F(R, expansions),      RP_F(R, plans),
-        RP_D(R, wall_time_s, 3),   RP_D(R, wall_real_time_factor, 2),
-        RP_D(R, wall_cpu_time_s, 3), RP_D(R, wall_cpu_real_time_factor, 2)};
+    static const std::vector<FieldDef<R>> f{RP_D(R, time_s, 6),
+                                            RP_F(R, status),
+                                            RP_F(R, goals_reached),
+                                            RP_F(R, goals_total),
+                                            RP_F(R, crashes),
+                                            RP_D(R, energy_j, 3),
+                                            RP_D(R, distance_m, 4),
+                                            RP_F(R, expansions),
+                                            RP_F(R, plans),
+                                            RP_D(R, wall_time_s, 3),
+                                            RP_D(R, wall_real_time_factor, 2),
+                                            RP_D(R, wall_cpu_time_s, 3),
+                                            RP_D(R, wall_cpu_real_time_factor, 2)};
     return f;
   }
 };
@@ -433,8 +448,10 @@ bool ParseFlightLog(std::string_view text, const std::string& source, FlightLog*
       }
       out->version = std::atoi(f[1].c_str());
       if (out->version < 1 || out->version > kFlightLogVersion) {
-        return fail(line_number, "flight log version " + f[1] + " is not supported (this reader "
-                                 "reads versions 1 to " + std::to_string(kFlightLogVersion) + ")");
+        return fail(line_number, "flight log version " + f[1] +
+                                     " is not supported (this reader "
+                                     "reads versions 1 to " +
+                                     std::to_string(kFlightLogVersion) + ")");
       }
       magic_seen = true;
       continue;

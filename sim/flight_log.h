@@ -37,8 +37,8 @@
 //
 // Determinism: fields and header keys whose names start with "wall_" hold clock measurements
 // (start time, planning latency, wall and CPU run time); everything else is a function of the
-// build, the options and the seed. Two runs with equal options and seed give logs that are equal byte for
-// byte once "wall_" values are masked (MaskWallClockFields).
+// build, the options and the seed. Two runs with equal options and seed give logs that are equal
+// byte for byte once "wall_" values are masked (MaskWallClockFields).
 //
 // Crash safety: the writer issues one write(2) per record, so a killed run leaves every record up
 // to its last complete line. The reader drops a last line without '\n' (reports `truncated`)
@@ -79,11 +79,11 @@ struct CellRecord {
   int goal = 0;
   int cell_x = 0, cell_y = 0, cell_z = 0;
   bool known = false;
-  double occupancy = 0;      // 0 when unknown
-  double neighbourhood = 0;  // sum over the known neighbours (centre excluded), ground = 1
-  double altitude_m = 0;     // of the cell centre above the planning grid's origin
-  int band = 0;              // height-prior band of that altitude
-  double risk = 0;           // the planner's risk of the cell
+  double occupancy = 0;         // 0 when unknown
+  double neighbourhood = 0;     // sum over the known neighbours (centre excluded), ground = 1
+  double altitude_m = 0;        // of the cell centre above the planning grid's origin
+  int band = 0;                 // height-prior band of that altitude
+  double risk = 0;              // the planner's risk of the cell
   bool truth_occupied = false;  // a solid overlaps the cell (ground truth)
 };
 
@@ -125,7 +125,8 @@ struct EndRecord {
   int plans = 0;
   // Clock measurements (not deterministic): wall time, CPU time of the mission thread, and the
   // real-time factors they give.
-  double wall_time_s = 0, wall_real_time_factor = 0, wall_cpu_time_s = 0, wall_cpu_real_time_factor = 0;
+  double wall_time_s = 0, wall_real_time_factor = 0, wall_cpu_time_s = 0,
+         wall_cpu_real_time_factor = 0;
 };
 
 struct BoxRecord {
@@ -196,8 +197,8 @@ struct FlightLog {
   int version = 0;
   std::vector<std::pair<std::string, std::string>> header;  // in file order
   std::map<std::string, FlightLogTable> tables;             // by record type
-  bool truncated = false;  // the last line had no '\n' and was dropped
-  bool complete = false;   // an `end` record was read
+  bool truncated = false;             // the last line had no '\n' and was dropped
+  bool complete = false;              // an `end` record was read
   std::vector<std::string> warnings;  // "path:line: why" for skipped lines (the first 20)
   std::int64_t skipped_lines = 0;
 

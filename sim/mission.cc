@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
 #include <deque>
 #include <iomanip>
 #include <limits>
@@ -49,7 +49,9 @@ std::string Num(double v) {
   s << std::setprecision(10) << v;
   return s.str();
 }
-std::string Vec(const Eigen::Vector3d& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
+std::string Vec(const Eigen::Vector3d& v) {
+  return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z());
+}
 
 Eigen::Vector3d E(const Point3& p) { return {p.x, p.y, p.z}; }
 
@@ -247,7 +249,8 @@ std::unique_ptr<Mission> Mission::Create(const maps::World& world, const Mission
       const Eigen::Vector3d& p = options.goals[i];
       Cell c;
       if (!g.CellAt({p.x(), p.y(), p.z()}, &c)) {
-        if (error) *error = "goal " + std::to_string(i) + " (" + Vec(p) + ") is outside the planning grid";
+        if (error)
+          *error = "goal " + std::to_string(i) + " (" + Vec(p) + ") is outside the planning grid";
         return nullptr;
       }
       if (m->strategy_.single_layer && c.z != m->strategy_.layer) {
@@ -297,7 +300,9 @@ std::unique_ptr<Mission> Mission::Create(const maps::World& world, const Mission
       for (int dx = -1; dx <= 1; ++dx) {
         const int ux = x + dx, uy = y + dy;
         if ((dx == 0 && dy == 0) || ux < 0 || uy < 0 || ux >= nx || uy >= ny) continue;
-        const auto at = [&](int ax, int ay) { return free[static_cast<std::size_t>(ax + nx * ay)]; };
+        const auto at = [&](int ax, int ay) {
+          return free[static_cast<std::size_t>(ax + nx * ay)];
+        };
         if (!at(ux, uy) || (dx != 0 && dy != 0 && (!at(x + dx, y) || !at(x, y + dy)))) continue;
         const std::size_t u = static_cast<std::size_t>(ux + nx * uy);
         if (!reached[u]) {
@@ -328,8 +333,9 @@ std::unique_ptr<Mission> Mission::Create(const maps::World& world, const Mission
       if (error) {
         *error = "world '" + world.name + "': no goal cell reachable from the start (" +
                  Vec(m->start_) + ") at least " + Num(options.min_goal_separation_in_meters) +
-                 " m from goal " + std::to_string(i - 1) + " (" + std::to_string(candidates.size()) +
-                 " reachable cells with " + Num(options.goal_clearance_in_meters) + " m clearance)";
+                 " m from goal " + std::to_string(i - 1) + " (" +
+                 std::to_string(candidates.size()) + " reachable cells with " +
+                 Num(options.goal_clearance_in_meters) + " m clearance)";
       }
       return nullptr;
     }
@@ -348,8 +354,8 @@ void Mission::WriteLogHeader(FlightLogWriter* log,
   log->Header("seed", std::to_string(options_.seed));
   log->Header("world.name", world_.name);
   log->Header("world.source", world_.source);
-  log->Header("world.bounds", Vec(obstacles_.bounds_min_in_meters) + " " +
-                                  Vec(obstacles_.bounds_max_in_meters));
+  log->Header("world.bounds",
+              Vec(obstacles_.bounds_min_in_meters) + " " + Vec(obstacles_.bounds_max_in_meters));
   log->Header("world.ground", obstacles_.has_ground ? Num(obstacles_.ground_z_in_meters) : "none");
   log->Header("strategy", strategy_.Describe());
   log->Header("planner", policy_->Name());
@@ -367,12 +373,11 @@ void Mission::WriteLogHeader(FlightLogWriter* log,
   }
   for (const CylinderObstacle& c : obstacles_.cylinders) {
     log->Write(CylinderRecord{c.name, c.base_center_in_meters.x(), c.base_center_in_meters.y(),
-                              c.base_center_in_meters.z(), c.radius_in_meters,
-                              c.height_in_meters});
+                              c.base_center_in_meters.z(), c.radius_in_meters, c.height_in_meters});
   }
   for (const maps::Surface& s : world_.surfaces) {
-    log->Write(SurfaceRecord{s.label, s.center_x, s.center_y, s.size_x, s.size_y,
-                             s.yaw_in_radians});
+    log->Write(
+        SurfaceRecord{s.label, s.center_x, s.center_y, s.size_x, s.size_y, s.yaw_in_radians});
   }
   for (std::size_t i = 0; i < goals_.size(); ++i) {
     log->Write(GoalRecord{static_cast<int>(i), goals_[i].x(), goals_[i].y(), goals_[i].z()});
@@ -404,7 +409,8 @@ MissionSummary Mission::Run(FlightLogWriter* log,
   Quadrotor quad(scene_.get(), o.vehicle, wind, start_, 0.0);
   CascadedController controller(o.controller, o.vehicle, o.scene.gravity_in_meters_per_second2);
   PathFollowerOptions follower_options = o.follower;
-  follower_options.max_up_speed_in_meters_per_second = o.controller.max_up_speed_in_meters_per_second;
+  follower_options.max_up_speed_in_meters_per_second =
+      o.controller.max_up_speed_in_meters_per_second;
   follower_options.max_down_speed_in_meters_per_second =
       o.controller.max_down_speed_in_meters_per_second;
   PathFollower follower(follower_options);
@@ -475,10 +481,12 @@ MissionSummary Mission::Run(FlightLogWriter* log,
   auto truth_occupied = [&](const Cell& c) {
     const Point3 lo_corner{g.origin().x + c.x * g.resolution(), g.origin().y + c.y * g.resolution(),
                            g.origin().z + c.z * g.resolution()};
-    const maps::Bounds block{lo_corner, {lo_corner.x + g.resolution(), lo_corner.y + g.resolution(),
-                                         lo_corner.z + g.resolution()}};
+    const maps::Bounds block{
+        lo_corner,
+        {lo_corner.x + g.resolution(), lo_corner.y + g.resolution(), lo_corner.z + g.resolution()}};
     constexpr double kEpsilon = 1e-6;
-    if (world_.ground.present && maps::TestBlock(world_.ground, block, kEpsilon).overlaps) return true;
+    if (world_.ground.present && maps::TestBlock(world_.ground, block, kEpsilon).overlaps)
+      return true;
     for (const maps::Box& b : world_.boxes) {
       if (maps::TestBlock(b, block, kEpsilon).overlaps) return true;
     }
@@ -529,8 +537,8 @@ MissionSummary Mission::Run(FlightLogWriter* log,
       std::optional<PlanResult> plan;
       {
         ScopedTimer timer(&split.planning);
-        plan = policy_->OnMapUpdate(ReplanInput{t, state.position_in_meters,
-                                                state.velocity_in_meters_per_second, changed});
+        plan = policy_->OnMapUpdate(
+            ReplanInput{t, state.position_in_meters, state.velocity_in_meters_per_second, changed});
       }
       if (plan) {
         GoalSummary& gs = summary.goals[static_cast<std::size_t>(goal)];
@@ -553,9 +561,8 @@ MissionSummary Mission::Run(FlightLogWriter* log,
         if (log) {
           ScopedTimer timer(&split.logging);
           log->Write(PlanRecord{t, goal, std::string(EnumToString(plan->trigger)),
-                                std::string(EnumToString(plan->summary.status)),
-                                plan->summary.cost, plan->summary.expansions,
-                                static_cast<int>(plan->cells.size()),
+                                std::string(EnumToString(plan->summary.status)), plan->summary.cost,
+                                plan->summary.expansions, static_cast<int>(plan->cells.size()),
                                 static_cast<int>(plan->waypoints.size()), plan->start_repaired,
                                 plan->goal_repaired, plan->wall_time_in_seconds});
         }
@@ -659,9 +666,8 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     }
 
     // Goals.
-    const bool reached =
-        (now.position_in_meters - goals_[static_cast<std::size_t>(goal)]).norm() <
-        o.goal_tolerance_in_meters;
+    const bool reached = (now.position_in_meters - goals_[static_cast<std::size_t>(goal)]).norm() <
+                         o.goal_tolerance_in_meters;
     const bool timed_out = step - goal_start_step >= steps_per_goal;
     if (reached || timed_out) {
       end_goal(reached ? GoalOutcome::kReached : GoalOutcome::kTimedOut);
@@ -700,16 +706,16 @@ MissionSummary Mission::Run(FlightLogWriter* log,
                                  ? summary.simulated_time_in_seconds / summary.wall_time_in_seconds
                                  : 0.0;
   summary.cpu_time_in_seconds = ThreadCpuSeconds() - cpu_start;
-  summary.cpu_real_time_factor = summary.cpu_time_in_seconds > 0
-                                     ? summary.simulated_time_in_seconds / summary.cpu_time_in_seconds
-                                     : 0.0;
+  summary.cpu_real_time_factor =
+      summary.cpu_time_in_seconds > 0
+          ? summary.simulated_time_in_seconds / summary.cpu_time_in_seconds
+          : 0.0;
   if (log) {
-    log->Write(EndRecord{summary.simulated_time_in_seconds,
-                         std::string(EnumToString(summary.status)), summary.goals_reached,
-                         static_cast<int>(goals_.size()), summary.crashes, energy, distance,
-                         summary.expansions, summary.plans, summary.wall_time_in_seconds,
-                         summary.real_time_factor, summary.cpu_time_in_seconds,
-                         summary.cpu_real_time_factor});
+    log->Write(EndRecord{
+        summary.simulated_time_in_seconds, std::string(EnumToString(summary.status)),
+        summary.goals_reached, static_cast<int>(goals_.size()), summary.crashes, energy, distance,
+        summary.expansions, summary.plans, summary.wall_time_in_seconds, summary.real_time_factor,
+        summary.cpu_time_in_seconds, summary.cpu_real_time_factor});
   }
   return summary;
 }
@@ -733,8 +739,8 @@ std::string MissionSummary::FullReport() const {
   s << std::fixed << std::setprecision(3);
   s << "  planning: " << plans << " plans (" << failed_plans << " failed), " << expansions
     << " expansions, path cost (first plans) " << path_cost << ", latency median "
-    << latency_median_in_seconds * 1e3 << " ms, p95 " << latency_p95_in_seconds * 1e3
-    << " ms, max " << latency_max_in_seconds * 1e3 << " ms\n";
+    << latency_median_in_seconds * 1e3 << " ms, p95 " << latency_p95_in_seconds * 1e3 << " ms, max "
+    << latency_max_in_seconds * 1e3 << " ms\n";
   const double total = time_split.Total();
   auto part = [&](const char* name, double v) {
     s << "    " << std::left << std::setw(12) << name << std::right << std::setw(9) << v << " s "
@@ -744,15 +750,15 @@ std::string MissionSummary::FullReport() const {
   s << "  " << simulated_time_in_seconds << " s simulated in " << wall_time_in_seconds
     << " s wall (" << std::setprecision(1) << real_time_factor << "x real time), "
     << std::setprecision(3) << cpu_time_in_seconds << " s CPU (" << std::setprecision(1)
-    << cpu_real_time_factor << "x); CPU time split:\n" << std::setprecision(3);
+    << cpu_real_time_factor << "x); CPU time split:\n"
+    << std::setprecision(3);
   part("physics", time_split.physics);
   part("ray casting", time_split.ray_casting);
   part("map update", time_split.map_update);
   part("planning", time_split.planning);
   part("control", time_split.control);
   part("logging", time_split.logging);
-  s << "  " << depth_frames << " depth frames, " << rays_cast << " rays ("
-    << std::setprecision(2)
+  s << "  " << depth_frames << " depth frames, " << rays_cast << " rays (" << std::setprecision(2)
     << (time_split.ray_casting > 0 ? rays_cast / time_split.ray_casting / 1e6 : 0.0)
     << " M rays/s), " << changed_cells << " changed cells\n";
   s << std::setprecision(1);
@@ -761,9 +767,10 @@ std::string MissionSummary::FullReport() const {
       << g.position_in_meters.y() << ", " << g.position_in_meters.z() << "): " << std::left
       << std::setw(13) << EnumToString(g.outcome) << std::right;
     if (g.outcome != GoalOutcome::kNotAttempted) {
-      s << " " << g.traversal_time_in_seconds << " s, " << g.distance_flown_in_meters << " m (straight "
-        << g.straight_distance_in_meters << "), " << g.energy_in_joules / 1000.0 << " kJ, "
-        << g.plans << " plans, " << g.expansions << " expansions, cost " << g.first_plan_cost;
+      s << " " << g.traversal_time_in_seconds << " s, " << g.distance_flown_in_meters
+        << " m (straight " << g.straight_distance_in_meters << "), " << g.energy_in_joules / 1000.0
+        << " kJ, " << g.plans << " plans, " << g.expansions << " expansions, cost "
+        << g.first_plan_cost;
     }
     s << "\n";
   }
@@ -788,7 +795,8 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   add("strategy.smooth_factor", Num(sp.smooth_factor));
   {
     std::string bands, probs;
-    for (double v : sp.height_prior.min_altitude_in_meters) bands += (bands.empty() ? "" : " ") + Num(v);
+    for (double v : sp.height_prior.min_altitude_in_meters)
+      bands += (bands.empty() ? "" : " ") + Num(v);
     for (double v : sp.height_prior.probability) probs += (probs.empty() ? "" : " ") + Num(v);
     add("strategy.height_prior.min_altitude_in_meters", bands);
     add("strategy.height_prior.probability", probs);
@@ -816,11 +824,13 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   }
   add("vehicle.thrust_coefficient_in_newton_second2", Num(v.thrust_coefficient_in_newton_second2));
   add("vehicle.torque_coefficient_in_meters", Num(v.torque_coefficient_in_meters));
-  add("vehicle.max_rotor_speed_in_radians_per_second", Num(v.max_rotor_speed_in_radians_per_second));
+  add("vehicle.max_rotor_speed_in_radians_per_second",
+      Num(v.max_rotor_speed_in_radians_per_second));
   add("vehicle.motor_time_constant_up_in_seconds", Num(v.motor_time_constant_up_in_seconds));
   add("vehicle.motor_time_constant_down_in_seconds", Num(v.motor_time_constant_down_in_seconds));
   add("vehicle.rotor_radius_in_meters", Num(v.rotor_radius_in_meters));
-  add("vehicle.linear_drag_in_newton_second_per_meter", Num(v.linear_drag_in_newton_second_per_meter));
+  add("vehicle.linear_drag_in_newton_second_per_meter",
+      Num(v.linear_drag_in_newton_second_per_meter));
   add("vehicle.body_radius_in_meters", Num(v.body_radius_in_meters));
   add("vehicle.power_efficiency", Num(v.power_efficiency));
   add("vehicle.air_density_in_kg_per_m3", Num(v.air_density_in_kg_per_m3));
@@ -846,7 +856,8 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   add("follower.cruise_speed_in_meters_per_second", Num(f.cruise_speed_in_meters_per_second));
   add("follower.braking_acceleration_in_meters_per_second2",
       Num(f.braking_acceleration_in_meters_per_second2));
-  add("follower.min_corner_speed_in_meters_per_second", Num(f.min_corner_speed_in_meters_per_second));
+  add("follower.min_corner_speed_in_meters_per_second",
+      Num(f.min_corner_speed_in_meters_per_second));
   add("follower.arrival_gain_per_second", Num(f.arrival_gain_per_second));
   add("follower.hold_distance_in_meters", Num(f.hold_distance_in_meters));
   add("follower.max_yaw_rate_in_radians_per_second", Num(f.max_yaw_rate_in_radians_per_second));

@@ -25,14 +25,13 @@
 // the wall time split between physics, ray casting, map update, planning, control and logging.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "maps/risk_octree.h"
 #include "maps/sensor_model.h"
@@ -98,7 +97,7 @@ struct MissionOptions {
 enum class MissionStatus {
   kCompleted,  // every goal reached or timed out, no crash
   kCrashed,
-  kInvalid,    // bad input (Create failed)
+  kInvalid,  // bad input (Create failed)
 };
 enum class GoalOutcome { kReached, kTimedOut, kCrashed, kNotAttempted };
 
@@ -146,9 +145,7 @@ struct TimeSplit {
   double planning = 0.0;     // replanning policy
   double control = 0.0;      // follower + controller
   double logging = 0.0;      // map beliefs + flight-log records
-  double Total() const {
-    return physics + ray_casting + map_update + planning + control + logging;
-  }
+  double Total() const { return physics + ray_casting + map_update + planning + control + logging; }
 };
 
 struct MissionSummary {
@@ -171,7 +168,7 @@ struct MissionSummary {
   double latency_p95_in_seconds = 0.0;
   double latency_max_in_seconds = 0.0;
   double wall_time_in_seconds = 0.0;
-  double cpu_time_in_seconds = 0.0;  // of the mission's thread
+  double cpu_time_in_seconds = 0.0;   // of the mission's thread
   double real_time_factor = 0.0;      // simulated / wall time
   double cpu_real_time_factor = 0.0;  // simulated / CPU time: the speed on one dedicated core
   TimeSplit time_split;
@@ -206,7 +203,8 @@ class Mission {
                       const std::vector<std::pair<std::string, std::string>>& extra) const;
   // Flies the mission to its end, once (a second call returns kInvalid). `log` may be null;
   // `progress` (may be empty) is called every `progress_interval` simulated seconds.
-  MissionSummary Run(FlightLogWriter* log, const std::function<void(const MissionProgress&)>& progress,
+  MissionSummary Run(FlightLogWriter* log,
+                     const std::function<void(const MissionProgress&)>& progress,
                      double progress_interval_in_seconds = 5.0);
 
   const maps::RiskOcTree& map() const { return *map_; }

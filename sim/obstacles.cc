@@ -35,19 +35,18 @@ bool Obstacles::IsValid(std::string* error) const {
     if (!Finite(c.base_center_in_meters)) {
       msg << "cylinders[" << i << "] ('" << c.name << "'): base centre must be finite";
     } else if (!(c.radius_in_meters > 0.0) || !std::isfinite(c.radius_in_meters)) {
-      msg << "cylinders[" << i << "] ('" << c.name << "'): radius_in_meters = "
-          << c.radius_in_meters << " must be > 0";
+      msg << "cylinders[" << i << "] ('" << c.name
+          << "'): radius_in_meters = " << c.radius_in_meters << " must be > 0";
     } else if (!(c.height_in_meters > 0.0) || !std::isfinite(c.height_in_meters)) {
-      msg << "cylinders[" << i << "] ('" << c.name << "'): height_in_meters = "
-          << c.height_in_meters << " must be > 0";
+      msg << "cylinders[" << i << "] ('" << c.name
+          << "'): height_in_meters = " << c.height_in_meters << " must be > 0";
     }
   }
   if (msg.str().empty() && !std::isfinite(ground_z_in_meters)) {
     msg << "ground_z_in_meters = " << ground_z_in_meters << " must be finite";
   }
-  if (msg.str().empty() &&
-      (!Finite(bounds_min_in_meters) || !Finite(bounds_max_in_meters) ||
-       !(bounds_min_in_meters.array() < bounds_max_in_meters.array()).all())) {
+  if (msg.str().empty() && (!Finite(bounds_min_in_meters) || !Finite(bounds_max_in_meters) ||
+                            !(bounds_min_in_meters.array() < bounds_max_in_meters.array()).all())) {
     msg << "bounds: min (" << bounds_min_in_meters.transpose() << ") must be below max ("
         << bounds_max_in_meters.transpose() << ") on every axis";
   }
@@ -167,9 +166,9 @@ void AppendCylinder(const CylinderObstacle& cyl, int segments, TriangleMesh* mes
   for (int i = 0; i < segments; ++i) {
     const int j = (i + 1) % segments;
     const int b0 = base + 2 * i, t0 = b0 + 1, b1 = base + 2 * j, t1 = b1 + 1;
-    for (int v : {b0, b1, t1, b0, t1, t0}) mesh->indices.push_back(v);           // side
-    for (int v : {bottom_centre, b1, b0}) mesh->indices.push_back(v);            // bottom cap
-    for (int v : {top_centre, t0, t1}) mesh->indices.push_back(v);               // top cap
+    for (int v : {b0, b1, t1, b0, t1, t0}) mesh->indices.push_back(v);  // side
+    for (int v : {bottom_centre, b1, b0}) mesh->indices.push_back(v);   // bottom cap
+    for (int v : {top_centre, t0, t1}) mesh->indices.push_back(v);      // top cap
   }
 }
 

@@ -167,7 +167,8 @@ Quadrotor::Quadrotor(CollisionScene* scene, const QuadrotorOptions& options,
   scene_->dynamics_world()->addRigidBody(body_.get());
 
   // Start in equilibrium: every rotor at hover speed.
-  const double hover_thrust = options.mass_in_kg * scene->options().gravity_in_meters_per_second2 / 4;
+  const double hover_thrust =
+      options.mass_in_kg * scene->options().gravity_in_meters_per_second2 / 4;
   const double hover_speed = std::sqrt(hover_thrust / options.thrust_coefficient_in_newton_second2);
   for (int i = 0; i < 4; ++i) {
     speed_command_[i] = hover_speed;
@@ -176,7 +177,8 @@ Quadrotor::Quadrotor(CollisionScene* scene, const QuadrotorOptions& options,
   }
   if (wind_options_.gust_sigma_in_meters_per_second > 0.0) {
     // Start the gust process in its stationary distribution.
-    for (int k = 0; k < 3; ++k) gust_[k] = wind_options_.gust_sigma_in_meters_per_second * gust_rng_.Normal();
+    for (int k = 0; k < 3; ++k)
+      gust_[k] = wind_options_.gust_sigma_in_meters_per_second * gust_rng_.Normal();
   }
   ReadState();
 }
@@ -204,8 +206,8 @@ void Quadrotor::Step(double dt) {
     state_.rotor_thrust_in_newtons[i] = t;
     total_thrust += t;
     const Eigen::Vector2d& r = options_.rotor_positions_in_meters[i];
-    torque_body += Eigen::Vector3d(r.y() * t, -r.x() * t,
-                                   -options_.rotor_spin[i] * options_.torque_coefficient_in_meters * t);
+    torque_body += Eigen::Vector3d(
+        r.y() * t, -r.x() * t, -options_.rotor_spin[i] * options_.torque_coefficient_in_meters * t);
   }
   // Wind: mean + Ornstein-Uhlenbeck gusts.
   if (wind_options_.gust_sigma_in_meters_per_second > 0.0) {
@@ -217,8 +219,9 @@ void Quadrotor::Step(double dt) {
 
   const Eigen::Matrix3d r = state_.orientation.toRotationMatrix();
   const Eigen::Vector3d force =
-      r.col(2) * total_thrust - options_.linear_drag_in_newton_second_per_meter *
-                                    (state_.velocity_in_meters_per_second - state_.wind_in_meters_per_second);
+      r.col(2) * total_thrust -
+      options_.linear_drag_in_newton_second_per_meter *
+          (state_.velocity_in_meters_per_second - state_.wind_in_meters_per_second);
   body_->applyCentralForce(ToBt(force));
   body_->applyTorque(ToBt(r * torque_body));
   scene_->Step(dt);

@@ -25,12 +25,11 @@
 // in fast forward flight.
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <memory>
 #include <string>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "sim/random.h"
 
@@ -103,9 +102,9 @@ struct WindOptions {
 
 struct VehicleState {
   double time_in_seconds = 0.0;
-  Eigen::Vector3d position_in_meters = Eigen::Vector3d::Zero();        // world ENU
+  Eigen::Vector3d position_in_meters = Eigen::Vector3d::Zero();             // world ENU
   Eigen::Vector3d velocity_in_meters_per_second = Eigen::Vector3d::Zero();  // world ENU
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();     // body FLU -> world ENU
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();          // body FLU -> world ENU
   Eigen::Vector3d angular_velocity_in_radians_per_second = Eigen::Vector3d::Zero();  // body FLU
   std::array<double, 4> rotor_speed_in_radians_per_second{};
   std::array<double, 4> rotor_thrust_in_newtons{};

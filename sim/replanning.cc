@@ -157,8 +157,7 @@ class FixedRateReplanner final : public ReplanningPolicy {
         planner_(view, planner) {}
 
   std::string Name() const override {
-    return std::string(EnumToString(options_.planner)) + "@" + Number(choice_.rate_in_hertz) +
-           "Hz";
+    return std::string(EnumToString(options_.planner)) + "@" + Number(choice_.rate_in_hertz) + "Hz";
   }
 
   void SetGoal(const Eigen::Vector3d& goal) override {

@@ -18,15 +18,14 @@
 // illegal goal cell is replaced the same way by the nearest legal cell to it, and the plan says so.
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "maps/risk_octree.h"
 #include "planners/planner.h"
@@ -36,10 +35,10 @@
 namespace riskplan::sim {
 
 enum class PlanTrigger {
-  kNewGoal,     // the first plan for a goal
-  kRate,        // the fixed rate came round
-  kPathBlocked, // a changed cell made the path ahead illegal
-  kMapUpdate,   // an incremental policy repairs on every map update
+  kNewGoal,      // the first plan for a goal
+  kRate,         // the fixed rate came round
+  kPathBlocked,  // a changed cell made the path ahead illegal
+  kMapUpdate,    // an incremental policy repairs on every map update
 };
 
 }  // namespace riskplan::sim

@@ -17,15 +17,14 @@
 // return within max_range clears space up to max_range (Scan::no_return_directions).
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "maps/risk_octree.h"
 #include "planners/enum_names.h"
@@ -65,7 +64,7 @@ enum class PixelStatus : std::uint8_t { kHit, kNoReturn, kDropout };
 
 struct DepthFrame {
   double time_in_seconds = 0.0;
-  Eigen::Vector3d origin_in_meters = Eigen::Vector3d::Zero();  // world ENU
+  Eigen::Vector3d origin_in_meters = Eigen::Vector3d::Zero();       // world ENU
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // camera (FLU) -> world
   // Row-major, width x height: range along the ray (m, noisy; +infinity unless kHit), status, and
   // the unit ray direction in the world frame.

@@ -95,15 +95,14 @@ std::string StrategyConfig::Describe() const {
   std::ostringstream s;
   s << EnumToString(strategy) << ": layers " << (single_layer ? 1 : num_layers);
   if (single_layer) s << " (layer " << layer << ")";
-  s << ", c_h " << cost.horizontal_cost_per_meter << ", c_u " << cost.up_cost_per_meter
-    << ", c_d " << cost.down_cost_per_meter << ", lambda " << cost.risk_weight << ", ceiling "
+  s << ", c_h " << cost.horizontal_cost_per_meter << ", c_u " << cost.up_cost_per_meter << ", c_d "
+    << cost.down_cost_per_meter << ", lambda " << cost.risk_weight << ", ceiling "
     << cost.max_cell_risk << ", p_n " << risk.neighbour_risk << ", prior [";
   for (std::size_t i = 0; i < risk.height_prior.probability.size(); ++i) {
     s << (i ? " " : "") << risk.height_prior.probability[i];
   }
-  s << "], turn 45/90/135/180 "
-    << cost.turn.deg45 << "/" << cost.turn.deg90 << "/" << cost.turn.deg135 << "/"
-    << cost.turn.deg180 << ", graph " << EnumToString(graph);
+  s << "], turn 45/90/135/180 " << cost.turn.deg45 << "/" << cost.turn.deg90 << "/"
+    << cost.turn.deg135 << "/" << cost.turn.deg180 << ", graph " << EnumToString(graph);
   return s.str();
 }
 

@@ -63,10 +63,10 @@ struct StrategyParameters {
   double horizontal_cost_per_meter = 1.0;
   double up_cost_per_meter = 5.0;
   double down_cost_per_meter = 1.0;
-  double risk_weight = 500.0;                // lambda
-  double neighbour_risk = 0.1;               // p_n (see the file comment)
-  double max_cell_risk = 0.2;                // risk, prior, smooth
-  double obstacle_occupancy_threshold = 0.5; // 2d, 3d: the ceiling on occupancy alone
+  double risk_weight = 500.0;                 // lambda
+  double neighbour_risk = 0.1;                // p_n (see the file comment)
+  double max_cell_risk = 0.2;                 // risk, prior, smooth
+  double obstacle_occupancy_threshold = 0.5;  // 2d, 3d: the ceiling on occupancy alone
   // f(45 deg) = smooth_factor / 16, ..., f(180 deg) = smooth_factor (TurnCosts::Quadratic).
   double smooth_factor = 20.0;
   HeightPrior height_prior = HeightPrior::Reference();
@@ -76,8 +76,8 @@ struct StrategyParameters {
 
 struct StrategyConfig {
   Strategy strategy = Strategy::kSmooth;
-  RiskModelOptions risk;   // for the map (maps::RiskOcTree)
-  CostModelOptions cost;   // for the search
+  RiskModelOptions risk;  // for the map (maps::RiskOcTree)
+  CostModelOptions cost;  // for the search
   // The graph non-staged planners search: kPose when turns cost something, else kCell (10 moves).
   GraphKind graph = GraphKind::kCell;
   // 2d: plan on this single layer only (a one-layer view of the map).

@@ -160,8 +160,7 @@ void Run(const FlyArgs& a) {
   const fs::path tmp(a.out + ".tmp");
   std::error_code ec;
   if (fs::exists(out) && !a.overwrite) {
-    Fail(kCommand, kExitBadInput,
-         "--out: '" + a.out + "' exists; remove it or pass --overwrite");
+    Fail(kCommand, kExitBadInput, "--out: '" + a.out + "' exists; remove it or pass --overwrite");
   }
   fs::remove_all(tmp, ec);
   if (!fs::create_directories(tmp, ec)) {
@@ -184,11 +183,10 @@ void Run(const FlyArgs& a) {
   const bool show_progress = a.progress && isatty(STDOUT_FILENO);
   auto progress = [&](const sim::MissionProgress& p) {
     if (!show_progress) return;
-    std::printf("\r[fly] goal %d/%d, %d reached, %.0f s simulated, %.1f s wall (%.0fx)   ",
-                p.goal + 1, p.num_goals, p.goals_reached, p.simulated_time_in_seconds,
-                p.wall_time_in_seconds,
-                p.wall_time_in_seconds > 0 ? p.simulated_time_in_seconds / p.wall_time_in_seconds
-                                           : 0.0);
+    std::printf(
+        "\r[fly] goal %d/%d, %d reached, %.0f s simulated, %.1f s wall (%.0fx)   ", p.goal + 1,
+        p.num_goals, p.goals_reached, p.simulated_time_in_seconds, p.wall_time_in_seconds,
+        p.wall_time_in_seconds > 0 ? p.simulated_time_in_seconds / p.wall_time_in_seconds : 0.0);
     std::fflush(stdout);
   };
   const sim::MissionSummary summary = mission->Run(log.get(), progress);
@@ -208,8 +206,8 @@ void Run(const FlyArgs& a) {
     if (!s) fail_output("cannot write '" + (tmp / "summary.txt").string() + "'");
   }
   if (!a.no_plots) {
-    const std::string cmd = Quote(a.python) + " " + Quote(a.script) + " " + Quote(log_path) + " " +
-                            Quote(tmp.string());
+    const std::string cmd =
+        Quote(a.python) + " " + Quote(a.script) + " " + Quote(log_path) + " " + Quote(tmp.string());
     if (std::system(cmd.c_str()) != 0) {
       std::cerr << "riskplan fly: warning: the plots failed (" << cmd
                 << "); the log, map and summary are written\n";
@@ -245,15 +243,16 @@ void RegisterFlyCommand(CLI::App& app) {
                       sim::ValidPlannerNames())
       ->check(CLI::Validator(
           [](std::string& text) {
-            return sim::IsPlannerName(text) ? std::string()
-                                            : "unknown planner '" + text +
-                                                  "' (valid: " + sim::ValidPlannerNames() + ")";
+            return sim::IsPlannerName(text)
+                       ? std::string()
+                       : "unknown planner '" + text + "' (valid: " + sim::ValidPlannerNames() + ")";
           },
           "PLANNER"));
   sub->add_option("--vehicle", a->vehicle, "Vehicle preset: iris, crazyflie");
   sub->add_option("--goals", a->goals, "Number of random goals")->check(CLI::Range(1, 100000));
-  sub->add_option("--goal", a->goal_points, "An explicit goal x,y,z in metres (repeat; replaces "
-                                            "the random goals)")
+  sub->add_option("--goal", a->goal_points,
+                  "An explicit goal x,y,z in metres (repeat; replaces "
+                  "the random goals)")
       ->check(PointValidator());
   sub->add_option("--start", a->start, "Start x,y,z in metres (default: near the world's centre)")
       ->check(PointValidator());

@@ -1,13 +1,13 @@
 // The flight-log format: typed round trip, escaping, a log cut short by a killed run, malformed
 // input, and the wall-clock masking the determinism check relies on.
+#include "sim/flight_log.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include "sim/flight_log.h"
 
 namespace riskplan::sim {
 namespace {
@@ -153,9 +153,10 @@ TEST(FlightLog, MalformedInputIsReportedWithItsLine) {
   EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
 
   // A record with the wrong number of fields is skipped, with a warning naming its line.
-  ASSERT_TRUE(ParseFlightLog("riskplan-flight-log\t1\ncolumns\tgoal\tgoal\tx_m\ty_m\tz_m\n"
-                             "goal\t0\t1\t2\t3\ngoal\t1\t2\n",
-                             "x.log", &log, &error))
+  ASSERT_TRUE(
+      ParseFlightLog("riskplan-flight-log\t1\ncolumns\tgoal\tgoal\tx_m\ty_m\tz_m\n"
+                     "goal\t0\t1\t2\t3\ngoal\t1\t2\n",
+                     "x.log", &log, &error))
       << error;
   EXPECT_EQ(log.Goals().size(), 1u);
   EXPECT_EQ(log.skipped_lines, 1);
@@ -167,9 +168,10 @@ TEST(FlightLog, MalformedInputIsReportedWithItsLine) {
 TEST(FlightLog, ColumnsAreFoundByName) {
   FlightLog log;
   std::string error;
-  ASSERT_TRUE(ParseFlightLog("riskplan-flight-log\t1\ncolumns\tgoal\tz_m\textra\tgoal\tx_m\n"
-                             "goal\t7.5\tfoo\t4\t1.5\n",
-                             "x.log", &log, &error))
+  ASSERT_TRUE(
+      ParseFlightLog("riskplan-flight-log\t1\ncolumns\tgoal\tz_m\textra\tgoal\tx_m\n"
+                     "goal\t7.5\tfoo\t4\t1.5\n",
+                     "x.log", &log, &error))
       << error;
   ASSERT_EQ(log.Goals().size(), 1u);
   EXPECT_EQ(log.Goals()[0].goal, 4);

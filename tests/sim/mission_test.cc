@@ -1,5 +1,7 @@
 // Missions end to end: an empty world where every goal is reached, determinism of the flight log,
 // a crash that ends the mission, the strategies' configurations, and bad input.
+#include "sim/mission.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,7 +11,6 @@
 #include "maps/world.h"
 #include "maps/world_file.h"
 #include "sim/flight_log.h"
-#include "sim/mission.h"
 #include "sim/strategy.h"
 
 namespace riskplan::sim {
@@ -72,8 +73,7 @@ TEST(Mission, EmptyWorldReachesEveryGoal) {
       // back down (2 x 7 m more); replanning detours stay within half that again.
       const double climb = strategy == Strategy::k2D ? 0.0 : 2 * 7.0;
       const double factor = strategy == Strategy::k2D ? 1.3 : 1.5;
-      EXPECT_LT(g.distance_flown_in_meters,
-                factor * (g.straight_distance_in_meters + climb) + 2.0)
+      EXPECT_LT(g.distance_flown_in_meters, factor * (g.straight_distance_in_meters + climb) + 2.0)
           << " goal " << g.index;
     }
   }
@@ -249,8 +249,8 @@ TEST(Strategy, NamedConfigurationsFollowTheThesis) {
   const StrategyConfig sm = MakeStrategy(Strategy::kSmooth, p);
   EXPECT_NEAR(sm.cost.turn.deg180, 20.0, 1e-12);
   EXPECT_EQ(sm.graph, GraphKind::kPose);
-  for (const Strategy s : {Strategy::k2D, Strategy::k3D, Strategy::kRisk, Strategy::kPrior,
-                           Strategy::kSmooth}) {
+  for (const Strategy s :
+       {Strategy::k2D, Strategy::k3D, Strategy::kRisk, Strategy::kPrior, Strategy::kSmooth}) {
     Strategy back;
     ASSERT_TRUE(EnumFromString(EnumToString(s), &back, nullptr));
     EXPECT_EQ(back, s);

@@ -1,5 +1,7 @@
 // Ray casts and the depth camera against analytic distances (an axis-aligned box, a yawed box, a
 // cylinder, the ground), the noise and dropout models, and crash detection at a wall.
+#include "sim/sensors.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +14,6 @@
 #include "sim/controller.h"
 #include "sim/obstacles.h"
 #include "sim/quadrotor.h"
-#include "sim/sensors.h"
 
 namespace riskplan::sim {
 namespace {
