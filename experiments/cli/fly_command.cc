@@ -22,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -282,15 +283,15 @@ void RegisterFlyCommand(CLI::App& app) {
   sub->add_option("--python", a->python, "Python 3 interpreter with matplotlib");
   sub->add_option("--plot-script", a->script, "The plotting script");
   sub->callback([a, sub]() {
-    // The options that shape the flight (not --out, so runs into different folders log the same
-    // bytes).
+    // The options that shape the flight, not those that only choose where and how its results
+    // are written, so runs into different folders, with or without plots, log the same bytes.
+    const std::set<std::string> output_only{"--help",        "--out",    "--overwrite",
+                                            "--no-progress", "--no-plots", "--python",
+                                            "--plot-script"};
     std::string line = "riskplan fly";
     for (const CLI::Option* opt : sub->get_options()) {
       const std::string name = opt->get_name();
-      if (opt->count() == 0 || name == "--help" || name == "--out" || name == "--overwrite" ||
-          name == "--no-progress") {
-        continue;
-      }
+      if (opt->count() == 0 || output_only.count(name)) continue;
       for (const std::string& v : opt->results()) line += " " + name + " " + v;
     }
     a->command_line = line;
