@@ -124,7 +124,8 @@ double ThreadCpuSeconds() {
 }
 
 template <class Graph>
-void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKind kind) {
+void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKind kind,
+               bool restart_schedule = true) {
   const Track& t = track_fn();
   if (t.poses.size() < 3) {
     state.SkipWithError("the recorded track is too short");
@@ -134,6 +135,7 @@ void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKin
   std::unique_ptr<Graph> graph;
   std::unique_ptr<ReplanningPlanner> planner;
   ReplannerOptions ro;
+  ro.anytime.restart_schedule_after_changes = restart_schedule;
   std::size_t next = 0;
   auto restart = [&] {
     planner.reset();
@@ -181,11 +183,14 @@ void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKin
   }
 }
 
-void BM_Repair2D(benchmark::State& state, ReplannerKind kind) {
-  BM_Repair<GridGraph2D<DenseRiskMap>>(state, Track2D, kind);
+// `restart`: Anytime D* goes back to the first weight after every change (the pipeline's
+// behaviour) or, false, keeps the final weight once the schedule has run (then it repairs like
+// D* Lite, with the inflated keys' bookkeeping).
+void BM_Repair2D(benchmark::State& state, ReplannerKind kind, bool restart = true) {
+  BM_Repair<GridGraph2D<DenseRiskMap>>(state, Track2D, kind, restart);
 }
-void BM_RepairPose(benchmark::State& state, ReplannerKind kind) {
-  BM_Repair<PoseGraph<DenseRiskMap>>(state, TrackPose, kind);
+void BM_RepairPose(benchmark::State& state, ReplannerKind kind, bool restart = true) {
+  BM_Repair<PoseGraph<DenseRiskMap>>(state, TrackPose, kind, restart);
 }
 
 #define RISKPLAN_REPAIR_BENCHMARKS(FN)                                                          \
@@ -200,6 +205,8 @@ void BM_RepairPose(benchmark::State& state, ReplannerKind kind) {
   BENCHMARK_CAPTURE(FN, ara_from_scratch, ReplannerKind::kAraStar)                              \
       ->Unit(benchmark::kMicrosecond);                                                          \
   BENCHMARK_CAPTURE(FN, anytime_dstar, ReplannerKind::kAnytimeDStar)                            \
+      ->Unit(benchmark::kMicrosecond);                                                          \
+  BENCHMARK_CAPTURE(FN, anytime_dstar_keep_weight, ReplannerKind::kAnytimeDStar, false)         \
       ->Unit(benchmark::kMicrosecond)
 
 RISKPLAN_REPAIR_BENCHMARKS(BM_Repair2D);
