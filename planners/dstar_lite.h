@@ -161,7 +161,8 @@ inline double KeyTieTolerance(double k1) { return 1e-10 * std::max(1.0, std::abs
 
 }  // namespace internal
 
-template <class Graph>
+// kHeapArity: the d of U's d-ary heap (4 by default; the repair benchmark compares 2).
+template <class Graph, int kHeapArity = 4>
 class DStarLite {
  public:
   using Heuristic = decltype(std::declval<const Graph&>().MakeHeuristic(
@@ -587,7 +588,7 @@ class DStarLite {
     s->quality = ResultQuality::kExact;
   }
 
-  using Heap = internal::IndexedKeyHeap<Positions>;
+  using Heap = internal::IndexedKeyHeap<Positions, kHeapArity>;
 
   const Graph* graph_;
   DStarLiteOptions options_;

@@ -125,7 +125,7 @@ double ThreadCpuSeconds() {
 
 template <class Graph>
 void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKind kind,
-               bool restart_schedule = true) {
+               bool restart_schedule = true, bool binary_heap_dstar = false) {
   const Track& t = track_fn();
   if (t.poses.size() < 3) {
     state.SkipWithError("the recorded track is too short");
@@ -143,7 +143,13 @@ void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKin
     believed = std::make_unique<DenseRiskMap>(VoxelGrid(t.truth.geometry()), t.risk);
     graph = MakeGraph<Graph>(*believed, t.cost);
     SenseBall(t.truth, *believed, t.query.start, t.sensor_radius, t.layer_only);
-    planner = MakeReplanningPlanner(kind, *graph, t.query, ro);
+    if (binary_heap_dstar) {
+      auto p = std::make_unique<ReplanningAdapter<DStarLite<Graph, 2>>>(*graph);
+      p->planner().Initialize(t.query, DStarLiteOptions{});
+      planner = std::move(p);
+    } else {
+      planner = MakeReplanningPlanner(kind, *graph, t.query, ro);
+    }
     planner->Solve();
     next = 1;
   };
@@ -186,11 +192,14 @@ void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKin
 // `restart`: Anytime D* goes back to the first weight after every change (the pipeline's
 // behaviour) or, false, keeps the final weight once the schedule has run (then it repairs like
 // D* Lite, with the inflated keys' bookkeeping).
-void BM_Repair2D(benchmark::State& state, ReplannerKind kind, bool restart = true) {
-  BM_Repair<GridGraph2D<DenseRiskMap>>(state, Track2D, kind, restart);
+// `binary`: D* Lite with a binary instead of a 4-ary heap.
+void BM_Repair2D(benchmark::State& state, ReplannerKind kind, bool restart = true,
+                 bool binary = false) {
+  BM_Repair<GridGraph2D<DenseRiskMap>>(state, Track2D, kind, restart, binary);
 }
-void BM_RepairPose(benchmark::State& state, ReplannerKind kind, bool restart = true) {
-  BM_Repair<PoseGraph<DenseRiskMap>>(state, TrackPose, kind, restart);
+void BM_RepairPose(benchmark::State& state, ReplannerKind kind, bool restart = true,
+                   bool binary = false) {
+  BM_Repair<PoseGraph<DenseRiskMap>>(state, TrackPose, kind, restart, binary);
 }
 
 #define RISKPLAN_REPAIR_BENCHMARKS(FN)                                                          \
@@ -199,6 +208,8 @@ void BM_RepairPose(benchmark::State& state, ReplannerKind kind, bool restart = t
   BENCHMARK_CAPTURE(FN, backward_astar_from_scratch, ReplannerKind::kRepeatedBackwardAStar)     \
       ->Unit(benchmark::kMicrosecond);                                                          \
   BENCHMARK_CAPTURE(FN, dstar_lite, ReplannerKind::kDStarLite)->Unit(benchmark::kMicrosecond);  \
+  BENCHMARK_CAPTURE(FN, dstar_lite_binary_heap, ReplannerKind::kDStarLite, true, true)          \
+      ->Unit(benchmark::kMicrosecond);                                                          \
   BENCHMARK_CAPTURE(FN, adaptive_astar, ReplannerKind::kAdaptiveAStar)                          \
       ->Unit(benchmark::kMicrosecond);                                                          \
   BENCHMARK_CAPTURE(FN, mpgaa, ReplannerKind::kMultipathAStar)->Unit(benchmark::kMicrosecond);  \
