@@ -403,14 +403,9 @@ class AnytimeDStar {
 
   // ComputeOrImprovePath, with D* Lite's lazy re-keying ({14''}) for the k_m keys.
   bool ComputeOrImprovePath(SearchSummary* s, const StopWatch& watch) {
-    const StopCondition& stop = options_.stop;
+    internal::StopChecker stop_checker(options_.stop, watch);
     UpdateStartRhs();
-    if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-      s->status = SearchStatus::kCancelled;
-      s->message = "cancelled";
-      return false;
-    }
-    int until_poll = stop.poll_interval_in_expansions;
+    if (stop_checker.CancelledAtStart(s)) return false;
     while (!heap_.Empty()) {
       const typename Heap::Entry top = heap_.Top();
       if (start_dirty_) UpdateStartRhs();
@@ -419,24 +414,7 @@ class AnytimeDStar {
           !start_underconsistent_) {
         break;
       }
-      if (stop.max_expansions > 0 && s->expansions >= stop.max_expansions) {
-        s->status = SearchStatus::kBudgetExhausted;
-        s->message = "expansion budget of " + std::to_string(stop.max_expansions) + " used up";
-        return false;
-      }
-      if (--until_poll <= 0) {
-        until_poll = stop.poll_interval_in_expansions;
-        if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-          s->status = SearchStatus::kCancelled;
-          s->message = "cancelled";
-          return false;
-        }
-        if (stop.max_time_in_seconds > 0.0 && watch.Seconds() >= stop.max_time_in_seconds) {
-          s->status = SearchStatus::kTimeLimit;
-          s->message = "time limit reached";
-          return false;
-        }
-      }
+      if (stop_checker.ShouldStop(s->expansions, s)) return false;
       const VertexId u = top.v;
       Node& n = records_.Raw(u);
       const internal::Key k_new = KeyOf(u, n);

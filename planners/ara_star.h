@@ -247,34 +247,12 @@ class AraStar {
 
   // ImprovePath. Returns false when the stop condition interrupted it (status set).
   bool ImprovePath(SearchSummary* s, const StopWatch& watch) {
-    const StopCondition& stop = options_.stop;
-    int until_poll = stop.poll_interval_in_expansions;
-    if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-      s->status = SearchStatus::kCancelled;
-      s->message = "cancelled";
-      return false;
-    }
+    internal::StopChecker stop_checker(options_.stop, watch);
+    if (stop_checker.CancelledAtStart(s)) return false;
     while (!heap_.Empty()) {
       const typename Heap::Entry top = heap_.Top();
       if (!(best_goal_g_ > top.key.k1)) break;  // f(goal) <= min_OPEN f
-      if (stop.max_expansions > 0 && s->expansions >= stop.max_expansions) {
-        s->status = SearchStatus::kBudgetExhausted;
-        s->message = "expansion budget of " + std::to_string(stop.max_expansions) + " used up";
-        return false;
-      }
-      if (--until_poll <= 0) {
-        until_poll = stop.poll_interval_in_expansions;
-        if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-          s->status = SearchStatus::kCancelled;
-          s->message = "cancelled";
-          return false;
-        }
-        if (stop.max_time_in_seconds > 0.0 && watch.Seconds() >= stop.max_time_in_seconds) {
-          s->status = SearchStatus::kTimeLimit;
-          s->message = "time limit reached";
-          return false;
-        }
-      }
+      if (stop_checker.ShouldStop(s->expansions, s)) return false;
       const VertexId u = top.v;
       heap_.Pop();
       ++s->heap_pops;

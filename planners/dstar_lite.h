@@ -86,6 +86,7 @@
 #include "planners/internal/endpoints.h"
 #include "planners/internal/key_heap.h"
 #include "planners/internal/lazy_records.h"
+#include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
 #include "planners/search_summary.h"
 
@@ -454,14 +455,9 @@ class DStarLite {
 
   // {10''}-{28''}. Sets s->status to kSolved when the loop ends by its own condition.
   void ComputeShortestPath(SearchSummary* s, const StopWatch& watch) {
-    const StopCondition& stop = options_.stop;
+    internal::StopChecker stop_checker(options_.stop, watch);
     UpdateStartRhs();
-    if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-      s->status = SearchStatus::kCancelled;
-      s->message = "cancelled before the first expansion";
-      return;
-    }
-    int until_poll = stop.poll_interval_in_expansions;
+    if (stop_checker.CancelledAtStart(s)) return;
     while (!heap_.Empty()) {
       const typename Heap::Entry top = heap_.Top();
       if (start_dirty_) UpdateStartRhs();
@@ -470,24 +466,7 @@ class DStarLite {
           !start_underconsistent_) {
         break;
       }
-      if (stop.max_expansions > 0 && s->expansions >= stop.max_expansions) {
-        s->status = SearchStatus::kBudgetExhausted;
-        s->message = "expansion budget of " + std::to_string(stop.max_expansions) + " used up";
-        return;
-      }
-      if (--until_poll <= 0) {
-        until_poll = stop.poll_interval_in_expansions;
-        if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-          s->status = SearchStatus::kCancelled;
-          s->message = "cancelled";
-          return;
-        }
-        if (stop.max_time_in_seconds > 0.0 && watch.Seconds() >= stop.max_time_in_seconds) {
-          s->status = SearchStatus::kTimeLimit;
-          s->message = "time limit reached";
-          return;
-        }
-      }
+      if (stop_checker.ShouldStop(s->expansions, s)) return;
       const VertexId u = top.v;
       Node& n = records_.Raw(u);
       const internal::Key k_new = CalculateKey(u, n);  // {13''}

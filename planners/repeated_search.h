@@ -19,6 +19,7 @@
 #include "planners/best_first_search.h"
 #include "planners/internal/endpoints.h"
 #include "planners/internal/open_list.h"
+#include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
 #include "planners/search_state.h"
 #include "planners/search_summary.h"
@@ -123,7 +124,7 @@ class RepeatedSearch {
                                                                      : o.heuristic_weight;
     const auto h = graph_->MakeHeuristic(query_.start, hopt, /*reverse=*/true);
     const bool exact = hopt.distance_weight <= 1.0;
-    const StopCondition& stop = o.stop;
+    internal::StopChecker stop_checker(o.stop, watch);
     const CellId start_cell = graph_->map().geometry().Id(query_.start);
     start_vertices_.clear();
     graph_->ForEachVertexAt(query_.start, query_.start_heading,
@@ -146,12 +147,7 @@ class RepeatedSearch {
       open_.Push({n.h, 0.0f, v});
       ++s->heap_pushes;
     });
-    if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-      s->status = SearchStatus::kCancelled;
-      s->message = "cancelled before the first expansion";
-      return;
-    }
-    int until_poll = stop.poll_interval_in_expansions;
+    if (stop_checker.CancelledAtStart(s)) return;
     while (!open_.Empty()) {
       const internal::OpenEntry top = open_.Pop();
       ++s->heap_pops;
@@ -171,24 +167,7 @@ class RepeatedSearch {
         }
         return;
       }
-      if (stop.max_expansions > 0 && s->expansions >= stop.max_expansions) {
-        s->status = SearchStatus::kBudgetExhausted;
-        s->message = "expansion budget of " + std::to_string(stop.max_expansions) + " used up";
-        return;
-      }
-      if (--until_poll <= 0) {
-        until_poll = stop.poll_interval_in_expansions;
-        if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-          s->status = SearchStatus::kCancelled;
-          s->message = "cancelled";
-          return;
-        }
-        if (stop.max_time_in_seconds > 0.0 && watch.Seconds() >= stop.max_time_in_seconds) {
-          s->status = SearchStatus::kTimeLimit;
-          s->message = "time limit reached";
-          return;
-        }
-      }
+      if (stop_checker.ShouldStop(s->expansions, s)) return;
       state_.Close(top.v);
       ++s->expansions;
       const double g = node.g;

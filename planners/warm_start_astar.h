@@ -41,6 +41,7 @@
 #include "planners/internal/endpoints.h"
 #include "planners/internal/lazy_records.h"
 #include "planners/internal/open_list.h"
+#include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
 #include "planners/search_state.h"
 #include "planners/search_summary.h"
@@ -281,7 +282,7 @@ class WarmStartAStar {
   }
 
   void Run(SearchSummary* s, const StopWatch& watch) {
-    const StopCondition& stop = options_.stop;
+    internal::StopChecker stop_checker(options_.stop, watch);
     ++search_number_;
     if (search_number_ == 0) search_number_ = 1;  // 0 means "never checked"
     state_.Begin(static_cast<std::size_t>(graph_->NumVertices()));
@@ -295,13 +296,8 @@ class WarmStartAStar {
       open_.Push({n.h, 0.0f, v});
       ++s->heap_pushes;
     });
-    if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-      s->status = SearchStatus::kCancelled;
-      s->message = "cancelled before the first expansion";
-      return;
-    }
+    if (stop_checker.CancelledAtStart(s)) return;
     const bool reuse_paths = options_.mode == WarmStart::kMultipath;
-    int until_poll = stop.poll_interval_in_expansions;
     while (!open_.Empty()) {
       const internal::OpenEntry top = open_.Pop();
       ++s->heap_pops;
@@ -315,24 +311,7 @@ class WarmStartAStar {
         Finish(top.v, node.g + node.h, /*via_chain=*/true, s);
         return;
       }
-      if (stop.max_expansions > 0 && s->expansions >= stop.max_expansions) {
-        s->status = SearchStatus::kBudgetExhausted;
-        s->message = "expansion budget of " + std::to_string(stop.max_expansions) + " used up";
-        return;
-      }
-      if (--until_poll <= 0) {
-        until_poll = stop.poll_interval_in_expansions;
-        if (stop.cancel != nullptr && stop.cancel->load(std::memory_order_relaxed)) {
-          s->status = SearchStatus::kCancelled;
-          s->message = "cancelled";
-          return;
-        }
-        if (stop.max_time_in_seconds > 0.0 && watch.Seconds() >= stop.max_time_in_seconds) {
-          s->status = SearchStatus::kTimeLimit;
-          s->message = "time limit reached";
-          return;
-        }
-      }
+      if (stop_checker.ShouldStop(s->expansions, s)) return;
       state_.Close(top.v);
       ++s->expansions;
       expanded_.push_back(top.v);
