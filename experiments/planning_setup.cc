@@ -1,0 +1,198 @@
+#include "experiments/planning_setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+#include "maps/voxelise.h"
+#include "maps/world_file.h"
+
+namespace riskplan::experiments {
+
+std::vector<ParameterSpec> ModelParameterSpecs() {
+  using T = ParameterSpec::Type;
+  return {
+      {"lambda", T::kDouble, "500", "cost of one expected failure (risk weight)"},
+      {"up-cost", T::kDouble, "5", "cost per metre climbed (c_u)"},
+      {"down-cost", T::kDouble, "1", "cost per metre descended (c_d)"},
+      {"p-n", T::kDouble, "0.1",
+       "neighbourhood risk factor p_n (6-neighbourhood, ground occupied)"},
+      {"max-cell-risk", T::kDouble, "0.2", "risk ceiling: cells above it are never entered"},
+      {"prior", T::kString, "reference", "height prior of unknown space: zero, thesis, reference"},
+      {"cell-size", T::kDouble, "1", "planning cell edge in metres"},
+  };
+}
+
+std::string PlanningModel::Describe() const {
+  std::ostringstream s;
+  s << "c_h " << cost.horizontal_cost_per_meter << ", c_u " << cost.up_cost_per_meter << ", c_d "
+    << cost.down_cost_per_meter << ", lambda " << cost.risk_weight << ", p_n "
+    << risk.neighbour_risk << " (6-neighbourhood, ground occupied), risk ceiling "
+    << cost.max_cell_risk << ", " << cell_size_in_meters << " m cells";
+  return s.str();
+}
+
+PlanningModel ModelFromContext(const ExperimentContext& ctx) {
+  PlanningModel m;
+  m.cost.horizontal_cost_per_meter = 1.0;
+  m.cost.up_cost_per_meter = ctx.Double("up-cost");
+  m.cost.down_cost_per_meter = ctx.Double("down-cost");
+  m.cost.risk_weight = ctx.Double("lambda");
+  m.cost.max_cell_risk = ctx.Double("max-cell-risk");
+  m.risk.neighbour_risk = ctx.Double("p-n");
+  m.risk.neighbourhood = Neighbourhood::k6;
+  m.risk.ground_is_occupied = true;
+  m.cell_size_in_meters = ctx.Double("cell-size");
+  std::string error;
+  if (!HeightPrior::FromPresetName(ctx.String("prior"), &m.risk.height_prior, &error)) {
+    throw ExperimentError("--prior: " + error);
+  }
+  if (!m.cost.IsValid(&error))
+    throw ExperimentError("cost model (--lambda, --up-cost, ...): " + error);
+  if (!m.risk.IsValid(&error)) throw ExperimentError("risk model (--p-n, --prior): " + error);
+  if (!(m.cell_size_in_meters > 0.0) || !std::isfinite(m.cell_size_in_meters)) {
+    throw ExperimentError("--cell-size must be finite and > 0");
+  }
+  return m;
+}
+
+std::vector<double> ParseDoubleList(const std::string& parameter, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, ',')) {
+    std::size_t used = 0;
+    double v = std::numeric_limits<double>::quiet_NaN();
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && item[used] == ' ') ++used;
+    if (used == 0 || used != item.size() || !std::isfinite(v)) {
+      throw ExperimentError("--" + parameter + ": '" + item + "' is not a finite number (in '" +
+                            text + "')");
+    }
+    out.push_back(v);
+  }
+  if (out.empty()) throw ExperimentError("--" + parameter + ": empty list");
+  return out;
+}
+
+maps::World LoadWorldOrThrow(const std::string& name_or_path) {
+  maps::World world;
+  std::string error;
+  if (!maps::LoadWorld(name_or_path, &world, &error)) throw ExperimentError("--world: " + error);
+  return world;
+}
+
+VoxelGrid GroundTruthGrid(const maps::World& world, double cell_in_meters,
+                          double max_altitude_in_meters) {
+  const GridGeometry full = maps::WorldGrid(world, cell_in_meters);
+  const int layers = std::clamp(
+      static_cast<int>(
+          std::floor((max_altitude_in_meters - full.origin().z) / cell_in_meters + 1e-9)),
+      1, full.nz());
+  const GridGeometry g(full.nx(), full.ny(), layers, cell_in_meters, full.origin());
+  maps::VoxeliseOptions options;
+  options.resolution_in_meters = cell_in_meters;
+  return maps::VoxeliseWorldToGrid(world, g, options);
+}
+
+void ForgetBeyond(VoxelGrid* grid, const Cell& centre, double radius_in_meters) {
+  if (radius_in_meters < 0.0) return;
+  const GridGeometry& g = grid->geometry();
+  const double r_cells = radius_in_meters / g.resolution();
+  for (CellId id = 0; id < g.NumCells(); ++id) {
+    const Cell c = g.CellOf(id);
+    const double dx = c.x - centre.x, dy = c.y - centre.y, dz = c.z - centre.z;
+    if (dx * dx + dy * dy + dz * dz > r_cells * r_cells) grid->SetUnknown(id);
+  }
+}
+
+Cell VertexCell(GraphKind graph, const GridGeometry& geometry, VertexId v) {
+  const CellId id = graph == GraphKind::kPose ? v / kNumHeadings : v;
+  return geometry.CellOf(id);
+}
+
+namespace {
+std::vector<double> Ranks(const std::vector<double>& v) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+  std::vector<double> rank(v.size());
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    const double average = 0.5 * static_cast<double>(i + j) + 1.0;
+    for (std::size_t k = i; k <= j; ++k) rank[order[k]] = average;
+    i = j + 1;
+  }
+  return rank;
+}
+}  // namespace
+
+double SpearmanCorrelation(const std::vector<double>& x, const std::vector<double>& y) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (x.size() != y.size() || x.size() < 2) return nan;
+  const std::vector<double> rx = Ranks(x), ry = Ranks(y);
+  const double n = static_cast<double>(x.size());
+  const double mx = std::accumulate(rx.begin(), rx.end(), 0.0) / n;
+  const double my = std::accumulate(ry.begin(), ry.end(), 0.0) / n;
+  double sxy = 0.0, sxx = 0.0, syy = 0.0;
+  for (std::size_t i = 0; i < rx.size(); ++i) {
+    sxy += (rx[i] - mx) * (ry[i] - my);
+    sxx += (rx[i] - mx) * (rx[i] - mx);
+    syy += (ry[i] - my) * (ry[i] - my);
+  }
+  if (sxx == 0.0 || syy == 0.0) return nan;
+  return sxy / std::sqrt(sxx * syy);
+}
+
+Knee ChordKnee(const std::vector<double>& x, const std::vector<double>& y) {
+  Knee knee;
+  if (x.size() != y.size() || x.size() < 3) return knee;
+  const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
+  const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
+  const double xr = *xmax - *xmin > 0.0 ? *xmax - *xmin : 1.0;
+  const double yr = *ymax - *ymin > 0.0 ? *ymax - *ymin : 1.0;
+  auto nx = [&](std::size_t i) { return (x[i] - *xmin) / xr; };
+  auto ny = [&](std::size_t i) { return (y[i] - *ymin) / yr; };
+  const std::size_t last = x.size() - 1;
+  const double cx = nx(last) - nx(0), cy = ny(last) - ny(0);
+  const double length = std::hypot(cx, cy);
+  for (std::size_t i = 1; i < last; ++i) {
+    const double px = nx(i) - nx(0), py = ny(i) - ny(0);
+    const double d = length > 0.0 ? std::abs(cx * py - cy * px) / length : std::hypot(px, py);
+    if (d > knee.distance) {
+      knee.distance = d;
+      knee.index = static_cast<int>(i);
+    }
+  }
+  return knee;
+}
+
+std::string RecordedParameter(const SummaryInput& input, const std::string& name,
+                              const std::string& fallback) {
+  auto it = input.parameters.find(name);
+  return it == input.parameters.end() ? fallback : it->second;
+}
+
+Interval GeometricMeanInterval(const std::vector<double>& values) {
+  std::vector<double> logs;
+  logs.reserve(values.size());
+  for (double v : values) logs.push_back(std::log(v));
+  const Interval l = MeanInterval(logs);
+  return {std::exp(l.estimate), std::exp(l.low), std::exp(l.high)};
+}
+
+std::string Short(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", value);
+  return buf;
+}
+
+}  // namespace riskplan::experiments

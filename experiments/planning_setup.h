@@ -1,0 +1,74 @@
+// What the planner-only thesis experiments (`altitude`, `heuristics`, `bidirectional`) share: the
+// cost and risk model of the simulator's `prior` strategy as experiment parameters, ground-truth
+// planning grids of worlds, parameter lists, and the statistics of their summaries.
+//
+// The model defaults are sim/strategy.h's `prior` strategy (the reference implementation's
+// effective defaults, design.md section 3): c_h 1, c_u 5, c_d 1, lambda 500, p_n 0.1 over the
+// 6-neighbourhood with the ground occupied, risk ceiling 0.2, the reference height prior, 1 m
+// cells, no turn costs (the cell graph, the thesis's "search3D").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/experiment.h"
+#include "maps/world.h"
+#include "planners/cost_model.h"
+#include "planners/planner.h"
+#include "planners/risk_model.h"
+#include "planners/voxel_grid.h"
+
+namespace riskplan::experiments {
+
+// lambda, up-cost, down-cost, p-n, max-cell-risk, prior, cell-size.
+std::vector<ParameterSpec> ModelParameterSpecs();
+
+struct PlanningModel {
+  CostModelOptions cost;
+  RiskModelOptions risk;
+  double cell_size_in_meters = 1.0;
+  std::string Describe() const;  // one line for summaries
+};
+// Reads the parameters of ModelParameterSpecs(); throws ExperimentError naming the parameter.
+PlanningModel ModelFromContext(const ExperimentContext& ctx);
+
+// "1,2,4" -> {1, 2, 4}; throws ExperimentError naming `parameter` on bad text or an empty list.
+std::vector<double> ParseDoubleList(const std::string& parameter, const std::string& text);
+
+// A built-in world or world file; throws ExperimentError with the loader's message.
+maps::World LoadWorldOrThrow(const std::string& name_or_path);
+// The world's planning grid at `cell` metres, cut to the layers below `max_altitude_in_meters`,
+// every cell known (the ground-truth voxel rule of maps/voxelise.h).
+VoxelGrid GroundTruthGrid(const maps::World& world, double cell_in_meters,
+                          double max_altitude_in_meters);
+// Marks every cell whose centre is farther than `radius_in_meters` (horizontally and vertically)
+// from `centre` unknown. A negative radius keeps everything known.
+void ForgetBeyond(VoxelGrid* grid, const Cell& centre, double radius_in_meters);
+
+// The cell of a search vertex of the cell or pose graph (the pose graph packs cell x heading).
+Cell VertexCell(GraphKind graph, const GridGeometry& geometry, VertexId v);
+
+// Spearman's rank correlation (average ranks for ties); NaN with fewer than 2 points or a
+// constant series.
+double SpearmanCorrelation(const std::vector<double>& x, const std::vector<double>& y);
+
+// The knee of a curve (x_i, y_i), i in order: both axes normalised to [0, 1] by their range, the
+// point farthest from the chord between the first and the last point. Returns its index and
+// distance; index -1 with fewer than 3 points.
+struct Knee {
+  int index = -1;
+  double distance = 0.0;
+};
+Knee ChordKnee(const std::vector<double>& x, const std::vector<double>& y);
+
+// A parameter as recorded in the result files, or `fallback`.
+std::string RecordedParameter(const SummaryInput& input, const std::string& name,
+                              const std::string& fallback);
+
+// Geometric mean and its 95 % interval (MeanInterval on the logarithms); values must be > 0.
+Interval GeometricMeanInterval(const std::vector<double>& values);
+
+// "%.3g".
+std::string Short(double value);
+
+}  // namespace riskplan::experiments
