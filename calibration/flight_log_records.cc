@@ -1,5 +1,6 @@
 #include "calibration/flight_log_records.h"
 
+#include <cmath>
 #include <fstream>
 #include <string_view>
 
@@ -45,10 +46,14 @@ bool ReadFlightLogRecords(const std::string& path, std::int64_t flight,
   const std::vector<sim::CrashRecord> crashes = log.Crashes();
   std::vector<TraversalRecord> out;
   out.reserve(cells.size());
-  // The mission ends at its first crash; cells are in time order.
+  // The mission ends at its first crash; cells are in time order. A cell with a non-finite or
+  // out-of-range feature is dropped and reported (as the record CSV drops such lines); when it is
+  // the crash cell, the crash goes with it and the flight is censored there.
   const bool crashed = !crashes.empty();
   const double crash_time = crashed ? crashes.front().time_s : 0.0;
-  for (const sim::CellRecord& c : cells) {
+  bool crash_cell_valid = false;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const sim::CellRecord& c = cells[i];
     if (crashed && c.time_s > crash_time) {
       ++report->dropped_after_crash;
       continue;
@@ -59,12 +64,27 @@ bool ReadFlightLogRecords(const std::string& path, std::int64_t flight,
     r.occupancy = c.known ? c.occupancy : 0.0;
     r.neighbourhood = c.neighbourhood;
     r.altitude_in_meters = c.altitude_m;
+    std::string why;
+    if (!ValidateRecords({r}, &why) || !std::isfinite(c.time_s)) {
+      ++report->dropped_invalid;
+      report->messages.push_back(path + ": cell record " + std::to_string(i + 1) +
+                                 " (t = " + std::to_string(c.time_s) + " s) dropped: " +
+                                 (std::isfinite(c.time_s) ? why.substr(why.find(':') + 1)
+                                                          : std::string(" time is not finite")));
+      crash_cell_valid = false;
+      continue;
+    }
+    crash_cell_valid = true;
     out.push_back(r);
   }
   if (crashed) {
     if (out.empty()) {
       report->messages.push_back(path + ": crash at t = " + std::to_string(crash_time) +
                                  " s before any cell record: the crash is not used");
+    } else if (!crash_cell_valid) {
+      report->messages.push_back(path +
+                                 ": the crash cell was dropped (invalid features): the "
+                                 "crash is not used, the flight is censored there");
     } else {
       out.back().crashed = true;
       report->crashes = 1;

@@ -6,7 +6,8 @@
 // (the last cell entered at or before it) is marked crashed, and cells logged after the crash are
 // dropped. A log without crash is censored: all its cells survived. A log without its `end` record
 // (a killed run) or with a truncated last line keeps its complete records — censoring at the cut
-// (records.h) — and says so.
+// (records.h) — and says so. A cell with a NaN or out-of-range feature is dropped and reported
+// (with the crash, if it is the crash cell: the flight is then censored there).
 //
 // Available when the build has the simulator's reader (RISKPLAN_CALIBRATION_HAVE_SIM, set by
 // calibration/CMakeLists.txt); otherwise the functions report that they are not built in.
@@ -26,6 +27,7 @@ struct FlightLogFileReport {
   std::int64_t records = 0;  // cell traversals kept
   std::int64_t crashes = 0;  // crash records matched to a cell
   std::int64_t dropped_after_crash = 0;
+  std::int64_t dropped_invalid = 0;  // cells with a NaN or out-of-range feature
   bool truncated = false;
   bool complete = false;              // `end` record present
   std::vector<std::string> messages;  // integrity report, reader warnings, drops

@@ -10,6 +10,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "calibration/internal/logistic_fit.h"
+
 namespace riskplan::calibration {
 namespace {
 
@@ -296,6 +298,10 @@ bool FitOptions::IsValid(std::string* error) const {
     msg << "max_hazard = " << max_hazard << " must be finite and > 0";
   } else if (!(max_occupancy_scale > 0.0 && std::isfinite(max_occupancy_scale))) {
     msg << "max_occupancy_scale = " << max_occupancy_scale << " must be finite and > 0";
+  } else if (!(max_logistic_intercept > 0.0 && std::isfinite(max_logistic_intercept))) {
+    msg << "max_logistic_intercept = " << max_logistic_intercept << " must be finite and > 0";
+  } else if (!(max_logistic_slope > 0.0 && std::isfinite(max_logistic_slope))) {
+    msg << "max_logistic_slope = " << max_logistic_slope << " must be finite and > 0";
   } else if (max_num_iterations < 1) {
     msg << "max_num_iterations = " << max_num_iterations << " must be >= 1";
   } else if (!(function_tolerance >= 0.0) || !(gradient_tolerance >= 0.0) ||
@@ -345,6 +351,7 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
   if (!options.IsValid(&error)) {
     return Fail(s, FitStatus::kInvalidOptions, "invalid fit options: " + error);
   }
+  if (options.model == RiskFitModel::kLogistic) return internal::FitLogisticModel(rows, options);
 
   FitData d;
   d.layout = MakeLayout(options);
@@ -578,6 +585,9 @@ double FitSummary::Value(const std::string& name, double fallback) const {
 }
 
 double PredictedHazard(const FitSummary& fit, const AggregatedRow& row) {
+  if (fit.options.model == RiskFitModel::kLogistic) {
+    return -std::log1p(-internal::LogisticCrashProbability(fit, row));
+  }
   const double pn = fit.Value("neighbour_risk", 0.0);
   double r = pn * row.neighbourhood;
   if (row.unknown) {
@@ -589,6 +599,9 @@ double PredictedHazard(const FitSummary& fit, const AggregatedRow& row) {
 }
 
 double PredictedCrashProbability(const FitSummary& fit, const AggregatedRow& row) {
+  if (fit.options.model == RiskFitModel::kLogistic) {
+    return internal::LogisticCrashProbability(fit, row);
+  }
   return -std::expm1(-PredictedHazard(fit, row));
 }
 
@@ -598,6 +611,14 @@ bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,
   if (!fit.HasEstimate()) {
     if (error) {
       *error = "no usable estimate (" + std::string(EnumToString(fit.status)) + "): " + fit.message;
+    }
+    return false;
+  }
+  if (fit.options.model == RiskFitModel::kLogistic) {
+    if (error) {
+      *error =
+          "model 'logistic' has no planner form (the planner adds hazards); it is fitted for the "
+          "comparison only: use model default or scaled for the planner's parameters";
     }
     return false;
   }

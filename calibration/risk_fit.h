@@ -7,6 +7,10 @@
 //   P(crash in the cell) = h(r) = 1 - exp(-r)        (thesis eq. 3.26: 1 - exp(-R_E)).
 // Model "scaled" adds a free factor s on the occupancy term (r = s * occ + ...; "default" has
 // s = 1): it tests whether the map's occupancy probabilities are calibrated as crash hazards.
+// Model "logistic" (calibration/internal/logistic_fit.h) is a logistic regression of the crash
+// probability on the same features (intercepts for known cells and per band, slopes on occupancy
+// and neighbourhood): a different link, for the comparison by log-likelihood and AIC only (the
+// planner cannot use it).
 //
 // Negative log-likelihood of an aggregated row with n_s survivals and n_c crashes:
 //   nll(r) = n_s * r - n_c * log(1 - exp(-r)),
@@ -46,7 +50,7 @@
 
 namespace riskplan::calibration {
 
-enum class RiskFitModel { kDefault, kScaled };
+enum class RiskFitModel { kDefault, kScaled, kLogistic };
 
 enum class FitStatus {
   kConverged,  // an estimate exists (parameters may still be at-bound / not identifiable)
@@ -65,9 +69,10 @@ enum class ParameterStatus { kEstimated, kAtBound, kNotIdentifiable };
 namespace riskplan {
 template <>
 struct EnumNames<calibration::RiskFitModel> {
-  static constexpr std::array<std::pair<calibration::RiskFitModel, std::string_view>, 2> kNames{
+  static constexpr std::array<std::pair<calibration::RiskFitModel, std::string_view>, 3> kNames{
       {{calibration::RiskFitModel::kDefault, "default"},
-       {calibration::RiskFitModel::kScaled, "scaled"}}};
+       {calibration::RiskFitModel::kScaled, "scaled"},
+       {calibration::RiskFitModel::kLogistic, "logistic"}}};
 };
 template <>
 struct EnumNames<calibration::FitStatus> {
@@ -104,6 +109,10 @@ struct FitOptions {
   double max_hazard = 20.0;
   // Upper bound of the occupancy scale s of model "scaled".
   double max_occupancy_scale = 100.0;
+  // Bounds of model "logistic": intercepts in [-max, max] (log-odds; sigmoid(-40) = 4e-18),
+  // slopes on occupancy and neighbourhood in [-max, max] (per unit of the feature).
+  double max_logistic_intercept = 40.0;
+  double max_logistic_slope = 1000.0;
   // Ceres trust-region limits and tolerances (Solver::Options of the same names).
   int max_num_iterations = 200;
   double function_tolerance = 1e-12;
@@ -136,7 +145,8 @@ struct FitSummary {
   FitOptions options;
 
   // Parameters in this order: occupancy_scale (model "scaled" only), neighbour_risk,
-  // height_prior[0 .. bands - 1].
+  // height_prior[0 .. bands - 1]; for model "logistic": known_intercept, occupancy_slope,
+  // neighbour_slope, band_intercept[0 .. bands - 1].
   std::vector<ParameterEstimate> parameters;
   double log_likelihood = std::numeric_limits<double>::quiet_NaN();  // sum of binomial log-lik.
   int num_fitted_parameters = 0;  // identifiable ones (estimated or at-bound)
@@ -177,7 +187,8 @@ FitSummary FitRiskModel(const std::vector<TraversalRecord>& records, const FitOp
 double PredictedHazard(const FitSummary& fit, const AggregatedRow& row);
 double PredictedCrashProbability(const FitSummary& fit, const AggregatedRow& row);
 
-// The planner's options with the fitted p_n and height prior; parameters that are not identifiable
+// The planner's options with the fitted p_n and height prior (models default and scaled; false for
+// logistic, which has no planner form); parameters that are not identifiable
 // keep the value `fallback` gives them (its p_n; its prior at the band's lower edge), and
 // `notes` (optional) gets one line per such substitution. False without an estimate.
 bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,

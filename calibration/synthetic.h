@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "calibration/records.h"
@@ -36,6 +37,21 @@ struct SyntheticOptions {
 };
 
 std::vector<TraversalRecord> GenerateSyntheticFlights(const SyntheticTruth& truth,
+                                                      const SyntheticOptions& options);
+
+// The truth of model "logistic" (calibration/internal/logistic_fit.h): crash probability
+// 1 / (1 + exp(-eta)), eta = known_intercept + occupancy_slope * occ + neighbour_slope * neigh for
+// a known cell, band_intercept[band] + neighbour_slope * neigh for an unknown one.
+struct LogisticTruth {
+  double known_intercept = -6.0;
+  double occupancy_slope = 50.0;
+  double neighbour_slope = 1.2;
+  std::vector<double> band_min_altitude_in_meters{0.0, 10.0};
+  std::vector<double> band_intercept{-4.0, -5.5};
+};
+
+// The same draws of features as above, crashes drawn from the logistic truth.
+std::vector<TraversalRecord> GenerateSyntheticFlights(const LogisticTruth& truth,
                                                       const SyntheticOptions& options);
 
 }  // namespace riskplan::calibration

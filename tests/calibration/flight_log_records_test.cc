@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -90,6 +92,89 @@ TEST(FlightLogRecords, CrashFreeLogIsCensoredAndCutLogKeepsItsRecords) {
   EXPECT_FALSE(report.complete);
   EXPECT_FALSE(report.messages.empty());
   for (const TraversalRecord& r : records) EXPECT_FALSE(r.crashed);
+  fs::remove(path);
+}
+
+// A NaN feature (a corrupted or buggy log): that cell is dropped and reported by record number,
+// as the record CSV drops such lines; the other cells stay.
+TEST(FlightLogRecords, NanCellIsDroppedAndReported) {
+  const std::string path = TempPath("nan.log");
+  std::string error;
+  {
+    auto w = sim::FlightLogWriter::Open(path, &error);
+    ASSERT_NE(w, nullptr) << error;
+    WriteCells(w.get());
+    w->Write(sim::CellRecord{4.0, 0, 5, 1, 3, true, std::nan(""), 0.0, 3.5, 0, 0.5, false});
+    w->Write(sim::CellRecord{5.0, 0, 6, 1, 3, true, 0.01, -1.0, 3.5, 0, 0.5, false});
+  }
+  std::vector<TraversalRecord> records;
+  FlightLogFileReport report;
+  ASSERT_TRUE(ReadFlightLogRecords(path, 0, &records, &report, &error)) << error;
+  EXPECT_EQ(records.size(), 4u);
+  EXPECT_EQ(report.dropped_invalid, 2);
+  std::string all;
+  for (const std::string& m : report.messages) all += m + "\n";
+  EXPECT_NE(all.find(path + ": cell record 5 (t = 4.0"), std::string::npos) << all;
+  EXPECT_NE(all.find("occupancy = nan"), std::string::npos) << all;
+  EXPECT_NE(all.find("neighbourhood = -1"), std::string::npos) << all;
+  fs::remove(path);
+}
+
+// When the crash cell itself is invalid, the crash cannot be attributed: it is not used, and the
+// flight is censored there (the earlier cells survived), with a message.
+TEST(FlightLogRecords, InvalidCrashCellCensorsTheFlight) {
+  const std::string path = TempPath("nan_crash.log");
+  std::string error;
+  {
+    auto w = sim::FlightLogWriter::Open(path, &error);
+    ASSERT_NE(w, nullptr) << error;
+    w->Write(sim::CellRecord{0.0, 0, 1, 1, 1, true, 0.02, 0.0, 1.5, 0, 0.02, false});
+    w->Write(sim::CellRecord{1.0, 0, 2, 1, 1, true, 0.02, std::nan(""), 1.5, 0, 0.02, false});
+    sim::CrashRecord crash;
+    crash.time_s = 1.5;
+    crash.cause = "contact";
+    w->Write(crash);
+  }
+  std::vector<TraversalRecord> records;
+  FlightLogFileReport report;
+  ASSERT_TRUE(ReadFlightLogRecords(path, 0, &records, &report, &error)) << error;
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_FALSE(records[0].crashed);
+  EXPECT_EQ(report.crashes, 0);
+  std::string all;
+  for (const std::string& m : report.messages) all += m + "\n";
+  EXPECT_NE(all.find("the crash cell was dropped"), std::string::npos) << all;
+  fs::remove(path);
+}
+
+// Another format version is refused (not guessed at), naming the file and line; a log with only
+// its header has no records and says it is incomplete (the CLI then exits 2: no usable records).
+TEST(FlightLogRecords, OtherVersionIsRefusedAndHeaderOnlyLogHasNoRecords) {
+  const std::string path = TempPath("v2.log");
+  std::string error;
+  {
+    auto w = sim::FlightLogWriter::Open(path, &error);
+    ASSERT_NE(w, nullptr) << error;
+    w->Header("seed", "1");
+  }
+  std::vector<TraversalRecord> records;
+  FlightLogFileReport report;
+  ASSERT_TRUE(ReadFlightLogRecords(path, 0, &records, &report, &error)) << error;
+  EXPECT_TRUE(records.empty());
+  EXPECT_FALSE(report.complete);
+  EXPECT_FALSE(report.messages.empty());
+
+  std::string text;
+  {
+    std::ifstream in(path);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  text.replace(text.find("\t1\n"), 3, "\t2\n");
+  std::ofstream(path, std::ios::trunc) << text;
+  EXPECT_FALSE(ReadFlightLogRecords(path, 0, &records, &report, &error));
+  EXPECT_NE(error.find(path + ":1:"), std::string::npos) << error;
+  EXPECT_NE(error.find("version 2"), std::string::npos) << error;
+  EXPECT_TRUE(records.empty());
   fs::remove(path);
 }
 

@@ -160,7 +160,7 @@ TEST(RiskFit, CrashInZeroRiskCellIsReportedNotFitted) {
 }
 
 TEST(RiskFit, ModelNamesRoundTrip) {
-  for (RiskFitModel m : {RiskFitModel::kDefault, RiskFitModel::kScaled}) {
+  for (RiskFitModel m : {RiskFitModel::kDefault, RiskFitModel::kScaled, RiskFitModel::kLogistic}) {
     RiskFitModel back;
     ASSERT_TRUE(EnumFromString(EnumToString(m), &back, nullptr));
     EXPECT_EQ(back, m);
@@ -168,7 +168,7 @@ TEST(RiskFit, ModelNamesRoundTrip) {
   RiskFitModel m;
   std::string error;
   EXPECT_FALSE(EnumFromString("logit", &m, &error, "model"));
-  EXPECT_EQ(error, "unknown model 'logit' (valid: default, scaled)");
+  EXPECT_EQ(error, "unknown model 'logit' (valid: default, scaled, logistic)");
 }
 
 // Data drawn from the scaled model with s = 2: "scaled" recovers s and wins on AIC by far;
