@@ -68,8 +68,8 @@ struct AnytimeNode {
 template <class Graph>
 class AnytimeDStar {
  public:
-  using Heuristic = decltype(std::declval<const Graph&>().MakeHeuristic(
-      Cell{}, HeuristicOptions{}, true));
+  using Heuristic =
+      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, true));
 
   explicit AnytimeDStar(const Graph& graph) : graph_(&graph), heap_(Positions{&records_}) {}
   AnytimeDStar(const AnytimeDStar&) = delete;
@@ -132,8 +132,8 @@ class AnytimeDStar {
       st.expansions = s.expansions - expansions_before;
       st.time_in_seconds = stage_watch.Seconds();
       st.cost = rhs_start_;
-      st.status = ok ? (std::isinf(rhs_start_) ? SearchStatus::kNoPath : SearchStatus::kSolved)
-                     : s.status;
+      st.status =
+          ok ? (std::isinf(rhs_start_) ? SearchStatus::kNoPath : SearchStatus::kSolved) : s.status;
       s.stages.push_back(st);
       if (!ok) break;
       completed_ = true;
@@ -200,42 +200,8 @@ class AnytimeDStar {
     if (!initialized_ || reinit_pending_ || cells.empty()) return;
     StopWatch watch;
     changed_ = true;
-    const CellId num_cells = graph_->map().geometry().NumCells();
-    affected_.clear();
-    auto apply = [&](VertexId u, const internal::Lookahead& r) {
-      if (IsGoal(u)) return;
-      ++counters_.rhs_updates;
-      if (records_.Find(u) == nullptr && std::isinf(r.rhs)) return;
-      Node& n = records_.Touch(u);
-      n.bp = r.bp;
-      if (n.rhs == r.rhs) return;
-      n.rhs = r.rhs;
-      UpdateState(u, n, counters_);
-    };
-    if constexpr (internal::HasCellLookahead<Graph>) {  // as in D* Lite
-      seen_.Clear(static_cast<std::size_t>(num_cells));
-      for (CellId c : cells) {
-        if (c < 0 || c >= num_cells) continue;
-        graph_->ForEachSourceCellAffectedByCell(c, [&](CellId a) {
-          if (seen_.Insert(static_cast<VertexId>(a))) affected_.push_back(static_cast<VertexId>(a));
-        });
-      }
-      for (VertexId a : affected_) {
-        graph_->ForEachLookaheadAtCell(
-            a, [&](VertexId w) { return G(w); },
-            [&](VertexId u, double rhs, VertexId bp) { apply(u, {rhs, bp}); });
-      }
-    } else {
-      seen_.Clear(static_cast<std::size_t>(graph_->NumVertices()));
-      for (CellId c : cells) {
-        if (c < 0 || c >= num_cells) continue;
-        graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) {
-          if (seen_.Insert(u)) affected_.push_back(u);
-        });
-      }
-      for (VertexId u : affected_) apply(u, ComputeRhs(u));
-    }
-    counters_.changed_cells += static_cast<std::int64_t>(cells.size());
+    changes_.Process(*graph_, cells, records_, goal_cell_, counters_,
+                     [&](VertexId u, Node& n) { UpdateState(u, n, counters_); });
     counters_.seconds += watch.Seconds();
   }
   void NotifyCellsChanged(const std::vector<CellId>& cells) {
@@ -258,8 +224,7 @@ class AnytimeDStar {
     records_.Release();
     heap_.Release();
     incons_ = {};
-    affected_ = {};
-    seen_.Release();
+    changes_.Release();
     RequestReinitialization("state released by Clear()");
   }
 
@@ -367,6 +332,7 @@ class AnytimeDStar {
     goal_cell_ = graph_->map().geometry().Id(query_.goal);
     heuristic_.emplace(graph_->MakeHeuristic(query_.start, HeuristicOptions{}, true));
     SetStartVertices();
+    changes_.Snapshot(*graph_);
     graph_->ForEachVertexAt(query_.goal, kAnyHeading, [&](VertexId v) {
       Node& n = records_.Touch(v);
       n.rhs = 0.0;
@@ -536,8 +502,7 @@ class AnytimeDStar {
   double rhs_start_ = kInf;
   bool start_underconsistent_ = false;
   bool start_dirty_ = true;
-  std::vector<VertexId> affected_;
-  internal::EpochSet seen_;
+  internal::ChangeProcessor<Graph> changes_;
   internal::RepairCounters counters_;
 };
 

@@ -32,14 +32,12 @@
 //
 // Edge-cost changes arrive as sets of cells whose risk changed (DenseRiskMap::Finalize(), or the
 // OctoMap map's equivalent). A changed cell changes every edge entering it -- in the pose graph all
-// ten headings -- and, through the corner-cutting rule, edges beside it; the graph's
-// ForEachSourceAffectedByCell names every vertex whose outgoing edges can depend on the cell. The
-// old edge costs are gone by then, so instead of {43''}-{46''} each such vertex gets its rhs
-// recomputed from its successors and UpdateVertex ({47''}): the same invariant, one lookahead per
-// affected vertex. A change no search ever reached (all successors at g = infinity) leaves rhs at
-// infinity and costs one successor scan, no heap operation. Affected vertices are deduplicated
-// with epoch marks; a graph that offers a batched lookahead per cell (HasCellLookahead: the pose
-// graph, whose ten headings share their successors) is served cell by cell.
+// ten headings -- and, through the corner-cutting rule, edges beside it. They are processed as
+// the optimised version's {40''}-{47''} (internal/change_processor.h): the old edge costs are
+// gone, but rhs(u) = c_old(u, bp(u)) + g(bp(u)) is known through the back-pointer, so a cost
+// increase recomputes rhs(u) only when the edge was u's argmin, a decrease lowers rhs(u) to
+// c_new + g, and an edge into a vertex with g = infinity (nobody's argmin, offering nothing) is
+// skipped. A change no search ever reached costs a few record reads and no heap operation.
 //
 // Invariants after every public call (CheckInvariants verifies them, for tests):
 //   * rhs(s) = min_{s'} c(s, s') + g(s') for every s not at the goal whose cell is enterable
@@ -83,6 +81,7 @@
 #include <utility>
 #include <vector>
 
+#include "planners/internal/change_processor.h"
 #include "planners/internal/endpoints.h"
 #include "planners/internal/key_heap.h"
 #include "planners/internal/lazy_records.h"
@@ -119,55 +118,14 @@ struct IncrementalNode {
   }
 };
 
-// rhs and the successor achieving it.
-struct Lookahead {
-  double rhs;
-  VertexId bp;
-};
-
-// Counters accumulated by MoveStart / NotifyCellsChanged and reported by the next Solve, so a
-// Summary covers the whole repair.
-struct RepairCounters {
-  std::int64_t heap_pushes = 0;
-  std::int64_t heap_pops = 0;
-  std::int64_t heap_updates = 0;
-  std::int64_t key_updates = 0;
-  std::int64_t rhs_updates = 0;
-  std::int64_t changed_cells = 0;
-  double seconds = 0.0;
-
-  void MoveInto(SearchSummary* s) {
-    s->heap_pushes += heap_pushes;
-    s->heap_pops += heap_pops;
-    s->heap_updates += heap_updates;
-    s->key_updates += key_updates;
-    s->rhs_updates += rhs_updates;
-    s->changed_cells += changed_cells;
-    s->time_in_seconds += seconds;
-    *this = RepairCounters{};
-  }
-};
-
-// Graphs that offer a batched lookahead over all vertices of a cell (the pose graph: its ten
-// headings share successors, so one mask and one g lookup per target serve them all).
-template <class G>
-concept HasCellLookahead = requires(const G& g, CellId c) {
-  g.ForEachSourceCellAffectedByCell(c, [](CellId) {});
-  g.ForEachLookaheadAtCell(c, [](VertexId) { return 0.0; }, [](VertexId, double, VertexId) {});
-};
-
-inline double SupportTolerance(double value) { return 1e-12 * std::max(1.0, std::abs(value)); }
-// Relative noise below which two first key components count as tied (see dstar_lite.h).
-inline double KeyTieTolerance(double k1) { return 1e-10 * std::max(1.0, std::abs(k1)); }
-
 }  // namespace internal
 
 // kHeapArity: the d of U's d-ary heap (4 by default; the repair benchmark compares 2).
 template <class Graph, int kHeapArity = 4>
 class DStarLite {
  public:
-  using Heuristic = decltype(std::declval<const Graph&>().MakeHeuristic(
-      Cell{}, HeuristicOptions{}, true));
+  using Heuristic =
+      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, true));
 
   explicit DStarLite(const Graph& graph) : graph_(&graph), heap_(Positions{&records_}) {}
   DStarLite(const DStarLite&) = delete;
@@ -260,43 +218,8 @@ class DStarLite {
   void NotifyCellsChanged(std::span<const CellId> cells) {
     if (!initialized_ || reinit_pending_ || cells.empty()) return;
     StopWatch watch;
-    const CellId num_cells = graph_->map().geometry().NumCells();
-    affected_.clear();
-    auto apply = [&](VertexId u, const internal::Lookahead& r) {
-      if (IsGoal(u)) return;
-      ++counters_.rhs_updates;
-      const internal::IncrementalNode* seen = records_.Find(u);
-      if (seen == nullptr && std::isinf(r.rhs)) return;  // never reached, still unreachable
-      internal::IncrementalNode& n = records_.Touch(u);
-      n.bp = r.bp;  // even if rhs is unchanged: the old back-pointer's edge may be gone
-      if (n.rhs == r.rhs) return;
-      n.rhs = r.rhs;
-      UpdateVertex(u, n, counters_);
-    };
-    if constexpr (internal::HasCellLookahead<Graph>) {
-      seen_.Clear(static_cast<std::size_t>(num_cells));
-      for (CellId c : cells) {
-        if (c < 0 || c >= num_cells) continue;
-        graph_->ForEachSourceCellAffectedByCell(c, [&](CellId a) {
-          if (seen_.Insert(static_cast<VertexId>(a))) affected_.push_back(static_cast<VertexId>(a));
-        });
-      }
-      for (VertexId a : affected_) {
-        graph_->ForEachLookaheadAtCell(
-            a, [&](VertexId w) { return G(w); },
-            [&](VertexId u, double rhs, VertexId bp) { apply(u, {rhs, bp}); });
-      }
-    } else {
-      seen_.Clear(static_cast<std::size_t>(graph_->NumVertices()));
-      for (CellId c : cells) {
-        if (c < 0 || c >= num_cells) continue;
-        graph_->ForEachSourceAffectedByCell(c, [&](VertexId u) {
-          if (seen_.Insert(u)) affected_.push_back(u);
-        });
-      }
-      for (VertexId u : affected_) apply(u, ComputeRhs(u));
-    }
-    counters_.changed_cells += static_cast<std::int64_t>(cells.size());
+    changes_.Process(*graph_, cells, records_, goal_cell_, counters_,
+                     [&](VertexId u, Node& n) { UpdateVertex(u, n, counters_); });
     counters_.seconds += watch.Seconds();
   }
   void NotifyCellsChanged(const std::vector<CellId>& cells) {
@@ -324,8 +247,7 @@ class DStarLite {
   void Clear() {
     records_.Release();
     heap_.Release();
-    affected_ = {};
-    seen_.Release();
+    changes_.Release();
     RequestReinitialization("state released by Clear()");
   }
 
@@ -360,8 +282,8 @@ class DStarLite {
         }
       }
       if (queued != (g != rhs)) {
-        *error = "vertex " + std::to_string(v) + (queued ? " is queued but consistent"
-                                                         : " is inconsistent but not queued");
+        *error = "vertex " + std::to_string(v) +
+                 (queued ? " is queued but consistent" : " is inconsistent but not queued");
         return false;
       }
     }
@@ -444,6 +366,7 @@ class DStarLite {
       heuristic_.reset();
     }
     SetStartVertices();
+    changes_.Snapshot(*graph_);
     graph_->ForEachVertexAt(query_.goal, kAnyHeading, [&](VertexId v) {
       Node& n = records_.Touch(v);
       n.rhs = 0.0;
@@ -502,7 +425,7 @@ class DStarLite {
           Node& m = records_.Touch(p);
           const double through = c + g_old;
           if (m.rhs >= through - internal::SupportTolerance(through)) {  // {26''}
-            const internal::Lookahead r = ComputeRhs(p);                // {27''}
+            const internal::Lookahead r = ComputeRhs(p);                 // {27''}
             m.rhs = r.rhs;
             m.bp = r.bp;
             ++s->rhs_updates;
@@ -587,8 +510,7 @@ class DStarLite {
   double rhs_start_ = kInf;
   bool start_underconsistent_ = false;
   bool start_dirty_ = true;
-  std::vector<VertexId> affected_;
-  internal::EpochSet seen_;
+  internal::ChangeProcessor<Graph> changes_;
   internal::RepairCounters counters_;
 };
 

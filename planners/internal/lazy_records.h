@@ -42,7 +42,9 @@ class LazyRecords {
   }
   std::size_t size() const { return size_; }
 
-  bool Touched(VertexId v) const { return nodes_[static_cast<std::size_t>(v)].stamp == generation_; }
+  bool Touched(VertexId v) const {
+    return nodes_[static_cast<std::size_t>(v)].stamp == generation_;
+  }
   // The record of v, initialised if this generation has not touched it.
   Node& Touch(VertexId v) {
     Node& n = nodes_[static_cast<std::size_t>(v)];
@@ -94,6 +96,7 @@ class EpochSet {
     m = epoch_;
     return true;
   }
+  bool Contains(VertexId v) const { return marks_[static_cast<std::size_t>(v)] == epoch_; }
   void Release() {
     marks_.reset();
     size_ = 0;

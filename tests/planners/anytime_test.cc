@@ -79,7 +79,7 @@ using TieCases =
 TYPED_TEST_SUITE(AnytimeTies, TieCases);
 
 TYPED_TEST(AnytimeTies, AnytimeDStarStaysWithinItsBoundWithExactCostTies) {
-  this->template Run<AnytimeDStar>(150, 10);
+  this->template Run<AnytimeDStar>(150, 5);  // 5 %: as DStarLiteTies (dstar_lite_test.cc)
 }
 
 TEST(AraStar, StagesReuseTheSearchAndEndExact) {

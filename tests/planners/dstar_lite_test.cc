@@ -83,7 +83,10 @@ TYPED_TEST(DStarLiteTies, ExactCostTiesDoNotEndTheRepairEarly) {
     testing::RunReplanningSequence<TypeParam>(seed, 12, this->Make(), testing::NoCheck(), &stats);
   }
   stats.Record(*this);
-  stats.ExpectCoverage(/*min_nontrivial_percent=*/10);
+  // 5 %: sparse obstacles on a unit-cost map, and since the change processing leaves changes that
+  // no g-value depends on (and blocked cells' own vertices) alone, few repairs expand anything
+  // (3-D 26: 134 of 1508; it was 216 of 1514 when every affected vertex was recomputed).
+  stats.ExpectCoverage(/*min_nontrivial_percent=*/5);
 }
 
 TYPED_TEST(DStarLiteProperty, InvariantsHoldAfterEveryCall) {
