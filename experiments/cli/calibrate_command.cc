@@ -139,6 +139,11 @@ void Run(const CalibrateArgs& a) {
   options.model = EnumOf<cal::RiskFitModel>(a.model);
   std::string error;
   if (!options.IsValid(&error)) Fail(kCommand, kExitBadInput, "--bands / --threads: " + error);
+  if (options.model == cal::RiskFitModel::kLogistic) {
+    Fail(kCommand, kExitBadInput,
+         "--model logistic: the planner has no logistic form, so it cannot be written; it is "
+         "always fitted for the model comparison (write default or scaled)");
+  }
   RiskModelOptions fallback;
   fallback.neighbour_risk = a.fallback_neighbour_risk;
   if (!HeightPrior::FromPresetName(a.fallback_prior, &fallback.height_prior, &error) ||
@@ -167,7 +172,7 @@ void Run(const CalibrateArgs& a) {
       }
       version = r.format_version;
       messages = r.messages;
-      file_dropped = r.dropped_after_crash + (r.truncated ? 1 : 0);
+      file_dropped = r.dropped_after_crash + r.dropped_invalid + (r.truncated ? 1 : 0);
       if (log_version != 0 && version != log_version) {
         Fail(kCommand, kExitBadInput,
              path + ": flight-log version " + std::to_string(version) + " differs from " +
@@ -307,7 +312,8 @@ void RegisterCalibrateCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--out", args->out, "fitted parameters, YAML (written atomically); required");
   sub->add_option("--model", args->model,
-                  "model to write; every model is fitted for the AIC comparison")
+                  "model to write (default, scaled); every model, logistic too, is fitted for "
+                  "the comparison by log-likelihood and AIC")
       ->check(EnumValidator<cal::RiskFitModel>("model"));
   sub->add_option("--bands", args->bands,
                   "lower edges of the height-prior bands, metres, increasing")

@@ -7,6 +7,10 @@
 //   DIR/trajectory.png   the trajectory over the world's top view  } experiments/plots/
 //   DIR/altitude.png     altitude over time                        } plot_flight.py
 //
+// --risk-params FILE (a `riskplan calibrate` YAML, calibration/risk_params_io.h) replaces the
+// strategy's p_n and height prior by the fitted ones; the values used go into the flight log's
+// header (option.strategy.*) and summary.txt, with the file's path.
+//
 // Nothing is written for bad input (unknown preset or strategy, a goal or start inside an
 // obstacle...): everything is checked before the folder is made. The run writes into DIR.tmp and
 // renames it to DIR at the end, so DIR is either absent or complete; a killed run leaves DIR.tmp
@@ -27,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/risk_params_io.h"
 #include "experiments/cli/cli_support.h"
 #include "experiments/cli/commands.h"
 #include "experiments/run_info.h"
@@ -66,6 +71,8 @@ struct FlyArgs {
   double goal_timeout = sim::MissionOptions{}.goal_timeout_in_seconds;
   double p_n = sim::StrategyParameters{}.neighbour_risk;
   double lambda = sim::StrategyParameters{}.risk_weight;
+  bool p_n_given = false;
+  std::string risk_params;  // a fitted YAML (riskplan calibrate); empty: the strategy's defaults
   bool progress = true;
   bool no_plots = false;
   std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
@@ -145,6 +152,32 @@ sim::MissionOptions Options(const FlyArgs& a) {
     ParsePoint(a.start, &p);
     o.start = p;
   }
+  if (!a.risk_params.empty()) {
+    if (o.strategy == sim::Strategy::k2D || o.strategy == sim::Strategy::k3D) {
+      Fail(kCommand, kExitBadInput,
+           "--risk-params: strategy '" + a.strategy +
+               "' uses no risk model (only risk, prior and smooth read p_n / the height prior)");
+    }
+    RiskModelOptions risk;
+    risk.neighbour_risk = o.strategy_parameters.neighbour_risk;
+    risk.height_prior = o.strategy_parameters.height_prior;
+    const double p_n_before = risk.neighbour_risk;
+    if (!calibration::LoadRiskParams(a.risk_params, &risk, &error)) {
+      Fail(kCommand, kExitBadInput, "--risk-params: " + error);
+    }
+    if (a.p_n_given && risk.neighbour_risk != p_n_before) {
+      Fail(kCommand, kExitBadInput,
+           "--p-n and --risk-params '" + a.risk_params +
+               "' both set p_n (neighbour_risk); give one of them");
+    }
+    o.strategy_parameters.neighbour_risk = risk.neighbour_risk;
+    o.strategy_parameters.height_prior = risk.height_prior;
+    if (o.strategy == sim::Strategy::kRisk) {
+      std::cerr << "riskplan fly: note: strategy 'risk' has no height prior; only neighbour_risk "
+                   "of '"
+                << a.risk_params << "' is used\n";
+    }
+  }
   if (!o.IsValid(&error)) Fail(kCommand, kExitBadInput, "invalid option: " + error);
   return o;
 }
@@ -177,10 +210,12 @@ void Run(const FlyArgs& a) {
   const std::string log_path = (tmp / "flight.log").string();
   std::unique_ptr<sim::FlightLogWriter> log = sim::FlightLogWriter::Open(log_path, &error);
   if (!log) fail_output(error);
-  mission->WriteLogHeader(log.get(), {{"program", "riskplan fly"},
-                                      {"version", info.version},
-                                      {"command_line", a.command_line},
-                                      {"wall_clock_start_utc", UtcNow()}});
+  mission->WriteLogHeader(log.get(),
+                          {{"program", "riskplan fly"},
+                           {"version", info.version},
+                           {"command_line", a.command_line},
+                           {"risk_params_file", a.risk_params.empty() ? "none" : a.risk_params},
+                           {"wall_clock_start_utc", UtcNow()}});
   const bool show_progress = a.progress && isatty(STDOUT_FILENO);
   auto progress = [&](const sim::MissionProgress& p) {
     if (!show_progress) return;
@@ -202,7 +237,9 @@ void Run(const FlyArgs& a) {
     s << "# riskplan fly\n# version " << info.version << "\n# git_revision " << info.git_revision
       << "\n# host " << info.host << "\n# cpu " << info.cpu << "\n# started_utc "
       << info.started_utc << "\n# command_line " << a.command_line << "\n# world " << world.name
-      << " (" << world.source << ")\n# strategy " << mission->strategy().Describe() << "\n";
+      << " (" << world.source << ")\n# strategy " << mission->strategy().Describe() << "\n"
+      << "# risk_params " << (a.risk_params.empty() ? "none (strategy defaults)" : a.risk_params)
+      << "\n";
     s << summary.FullReport();
     if (!s) fail_output("cannot write '" + (tmp / "summary.txt").string() + "'");
   }
@@ -276,7 +313,11 @@ void RegisterFlyCommand(CLI::App& app) {
   sub->add_option("--gusts", a->gusts, "Gust standard deviation per axis, m/s");
   sub->add_option("--log-rate", a->log_rate, "State records per simulated second (0: every step)");
   sub->add_option("--goal-timeout", a->goal_timeout, "Seconds before a goal is given up");
-  sub->add_option("--p-n", a->p_n, "Neighbourhood risk p_n of the risk strategies");
+  sub->add_option("--p-n", a->p_n, "Neighbourhood risk p_n of the risk strategies")
+      ->each([a](const std::string&) { a->p_n_given = true; });
+  sub->add_option("--risk-params", a->risk_params,
+                  "Fitted risk parameters (YAML of riskplan calibrate): p_n and height prior of "
+                  "the risk, prior and smooth strategies");
   sub->add_option("--lambda", a->lambda, "Cost of one expected failure (risk strategies)");
   sub->add_flag("!--no-progress", a->progress, "No progress line (it shows only on a terminal)");
   sub->add_flag("--no-plots", a->no_plots, "Skip the PNG plots");
@@ -285,7 +326,7 @@ void RegisterFlyCommand(CLI::App& app) {
   sub->callback([a, sub]() {
     // The options that shape the flight, not those that only choose where and how its results
     // are written, so runs into different folders, with or without plots, log the same bytes.
-    const std::set<std::string> output_only{"--help",        "--out",    "--overwrite",
+    const std::set<std::string> output_only{"--help",        "--out",      "--overwrite",
                                             "--no-progress", "--no-plots", "--python",
                                             "--plot-script"};
     std::string line = "riskplan fly";

@@ -1,6 +1,7 @@
 // The calibration fit on 10^5 and 10^6 synthetic records (calibration/synthetic.h, seeded):
 // aggregation into rows, then the Ceres fit with standard errors (and profiles, if any parameter
-// sits at its bound). Counters: records, aggregated rows, solver iterations.
+// sits at its bound). Counters: records, aggregated rows, solver iterations. The third argument is
+// the model: 0 default, 2 logistic (calibration/internal/logistic_fit.h).
 //
 //   build-calib/bin/calibration_fit_benchmark --benchmark_counters_tabular=true
 //
@@ -8,6 +9,7 @@
 // far less (rows in the thousands) — closer to a fit on raw, unquantised logs.
 #include <benchmark/benchmark.h>
 
+#include <string>
 #include <vector>
 
 #include "calibration/records.h"
@@ -55,6 +57,8 @@ void BM_Fit(benchmark::State& state) {
   const bool continuous = state.range(1) != 0;
   const std::vector<TraversalRecord> records = Records(n, continuous);
   FitOptions options;
+  options.model = state.range(2) == 2 ? riskplan::calibration::RiskFitModel::kLogistic
+                                      : riskplan::calibration::RiskFitModel::kDefault;
   options.band_min_altitude_in_meters = {0.0, 10.0, 20.0};
   FitSummary fit;
   for (auto _ : state) {
@@ -67,10 +71,11 @@ void BM_Fit(benchmark::State& state) {
   state.counters["iterations"] = fit.solver_iterations;
   state.counters["records/s"] =
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate);
-  state.SetLabel(continuous ? "continuous occupancy" : "quantised occupancy");
+  state.SetLabel(std::string(continuous ? "continuous occupancy" : "quantised occupancy") +
+                 (state.range(2) == 2 ? ", logistic" : ", default"));
 }
 BENCHMARK(BM_Fit)
-    ->ArgsProduct({{100000, 1000000}, {0, 1}})
+    ->ArgsProduct({{100000, 1000000}, {0, 1}, {0, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -1,0 +1,360 @@
+// The summary of `riskplan experiment calibration` (calibration_experiment.cc): from the CSV
+// tables only. It refits the training traversals (the same records as the run's fit, so the same
+// estimates), compares the models, writes fitted.yaml (phases train and all), the before / after
+// table of the held-out missions with intervals, the paired comparison, the held-out check of the
+// fitted crash probabilities, the reliability plot, and the claims.
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "calibration/internal/atomic_write.h"
+#include "calibration/risk_fit.h"
+#include "calibration/risk_params_io.h"
+#include "experiments/calibration_loop.h"
+#include "experiments/run_info.h"
+
+namespace riskplan::experiments {
+namespace {
+
+namespace cal = riskplan::calibration;
+
+std::string Param(const SummaryInput& in, const std::string& name) {
+  const auto it = in.parameters.find(name);
+  return it == in.parameters.end() ? std::string() : it->second;
+}
+
+// Records of one phase/params from the traversals table.
+std::vector<cal::TraversalRecord> Records(const CsvTable& t, const std::string& phase,
+                                          const std::string& params) {
+  const std::vector<std::string> ph = t.Strings("phase"), pa = t.Strings("params"),
+                                 seed = t.Strings("mission_seed");
+  const std::vector<double> run = t.Numbers("run"), occ = t.Numbers("occupancy"),
+                            nb = t.Numbers("neighbourhood"), unknown = t.Numbers("unknown"),
+                            alt = t.Numbers("altitude_m"), crashed = t.Numbers("crashed");
+  std::vector<cal::TraversalRecord> out;
+  for (std::size_t i = 0; i < ph.size(); ++i) {
+    if (ph[i] != phase || pa[i] != params) continue;
+    cal::TraversalRecord r;
+    r.flight = static_cast<std::int64_t>(run[i]);
+    r.occupancy = occ[i];
+    r.neighbourhood = nb[i];
+    r.unknown = unknown[i] != 0.0;
+    r.altitude_in_meters = alt[i];
+    r.crashed = crashed[i] != 0.0;
+    out.push_back(r);
+  }
+  return out;
+}
+
+struct Side {
+  std::int64_t missions = 0, crashed = 0, attempted = 0, reached = 0, timed_out = 0;
+  std::vector<double> time, energy, distance;  // per reached goal
+};
+
+std::string Rate(std::int64_t y, std::int64_t n) {
+  if (n == 0) return "-";
+  return std::to_string(y) + "/" + std::to_string(n) + " = " +
+         FormatInterval(ProportionInterval(y, n), 3);
+}
+
+// Newcombe's hybrid score interval of p1 - p2 from the two Wilson intervals.
+Interval DifferenceInterval(std::int64_t y1, std::int64_t n1, std::int64_t y2, std::int64_t n2) {
+  const Interval a = ProportionInterval(y1, n1), b = ProportionInterval(y2, n2);
+  Interval d;
+  d.estimate = a.estimate - b.estimate;
+  d.low =
+      d.estimate - std::sqrt(std::pow(a.estimate - a.low, 2) + std::pow(b.high - b.estimate, 2));
+  d.high =
+      d.estimate + std::sqrt(std::pow(a.high - a.estimate, 2) + std::pow(b.estimate - b.low, 2));
+  return d;
+}
+
+std::string ReliabilityCsv(const cal::FitSummary& fit, const cal::CalibrationTable& table,
+                           const std::string& what) {
+  std::ostringstream out;
+  out << "# " << what << "\n# " << fit.BriefReport() << "\n";
+  out << "kind,label,traversals,observed_crashes,predicted_crashes,observed_rate,predicted_rate,"
+         "observed_low_95,observed_high_95\n";
+  auto rows = [&](const char* kind, const std::vector<cal::CalibrationBin>& bins) {
+    for (const cal::CalibrationBin& b : bins) {
+      const Interval w = ProportionInterval(b.observed_crashes, b.traversals);
+      out << kind << ",\"" << b.label << "\"," << b.traversals << "," << b.observed_crashes << ","
+          << Table::Cell(b.predicted_crashes) << "," << Table::Cell(b.observed_rate()) << ","
+          << Table::Cell(b.mean_predicted_probability()) << "," << Table::Cell(w.low) << ","
+          << Table::Cell(w.high) << "\n";
+    }
+  };
+  rows("decile", table.by_decile);
+  rows("band", table.by_band);
+  return out.str();
+}
+
+bool WriteText(const std::string& path, const std::string& text) {
+  std::string error;
+  return cal::internal::WriteFileAtomically(path, text, &error);
+}
+
+}  // namespace
+
+SummaryOutput SummariseCalibration(const SummaryInput& in) {
+  SummaryOutput out;
+  std::ostringstream md;
+  const CsvTable& missions = in.tables.at("missions");
+  const std::string phase = Param(in, "phase");
+  md << "Phase `" << phase << "`; strategy `" << Param(in, "strategy") << "`, world `"
+     << Param(in, "world") << "`, "
+     << (missions.rows.empty() ? std::string("?") : missions.Strings("goals").front())
+     << " goals per mission, cruise " << Param(in, "cruise-speed") << " m/s, gusts "
+     << Param(in, "gusts") << " m/s per axis, fitted bands from " << Param(in, "bands")
+     << " m, planner gets the " << Param(in, "use")
+     << ". Training missions fly the strategy's default p_n and height "
+     << "prior; each held-out mission (other seeds) flies twice, with the defaults and with the "
+     << "fitted parameters (same goals, gusts and camera noise: a paired comparison).\n\n";
+
+  // Missions by side.
+  std::map<std::string, Side> sides;  // "train/default", "evaluate/default", "evaluate/fitted"
+  {
+    const auto ph = missions.Strings("phase"), pa = missions.Strings("params");
+    const auto crashed = missions.Numbers("crashed"),
+               attempted = missions.Numbers("goals_attempted"),
+               reached = missions.Numbers("goals_reached"),
+               timed_out = missions.Numbers("goals_timed_out");
+    for (std::size_t i = 0; i < ph.size(); ++i) {
+      Side& s = sides[ph[i] + "/" + pa[i]];
+      ++s.missions;
+      s.crashed += crashed[i] != 0.0;
+      s.attempted += static_cast<std::int64_t>(attempted[i]);
+      s.reached += static_cast<std::int64_t>(reached[i]);
+      s.timed_out += static_cast<std::int64_t>(timed_out[i]);
+    }
+  }
+  // Paired goals: (mission seed, goal) reached on both sides of a held-out mission.
+  std::map<std::pair<std::string, std::string>, std::map<std::string, double>> goal_time;
+  if (in.tables.count("goals")) {
+    const CsvTable& g = in.tables.at("goals");
+    const auto ph = g.Strings("phase"), pa = g.Strings("params"), seed = g.Strings("mission_seed"),
+               index = g.Strings("goal"), outcome = g.Strings("outcome");
+    const auto time = g.Numbers("time_s"), energy = g.Numbers("energy_j"),
+               distance = g.Numbers("distance_m");
+    for (std::size_t i = 0; i < ph.size(); ++i) {
+      if (outcome[i] != "reached") continue;
+      Side& s = sides[ph[i] + "/" + pa[i]];
+      s.time.push_back(time[i]);
+      s.energy.push_back(energy[i] / 1000.0);
+      s.distance.push_back(distance[i]);
+      if (ph[i] == "evaluate") goal_time[{seed[i], index[i]}][pa[i]] = time[i];
+    }
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const char* key : {"train/default", "evaluate/default", "evaluate/fitted"}) {
+    if (!sides.count(key)) continue;
+    const Side& s = sides[key];
+    rows.push_back({key, std::to_string(s.missions), Rate(s.crashed, s.missions),
+                    Rate(s.crashed, s.attempted), Rate(s.reached, s.attempted),
+                    s.time.empty() ? "-" : FormatInterval(MeanInterval(s.time), 1),
+                    s.energy.empty() ? "-" : FormatInterval(MeanInterval(s.energy), 2),
+                    s.distance.empty() ? "-" : FormatInterval(MeanInterval(s.distance), 1)});
+  }
+  md << "## Missions\n\n"
+     << MarkdownTable({"phase/params", "missions", "crashed missions", "crashes per attempted goal",
+                       "goals reached", "time per reached goal (s)", "energy per reached goal (kJ)",
+                       "distance per reached goal (m)"},
+                      rows)
+     << "\nIntervals: Wilson 95% for rates, normal 95% for means.\n\n";
+  {
+    // The parameters each side flew (from the missions table).
+    std::map<std::string, std::string> used;
+    const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
+               pn = missions.Strings("neighbour_risk"), prior = missions.Strings("height_prior");
+    for (std::size_t i = 0; i < ph.size(); ++i) {
+      used[ph[i] + "/" + pa[i]] = "p_n " + pn[i] + ", height prior (from m: value) " + prior[i];
+    }
+    std::vector<std::vector<std::string>> u;
+    for (const auto& [k, v] : used) u.push_back({k, v});
+    md << MarkdownTable({"phase/params", "risk parameters flown"}, u) << "\n";
+  }
+
+  // The fit of the training traversals (all models).
+  const CsvTable& traversals = in.tables.at("traversals");
+  const std::vector<cal::TraversalRecord> train = Records(traversals, "train", "default");
+  cal::FitOptions fo;
+  fo.band_min_altitude_in_meters = ParseBands(Param(in, "bands"), "bands");
+  std::vector<cal::FitSummary> fits;
+  for (const auto& [model, name] : EnumNames<cal::RiskFitModel>::kNames) {
+    cal::FitOptions o = fo;
+    o.model = model;
+    fits.push_back(cal::FitRiskModel(train, o));
+  }
+  const cal::FitSummary& fit = fits.front();  // default: the planner's form
+  if (!train.empty()) {
+    md << "## Fit of the training traversals\n\nThe planner's form is model `default` (the "
+       << "others are fitted for comparison: `scaled` puts a free factor on the occupancy term, "
+       << "`logistic` is a logistic regression on the same features; the planner can use "
+       << "neither).\n\n```\n";
+    for (const cal::FitSummary& f : fits) md << f.FullReport() << "\n";
+    md << "model comparison:\n" << cal::ModelComparisonReport(fits) << "```\n\n";
+  }
+  std::vector<cal::AggregatedRow> train_rows, held_rows;
+  std::string error;
+  cal::AggregateRecords(train, fo.band_min_altitude_in_meters, &train_rows, &error);
+  const std::vector<cal::TraversalRecord> held = Records(traversals, "evaluate", "default");
+  cal::AggregateRecords(held, fo.band_min_altitude_in_meters, &held_rows, &error);
+  // Where the crashes happened: per side, by altitude band and known / unknown cell.
+  {
+    std::vector<std::vector<std::string>> crash_rows;
+    for (const auto& [phase_name, params] : std::vector<std::pair<std::string, std::string>>{
+             {"train", "default"}, {"evaluate", "default"}, {"evaluate", "fitted"}}) {
+      const std::vector<cal::TraversalRecord> side = Records(traversals, phase_name, params);
+      if (side.empty()) continue;
+      const std::size_t bands = fo.band_min_altitude_in_meters.size();
+      std::vector<std::int64_t> crashes(2 * bands, 0), blind(bands, 0);
+      for (const cal::TraversalRecord& r : side) {
+        const int b = cal::BandOf(fo.band_min_altitude_in_meters, r.altitude_in_meters);
+        if (r.unknown) ++blind[b];
+        if (r.crashed) ++crashes[2 * b + (r.unknown ? 1 : 0)];
+      }
+      std::vector<std::string> row{phase_name + "/" + params, std::to_string(side.size())};
+      for (std::size_t b = 0; b < bands; ++b) {
+        row.push_back(std::to_string(crashes[2 * b]) + " / " + std::to_string(crashes[2 * b + 1]) +
+                      " (" + std::to_string(blind[b]) + " blind)");
+      }
+      crash_rows.push_back(row);
+    }
+    std::vector<std::string> header{"phase/params", "traversals"};
+    for (double edge : fo.band_min_altitude_in_meters) {
+      header.push_back("crashes known / unknown from " + FormatFixed(edge, 0) + " m");
+    }
+    md << "Crash cells by altitude band (and traversals of unknown cells):\n\n"
+       << MarkdownTable(header, crash_rows) << "\n";
+  }
+  if (fit.HasEstimate()) {
+    const std::string csv = in.out_dir + "/reliability.csv";
+    if (WriteText(csv, ReliabilityCsv(fit, cal::ComputeCalibrationTable(fit, train_rows),
+                                      "training traversals, model default")) &&
+        RunPlotScript("plot_reliability.py", {csv, in.out_dir + "/reliability.png"})) {
+      out.plots.push_back("reliability.png");
+    }
+    if (phase != "evaluate") {
+      // The planner's file, for `riskplan fly --risk-params` and `--phase evaluate`.
+      RiskModelOptions fallback;
+      sim::Strategy strategy = sim::Strategy::kPrior;
+      EnumFromString(Param(in, "strategy"), &strategy, nullptr);
+      const sim::MissionOptions defaults = LoopMissionOptions(LoopSettings{strategy}, 1, nullptr);
+      fallback.neighbour_risk = defaults.strategy_parameters.neighbour_risk;
+      fallback.height_prior = defaults.strategy_parameters.height_prior;
+      cal::RiskParamsProvenance provenance;
+      provenance.command_line = "riskplan experiment calibration (summary of " + in.out_dir + ")";
+      provenance.inputs = {in.out_dir + "/traversals.csv"};
+      provenance.git_revision = CurrentRunInfo("riskplan experiment").git_revision;
+      if (cal::WriteRiskParams(in.out_dir + "/fitted.yaml", fit, fallback, provenance, &error)) {
+        md << "Wrote `fitted.yaml` (model default; parameters the data cannot identify keep the "
+           << "strategy's values, see its comments).\n\n";
+      }
+    }
+  }
+
+  // Before / after.
+  const bool have_after = sides.count("evaluate/fitted") > 0;
+  const Side before = sides["evaluate/default"], after = sides["evaluate/fitted"];
+  if (sides.count("evaluate/default") && !have_after) {
+    md << "No held-out mission flew fitted parameters: the training data gave no usable estimate ("
+       << EnumToString(fit.status) << ": " << fit.message << ").\n\n";
+  }
+  if (have_after) {
+    const Interval diff =
+        DifferenceInterval(after.crashed, after.missions, before.crashed, before.missions);
+    int both = 0, only_default = 0, only_fitted = 0;
+    {
+      std::map<std::string, std::map<std::string, bool>> by_seed;
+      const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
+                 seed = missions.Strings("mission_seed");
+      const auto crashed = missions.Numbers("crashed");
+      for (std::size_t i = 0; i < ph.size(); ++i) {
+        if (ph[i] == "evaluate") by_seed[seed[i]][pa[i]] = crashed[i] != 0.0;
+      }
+      for (const auto& [seed, m] : by_seed) {
+        if (m.size() != 2) continue;
+        const bool d = m.at("default"), f = m.at("fitted");
+        both += d && f;
+        only_default += d && !f;
+        only_fitted += !d && f;
+      }
+    }
+    std::vector<double> paired;
+    for (const auto& [key, m] : goal_time) {
+      if (m.size() == 2) paired.push_back(m.at("fitted") - m.at("default"));
+    }
+    md << "## Held-out missions: fitted vs default\n\n"
+       << "Crashed missions, fitted minus default: " << FormatInterval(diff, 3)
+       << " (Newcombe 95%). Paired by mission: both crashed " << both << ", only with defaults "
+       << only_default << ", only with fitted " << only_fitted << ". Time per goal reached on both "
+       << "sides, fitted minus default: "
+       << (paired.empty() ? std::string("-") : FormatInterval(MeanInterval(paired), 1) + " s")
+       << " (" << paired.size() << " goals).\n\n";
+    std::string verdict = "not shown (the difference is within the noise of " +
+                          std::to_string(before.missions) + " mission pairs)";
+    if (diff.high < 0.0) verdict = "holds";
+    if (diff.low > 0.0) {
+      // Why, from the fit: what p_n became, and which priors sit at the bound.
+      std::ostringstream why;
+      why << "does not hold: the fitted parameters crash more; the fit gave";
+      for (const cal::ParameterEstimate& p : fit.parameters) {
+        why << " " << p.name << " " << EnumToString(p.status);
+        if (p.status != cal::ParameterStatus::kNotIdentifiable) {
+          why << " " << FormatFixed(p.estimate, 4);
+        }
+        why << ";";
+      }
+      why << " a planner given a hazard of 0 (at the bound) or a small p_n flies blind or beside "
+             "walls where the training policy hardly went (see the crash table)";
+      verdict = why.str();
+    }
+    out.claims.push_back(
+        {"calibrating p_n and the height prior to logged crashes lowers the crash rate (issue 6 "
+         "section 3; thesis ch. 5.1.3: the risk \"needs to be inferred ... and tested "
+         "empirically\")",
+         "crashed missions default " + Rate(before.crashed, before.missions) + ", fitted " +
+             Rate(after.crashed, after.missions) + "; difference " + FormatInterval(diff, 3),
+         verdict});
+  } else {
+    out.claims.push_back({"calibration lowers the crash rate (issue 6 section 3)",
+                          "no held-out mission with fitted parameters", "not testable here"});
+  }
+
+  // Held-out check: the fitted crash probabilities against the held-out default missions (the
+  // same policy as the training, other seeds).
+  if (fit.HasEstimate() && !held_rows.empty()) {
+    md << "Held-out check: each model's predicted crashes (sum of per-traversal crash "
+       << "probabilities) on the held-out missions flown with the defaults (the training "
+       << "policy, other seeds), against the observed ones; z = (observed - predicted) / sd.\n\n";
+    std::vector<std::vector<std::string>> check;
+    for (const cal::FitSummary& f : fits) {
+      if (!f.HasEstimate()) continue;
+      double expected = 0.0, variance = 0.0;
+      std::int64_t observed = 0;
+      for (const cal::AggregatedRow& r : held_rows) {
+        const double h = cal::PredictedCrashProbability(f, r);
+        expected += h * r.traversals();
+        variance += h * (1.0 - h) * r.traversals();
+        observed += r.crashed;
+      }
+      const double z = variance > 0.0 ? (observed - expected) / std::sqrt(variance) : 0.0;
+      check.push_back({std::string(EnumToString(f.options.model)), std::to_string(observed),
+                       FormatFixed(expected, 2), FormatFixed(z, 2)});
+      if (&f != &fits.front()) continue;
+      const std::string m =
+          "model default on held-out default missions: " + std::to_string(observed) +
+          " crashes observed, " + FormatFixed(expected, 2) +
+          " predicted (z = " + FormatFixed(z, 2) + ")";
+      out.claims.push_back(
+          {"the fitted per-cell crash probabilities (the planner's form) predict the crashes of "
+           "held-out missions flown with the same parameters",
+           m, std::abs(z) < cal::kNormalQuantile975 ? "holds" : "does not hold"});
+    }
+    md << MarkdownTable({"model", "observed", "predicted", "z"}, check) << "\n";
+  }
+  out.markdown = md.str();
+  return out;
+}
+
+}  // namespace riskplan::experiments
