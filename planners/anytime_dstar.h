@@ -39,6 +39,7 @@
 #include "planners/internal/endpoints.h"
 #include "planners/internal/key_heap.h"
 #include "planners/internal/lazy_records.h"
+#include "planners/internal/path_cache.h"
 #include "planners/search_summary.h"
 
 namespace riskplan {
@@ -225,6 +226,7 @@ class AnytimeDStar {
     heap_.Release();
     incons_ = {};
     changes_.Release();
+    path_cache_.Release();
     RequestReinitialization("state released by Clear()");
   }
 
@@ -333,6 +335,7 @@ class AnytimeDStar {
     heuristic_.emplace(graph_->MakeHeuristic(query_.start, HeuristicOptions{}, true));
     SetStartVertices();
     changes_.Snapshot(*graph_);
+    path_cache_.Reset();
     graph_->ForEachVertexAt(query_.goal, kAnyHeading, [&](VertexId v) {
       Node& n = records_.Touch(v);
       n.rhs = 0.0;
@@ -432,9 +435,9 @@ class AnytimeDStar {
     return true;
   }
 
-  // Back-pointers first (O(length)), accepted when the path costs no more than rhs(s*); else the
-  // paper's walk over argmin c(s, s') + g(s').
-  bool ExtractPath(SearchSummary* s) const {
+  // Back-pointers first (reusing the previous path's valid part, internal/path_cache.h), accepted
+  // when the path costs no more than rhs(s*); else the paper's walk over argmin c(s, s') + g(s').
+  bool ExtractPath(SearchSummary* s) {
     VertexId first = kInvalidVertex;
     double best = kInf;
     for (VertexId w : start_vertices_) {
@@ -442,25 +445,19 @@ class AnytimeDStar {
     }
     if (first == kInvalidVertex) return false;
     const std::size_t limit = static_cast<std::size_t>(graph_->NumVertices());
-    std::vector<VertexId> path{first};
-    for (VertexId v = first; graph_->CellIdOf(v) != goal_cell_;) {
+    auto bp_of = [&](VertexId v) {
       const Node* n = records_.Find(v);
-      if (n == nullptr || n->bp == kInvalidVertex || path.size() > limit) {
-        path.clear();
-        break;
-      }
-      v = n->bp;
-      path.push_back(v);
-    }
-    if (!path.empty()) {
-      internal::FillPath(*graph_, std::move(path), s);
+      return n ? n->bp : kInvalidVertex;
+    };
+    if (path_cache_.Extract(*graph_, first, goal_cell_, bp_of, limit, s)) {
       if (s->breakdown.total <= rhs_start_ + 1e-9 * std::max(1.0, rhs_start_)) {
         s->cost = s->breakdown.total;
         s->status = SearchStatus::kSolved;
         return true;
       }
     }
-    path = {first};
+    path_cache_.Reset();
+    std::vector<VertexId> path{first};
     for (VertexId v = first; graph_->CellIdOf(v) != goal_cell_;) {
       VertexId next = kInvalidVertex;
       double next_total = kInf;
@@ -503,6 +500,7 @@ class AnytimeDStar {
   bool start_underconsistent_ = false;
   bool start_dirty_ = true;
   internal::ChangeProcessor<Graph> changes_;
+  internal::PathCache<Graph> path_cache_;
   internal::RepairCounters counters_;
 };
 

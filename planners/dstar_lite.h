@@ -85,6 +85,7 @@
 #include "planners/internal/endpoints.h"
 #include "planners/internal/key_heap.h"
 #include "planners/internal/lazy_records.h"
+#include "planners/internal/path_cache.h"
 #include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
 #include "planners/search_summary.h"
@@ -248,6 +249,7 @@ class DStarLite {
     records_.Release();
     heap_.Release();
     changes_.Release();
+    path_cache_.Release();
     RequestReinitialization("state released by Clear()");
   }
 
@@ -367,6 +369,7 @@ class DStarLite {
     }
     SetStartVertices();
     changes_.Snapshot(*graph_);
+    path_cache_.Reset();
     graph_->ForEachVertexAt(query_.goal, kAnyHeading, [&](VertexId v) {
       Node& n = records_.Touch(v);
       n.rhs = 0.0;
@@ -439,28 +442,22 @@ class DStarLite {
     s->status = SearchStatus::kSolved;
   }
 
-  // The path from the best start vertex: back-pointers (O(length)); if their sum disagrees with
-  // rhs(s*) (rounding ties can leave a back-pointer on an equally good but different successor,
-  // never on a worse one), the paper's walk over argmin c(s, s') + g(s') (O(length x degree)).
-  void ExtractPath(SearchSummary* s) const {
+  // The path from the best start vertex: back-pointers, reusing the previous path's still valid
+  // goal-side part and its breakdown (internal/path_cache.h); if their sum disagrees with rhs(s*)
+  // (rounding ties can leave a back-pointer on an equally good but different successor, never on
+  // a worse one), the paper's walk over argmin c(s, s') + g(s') (O(length x degree)).
+  void ExtractPath(SearchSummary* s) {
     VertexId first = kInvalidVertex;
     double best = kInf;
     for (VertexId w : start_vertices_) {
       if (G(w) < best) best = G(w), first = w;
     }
     const std::size_t limit = static_cast<std::size_t>(graph_->NumVertices());
-    std::vector<VertexId> path{first};
-    for (VertexId v = first; graph_->CellIdOf(v) != goal_cell_;) {
+    auto bp_of = [&](VertexId v) {
       const internal::IncrementalNode* n = records_.Find(v);
-      if (n == nullptr || n->bp == kInvalidVertex || path.size() > limit) {
-        path.clear();
-        break;
-      }
-      v = n->bp;
-      path.push_back(v);
-    }
-    if (!path.empty()) {
-      internal::FillPath(*graph_, std::move(path), s);
+      return n ? n->bp : kInvalidVertex;
+    };
+    if (path_cache_.Extract(*graph_, first, goal_cell_, bp_of, limit, s)) {
       if (std::abs(s->breakdown.total - rhs_start_) <= 1e-9 * std::max(1.0, rhs_start_)) {
         s->cost = s->breakdown.total;
         s->status = SearchStatus::kSolved;
@@ -468,7 +465,8 @@ class DStarLite {
         return;
       }
     }
-    path = {first};
+    path_cache_.Reset();
+    std::vector<VertexId> path{first};
     for (VertexId v = first; graph_->CellIdOf(v) != goal_cell_;) {
       VertexId next = kInvalidVertex;
       double next_total = kInf;
@@ -511,6 +509,7 @@ class DStarLite {
   bool start_underconsistent_ = false;
   bool start_dirty_ = true;
   internal::ChangeProcessor<Graph> changes_;
+  internal::PathCache<Graph> path_cache_;
   internal::RepairCounters counters_;
 };
 

@@ -101,7 +101,62 @@ TYPED_TEST(DStarLiteProperty, InvariantsHoldAfterEveryCall) {
   }
 }
 
-// --- Edge cases, on a 2-D open field and on the pose graph. ---------------------------------------
+// D* Lite reuses the previous path's still valid goal-side part and its cost breakdown
+// (internal/path_cache.h). Oracle: the breakdown summed edge by edge over the reported vertices,
+// and their cells, after every repair of the random sequences (whose cost and validity
+// RunReplanningSequence checks against Dijkstra).
+template <class Graph>
+class BreakdownChecked {
+ public:
+  explicit BreakdownChecked(const Graph& g) : d_(g) {}
+  void Initialize(const SearchQuery& q, const DStarLiteOptions& o) { d_.Initialize(q, o); }
+  SearchSummary Solve() {
+    SearchSummary s = d_.Solve();
+    if (s.status == SearchStatus::kSolved) {
+      SearchSummary fresh;
+      internal::FillPath(d_.graph(), s.vertices, &fresh);
+      EXPECT_EQ(fresh.path, s.path);
+      const CostBreakdown& a = fresh.breakdown;
+      const CostBreakdown& b = s.breakdown;
+      for (auto [x, y] : {std::pair{a.horizontal_meters, b.horizontal_meters},
+                          {a.up_meters, b.up_meters},
+                          {a.down_meters, b.down_meters},
+                          {a.distance_cost, b.distance_cost},
+                          {a.turn_cost, b.turn_cost},
+                          {a.expected_failures, b.expected_failures},
+                          {a.failure_probability, b.failure_probability},
+                          {a.risk_cost, b.risk_cost},
+                          {a.total, b.total}}) {
+        EXPECT_TRUE(RelativelyEqual(x, y)) << x << " vs " << y << ": " << b.ToString();
+      }
+    }
+    return s;
+  }
+  void MoveStart(const Cell& c, int heading) { d_.MoveStart(c, heading); }
+  void NotifyCellsChanged(std::span<const CellId> cells) { d_.NotifyCellsChanged(cells); }
+  const SearchQuery& query() const { return d_.query(); }
+
+ private:
+  DStarLite<Graph> d_;
+};
+
+TYPED_TEST(DStarLiteProperty, ReusedPathsReportTheBreakdownOfTheirEdges) {
+  using Graph = typename TypeParam::Graph;
+  testing::SequenceStats stats;
+  auto make = [](const Graph& g, const SearchQuery& q, std::mt19937_64&) {
+    auto d = std::make_unique<BreakdownChecked<Graph>>(g);
+    d->Initialize(q, DStarLiteOptions{});
+    return d;
+  };
+  for (std::uint64_t seed = 2000; seed < 2100 && !this->HasFailure(); ++seed) {
+    testing::RunReplanningSequence<typename TypeParam::LargeCase>(seed, 10, make,
+                                                                  testing::NoCheck(), &stats);
+  }
+  EXPECT_GT(stats.repairs, 500);
+}
+
+// --- Edge cases, on a 2-D open field and on the pose graph.
+// ---------------------------------------
 
 DenseRiskMap OpenField(int nx, int ny, int nz) {
   VoxelGrid grid(GridGeometry(nx, ny, nz, 1.0));
@@ -245,8 +300,35 @@ TEST(DStarLite, ChangeFarFromThePathCostsAlmostNothing) {
   EXPECT_EQ(s.changed_cells, 2);
   EXPECT_EQ(s.expansions, 0);
   EXPECT_EQ(s.HeapOperations(), 0);
-  EXPECT_LE(s.rhs_updates, 18);  // the two cells' 3x3 neighbourhoods, one lookahead each
+  // No vertex the search reached has an edge into or across them: not even a lookahead.
+  EXPECT_EQ(s.rhs_updates, 0);
   EXPECT_EQ(s.cost, first.cost);
+}
+
+// The reused part of the previous path is re-summed only where the back-pointers or the risks of
+// the cells entered changed. Under the distance objective a risk change on the path changes no
+// cost (so the path and its total stay), but the breakdown's failure terms must follow it.
+TEST(DStarLite, RiskChangeOnTheReusedPathReachesTheBreakdown) {
+  DenseRiskMap map = OpenField(32, 32, 1);
+  GridGraph2D<DenseRiskMap> graph(map, CostModelOptions::Distance(), 0);
+  SearchQuery q{Cell{2, 16, 0}, kAnyHeading, Cell{28, 16, 0}};  // a unique straight path
+  DStarLite dstar(graph);
+  dstar.Initialize(q, {});
+  const SearchSummary first = dstar.Solve();
+  ASSERT_EQ(first.status, SearchStatus::kSolved);
+  ASSERT_EQ(first.breakdown.expected_failures, 0.0);
+  map.SetKnown(map.geometry().Id(20, 16, 0), 0.25f);  // enterable (max_cell_risk 0.5)
+  dstar.NotifyCellsChanged(map.Finalize());
+  dstar.MoveStart(first.path[1]);
+  const SearchSummary s = dstar.Solve();
+  ASSERT_EQ(s.status, SearchStatus::kSolved);
+  EXPECT_EQ(s.path, std::vector<Cell>(first.path.begin() + 1, first.path.end()));
+  SearchSummary fresh;
+  internal::FillPath(graph, s.vertices, &fresh);
+  EXPECT_DOUBLE_EQ(s.breakdown.expected_failures, 0.25);
+  EXPECT_DOUBLE_EQ(s.breakdown.expected_failures, fresh.breakdown.expected_failures);
+  EXPECT_DOUBLE_EQ(s.breakdown.failure_probability, fresh.breakdown.failure_probability);
+  EXPECT_DOUBLE_EQ(s.cost, first.cost - 1.0);
 }
 
 TEST(DStarLite, CostModelChangeReinitialisesAndSaysSo) {
