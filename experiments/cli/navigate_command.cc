@@ -13,6 +13,8 @@
 
 #include "experiments/cli/cli_support.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/navigate_3d.h"
+#include "experiments/navigation_3d.h"
 #include "experiments/navigation_experiment.h"
 #include "experiments/run_info.h"
 #include "planners/io/atomic_file.h"
@@ -63,7 +65,15 @@ void Run(const NavigateArgs& a) {
 
   experiments::NavigationExperimentOptions o;
   o.planners.clear();
-  for (const std::string& p : a.planners) o.planners.push_back(EnumOf<ReplannerKind>(p));
+  for (const std::string& p : a.planners) {
+    ReplannerKind k{};
+    if (!EnumFromString(p, &k, nullptr)) {
+      Fail(kCommand, kExitBadInput,
+           "planner '" + p + "' runs only in 3-D (--world); on 2-D maps choose from " +
+               EnumValidValues<ReplannerKind>());
+    }
+    o.planners.push_back(k);
+  }
   if (std::find(o.planners.begin(), o.planners.end(), ReplannerKind::kRepeatedAStar) ==
       o.planners.end()) {
     o.planners.insert(o.planners.begin(), ReplannerKind::kRepeatedAStar);  // the baseline
@@ -88,8 +98,8 @@ void Run(const NavigateArgs& a) {
   std::ostream& out = to_stdout ? std::cout : writer.stream();
   std::vector<std::string> planner_names;
   for (ReplannerKind k : o.planners) planner_names.emplace_back(EnumToString(k));
-  out << experiments::RunInfoComment(experiments::CurrentRunInfo("riskplan navigate"))
-      << "# map " << a.map << "\n"
+  out << experiments::RunInfoComment(experiments::CurrentRunInfo("riskplan navigate")) << "# map "
+      << a.map << "\n"
       << "# map_size " << truth.geometry().nx() << " x " << truth.geometry().ny() << "\n"
       << "# scen " << scen_path << "\n"
       << "# scenarios " << chosen.size() << " (count " << a.count << ", stride " << a.stride
@@ -122,10 +132,9 @@ void Run(const NavigateArgs& a) {
           << ',' << EnumToString(n.outcome) << ',' << n.moves << ','
           << FormatNumber(n.distance_in_meters) << ',' << FormatNumber(n.cost_travelled) << ','
           << n.replans.size() << ',' << r.expansions << ',' << r.heap_operations << ','
-          << r.key_updates << ',' << r.changed_cells << ','
-          << FormatNumber(r.times.total * 1e6) << ',' << FormatNumber(r.times.median * 1e6)
-          << ',' << FormatNumber(r.times.p95 * 1e6) << ',' << FormatNumber(r.times.max * 1e6)
-          << ',' << n.mismatches << '\n';
+          << r.key_updates << ',' << r.changed_cells << ',' << FormatNumber(r.times.total * 1e6)
+          << ',' << FormatNumber(r.times.median * 1e6) << ',' << FormatNumber(r.times.p95 * 1e6)
+          << ',' << FormatNumber(r.times.max * 1e6) << ',' << n.mismatches << '\n';
       experiments::PlannerTotals& t = totals[i];
       ++t.problems;
       t.reached += n.outcome == NavigationOutcome::kReachedGoal;
@@ -160,12 +169,19 @@ void RegisterNavigateCommand(CLI::App& app) {
       "starts knowing nothing (free-space assumption), senses the true map within a radius after "
       "every move, replans and moves one cell, until it reaches the goal or proves it "
       "unreachable. CSV per scenario x planner, then ratios against repeated forward A*.");
-  sub->add_option("--map", args->map, "MovingAI 2-D map (.map)")->required();
+  auto a3 = std::make_shared<Navigate3DArgs>();
+  CLI::Option* map_opt = sub->add_option("--map", args->map, "MovingAI 2-D map (.map)");
+  CLI::Option* world_opt = sub->add_option(
+      "--world", a3->world,
+      "3-D instead: a world (built-in name such as 'default', or .yaml) navigated on the pose "
+      "graph with the smooth strategy's cost model, sensing with a depth-ray fan into an OctoMap");
+  map_opt->excludes(world_opt);
+  world_opt->excludes(map_opt);
   sub->add_option("--scen", args->scen, "Scenario file (default: <map>.scen)");
   sub->add_option("--planners", args->planners,
                   "Replanning searches, comma-separated; astar (the baseline) is always run")
       ->delimiter(',')
-      ->check(EnumValidator<ReplannerKind>("planner"));
+      ->check(EnumValidator<experiments::NavPlanner>("planner"));
   sub->add_option("--count", args->count, "Number of scenarios, counted back from the file's end")
       ->check(CLI::PositiveNumber);
   sub->add_option("--stride", args->stride, "Take every stride-th scenario from the end")
@@ -179,7 +195,62 @@ void RegisterNavigateCommand(CLI::App& app) {
   sub->add_option("--out", args->out,
                   "CSV file (written atomically); '-' or empty: standard output, the summary "
                   "then goes to stderr");
-  sub->callback([args] { Run(*args); });
+  // --- 3-D (--world) only ---
+  std::vector<CLI::Option*> only3d{
+      sub->add_option("--problems", a3->problems, "3-D: number of seeded random start/goal pairs")
+          ->check(CLI::PositiveNumber),
+      sub->add_option("--seed", a3->seed, "3-D: seed of the problems and the sensor's jitter"),
+      sub->add_option("--start", a3->start, "3-D: start x,y,z in metres (with --goal)"),
+      sub->add_option("--goal", a3->goal, "3-D: goal x,y,z in metres (with --start)"),
+      sub->add_option(
+          "--altitude", a3->altitude_in_meters,
+          "3-D: altitude of random starts and goals, m (default 2 as the missions' goals: at 1 m "
+          "the unknown cells' reference prior 0.2 (float) exceeds the 0.2 ceiling)"),
+      sub->add_option("--min-distance", a3->min_distance_in_meters,
+                      "3-D: least horizontal distance between random start and goal, m")
+          ->check(CLI::NonNegativeNumber),
+      sub->add_flag("--own-agents", a3->own_agents,
+                    "3-D: one agent and map per planner instead of replanning on the first "
+                    "planner's map updates"),
+      sub->add_option("--octomap-resolution", a3->octomap_resolution,
+                      "3-D: the agent's OctoMap resolution, m (divides the 1 m cells)"),
+      sub->add_option("--truth-resolution", a3->truth_resolution,
+                      "3-D: resolution of the voxelised ground truth the rays hit, m"),
+      sub->add_option("--sensor-range", a3->sensor_range, "3-D: depth rays' range, m"),
+      sub->add_option("--sensor-rays", a3->sensor_width, "3-D: rays per image row")
+          ->check(CLI::PositiveNumber),
+      sub->add_option("--sensor-rows", a3->sensor_height, "3-D: rows of rays")
+          ->check(CLI::PositiveNumber),
+      sub->add_option("--fov", a3->fov_h, "3-D: horizontal field of view, degrees"),
+      sub->add_option("--vertical-fov", a3->fov_v, "3-D: vertical field of view, degrees"),
+  };
+  for (CLI::Option* opt : only3d) opt->needs(world_opt);
+  sub->callback([args, a3, sub, map_opt, world_opt] {
+    if (world_opt->count() == 0) {
+      if (map_opt->count() == 0) Fail(kCommand, kExitBadInput, "give --map (2-D) or --world (3-D)");
+      Run(*args);
+      return;
+    }
+    if (sub->get_option("--scen")->count() + sub->get_option("--count")->count() +
+            sub->get_option("--stride")->count() + sub->get_option("--sensor-radius")->count() >
+        0) {
+      Fail(kCommand, kExitBadInput,
+           "--scen, --count, --stride and --sensor-radius are for 2-D maps (--map), not --world");
+    }
+    Navigate3DArgs a = *a3;
+    if (sub->get_option("--planners")->count() > 0) a.planners = args->planners;
+    a.verify = args->verify;
+    a.out = args->out;
+    if (args->max_moves > 0) a.max_moves = args->max_moves;
+    std::string line = "riskplan navigate";
+    for (const CLI::Option* opt : sub->get_options()) {
+      if (opt->count() == 0 || opt->get_name() == "--out" || opt->get_name() == "--help") continue;
+      line += " " + opt->get_name();
+      for (const std::string& r : opt->results()) line += " " + r;
+    }
+    a.command_line = line;
+    RunNavigate3D(a);
+  });
 }
 
 }  // namespace riskplan::cli

@@ -1,0 +1,437 @@
+#include "experiments/navigation_3d.h"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "maps/voxelise.h"
+#include "planners/best_first_search.h"
+#include "planners/cell_graph_3d.h"
+#include "planners/pose_graph.h"
+#include "planners/staged_pipeline.h"
+#include "sim/random.h"
+
+namespace riskplan::experiments {
+namespace {
+
+using Map = maps::RiskOcTree;
+using Graph = PoseGraph<Map>;
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+std::string CellText(const Cell& c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
+}
+
+// The staged pipeline (thesis Algorithm 3) behind the replanning interface: from scratch on every
+// Solve, every stage of the anytime schedule on the pose graph, no fallback (an exact last stage
+// that finds no path proves there is none).
+class StagedReplanner final : public ReplanningPlanner {
+ public:
+  StagedReplanner(const Map& map, const CostModelOptions& cost, const SearchQuery& query,
+                  const AnytimeOptions& anytime)
+      : pipeline_(map, cost), query_(query) {
+    options_.alpha_schedule = anytime.weight_schedule;
+    options_.pose_graph_max_alpha = anytime.weight_schedule.front();
+    options_.max_total_expansions = anytime.stop.max_expansions;
+    options_.fallback_2d = false;
+  }
+  SearchSummary Solve() override { return pipeline_.Solve(query_, options_); }
+  void MoveStart(const Cell& cell, int heading) override {
+    query_.start = cell;
+    query_.start_heading = heading;
+  }
+  void NotifyCellsChanged(std::span<const CellId>) override {}
+  const SearchQuery& query() const override { return query_; }
+
+ private:
+  StagedPipeline<Map> pipeline_;
+  SearchQuery query_;
+  PipelineOptions options_;
+};
+
+std::unique_ptr<ReplanningPlanner> MakePlanner(NavPlanner p, const Map& map, const Graph& graph,
+                                               const SearchQuery& q, const Navigation3DOptions& o) {
+  ReplannerOptions ro;
+  ro.anytime = o.anytime;
+  ro.stop = o.anytime.stop;
+  auto make = [&](ReplannerKind k) { return MakeReplanningPlanner(k, graph, q, ro); };
+  switch (p) {
+    case NavPlanner::kAStar:
+      return make(ReplannerKind::kRepeatedAStar);
+    case NavPlanner::kBackwardAStar:
+      return make(ReplannerKind::kRepeatedBackwardAStar);
+    case NavPlanner::kDStarLite:
+      return make(ReplannerKind::kDStarLite);
+    case NavPlanner::kAdaptiveAStar:
+      return make(ReplannerKind::kAdaptiveAStar);
+    case NavPlanner::kMultipathAStar:
+      return make(ReplannerKind::kMultipathAStar);
+    case NavPlanner::kAraStar:
+      return make(ReplannerKind::kAraStar);
+    case NavPlanner::kAnytimeDStar:
+      return make(ReplannerKind::kAnytimeDStar);
+    case NavPlanner::kStaged:
+      return std::make_unique<StagedReplanner>(map, graph.cost(), q, o.anytime);
+  }
+  return nullptr;
+}
+
+// One depth frame from the centre of `cell`, looking along `yaw`, into `map`.
+void Sense(const NavigationWorld& w, const DepthSensorOptions& s, const Cell& cell, double yaw,
+           sim::Rng& rng, Map& map) {
+  const Point3 o = w.grid().Center(cell);
+  const octomap::point3d origin(static_cast<float>(o.x), static_cast<float>(o.y),
+                                static_cast<float>(o.z));
+  const double th = std::tan(0.5 * s.horizontal_fov_in_degrees * std::numbers::pi / 180.0);
+  const double tv = std::tan(0.5 * s.vertical_fov_in_degrees * std::numbers::pi / 180.0);
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  const double ground = w.world().ground.height_in_meters;
+  const double below = 0.25 * map.getResolution();  // a ground hit lands in the voxel below
+  maps::Scan scan;
+  scan.origin = o;
+  scan.max_range_in_meters = s.max_range_in_meters;
+  for (int j = 0; j < s.vertical_rays; ++j) {
+    for (int i = 0; i < s.horizontal_rays; ++i) {
+      // Image-plane coordinates in [-1, 1], jittered within the pixel; camera frame x forward,
+      // y left, z up, rotated by the yaw about +z.
+      const double u = 1.0 - 2.0 * (i + rng.Uniform()) / s.horizontal_rays;
+      const double v = 1.0 - 2.0 * (j + rng.Uniform()) / s.vertical_rays;
+      const double fx = 1.0, fy = u * th, fz = v * tv;
+      const double n = std::sqrt(fx * fx + fy * fy + fz * fz);
+      const Point3 d{(cy * fx - sy * fy) / n, (sy * fx + cy * fy) / n, fz / n};
+      const octomap::point3d dir(static_cast<float>(d.x), static_cast<float>(d.y),
+                                 static_cast<float>(d.z));
+      octomap::point3d end;
+      double range = std::numeric_limits<double>::infinity();
+      if (w.truth().castRay(origin, dir, end, /*ignoreUnknownCells=*/true, s.max_range_in_meters)) {
+        range = (end - origin).norm();
+      }
+      bool ground_hit = false;
+      if (w.world().ground.present && d.z < 0.0) {
+        const double t = (ground - o.z) / d.z;
+        if (t <= s.max_range_in_meters && t < range) range = t, ground_hit = true;
+      }
+      if (range > s.max_range_in_meters) {
+        scan.no_return_directions.push_back(d);
+        continue;
+      }
+      Point3 hit{o.x + range * d.x, o.y + range * d.y, o.z + range * d.z};
+      if (ground_hit) hit.z = ground - below;
+      scan.hits.push_back(hit);
+    }
+  }
+  map.InsertScan(scan);
+}
+
+double YawOfHeading(int heading, double previous) {
+  const Move& m = kHeadingMoves[static_cast<std::size_t>(heading)];
+  if (m.dx == 0 && m.dy == 0) return previous;
+  return std::atan2(static_cast<double>(m.dy), static_cast<double>(m.dx));
+}
+
+bool Matches(const SearchSummary& s, const SearchSummary& fresh) {
+  if (s.status != fresh.status) return false;
+  if (!s.solved()) return true;
+  const double tol = 1e-9 * std::max(1.0, fresh.cost);
+  if (s.quality == ResultQuality::kExact) return std::abs(s.cost - fresh.cost) <= tol;
+  if (s.quality == ResultQuality::kBoundedSuboptimal) {
+    return s.cost >= fresh.cost - tol && s.cost <= s.suboptimality_bound * fresh.cost + tol;
+  }
+  return s.cost >= fresh.cost - tol;  // heuristic: only "not better than optimal"
+}
+
+// The shared-belief loop of the file comment of navigation_3d.h, for `planners` (the first
+// drives). Appends one track per planner to `result`.
+void RunShared(const NavigationWorld& w, const Problem3D& problem,
+               const std::vector<NavPlanner>& planners, const Navigation3DOptions& o,
+               std::uint64_t seed, Navigation3DResult* result) {
+  maps::RiskOcTreeOptions to;
+  to.planning_grid = w.grid();
+  to.risk = w.strategy().risk;
+  to.sensor = o.map_sensor;
+  Map map(o.octomap_resolution_in_meters, to);
+  const Graph graph(map, w.strategy().cost);
+  BestFirstSearch<Graph> fresh(graph);
+  sim::Rng rng(seed);
+
+  const std::size_t first = result->planners.size();
+  double yaw = std::atan2(static_cast<double>(problem.goal.y - problem.start.y),
+                          static_cast<double>(problem.goal.x - problem.start.x));
+  auto sense = [&](const Cell& c) {
+    const double t0 = ThreadCpuSeconds();
+    Sense(w, o.sensor, c, yaw, rng, map);
+    std::vector<CellId> changed = map.Finalize();
+    result->sensing_cpu_seconds += ThreadCpuSeconds() - t0;
+    ++result->frames;
+    return changed;
+  };
+  std::vector<CellId> changed = sense(problem.start);
+  const SearchQuery q0{problem.start, kAnyHeading, problem.goal};
+  std::vector<std::unique_ptr<ReplanningPlanner>> live;
+  for (NavPlanner p : planners) {
+    live.push_back(MakePlanner(p, map, graph, q0, o));
+    PlannerTrack t;
+    t.planner = p;
+    result->planners.push_back(std::move(t));
+  }
+  std::vector<std::pair<Cell, int>> trajectory{{problem.start, kAnyHeading}};
+  NavigationOutcome outcome = NavigationOutcome::kFailed;
+  std::string message;
+  std::int64_t moves = 0;
+  double distance = 0.0, cost_travelled = 0.0;
+  bool moved = false;
+  const double resolution = w.grid().resolution();
+  for (;;) {
+    SearchSummary driver;
+    SearchSummary check;
+    if (o.verify) {
+      const SearchQuery now{trajectory.back().first, trajectory.back().second, problem.goal};
+      check = fresh.Solve(now, SearchOptions{});
+    }
+    for (std::size_t i = 0; i < live.size(); ++i) {
+      ReplanningPlanner& p = *live[i];
+      const double t0 = ThreadCpuSeconds();
+      if (moved) {
+        p.MoveStart(trajectory.back().first, trajectory.back().second);
+        p.NotifyCellsChanged(changed);
+      }
+      SearchSummary s = p.Solve();
+      ReplanSample r;
+      r.cpu_seconds = ThreadCpuSeconds() - t0;
+      r.status = s.status;
+      r.wall_seconds = s.time_in_seconds;
+      r.expansions = s.expansions;
+      r.heap_operations = s.HeapOperations();
+      r.key_updates = s.key_updates;
+      r.rhs_updates = s.rhs_updates;
+      r.changed_cells = static_cast<std::int64_t>(changed.size());
+      r.cost = s.cost;
+      if (o.verify && !Matches(s, check)) r.mismatch = true;
+      PlannerTrack& t = result->planners[first + i];
+      t.mismatches += r.mismatch;
+      t.replans.push_back(r);
+      if (i == 0) driver = std::move(s);
+    }
+    if (!driver.solved()) {
+      outcome = driver.status == SearchStatus::kNoPath         ? NavigationOutcome::kUnreachable
+                : driver.status == SearchStatus::kInvalidStart ? NavigationOutcome::kInvalidStart
+                                                               : NavigationOutcome::kFailed;
+      message = driver.message;
+      break;
+    }
+    if (driver.vertices.size() < 2) {
+      outcome = NavigationOutcome::kReachedGoal;
+      break;
+    }
+    if (moves >= o.max_moves) {
+      outcome = NavigationOutcome::kMoveLimit;
+      message = "gave up after " + std::to_string(o.max_moves) + " moves";
+      break;
+    }
+    const VertexId from = driver.vertices[0], to_vertex = driver.vertices[1];
+    double edge = std::numeric_limits<double>::infinity();
+    graph.ForEachSuccessor(from, [&](VertexId v, double c) {
+      if (v == to_vertex) edge = std::min(edge, c);
+    });
+    cost_travelled += edge;
+    const Cell a = driver.path[0], b = driver.path[1];
+    distance +=
+        resolution * std::sqrt(double((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) +
+                                      (b.z - a.z) * (b.z - a.z)));
+    ++moves;
+    const int heading = Graph::HeadingOf(to_vertex);
+    yaw = YawOfHeading(heading, yaw);
+    trajectory.push_back({b, heading});
+    moved = true;
+    changed = sense(b);
+  }
+  for (std::size_t i = first; i < result->planners.size(); ++i) {
+    PlannerTrack& t = result->planners[i];
+    t.outcome = outcome;
+    t.message = message;
+    t.moves = moves;
+    t.distance_in_meters = distance;
+    t.cost_travelled = cost_travelled;
+  }
+  if (first == 0) result->trajectory = std::move(trajectory);
+}
+
+TimeStats Stats(const PlannerTrack& t, bool cpu) {
+  TimeStats s;
+  std::vector<double> v;
+  for (const ReplanSample& r : t.replans) {
+    const double x = cpu ? r.cpu_seconds : r.wall_seconds;
+    v.push_back(x);
+    s.total += x;
+    s.max = std::max(s.max, x);
+  }
+  s.median = NearestRankPercentile(v, 0.5);
+  s.p95 = NearestRankPercentile(v, 0.95);
+  return s;
+}
+
+}  // namespace
+
+bool DepthSensorOptions::IsValid(std::string* error) const {
+  std::ostringstream m;
+  auto bad_fov = [](double f) { return !std::isfinite(f) || f <= 0.0 || f >= 180.0; };
+  if (bad_fov(horizontal_fov_in_degrees)) {
+    m << "sensor horizontal_fov_in_degrees = " << horizontal_fov_in_degrees
+      << " must be in (0, 180)";
+  } else if (bad_fov(vertical_fov_in_degrees)) {
+    m << "sensor vertical_fov_in_degrees = " << vertical_fov_in_degrees << " must be in (0, 180)";
+  } else if (horizontal_rays < 1 || vertical_rays < 1) {
+    m << "sensor rays = " << horizontal_rays << " x " << vertical_rays << " must be >= 1 x 1";
+  } else if (!std::isfinite(max_range_in_meters) || max_range_in_meters <= 0.0) {
+    m << "sensor max_range_in_meters = " << max_range_in_meters << " must be finite and > 0";
+  }
+  if (m.str().empty()) return true;
+  if (error) *error = m.str();
+  return false;
+}
+
+bool Navigation3DOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& s) {
+    if (error) *error = s;
+    return false;
+  };
+  if (planners.empty()) return fail("planners is empty: choose at least one");
+  auto bad_res = [](double r) { return !std::isfinite(r) || r <= 0.0; };
+  if (bad_res(octomap_resolution_in_meters)) {
+    return fail("octomap_resolution_in_meters = " + std::to_string(octomap_resolution_in_meters) +
+                " must be finite and > 0");
+  }
+  if (bad_res(truth_resolution_in_meters)) {
+    return fail("truth_resolution_in_meters = " + std::to_string(truth_resolution_in_meters) +
+                " must be finite and > 0");
+  }
+  if (max_moves < 1) return fail("max_moves = " + std::to_string(max_moves) + " must be >= 1");
+  if (!sensor.IsValid(error) || !map_sensor.IsValid(error) || !strategy.IsValid(error)) {
+    return false;
+  }
+  return anytime.IsValid(error);
+}
+
+std::unique_ptr<NavigationWorld> NavigationWorld::Create(const maps::World& world,
+                                                         const Navigation3DOptions& options,
+                                                         std::string* error) {
+  if (!options.IsValid(error)) return nullptr;
+  auto w = std::unique_ptr<NavigationWorld>(new NavigationWorld());
+  w->world_ = world;
+  maps::VoxeliseOptions vo;
+  vo.resolution_in_meters = options.truth_resolution_in_meters;
+  w->truth_ = maps::VoxeliseWorld(world, vo, error);
+  if (!w->truth_) return nullptr;
+  w->strategy_ = sim::MakeStrategy(sim::Strategy::kSmooth, options.strategy);
+  const double cell = options.strategy.cell_size_in_meters;
+  const GridGeometry full = maps::WorldGrid(world, cell);
+  const int nz = std::min(full.nz(), w->strategy_.num_layers);
+  w->grid_ = GridGeometry(full.nx(), full.ny(), nz, cell, full.origin());
+  std::string e;
+  maps::RiskOcTreeOptions to;
+  to.planning_grid = w->grid_;
+  to.risk = w->strategy_.risk;
+  to.sensor = options.map_sensor;
+  if (!to.IsValid(options.octomap_resolution_in_meters, &e)) {
+    if (error) *error = "planning grid over the agent's map: " + e;
+    return nullptr;
+  }
+  w->true_risk_ = std::make_unique<DenseRiskMap>(maps::VoxeliseWorldToGrid(world, w->grid_, vo),
+                                                 w->strategy_.risk);
+  return w;
+}
+
+bool NavigationWorld::CheckEndpoint(const Cell& c, const std::string& what,
+                                    std::string* error) const {
+  auto fail = [&](const std::string& s) {
+    if (error) *error = what + " " + CellText(c) + ": " + s;
+    return false;
+  };
+  if (!grid_.Contains(c)) {
+    return fail("outside the planning grid (cells 0.." + std::to_string(grid_.nx() - 1) + " x 0.." +
+                std::to_string(grid_.ny() - 1) + " x 0.." + std::to_string(grid_.nz() - 1) + ")");
+  }
+  const CellId id = grid_.Id(c);
+  if (!true_risk_->IsKnown(id)) return fail("unknown in the ground truth (outside the world)");
+  if (true_risk_->grid().Occupancy(id) > 0.5f) return fail("inside an obstacle of the world");
+  const double ceiling = strategy_.cost.max_cell_risk;
+  if (true_risk_->Risk(id) > ceiling) {
+    return fail("its true risk " + std::to_string(true_risk_->Risk(id)) +
+                " exceeds the risk ceiling " + std::to_string(ceiling) +
+                " (too close to an obstacle)");
+  }
+  return true;
+}
+
+bool NavigationWorld::CheckReachable(const Problem3D& p, std::string* error) const {
+  const CellGraph3D<DenseRiskMap> graph(*true_risk_, strategy_.cost, Connectivity::k10);
+  BestFirstSearch<CellGraph3D<DenseRiskMap>> search(graph);
+  const SearchSummary s = search.Solve({p.start, kAnyHeading, p.goal}, SearchOptions{});
+  if (s.solved()) return true;
+  if (error) {
+    *error = "goal " + CellText(p.goal) + " cannot be reached from start " + CellText(p.start) +
+             " in the true map (" + std::string(EnumToString(s.status)) + ")";
+  }
+  return false;
+}
+
+std::vector<Problem3D> NavigationWorld::RandomProblems(int count, int layer,
+                                                       double min_distance_in_meters,
+                                                       std::uint64_t seed) const {
+  sim::Rng rng(seed);
+  std::vector<Problem3D> out;
+  const double min_cells = min_distance_in_meters / grid_.resolution();
+  for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 1000 * count; ++attempt) {
+    auto pick = [&] {
+      return Cell{static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(grid_.nx()))),
+                  static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(grid_.ny()))), layer};
+    };
+    const Problem3D p{pick(), pick()};
+    const double dx = p.goal.x - p.start.x, dy = p.goal.y - p.start.y;
+    if (std::sqrt(dx * dx + dy * dy) < min_cells) continue;
+    if (!CheckEndpoint(p.start, "start", nullptr) || !CheckEndpoint(p.goal, "goal", nullptr)) {
+      continue;
+    }
+    if (!CheckReachable(p, nullptr)) continue;
+    out.push_back(p);
+  }
+  return out;
+}
+
+Navigation3DResult RunNavigation3D(const NavigationWorld& world, const Problem3D& problem,
+                                   const Navigation3DOptions& options, std::uint64_t seed) {
+  Navigation3DResult result;
+  if (!options.own_agents) {
+    RunShared(world, problem, options.planners, options, seed, &result);
+  } else {
+    for (NavPlanner p : options.planners) RunShared(world, problem, {p}, options, seed, &result);
+  }
+  return result;
+}
+
+double NearestRankPercentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double rank = std::ceil(p * static_cast<double>(v.size()));
+  const std::size_t i = rank < 1.0 ? 0 : static_cast<std::size_t>(rank) - 1;
+  return v[std::min(i, v.size() - 1)];
+}
+
+TimeStats CpuTimes(const PlannerTrack& track) { return Stats(track, true); }
+TimeStats WallTimes(const PlannerTrack& track) { return Stats(track, false); }
+
+NavPlanner BaselineOf(NavPlanner p) {
+  return p == NavPlanner::kAnytimeDStar || p == NavPlanner::kAraStar ? NavPlanner::kStaged
+                                                                     : NavPlanner::kAStar;
+}
+
+}  // namespace riskplan::experiments

@@ -1,0 +1,196 @@
+// 3-D navigation in unknown terrain (issue 4, section 3, second bullet): in a world of maps/worlds
+// (the built-in `default`), an agent that knows nothing senses with a simple depth sensor (a fan
+// of rays cast against the voxelised ground truth), its map is a maps::RiskOcTree updated by those
+// rays (Finalize() gives the exact changed cells), and after every map update every chosen planner
+// replans on the pose-lifted graph with the full cost model of the thesis's `smooth` strategy
+// (sim/strategy.h: c_h 1, c_u 5, c_d 1, quadratic turn costs, lambda 500, p_n 0.1, ceiling 0.2,
+// the reference height prior for unknown cells); the agent moves one cell, until it reaches the
+// goal or its map shows no path.
+//
+// Shared belief ("shadow replay"). The first planner of the list drives the agent; every other
+// planner sees exactly the same sequence of map updates and start moves and replans after each of
+// them on the same map (MoveStart + NotifyCellsChanged + Solve, or from scratch). So the planners
+// are compared replan for replan on identical problems -- the latency ratios are paired, and
+// exact planners must return the driver's cost at every step -- and the (expensive) sensing and
+// map update is done once per step. The cost is that only the driver's route is flown: distance
+// and cost travelled are the driver's for every planner. `own_agents` instead gives every planner
+// its own agent and map (then the routes can differ where optimal paths tie).
+//
+// Sensor. A pinhole fan of horizontal_rays x vertical_rays rays over the field of view, looking
+// along the agent's heading (the yaw of its last horizontal move; initially towards the goal),
+// pitch 0, cast from the cell centre against the voxelised truth (octomap castRay, unknown =
+// outside the world = free) and the ground plane. Each ray's direction is jittered uniformly
+// within its pixel by a generator seeded from the run's seed, so a seed fixes every frame.
+//
+// Time per replan: thread CPU time of MoveStart + NotifyCellsChanged + Solve (robust to other
+// processes on a shared machine), and the search's own wall timer (SearchSummary).
+#pragma once
+
+#include <octomap/OcTree.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "maps/risk_octree.h"
+#include "maps/world.h"
+#include "planners/dense_risk_map.h"
+#include "planners/navigation.h"
+#include "sim/strategy.h"
+
+namespace riskplan::experiments {
+
+// The planners of the 3-D benchmark: the replanning searches of planners/navigation.h plus the
+// thesis's staged pipeline run from scratch on every replan (the Anytime D* baseline).
+enum class NavPlanner {
+  kAStar,
+  kBackwardAStar,
+  kDStarLite,
+  kAdaptiveAStar,
+  kMultipathAStar,
+  kAraStar,
+  kAnytimeDStar,
+  kStaged,
+};
+
+}  // namespace riskplan::experiments
+
+template <>
+struct riskplan::EnumNames<riskplan::experiments::NavPlanner> {
+  using P = riskplan::experiments::NavPlanner;
+  static constexpr std::array<std::pair<P, std::string_view>, 8> kNames{
+      {{P::kAStar, "astar"},
+       {P::kBackwardAStar, "backward-astar"},
+       {P::kDStarLite, "dstar-lite"},
+       {P::kAdaptiveAStar, "adaptive-astar"},
+       {P::kMultipathAStar, "mpgaa"},
+       {P::kAraStar, "ara"},
+       {P::kAnytimeDStar, "anytime-dstar"},
+       {P::kStaged, "staged"}}};
+};
+
+namespace riskplan::experiments {
+
+struct DepthSensorOptions {
+  double horizontal_fov_in_degrees = 90.0;
+  double vertical_fov_in_degrees = 60.0;
+  int horizontal_rays = 32;
+  int vertical_rays = 24;
+  double max_range_in_meters = 10.0;
+  bool IsValid(std::string* error) const;
+};
+
+struct Navigation3DOptions {
+  // The first one drives the agent (file comment); baselines: astar for dstar-lite and the warm
+  // starts, staged for anytime-dstar and ara.
+  std::vector<NavPlanner> planners{NavPlanner::kAStar, NavPlanner::kDStarLite, NavPlanner::kStaged,
+                                   NavPlanner::kAnytimeDStar};
+  bool own_agents = false;
+  double octomap_resolution_in_meters = 1.0;  // the agent's map (the mission's default)
+  double truth_resolution_in_meters = 0.25;   // the voxelised ground truth the rays hit
+  // The agent's map's sensor model: the mission's (sim/mission.h).
+  maps::SensorModelOptions map_sensor{0.7, 0.12, 0.001, 0.999, 0.5};
+  DepthSensorOptions sensor;
+  // The `smooth` strategy's parameters (cell size, layers, costs, prior).
+  sim::StrategyParameters strategy;
+  // The schedule of ara, anytime-dstar and the staged pipeline (every stage on the pose graph).
+  AnytimeOptions anytime;
+  // Check every replan against a fresh A* on the current map (exact planners: equal cost to 1e-9
+  // relative; bounded ones: within their bound) and count mismatches.
+  bool verify = false;
+  std::int64_t max_moves = 1000;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct Problem3D {
+  Cell start;
+  Cell goal;
+};
+
+// The ground truth of a world and what is derived from it once: the voxelised tree the rays hit,
+// the planning grid, and the true risk of every planning cell (endpoint checks).
+class NavigationWorld {
+ public:
+  static std::unique_ptr<NavigationWorld> Create(const maps::World& world,
+                                                 const Navigation3DOptions& options,
+                                                 std::string* error);
+  const maps::World& world() const { return world_; }
+  const octomap::OcTree& truth() const { return *truth_; }
+  const GridGeometry& grid() const { return grid_; }
+  const sim::StrategyConfig& strategy() const { return strategy_; }
+  const DenseRiskMap& true_risk() const { return *true_risk_; }
+
+  // False with a message naming `what` ("start", "goal") when c is outside the planning grid,
+  // unknown in the truth, inside an obstacle or above the risk ceiling in the true map.
+  bool CheckEndpoint(const Cell& c, const std::string& what, std::string* error) const;
+  // False with a message when the goal cannot be reached from the start in the true map.
+  bool CheckReachable(const Problem3D& p, std::string* error) const;
+  // `count` seeded random problems: start and goal at layer `layer`, at least
+  // `min_distance_in_meters` apart horizontally, both valid and connected in the true map.
+  std::vector<Problem3D> RandomProblems(int count, int layer, double min_distance_in_meters,
+                                        std::uint64_t seed) const;
+
+ private:
+  maps::World world_;
+  std::unique_ptr<octomap::OcTree> truth_;
+  GridGeometry grid_;
+  sim::StrategyConfig strategy_;
+  std::unique_ptr<DenseRiskMap> true_risk_;
+};
+
+// One replan of one planner.
+struct ReplanSample {
+  SearchStatus status = SearchStatus::kNoPath;
+  double cpu_seconds = 0.0;   // thread CPU: MoveStart + NotifyCellsChanged + Solve
+  double wall_seconds = 0.0;  // the search's own timer
+  std::int64_t expansions = 0;
+  std::int64_t heap_operations = 0;
+  std::int64_t key_updates = 0;
+  std::int64_t rhs_updates = 0;    // one-step lookaheads (incremental searches)
+  std::int64_t changed_cells = 0;  // of the map update before this replan
+  double cost = 0.0;
+  bool mismatch = false;
+};
+
+struct PlannerTrack {
+  NavPlanner planner = NavPlanner::kAStar;
+  std::vector<ReplanSample> replans;
+  std::int64_t mismatches = 0;
+  // Own-agent runs: this planner's outcome (in shared runs, the driver's).
+  NavigationOutcome outcome = NavigationOutcome::kFailed;
+  std::string message;
+  std::int64_t moves = 0;
+  double distance_in_meters = 0.0;
+  double cost_travelled = 0.0;
+};
+
+struct Navigation3DResult {
+  std::vector<PlannerTrack> planners;  // in the options' order
+  // The driver's (shared belief) trajectory: cells and headings, start first.
+  std::vector<std::pair<Cell, int>> trajectory;
+  double sensing_cpu_seconds = 0.0;  // ray casting + InsertScan + Finalize, all frames
+  std::int64_t frames = 0;
+};
+
+// Runs one problem. `seed` drives the sensor's jitter. The endpoints must have passed
+// CheckEndpoint (else the planners report invalid-start / invalid-goal).
+Navigation3DResult RunNavigation3D(const NavigationWorld& world, const Problem3D& problem,
+                                   const Navigation3DOptions& options, std::uint64_t seed);
+
+// Median / p95 / max / total of a track's per-replan CPU (or wall) times, seconds.
+struct TimeStats {
+  double total = 0.0, median = 0.0, p95 = 0.0, max = 0.0;
+};
+TimeStats CpuTimes(const PlannerTrack& track);
+TimeStats WallTimes(const PlannerTrack& track);
+double NearestRankPercentile(std::vector<double> v, double p);  // p in [0, 1]; 0 when empty
+
+// The baseline a planner is compared with: staged for the anytime ones, else astar.
+NavPlanner BaselineOf(NavPlanner p);
+
+}  // namespace riskplan::experiments

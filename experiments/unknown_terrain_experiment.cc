@@ -1,0 +1,426 @@
+// `riskplan experiment unknown-terrain` (issue 7 section 2, the benchmarks of issue 4 section 3):
+// navigation in unknown terrain, D* Lite and friends against searches from scratch.
+//  * 2-D: run r takes a scenario of a shipped MovingAI map (map r mod M; a scenario of the
+//    file's longest quarter, drawn with the run's seed); an agent with the free-space assumption
+//    senses a disc, replans and moves one cell (experiments/navigation_experiment.h); every
+//    planner drives its own agent; baseline repeated forward A* (lazily reset).
+//  * 3-D: runs r < problems-3d also take a seeded random start/goal pair in the world (default
+//    `default`), navigated on the pose graph with the full cost model, a depth-ray fan into an
+//    OctoMap, every planner replanning on the same map updates (experiments/navigation_3d.h);
+//    baselines A* from scratch (D* Lite, warm starts) and the staged pipeline (Anytime D*, ARA*).
+// Tables: nav2d / nav3d (a row per run x planner), replans2d / replans3d (a row per replan; the
+// summary pools them for the median / p95). Times are timing columns: 2-D the searches' own
+// timers, 3-D thread CPU time (and the searches' wall timers).
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "experiments/experiment_list.h"
+#include "experiments/navigation_3d.h"
+#include "experiments/navigation_3d_report.h"
+#include "experiments/navigation_experiment.h"
+#include "maps/world_file.h"
+#include "planners/io/map_file.h"
+#include "planners/io/movingai.h"
+#include "sim/random.h"
+
+#ifndef RISKPLAN_MOVINGAI_2D_DIR
+#define RISKPLAN_MOVINGAI_2D_DIR "tests/data/movingai/2d"
+#endif
+
+namespace riskplan::experiments {
+namespace {
+
+template <class E>
+std::vector<E> ParseList(const std::string& field, const std::string& text) {
+  std::vector<E> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    E value{};
+    std::string error;
+    if (!EnumFromString(item, &value, &error, "planner"))
+      throw ExperimentError("--" + field + ": " + error);
+    if (std::find(out.begin(), out.end(), value) == out.end()) out.push_back(value);
+  }
+  if (out.empty()) throw ExperimentError("--" + field + ": no planner in '" + text + "'");
+  return out;
+}
+
+std::vector<std::string> SplitNames(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+struct Map2D {
+  std::string name;
+  VoxelGrid truth;
+  MovingAiScenarioFile scen;
+};
+
+std::vector<Map2D> LoadMaps(const std::string& dir, const std::vector<std::string>& names) {
+  std::vector<Map2D> maps;
+  for (const std::string& n : names) {
+    Map2D m;
+    m.name = n;
+    std::string error;
+    MapFormat format;
+    const std::string path = dir + "/" + n + ".map";
+    if (!LoadMap(path, &m.truth, &format, &error)) throw ExperimentError("--maps-2d: " + error);
+    if (format != MapFormat::kMovingAi2D) throw ExperimentError(path + ": not a MovingAI 2-D map");
+    if (!LoadMovingAiScenarios(path + ".scen", &m.scen, &error)) throw ExperimentError(error);
+    if (!CheckScenariosFitMap(m.scen, path + ".scen", m.truth.geometry(), &error)) {
+      throw ExperimentError(error);
+    }
+    if (m.scen.scenarios.empty()) throw ExperimentError(path + ".scen: no scenarios");
+    maps.push_back(std::move(m));
+  }
+  if (maps.empty()) throw ExperimentError("--maps-2d: no map");
+  return maps;
+}
+
+void Run2D(ExperimentContext& ctx, int run, const std::vector<Map2D>& maps,
+           const NavigationExperimentOptions& o) {
+  const Map2D& m = maps[static_cast<std::size_t>(run) % maps.size()];
+  sim::Rng rng(ctx.RunSeed(run));
+  const std::size_t n = m.scen.scenarios.size();
+  const std::size_t index = n - 1 - rng.UniformInt(std::max<std::size_t>(1, n / 4));
+  const MovingAiScenario& s = m.scen.scenarios[index];
+  const std::vector<PlannerRun> runs = RunNavigation2D(m.truth, {s.start, kAnyHeading, s.goal}, o);
+  Table& rows = ctx.table("nav2d");
+  Table& replans = ctx.table("replans2d");
+  for (const PlannerRun& r : runs) {
+    const std::string planner(EnumToString(r.planner));
+    AddRunRow(
+        rows, run,
+        {Table::Cell(m.name), Table::Cell(s.line), Table::Cell(s.start.x), Table::Cell(s.start.y),
+         Table::Cell(s.goal.x), Table::Cell(s.goal.y), Table::Cell(planner),
+         Table::Cell(std::string(EnumToString(r.result.outcome))), Table::Cell(r.result.moves),
+         Table::Cell(static_cast<std::int64_t>(r.result.replans.size())), Table::Cell(r.expansions),
+         Table::Cell(r.heap_operations), Table::Cell(r.times.total * 1e6),
+         Table::Cell(r.times.median * 1e6), Table::Cell(r.times.p95 * 1e6),
+         Table::Cell(r.times.max * 1e6), Table::Cell(r.result.mismatches)});
+    for (std::size_t k = 0; k < r.result.replans.size(); ++k) {
+      const ReplanRecord& x = r.result.replans[k];
+      AddRunRow(replans, run,
+                {Table::Cell(planner), Table::Cell(static_cast<std::int64_t>(k)),
+                 Table::Cell(x.expansions), Table::Cell(x.heap_operations),
+                 Table::Cell(x.time_in_seconds * 1e6)});
+    }
+  }
+}
+
+void Run3D(ExperimentContext& ctx, int run, const NavigationWorld& world,
+           const Navigation3DOptions& o, int layer, double min_distance) {
+  const std::uint64_t seed = ctx.RunSeed(run);
+  const std::vector<Problem3D> problems = world.RandomProblems(1, layer, min_distance, seed);
+  if (problems.empty()) {
+    throw ExperimentError("no valid start/goal pair at least " + std::to_string(min_distance) +
+                          " m apart on layer " + std::to_string(layer) + " (--min-distance)");
+  }
+  const Problem3D& p = problems[0];
+  const std::uint64_t sensor_seed = sim::Rng(seed).Next();
+  const Navigation3DResult r = RunNavigation3D(world, p, o, sensor_seed);
+  Table& rows = ctx.table("nav3d");
+  Table& replans = ctx.table("replans3d");
+  for (const PlannerTrack& t : r.planners) {
+    std::vector<std::string> cells{Table::Cell(p.start.x),
+                                   Table::Cell(p.start.y),
+                                   Table::Cell(p.start.z),
+                                   Table::Cell(p.goal.x),
+                                   Table::Cell(p.goal.y),
+                                   Table::Cell(p.goal.z),
+                                   Table::Cell(std::to_string(sensor_seed))};
+    for (std::string& c : Navigation3DCells(t)) cells.push_back(std::move(c));
+    AddRunRow(rows, run, std::move(cells));
+    const std::string planner(EnumToString(t.planner));
+    for (std::size_t k = 0; k < t.replans.size(); ++k) {
+      const ReplanSample& x = t.replans[k];
+      AddRunRow(
+          replans, run,
+          {Table::Cell(planner), Table::Cell(static_cast<std::int64_t>(k)),
+           Table::Cell(x.changed_cells), Table::Cell(x.expansions), Table::Cell(x.heap_operations),
+           Table::Cell(x.rhs_updates), Table::Cell(x.cost), Table::Cell(x.mismatch ? 1 : 0),
+           Table::Cell(x.cpu_seconds * 1e6), Table::Cell(x.wall_seconds * 1e6)});
+    }
+  }
+}
+
+void RunUnknownTerrain(ExperimentContext& ctx) {
+  const bool quick = ctx.quick();
+  NavigationExperimentOptions o2;
+  o2.planners = ParseList<ReplannerKind>("planners-2d", ctx.String("planners-2d"));
+  if (std::find(o2.planners.begin(), o2.planners.end(), ReplannerKind::kRepeatedAStar) ==
+      o2.planners.end()) {
+    o2.planners.insert(o2.planners.begin(), ReplannerKind::kRepeatedAStar);
+  }
+  o2.sensor_radius_in_cells = static_cast<int>(ctx.Int("sensor-radius"));
+  std::string error;
+  if (!o2.IsValid(&error)) throw ExperimentError("2-D options: " + error);
+  const std::string dir =
+      ctx.String("movingai-dir").empty() ? RISKPLAN_MOVINGAI_2D_DIR : ctx.String("movingai-dir");
+  const std::vector<Map2D> maps =
+      LoadMaps(dir, quick ? std::vector<std::string>{"arena"} : SplitNames(ctx.String("maps-2d")));
+
+  Navigation3DOptions o3;
+  o3.planners = {NavPlanner::kAStar};
+  for (NavPlanner p : ParseList<NavPlanner>("planners-3d", ctx.String("planners-3d"))) {
+    if (quick && p != NavPlanner::kDStarLite) continue;  // quick: A* and D* Lite, a few moves
+    const NavPlanner b = BaselineOf(p);
+    if (std::find(o3.planners.begin(), o3.planners.end(), b) == o3.planners.end()) {
+      o3.planners.push_back(b);
+    }
+    if (std::find(o3.planners.begin(), o3.planners.end(), p) == o3.planners.end()) {
+      o3.planners.push_back(p);
+    }
+  }
+  if (quick && o3.planners.size() == 1) o3.planners.push_back(NavPlanner::kDStarLite);
+  o3.max_moves = quick ? 4 : ctx.Int("max-moves-3d");
+  o3.verify = ctx.Bool("verify-3d");
+  maps::World world;
+  if (!maps::LoadWorld(ctx.String("world"), &world, &error))
+    throw ExperimentError("--world: " + error);
+  const auto nav = NavigationWorld::Create(world, o3, &error);
+  if (!nav) throw ExperimentError("--world " + ctx.String("world") + ": " + error);
+  const double altitude = ctx.Double("altitude");
+  Cell layer_cell;
+  const GridGeometry& g = nav->grid();
+  if (!g.CellAt({g.origin().x, g.origin().y, altitude}, &layer_cell)) {
+    throw ExperimentError("--altitude " + std::to_string(altitude) +
+                          " is outside the planning grid");
+  }
+  const int problems_3d = static_cast<int>(ctx.Int("problems-3d"));
+
+  ctx.table("nav2d", {{"map"},
+                      {"scenario_line"},
+                      {"start_x"},
+                      {"start_y"},
+                      {"goal_x"},
+                      {"goal_y"},
+                      {"planner"},
+                      {"outcome"},
+                      {"moves"},
+                      {"replans"},
+                      {"expansions"},
+                      {"heap_ops"},
+                      {"search_us_total", true},
+                      {"replan_us_median", true},
+                      {"replan_us_p95", true},
+                      {"replan_us_max", true},
+                      {"mismatches"}});
+  ctx.table("replans2d",
+            {{"planner"}, {"step"}, {"expansions"}, {"heap_ops"}, {"search_us", true}});
+  std::vector<Column> c3{{"start_x"}, {"start_y"}, {"start_z"},    {"goal_x"},
+                         {"goal_y"},  {"goal_z"},  {"sensor_seed"}};
+  for (const std::string& n : Navigation3DColumns()) {
+    c3.push_back({n, n.rfind("cpu_", 0) == 0 || n.rfind("wall_", 0) == 0});
+  }
+  ctx.table("nav3d", c3);
+  ctx.table("replans3d", {{"planner"},
+                          {"step"},
+                          {"changed_cells"},
+                          {"expansions"},
+                          {"heap_ops"},
+                          {"rhs_updates"},
+                          {"cost"},
+                          {"mismatch"},
+                          {"cpu_us", true},
+                          {"wall_us", true}});
+  ctx.SetWorkUnits(static_cast<std::int64_t>(ctx.MyRuns().size()));
+  for (int run : ctx.MyRuns()) {
+    Run2D(ctx, run, maps, o2);
+    if (run < problems_3d) Run3D(ctx, run, *nav, o3, layer_cell.z, ctx.Double("min-distance"));
+    ctx.UnitDone();
+  }
+}
+
+// Per planner, from a row table (a row per run x planner) and its replans table.
+std::vector<PlannerAggregate> Aggregate(const CsvTable& rows, const CsvTable& replans,
+                                        const std::string& time_column, bool three_d) {
+  std::vector<PlannerAggregate> out;
+  std::map<std::string, std::size_t> index;
+  auto entry = [&](const std::string& planner) -> PlannerAggregate& {
+    auto it = index.find(planner);
+    if (it != index.end()) return out[it->second];
+    PlannerAggregate a;
+    a.planner = planner;
+    NavPlanner p{};
+    if (three_d && EnumFromString(planner, &p, nullptr) && BaselineOf(p) != p) {
+      a.baseline = std::string(EnumToString(BaselineOf(p)));
+    } else if (!three_d && planner != "astar") {
+      a.baseline = "astar";
+    }
+    index[planner] = out.size();
+    out.push_back(a);
+    return out.back();
+  };
+  const std::vector<std::string> planners = rows.Strings("planner");
+  const std::vector<std::string> outcome = rows.Strings("outcome");
+  const std::vector<double> mismatches = rows.Numbers("mismatches");
+  for (std::size_t i = 0; i < planners.size(); ++i) {
+    PlannerAggregate& a = entry(planners[i]);
+    ++a.problems;
+    a.reached += outcome[i] == "reached-goal";
+    a.mismatches += static_cast<std::int64_t>(mismatches[i]);
+  }
+  const std::vector<std::string> rp = replans.Strings("planner");
+  const std::vector<double> ex = replans.Numbers("expansions");
+  const std::vector<double> heap = replans.Numbers("heap_ops");
+  const std::vector<double> us = replans.Numbers(time_column);
+  for (std::size_t i = 0; i < rp.size(); ++i) {
+    PlannerAggregate& a = entry(rp[i]);
+    ++a.replans;
+    a.expansions += static_cast<std::int64_t>(ex[i]);
+    a.heap_operations += static_cast<std::int64_t>(heap[i]);
+    a.replan_seconds.push_back(us[i] * 1e-6);
+  }
+  return out;
+}
+
+const RatioRow* Find(const std::vector<RatioRow>& rows, const std::string& planner) {
+  for (const RatioRow& r : rows) {
+    if (r.planner.planner == planner && r.has_baseline) return &r;
+  }
+  return nullptr;
+}
+
+void AddRatioClaim(SummaryOutput& out, const std::vector<RatioRow>& rows,
+                   const std::string& planner, const std::string& claim, double RatioRow::*field,
+                   double target, const std::string& reason) {
+  const RatioRow* r = Find(rows, planner);
+  if (r == nullptr) {
+    out.claims.push_back({claim, planner + " or its baseline was not run", "not testable here"});
+    return;
+  }
+  const double x = r->*field;
+  out.claims.push_back({claim,
+                        FormatFixed(x, 2) + "x (target >= " + FormatFixed(target, 0) + "x; " +
+                            std::to_string(r->planner.replans) + " replans, " +
+                            std::to_string(r->planner.problems) + " problems)",
+                        x >= target ? "holds" : "does not hold (" + reason + ")"});
+}
+
+SummaryOutput SummariseUnknownTerrain(const SummaryInput& input) {
+  SummaryOutput out;
+  std::ostringstream md;
+  const CsvTable& nav2d = input.tables.at("nav2d");
+  const CsvTable& nav3d = input.tables.at("nav3d");
+  const CsvTable& rep3d = input.tables.at("replans3d");
+  const auto r2 = ComputeRatios(Aggregate(nav2d, input.tables.at("replans2d"), "search_us", false));
+  const auto r3 = ComputeRatios(Aggregate(nav3d, rep3d, "cpu_us", true));
+  md << "### 2-D: MovingAI maps, free-space assumption, sensing radius "
+     << input.parameters.at("sensor-radius")
+     << " cells; each planner drives its own agent; times: the searches' own timers\n\n"
+     << MarkdownTable(RatioTableHeader(), RatioTableRows(r2)) << "\n### 3-D: world `"
+     << input.parameters.at("world")
+     << "`, pose graph, full cost model (smooth strategy), depth-ray fan into an OctoMap; every "
+        "planner replans on the same map updates; times: thread CPU per replan\n\n"
+     << MarkdownTable(RatioTableHeader(), RatioTableRows(r3));
+  // Why a repair costs what it costs: the change feed per update, D* Lite's lookaheads.
+  const std::vector<std::string> planner = rep3d.Strings("planner");
+  const std::vector<double> changed = rep3d.Numbers("changed_cells");
+  const std::vector<double> rhs = rep3d.Numbers("rhs_updates");
+  const std::vector<double> cost = rep3d.Numbers("cost");
+  const std::vector<double> run = rep3d.Numbers("run");
+  const std::vector<double> step = rep3d.Numbers("step");
+  std::vector<double> d_changed, d_rhs;
+  std::map<std::pair<double, double>, double> astar_cost;
+  for (std::size_t i = 0; i < planner.size(); ++i) {
+    if (planner[i] == "astar") astar_cost[{run[i], step[i]}] = cost[i];
+  }
+  std::int64_t compared = 0, differing = 0;
+  for (std::size_t i = 0; i < planner.size(); ++i) {
+    if (planner[i] != "dstar-lite" || step[i] == 0) continue;
+    d_changed.push_back(changed[i]);
+    d_rhs.push_back(rhs[i]);
+    const auto it = astar_cost.find({run[i], step[i]});
+    if (it == astar_cost.end()) continue;
+    ++compared;
+    differing += std::abs(cost[i] - it->second) > 1e-9 * std::max(1.0, it->second);
+  }
+  if (!d_changed.empty()) {
+    md << "\nD* Lite's repairs (3-D): changed cells per map update median "
+       << FormatFixed(Median(d_changed), 0) << " (p95 "
+       << FormatFixed(Percentile(d_changed, 0.95), 0) << "), one-step lookaheads per repair median "
+       << FormatFixed(Median(d_rhs), 0) << " (p95 " << FormatFixed(Percentile(d_rhs, 0.95), 0)
+       << ").\n";
+  }
+  out.markdown = md.str();
+
+  AddRatioClaim(out, r2, "dstar-lite",
+                "2-D: D* Lite at least 30x less total search time than repeated forward A* "
+                "(issue 4 section 4)",
+                &RatioRow::total_ratio, 30.0,
+                "on open maps A* with the free-space assumption is cheap and a repair's fixed "
+                "costs do not shrink with it");
+  AddRatioClaim(out, r2, "dstar-lite", "2-D: D* Lite at least 50x fewer expansions",
+                &RatioRow::expansion_ratio, 50.0, "likewise");
+  AddRatioClaim(out, r3, "dstar-lite",
+                "3-D pose graph: median per-replan latency of D* Lite at most 1/10 of A* from "
+                "scratch on the same replans",
+                &RatioRow::median_ratio, 10.0,
+                "a sensor update changes many cells, ten pose vertices each");
+  AddRatioClaim(out, r3, "dstar-lite",
+                "3-D pose graph: p95 per-replan latency of D* Lite at most 1/5",
+                &RatioRow::p95_ratio, 5.0,
+                "the hard replans are those whose changes reach the search's interior");
+  AddRatioClaim(out, r3, "anytime-dstar",
+                "3-D: Anytime D* median per-replan latency at most 1/20 of the staged pipeline "
+                "from scratch",
+                &RatioRow::median_ratio, 20.0,
+                "the restarted schedule re-keys OPEN at every weight change");
+  out.claims.push_back({"3-D: D* Lite's path costs equal A*'s on every replan",
+                        std::to_string(differing) + " of " + std::to_string(compared) +
+                            " replans differ by more than 1e-9 relative",
+                        compared == 0    ? "not testable here"
+                        : differing == 0 ? "holds"
+                                         : "does not hold"});
+  const std::string plot = "unknown_terrain.png";
+  if (RunPlotScript("unknown_terrain.py",
+                    {"--replans2d", input.tables.at("replans2d").path, "--replans3d", rep3d.path,
+                     "--out", input.out_dir + "/" + plot})) {
+    out.plots.push_back(plot);
+  }
+  return out;
+}
+
+}  // namespace
+
+Experiment MakeUnknownTerrainExperiment() {
+  Experiment e;
+  e.name = "unknown-terrain";
+  e.description =
+      "Navigation in unknown terrain (issue 4): D* Lite, warm starts and Anytime D* vs search from "
+      "scratch on MovingAI 2-D maps and the 3-D default world; ratio tables and the issue's "
+      "targets";
+  e.default_runs = 20;
+  e.quick_runs = 1;
+  using T = ParameterSpec::Type;
+  e.parameters = {
+      {"maps-2d", T::kString, "16room_000,arena,lak303d,maze512-4-0,random512-20-0",
+       "MovingAI 2-D maps (names in --movingai-dir); run r takes map r mod count (quick: arena)"},
+      {"movingai-dir", T::kString, "", "folder of the .map/.scen files (empty: the shipped ones)"},
+      {"planners-2d", T::kString, "dstar-lite,mpgaa,adaptive-astar",
+       "2-D planners besides the baseline astar"},
+      {"sensor-radius", T::kInt, "10", "2-D sensing radius, cells"},
+      {"world", T::kString, "default", "3-D world (built-in name or .yaml)"},
+      {"planners-3d", T::kString, "dstar-lite,anytime-dstar",
+       "3-D planners; their baselines (astar, staged) are added (quick: astar, dstar-lite)"},
+      {"problems-3d", T::kInt, "8", "runs r below this also navigate one 3-D problem"},
+      {"altitude", T::kDouble, "2", "3-D start and goal altitude, m"},
+      {"min-distance", T::kDouble, "40", "least horizontal start-goal distance, m"},
+      {"max-moves-3d", T::kInt, "1000", "3-D move limit (quick: 4)"},
+      {"verify-3d", T::kBool, "false", "check every 3-D replan against a fresh A*"},
+  };
+  e.run = RunUnknownTerrain;
+  e.summarise = SummariseUnknownTerrain;
+  return e;
+}
+
+}  // namespace riskplan::experiments
