@@ -1,0 +1,30 @@
+# End-to-end tests of `riskplan navigate --world` (experiments/cli/navigate_3d.cc), through the
+# CLI test driver of tests/cli/ (riskplan_cli_test: exit status, message, what is left on disk).
+if(NOT TARGET riskplan OR NOT COMMAND riskplan_cli_test)
+  return()
+endif()
+
+set(_nw ${CMAKE_CURRENT_BINARY_DIR}/cli_navigate)
+file(MAKE_DIRECTORY ${_nw})
+
+# Two moves from a free cell at 2.5 m: A* (the baseline, added) and D* Lite, one row each.
+riskplan_cli_test(navigate_world_two_moves_writes_a_row_per_planner
+  EXPECT success REGEX "dstar-lite +astar +1 +0 +3 "
+  OUT ${_nw}/two_moves.csv OUT_STATE created
+  ARGS navigate --world default --start 5,5,2.5 --goal 70,70,2.5 --max-moves 2
+       --planners dstar-lite --verify --out ${_nw}/two_moves.csv)
+riskplan_cli_test(navigate_world_start_outside_the_grid_is_named
+  EXPECT 2 REGEX "--start 40,40,-5 m is outside the planning grid .0, 80. x .0, 80. x .0, 10. m"
+  OUT ${_nw}/outside.csv OUT_STATE absent
+  ARGS navigate --world default --start 40,40,-5 --goal 10,10,2 --out ${_nw}/outside.csv)
+riskplan_cli_test(navigate_world_start_inside_an_office_is_named
+  EXPECT 2 REGEX "--start \\(20, 60, 2\\): inside an obstacle of the world"
+  OUT ${_nw}/blocked.csv OUT_STATE absent
+  ARGS navigate --world default --start 20,60,2 --goal 10,10,2 --out ${_nw}/blocked.csv)
+riskplan_cli_test(navigate_world_nan_goal_is_named
+  EXPECT 2 REGEX "--goal 'nan,1,2': 'nan' is not a finite number"
+  OUT ${_nw}/nan.csv OUT_STATE absent
+  ARGS navigate --world default --start 5,5,2.5 --goal nan,1,2 --out ${_nw}/nan.csv)
+riskplan_cli_test(navigate_map_rejects_the_3d_only_staged_planner
+  EXPECT 2 REGEX "planner 'staged' runs only in 3-D \\(--world\\)"
+  ARGS navigate --map ${CMAKE_CURRENT_LIST_DIR}/../data/movingai/2d/arena.map --planners staged)
