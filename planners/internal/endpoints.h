@@ -11,15 +11,17 @@ namespace riskplan::internal {
 template <class Graph>
 bool CheckEndpoint(const Graph& graph, const Cell& c, const char* what, SearchStatus status,
                    SearchSummary* summary) {
+  const bool inside = graph.ContainsCell(c);
+  if (inside && graph.IsEnterable(graph.map().geometry().Id(c))) return true;
+  // Only now build the message: a std::ostringstream costs about a microsecond, which every
+  // repair of an incremental search would pay twice.
   std::ostringstream msg;
-  if (!graph.ContainsCell(c)) {
+  if (!inside) {
     msg << what << " " << ToString(c) << " is outside the " << Graph::kName << " graph";
-  } else if (!graph.IsEnterable(graph.map().geometry().Id(c))) {
+  } else {
     msg << what << " " << ToString(c) << " is blocked: risk "
         << graph.map().Risk(graph.map().geometry().Id(c)) << " exceeds max_cell_risk "
         << graph.cost().max_cell_risk;
-  } else {
-    return true;
   }
   summary->status = status;
   summary->message = msg.str();
@@ -28,8 +30,7 @@ bool CheckEndpoint(const Graph& graph, const Cell& c, const char* what, SearchSt
 
 template <class Graph>
 bool ValidateQuery(const Graph& graph, const SearchQuery& q, SearchSummary* summary) {
-  if (q.start_heading != kAnyHeading &&
-      (q.start_heading < 0 || q.start_heading >= kNumHeadings)) {
+  if (q.start_heading != kAnyHeading && (q.start_heading < 0 || q.start_heading >= kNumHeadings)) {
     summary->status = SearchStatus::kInvalidStart;
     summary->message = "start heading " + std::to_string(q.start_heading) +
                        " is not a heading (0..9, or -1 for any)";
