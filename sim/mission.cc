@@ -535,11 +535,13 @@ MissionSummary Mission::Run(FlightLogWriter* log,
       ++summary.depth_frames;
       summary.changed_cells += static_cast<std::int64_t>(changed.size());
       std::optional<PlanResult> plan;
+      const ReplanInput input{t, state.position_in_meters, state.velocity_in_meters_per_second,
+                              changed};
       {
         ScopedTimer timer(&split.planning);
-        plan = policy_->OnMapUpdate(
-            ReplanInput{t, state.position_in_meters, state.velocity_in_meters_per_second, changed});
+        plan = policy_->OnMapUpdate(input);
       }
+      if (plan && plan_observer_) plan_observer_(goal, input, *plan);
       if (plan) {
         GoalSummary& gs = summary.goals[static_cast<std::size_t>(goal)];
         ++summary.plans;

@@ -207,6 +207,12 @@ class Mission {
                      const std::function<void(const MissionProgress&)>& progress,
                      double progress_interval_in_seconds = 5.0);
 
+  // Called after every plan (before the follower takes it) with the policy's input and result,
+  // while map() holds the map the plan was made on: per-replan tables, checks in tests. Must not
+  // change the flight (it sees const state only).
+  using PlanObserver = std::function<void(int goal, const ReplanInput&, const PlanResult&)>;
+  void SetPlanObserver(PlanObserver observer) { plan_observer_ = std::move(observer); }
+
   const maps::RiskOcTree& map() const { return *map_; }
   const std::vector<Eigen::Vector3d>& goals() const { return goals_; }
   const Eigen::Vector3d& start() const { return start_; }
@@ -227,6 +233,7 @@ class Mission {
   std::vector<Eigen::Vector3d> goals_;
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero();
   std::vector<Cell> neighbour_offsets_;
+  PlanObserver plan_observer_;
   bool ran_ = false;
 };
 

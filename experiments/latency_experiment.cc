@@ -1,0 +1,284 @@
+// `riskplan experiment latency` (issue 7 section 2): the replanning latency of every planner over
+// the same simulated missions. Run r is one mission seed (derived from the master seed and r):
+// goals, camera noise and gusts are the same for every planner, so the missions differ only in
+// how the planner replans (sim/replanning.h): the static planners (`staged`, `astar`) from scratch
+// at 1 Hz, at once for a new goal or a blocked path; the incremental and warm-started ones
+// (`dstar-lite`, `anytime-dstar`, `adaptive-astar`, `mpgaa`) repaired on every map update (10 Hz).
+// Their paths differ, so their flights diverge after the first replans: the outcomes are reported
+// side by side with the latencies.
+//
+// Tables: replans.csv (one row per replan: trigger, status, expansions, changed cells, latency),
+// missions.csv (one row per run x planner), and, with --trajectory-rate > 0, trajectory.csv
+// and obstacles.csv (positions from the flight log and the world's boxes, for the demo's plots).
+// Latency is wall clock (timing column): on a shared machine it carries the load; expansions do
+// not.
+#include <algorithm>
+#include <sstream>
+
+#include "experiments/experiment_list.h"
+#include "experiments/flight_runs.h"
+#include "experiments/latency_report.h"
+
+namespace riskplan::experiments {
+namespace {
+
+std::vector<std::string> SplitPlanners(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!sim::IsPlannerName(item)) {
+      throw ExperimentError("--planners: unknown planner '" + item +
+                            "' (valid: " + sim::ValidPlannerNames() + ")");
+    }
+    if (std::find(out.begin(), out.end(), item) != out.end()) {
+      throw ExperimentError("--planners: '" + item + "' appears twice");
+    }
+    out.push_back(item);
+  }
+  if (out.empty()) throw ExperimentError("--planners: no planner in '" + text + "'");
+  return out;
+}
+
+void RunLatency(ExperimentContext& ctx) {
+  const maps::World world = LoadWorldOrThrow(ctx.String("world"));
+  const std::vector<std::string> planners = SplitPlanners(ctx.String("planners"));
+  FlightConfig base;
+  if (!EnumFromString(ctx.String("strategy"), &base.strategy, nullptr)) {
+    throw ExperimentError("--strategy: unknown strategy '" + ctx.String("strategy") +
+                          "' (valid: " + EnumValidValues<sim::Strategy>() + ")");
+  }
+  base.goals = static_cast<int>(ctx.quick() ? std::min<std::int64_t>(ctx.Int("goals"), 2)
+                                            : ctx.Int("goals"));
+  if (base.goals < 1) throw ExperimentError("--goals must be >= 1");
+  base.max_expansions = ctx.Int("max-expansions");
+  base.small_camera = ctx.quick();
+  if (ctx.quick()) base.goal_timeout_in_seconds = 60.0;
+  const double trajectory_rate = ctx.Double("trajectory-rate");
+  if (!(trajectory_rate >= 0.0) || trajectory_rate > 100.0) {
+    throw ExperimentError("--trajectory-rate must be in [0, 100] Hz");
+  }
+  Table& replans = ctx.table("replans", {{"planner"},
+                                         {"goal"},
+                                         {"time_s"},
+                                         {"trigger"},
+                                         {"status"},
+                                         {"expansions"},
+                                         {"changed_cells"},
+                                         {"cost"},
+                                         {"start_repaired"},
+                                         {"latency_s", true}});
+  Table& missions = ctx.table("missions", {{"mission_seed"},
+                                           {"planner"},
+                                           {"strategy"},
+                                           {"goals"},
+                                           {"status"},
+                                           {"goals_reached"},
+                                           {"goals_attempted"},
+                                           {"crashes"},
+                                           {"simulated_time_s"},
+                                           {"time_per_goal_s"},
+                                           {"energy_per_goal_j"},
+                                           {"plans"},
+                                           {"failed_plans"},
+                                           {"expansions"},
+                                           {"latency_median_s", true},
+                                           {"latency_p95_s", true},
+                                           {"latency_max_s", true},
+                                           {"cpu_time_s", true}});
+  Table* trajectory = nullptr;
+  if (trajectory_rate > 0.0) {
+    trajectory = &ctx.table("trajectory", {{"planner"}, {"time_s"}, {"x_m"}, {"y_m"}, {"z_m"}});
+  }
+  ctx.SetWorkUnits(static_cast<std::int64_t>(ctx.MyRuns().size() * planners.size()));
+  for (int run : ctx.MyRuns()) {
+    FlightConfig c = base;
+    c.seed = ctx.RunSeed(run);
+    for (const std::string& planner : planners) {
+      c.planner = planner;
+      const FlightResult f = FlyMission(world, MakeFlightOptions(c));
+      const sim::MissionSummary& s = f.summary;
+      for (const ReplanSample& r : f.replans) {
+        AddRunRow(replans, run,
+                  {Table::Cell(planner), Table::Cell(r.goal), Table::Cell(r.time_in_seconds),
+                   Table::Cell(r.trigger), Table::Cell(r.status), Table::Cell(r.expansions),
+                   Table::Cell(r.changed_cells), Table::Cell(r.cost),
+                   Table::Cell(r.start_repaired ? 1 : 0), Table::Cell(r.latency_in_seconds)});
+      }
+      AddRunRow(missions, run,
+                {Table::Cell(std::to_string(c.seed)), Table::Cell(planner),
+                 Table::Cell(std::string(EnumToString(c.strategy))), Table::Cell(c.goals),
+                 Table::Cell(std::string(EnumToString(s.status))), Table::Cell(s.goals_reached),
+                 Table::Cell(GoalsAttempted(s)), Table::Cell(s.crashes),
+                 Table::Cell(s.simulated_time_in_seconds), Table::Cell(MeanTimePerReachedGoal(s)),
+                 Table::Cell(MeanEnergyPerReachedGoal(s)), Table::Cell(s.plans),
+                 Table::Cell(s.failed_plans), Table::Cell(s.expansions),
+                 Table::Cell(s.latency_median_in_seconds), Table::Cell(s.latency_p95_in_seconds),
+                 Table::Cell(s.latency_max_in_seconds), Table::Cell(s.cpu_time_in_seconds)});
+      if (trajectory != nullptr) {
+        AddTrajectoryRows(*trajectory, run, planner, f.log, trajectory_rate);
+        if (planner == planners.front()) {
+          AddObstacleRows(ctx.table("obstacles", ObstacleColumns()), run, f.log);
+        }
+      }
+      ctx.UnitDone();
+    }
+  }
+}
+
+SummaryOutput SummariseLatency(const SummaryInput& input) {
+  const CsvTable& missions = input.tables.at("missions");
+  const CsvTable& replans = input.tables.at("replans");
+  const std::vector<PlannerLatency> planners = SummarisePlanners(missions, replans);
+  SummaryOutput out;
+  std::ostringstream md;
+  md << "Strategy `" << input.parameters.at("strategy") << "`, world `"
+     << input.parameters.at("world") << "`, " << input.runs << " mission(s) of "
+     << input.parameters.at("goals")
+     << " goals (fewer with --quick) flown by every planner. Static planners replan from scratch "
+        "at 1 Hz (and at once for a new goal or a blocked path); incremental ones repair on "
+        "every map update (10 Hz). Latency is wall clock over every replan (median / p95 / "
+        "max); on a shared machine it includes the load.\n\n"
+     << PlannerLatencyMarkdown(planners);
+  out.markdown = md.str();
+  // The question of the benchmark: does incremental repair cut the latency of a replan?
+  const PlannerLatency* staged = nullptr;
+  const PlannerLatency* dstar = nullptr;
+  for (const PlannerLatency& p : planners) {
+    if (p.planner == "staged") staged = &p;
+    if (p.planner == "dstar-lite") dstar = &p;
+  }
+  if (staged != nullptr && dstar != nullptr && staged->replans > 0 && dstar->replans > 0) {
+    std::ostringstream m;
+    m << "median " << FormatFixed(dstar->latency_median_ms, 3) << " vs "
+      << FormatFixed(staged->latency_median_ms, 3) << " ms, p95 "
+      << FormatFixed(dstar->latency_p95_ms, 3) << " vs " << FormatFixed(staged->latency_p95_ms, 3)
+      << " ms; replans " << dstar->replans << " vs " << staged->replans;
+    out.claims.push_back(
+        {"D* Lite's repair has a lower median replanning latency than the staged pipeline "
+         "from scratch (issue 7 section 2, not a thesis claim)",
+         m.str(),
+         dstar->latency_median_ms < staged->latency_median_ms ? "holds" : "does not hold"});
+  }
+  const std::string plot = "latency.png";
+  std::vector<std::string> args{"--replans",   replans.path, "--missions",
+                                missions.path, "--out",      input.out_dir + "/" + plot};
+  if (input.tables.count("trajectory")) {
+    args.push_back("--trajectory");
+    args.push_back(input.tables.at("trajectory").path);
+    args.push_back("--obstacles");
+    args.push_back(input.tables.at("obstacles").path);
+    args.push_back("--world-out");
+    args.push_back(input.out_dir + "/trajectories.png");
+  }
+  if (RunPlotScript("latency.py", args)) {
+    out.plots.push_back(plot);
+    if (input.tables.count("trajectory")) out.plots.push_back("trajectories.png");
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<PlannerLatency> SummarisePlanners(const CsvTable& missions, const CsvTable& replans) {
+  std::vector<PlannerLatency> out;
+  auto find = [&](const std::string& name) -> PlannerLatency& {
+    for (PlannerLatency& p : out) {
+      if (p.planner == name) return p;
+    }
+    out.push_back({});
+    out.back().planner = name;
+    return out.back();
+  };
+  const std::vector<std::string> planner = missions.Strings("planner"),
+                                 status = missions.Strings("status");
+  const std::vector<double> reached = missions.Numbers("goals_reached"),
+                            attempted = missions.Numbers("goals_attempted"),
+                            time = missions.Numbers("time_per_goal_s"),
+                            energy = missions.Numbers("energy_per_goal_j");
+  std::vector<double> time_weight(missions.rows.size());
+  for (std::size_t i = 0; i < missions.rows.size(); ++i) {
+    PlannerLatency& p = find(planner[i]);
+    ++p.missions;
+    p.completed += status[i] == "completed";
+    p.crashed += status[i] == "crashed";
+    p.goals_attempted += static_cast<int>(attempted[i]);
+    p.goals_reached += static_cast<int>(reached[i]);
+    // Sums weighted by the goals reached, divided below: the mean over all reached goals.
+    p.time_per_goal_s += time[i] * reached[i];
+    p.energy_per_goal_kj += energy[i] * reached[i] / 1000.0;
+  }
+  for (PlannerLatency& p : out) {
+    if (p.goals_reached > 0) {
+      p.time_per_goal_s /= p.goals_reached;
+      p.energy_per_goal_kj /= p.goals_reached;
+    }
+  }
+  const std::vector<std::string> rp = replans.Strings("planner");
+  const std::vector<double> latency = replans.Numbers("latency_s"),
+                            expansions = replans.Numbers("expansions");
+  for (PlannerLatency& p : out) {
+    std::vector<double> l, e;
+    for (std::size_t i = 0; i < replans.rows.size(); ++i) {
+      if (rp[i] != p.planner) continue;
+      l.push_back(latency[i] * 1000.0);
+      e.push_back(expansions[i]);
+    }
+    p.replans = static_cast<std::int64_t>(l.size());
+    if (l.empty()) continue;
+    p.latency_median_ms = Median(l);
+    p.latency_p95_ms = Percentile(l, 0.95);
+    p.latency_max_ms = *std::max_element(l.begin(), l.end());
+    p.expansions_median = Median(e);
+    p.expansions_p95 = Percentile(e, 0.95);
+    double sum = 0;
+    for (double v : e) sum += v;
+    p.expansions_mean = sum / static_cast<double>(e.size());
+  }
+  return out;
+}
+
+std::string PlannerLatencyMarkdown(const std::vector<PlannerLatency>& planners) {
+  std::vector<std::vector<std::string>> rows;
+  for (const PlannerLatency& p : planners) {
+    rows.push_back(
+        {p.planner,
+         std::to_string(p.completed) + " completed, " + std::to_string(p.crashed) + " crashed",
+         std::to_string(p.goals_reached) + "/" + std::to_string(p.goals_attempted),
+         FormatFixed(p.time_per_goal_s, 1), FormatFixed(p.energy_per_goal_kj, 2),
+         std::to_string(p.replans), FormatFixed(p.latency_median_ms, 3),
+         FormatFixed(p.latency_p95_ms, 3), FormatFixed(p.latency_max_ms, 2),
+         FormatFixed(p.expansions_median, 0), FormatFixed(p.expansions_p95, 0),
+         FormatFixed(p.expansions_mean, 0)});
+  }
+  return MarkdownTable({"planner", "missions", "goals reached/attempted", "time / goal (s)",
+                        "energy / goal (kJ)", "replans", "latency median (ms)", "p95 (ms)",
+                        "max (ms)", "expansions median", "p95", "mean"},
+                       rows);
+}
+
+Experiment MakeLatencyExperiment() {
+  Experiment e;
+  e.name = "latency";
+  e.description =
+      "replanning latency of every planner (static from scratch vs incremental) over the same "
+      "simulated missions: CDF, median/p95/max, expansions, outcomes";
+  e.default_runs = 10;
+  e.quick_runs = 1;
+  e.parameters = {
+      {"world", ParameterSpec::Type::kString, "default", "built-in world"},
+      {"strategy", ParameterSpec::Type::kString, "smooth", "planner strategy (sim/strategy.h)"},
+      {"planners", ParameterSpec::Type::kString,
+       "staged,astar,dstar-lite,anytime-dstar,adaptive-astar,mpgaa",
+       "comma-separated planners (sim/replanning.h)"},
+      {"goals", ParameterSpec::Type::kInt, "10", "goals per mission (--quick: at most 2)"},
+      {"max-expansions", ParameterSpec::Type::kInt, "5000", "expansion budget of one replan"},
+      {"trajectory-rate", ParameterSpec::Type::kDouble, "0",
+       "positions per simulated second into trajectory.csv (0: none)"},
+  };
+  e.run = RunLatency;
+  e.summarise = SummariseLatency;
+  return e;
+}
+
+}  // namespace riskplan::experiments

@@ -1,0 +1,344 @@
+// `riskplan experiment strategies`: thesis ch. 6.2.1, fig. 6.2 — the five planner strategies
+// (sim/strategy.h: 2d, 3d, risk, prior, smooth) over many missions of N random goals in the
+// default world. Run r is one mission seed (derived from the master seed and r): it fixes the
+// goals, the camera noise and the gusts, and all five strategies fly it, so their goals are the
+// same. A crash ends a mission (as in the thesis), so strategies attempt different numbers of
+// goals; the comparisons of time, energy, cost and expansions are therefore paired: over the goals
+// (run, index) that both strategies of a claim reached.
+//
+// Tables: missions.csv (one row per run x strategy) and goals.csv (one row per run x strategy x
+// attempted goal). Only the latency and wall-clock columns are timing columns.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "experiments/experiment_list.h"
+#include "experiments/flight_runs.h"
+
+namespace riskplan::experiments {
+namespace {
+
+constexpr sim::Strategy kStrategies[] = {sim::Strategy::k2D, sim::Strategy::k3D,
+                                         sim::Strategy::kRisk, sim::Strategy::kPrior,
+                                         sim::Strategy::kSmooth};
+
+void RunStrategies(ExperimentContext& ctx) {
+  const maps::World world = LoadWorldOrThrow(ctx.String("world"));
+  FlightConfig base;
+  base.planner = ctx.String("planner");
+  base.goals = static_cast<int>(ctx.quick() ? std::min<std::int64_t>(ctx.Int("goals"), 2)
+                                            : ctx.Int("goals"));
+  base.max_expansions = ctx.Int("max-expansions");
+  base.small_camera = ctx.quick();
+  if (ctx.quick()) base.goal_timeout_in_seconds = 60.0;
+  if (base.goals < 1) throw ExperimentError("--goals must be >= 1");
+  Table& missions = ctx.table("missions", {{"mission_seed"},
+                                           {"strategy"},
+                                           {"planner"},
+                                           {"goals"},
+                                           {"status"},
+                                           {"goals_reached"},
+                                           {"goals_timed_out"},
+                                           {"goals_attempted"},
+                                           {"crashes"},
+                                           {"crash_cause"},
+                                           {"simulated_time_s"},
+                                           {"energy_j"},
+                                           {"distance_m"},
+                                           {"time_per_goal_s"},
+                                           {"energy_per_goal_j"},
+                                           {"plans"},
+                                           {"failed_plans"},
+                                           {"expansions"},
+                                           {"path_cost"},
+                                           {"log_crashes"},
+                                           {"log_goals_reached"},
+                                           {"latency_median_s", true},
+                                           {"latency_p95_s", true},
+                                           {"cpu_time_s", true}});
+  Table& goals = ctx.table("goals", {{"strategy"},
+                                     {"goal"},
+                                     {"outcome"},
+                                     {"time_s"},
+                                     {"energy_j"},
+                                     {"distance_m"},
+                                     {"straight_m"},
+                                     {"plans"},
+                                     {"expansions"},
+                                     {"first_plan_cost"}});
+  ctx.SetWorkUnits(static_cast<std::int64_t>(ctx.MyRuns().size()) * 5);
+  for (int run : ctx.MyRuns()) {
+    FlightConfig c = base;
+    c.seed = ctx.RunSeed(run);
+    for (sim::Strategy strategy : kStrategies) {
+      c.strategy = strategy;
+      const FlightResult f = FlyMission(world, MakeFlightOptions(c));
+      const sim::MissionSummary& s = f.summary;
+      sim::EndRecord end;
+      const bool complete = f.log.End(&end);
+      const std::string name(EnumToString(strategy));
+      AddRunRow(missions, run,
+                {Table::Cell(std::to_string(c.seed)),
+                 Table::Cell(name),
+                 Table::Cell(c.planner),
+                 Table::Cell(c.goals),
+                 Table::Cell(std::string(EnumToString(s.status))),
+                 Table::Cell(s.goals_reached),
+                 Table::Cell(s.goals_timed_out),
+                 Table::Cell(GoalsAttempted(s)),
+                 Table::Cell(s.crashes),
+                 Table::Cell(s.crash_cause.empty() ? std::string("none") : s.crash_cause),
+                 Table::Cell(s.simulated_time_in_seconds),
+                 Table::Cell(s.energy_in_joules),
+                 Table::Cell(s.distance_flown_in_meters),
+                 Table::Cell(MeanTimePerReachedGoal(s)),
+                 Table::Cell(MeanEnergyPerReachedGoal(s)),
+                 Table::Cell(s.plans),
+                 Table::Cell(s.failed_plans),
+                 Table::Cell(s.expansions),
+                 Table::Cell(s.path_cost),
+                 Table::Cell(static_cast<std::int64_t>(f.log.Crashes().size())),
+                 Table::Cell(complete ? end.goals_reached : -1),
+                 Table::Cell(s.latency_median_in_seconds),
+                 Table::Cell(s.latency_p95_in_seconds),
+                 Table::Cell(s.cpu_time_in_seconds)});
+      for (const sim::GoalSummary& g : s.goals) {
+        if (g.outcome == sim::GoalOutcome::kNotAttempted) continue;
+        AddRunRow(
+            goals, run,
+            {Table::Cell(name), Table::Cell(g.index),
+             Table::Cell(std::string(EnumToString(g.outcome))),
+             Table::Cell(g.traversal_time_in_seconds), Table::Cell(g.energy_in_joules),
+             Table::Cell(g.distance_flown_in_meters), Table::Cell(g.straight_distance_in_meters),
+             Table::Cell(g.plans), Table::Cell(g.expansions), Table::Cell(g.first_plan_cost)});
+      }
+      ctx.UnitDone();
+    }
+  }
+}
+
+// Per strategy, the goals table's rows keyed by (run, goal).
+struct GoalRow {
+  std::string outcome;
+  double time = 0, energy = 0, cost = 0, expansions = 0;
+};
+using GoalsByStrategy = std::map<std::string, std::map<std::pair<int, int>, GoalRow>>;
+
+GoalsByStrategy ReadGoals(const CsvTable& t) {
+  GoalsByStrategy out;
+  const std::vector<double> run = t.Numbers("run"), goal = t.Numbers("goal"),
+                            time = t.Numbers("time_s"), energy = t.Numbers("energy_j"),
+                            cost = t.Numbers("first_plan_cost"),
+                            expansions = t.Numbers("expansions");
+  const std::vector<std::string> strategy = t.Strings("strategy"), outcome = t.Strings("outcome");
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    out[strategy[i]][{static_cast<int>(run[i]), static_cast<int>(goal[i])}] =
+        GoalRow{outcome[i], time[i], energy[i], cost[i], expansions[i]};
+  }
+  return out;
+}
+
+enum class Direction { kLower, kHigher };
+
+// B's measure against A's over the goals both reached: ratio of sums and the interval of the
+// mean paired difference; the verdict for "B is <direction> than A".
+struct Paired {
+  int n = 0;
+  double ratio = 0;
+  Interval difference;
+  std::string Text(int digits) const {
+    std::ostringstream s;
+    s << "x" << FormatFixed(ratio, 2) << " (diff " << FormatInterval(difference, digits)
+      << ", n=" << n << ")";
+    return s.str();
+  }
+  std::string Verdict(Direction d) const {
+    if (n < 2) return "not testable here";
+    const bool point = d == Direction::kLower ? difference.estimate < 0 : difference.estimate > 0;
+    const bool sure = d == Direction::kLower ? difference.high < 0 : difference.low > 0;
+    return sure ? "holds" : point ? "partly" : "does not hold";
+  }
+};
+
+Paired Compare(const GoalsByStrategy& g, const std::string& a, const std::string& b,
+               double GoalRow::*field) {
+  Paired p;
+  if (!g.count(a) || !g.count(b)) return p;
+  std::vector<double> diffs;
+  double sa = 0, sb = 0;
+  for (const auto& [key, ra] : g.at(a)) {
+    const auto it = g.at(b).find(key);
+    if (it == g.at(b).end() || ra.outcome != "reached" || it->second.outcome != "reached") continue;
+    diffs.push_back(it->second.*field - ra.*field);
+    sa += ra.*field;
+    sb += it->second.*field;
+  }
+  p.n = static_cast<int>(diffs.size());
+  p.ratio = sa > 0 ? sb / sa : 0.0;
+  if (p.n >= 2) p.difference = MeanInterval(diffs);
+  return p;
+}
+
+SummaryOutput SummariseStrategies(const SummaryInput& input) {
+  const CsvTable& m = input.tables.at("missions");
+  const CsvTable& goal_table = input.tables.at("goals");
+  const GoalsByStrategy goals = ReadGoals(goal_table);
+  // Per strategy: crashes per attempted goal, per-reached-goal means.
+  struct Agg {
+    std::int64_t missions = 0, attempted = 0, reached = 0, crashes = 0;
+    std::vector<double> time, energy, cost, expansions;
+  };
+  std::map<std::string, Agg> agg;
+  const std::vector<std::string> strategy = m.Strings("strategy");
+  const std::vector<double> attempted = m.Numbers("goals_attempted"),
+                            reached = m.Numbers("goals_reached"), crashes = m.Numbers("crashes");
+  for (std::size_t i = 0; i < m.rows.size(); ++i) {
+    Agg& a = agg[strategy[i]];
+    ++a.missions;
+    a.attempted += static_cast<std::int64_t>(attempted[i]);
+    a.reached += static_cast<std::int64_t>(reached[i]);
+    a.crashes += static_cast<std::int64_t>(crashes[i]);
+  }
+  for (const auto& [name, rows] : goals) {
+    for (const auto& [key, r] : rows) {
+      if (r.outcome != "reached") continue;
+      agg[name].time.push_back(r.time);
+      agg[name].energy.push_back(r.energy / 1000.0);
+      agg[name].cost.push_back(r.cost);
+      agg[name].expansions.push_back(r.expansions);
+    }
+  }
+  std::vector<std::vector<std::string>> rows;
+  std::map<std::string, Interval> failure;
+  for (sim::Strategy s : kStrategies) {
+    const std::string name(EnumToString(s));
+    if (!agg.count(name)) continue;
+    const Agg& a = agg.at(name);
+    failure[name] = ProportionInterval(a.crashes, a.attempted);
+    auto mean = [](const std::vector<double>& v, int d) {
+      return v.size() >= 2 ? FormatInterval(MeanInterval(v), d) : std::string("n/a");
+    };
+    rows.push_back({name, std::to_string(a.missions), std::to_string(a.attempted),
+                    std::to_string(a.reached), std::to_string(a.crashes),
+                    FormatInterval(failure[name], 3), mean(a.time, 1), mean(a.energy, 2),
+                    mean(a.cost, 0), mean(a.expansions, 0)});
+  }
+  SummaryOutput out;
+  std::ostringstream md;
+  md << "Missions of " << input.parameters.at("goals") << " goals (fewer with --quick) in world `"
+     << input.parameters.at("world") << "`, planner `" << input.parameters.at("planner") << "`; "
+     << input.runs << " runs. Failure rate = crashes per attempted goal (Wilson 95 %); "
+     << "time, energy, cost and expansions are per reached goal (mean, 95 % interval). Cost is "
+     << "the first plan's cost in each strategy's own objective, so it compares like with like "
+     << "only between strategies of the same cost model (2d/3d: distance only).\n\n"
+     << MarkdownTable(
+            {"strategy", "missions", "goals attempted", "reached", "crashes", "failure rate",
+             "time / goal (s)", "energy / goal (kJ)", "cost / goal", "expansions / goal"},
+            rows)
+     << "\nPaired comparisons below use the goals both strategies reached (same run, same "
+        "goal): `xR` is the ratio of the sums, `diff` the mean paired difference.\n";
+  out.markdown = md.str();
+
+  auto paired_claim = [&](const std::string& text, const std::string& a, const std::string& b,
+                          double GoalRow::*field, Direction d, int digits) {
+    const Paired p = Compare(goals, a, b, field);
+    out.claims.push_back({text, b + " vs " + a + ": " + p.Text(digits), p.Verdict(d)});
+  };
+  auto failure_text = [&](const std::string& name) {
+    return failure.count(name) ? FormatInterval(failure.at(name), 3) : std::string("n/a");
+  };
+  // 2-D worse than 3-D in every measure.
+  paired_claim("2-D takes longer than 3-D (fig. 6.2)", "3d", "2d", &GoalRow::time,
+               Direction::kHigher, 1);
+  paired_claim("2-D uses more energy than 3-D (fig. 6.2)", "3d", "2d", &GoalRow::energy,
+               Direction::kHigher, 0);
+  paired_claim("2-D costs more than 3-D (fig. 6.2; same objective)", "3d", "2d", &GoalRow::cost,
+               Direction::kHigher, 1);
+  paired_claim("2-D needs more expansions than 3-D (fig. 6.2)", "3d", "2d", &GoalRow::expansions,
+               Direction::kHigher, 0);
+  {
+    const Interval f2 = failure.count("2d") ? failure.at("2d") : Interval{};
+    const Interval f3 = failure.count("3d") ? failure.at("3d") : Interval{};
+    out.claims.push_back({"2-D fails more often than 3-D (fig. 6.2)",
+                          "2d " + failure_text("2d") + " vs 3d " + failure_text("3d"),
+                          f2.low > f3.high            ? "holds"
+                          : f2.estimate > f3.estimate ? "partly"
+                                                      : "does not hold"});
+  }
+  // Risk: failure rate to about a quarter, time slightly up.
+  {
+    const Interval f3 = failure.count("3d") ? failure.at("3d") : Interval{};
+    const Interval fr = failure.count("risk") ? failure.at("risk") : Interval{};
+    const double ratio = f3.estimate > 0 ? fr.estimate / f3.estimate : 0.0;
+    std::string verdict;
+    if (f3.estimate <= 0) {
+      verdict = "not testable here (3d never crashed)";
+    } else if (fr.high < f3.low && ratio >= 0.125 && ratio <= 0.5) {
+      verdict = "holds";
+    } else if (fr.estimate < f3.estimate) {
+      verdict = "partly (lower, but not clearly about a quarter)";
+    } else {
+      verdict = "does not hold";
+    }
+    out.claims.push_back({"adding risk cuts the failure rate to about a quarter (fig. 6.2)",
+                          "risk " + failure_text("risk") + " vs 3d " + failure_text("3d") +
+                              ": ratio " + FormatFixed(ratio, 2),
+                          verdict});
+  }
+  paired_claim("adding risk raises the traversal time slightly (fig. 6.2)", "3d", "risk",
+               &GoalRow::time, Direction::kHigher, 1);
+  // Height prior.
+  paired_claim("the height prior lowers the traversal time (fig. 6.2)", "risk", "prior",
+               &GoalRow::time, Direction::kLower, 1);
+  {
+    const Interval fr = failure.count("risk") ? failure.at("risk") : Interval{};
+    const Interval fp = failure.count("prior") ? failure.at("prior") : Interval{};
+    out.claims.push_back({"the height prior lowers the failure rate (fig. 6.2)",
+                          "prior " + failure_text("prior") + " vs risk " + failure_text("risk"),
+                          fp.high < fr.low            ? "holds"
+                          : fp.estimate < fr.estimate ? "partly"
+                                                      : "does not hold"});
+  }
+  paired_claim("the height prior raises the energy slightly (fig. 6.2)", "risk", "prior",
+               &GoalRow::energy, Direction::kHigher, 0);
+  paired_claim("the height prior lowers the total cost (fig. 6.2; objectives differ)", "risk",
+               "prior", &GoalRow::cost, Direction::kLower, 1);
+  // Smoothness.
+  paired_claim("smoothness lowers the traversal time (fig. 6.2)", "prior", "smooth", &GoalRow::time,
+               Direction::kLower, 1);
+  paired_claim("smoothness lowers the cost (fig. 6.2; objectives differ)", "prior", "smooth",
+               &GoalRow::cost, Direction::kLower, 1);
+  paired_claim("smoothness raises the iterations markedly (fig. 6.2)", "prior", "smooth",
+               &GoalRow::expansions, Direction::kHigher, 0);
+
+  const std::string plot = "strategies.png";
+  if (RunPlotScript("strategies.py", {"--missions", m.path, "--goals", goal_table.path, "--out",
+                                      input.out_dir + "/" + plot})) {
+    out.plots.push_back(plot);
+  }
+  return out;
+}
+
+}  // namespace
+
+Experiment MakeStrategiesExperiment() {
+  Experiment e;
+  e.name = "strategies";
+  e.description =
+      "fig. 6.2: the five strategies (2d, 3d, risk, prior, smooth) over random missions: time, "
+      "energy, failures, cost, expansions";
+  e.default_runs = 20;
+  e.quick_runs = 2;
+  e.parameters = {
+      {"world", ParameterSpec::Type::kString, "default", "built-in world"},
+      {"goals", ParameterSpec::Type::kInt, "25", "goals per mission (--quick: at most 2)"},
+      {"planner", ParameterSpec::Type::kString, "staged", "search algorithm (sim/replanning.h)"},
+      {"max-expansions", ParameterSpec::Type::kInt, "5000", "expansion budget of one plan"},
+  };
+  e.run = RunStrategies;
+  e.summarise = SummariseStrategies;
+  return e;
+}
+
+}  // namespace riskplan::experiments

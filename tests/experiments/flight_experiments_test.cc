@@ -1,0 +1,155 @@
+// The simulated-flight experiments (strategies, latency, visual) in their quick configuration,
+// reduced to one goal: the tables' shape (one row per run x strategy or planner, one per replan),
+// agreement between the tables and the flight logs they were read from, determinism of every
+// non-timing column for a seed, and bad input named by its parameter.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "experiments/experiment.h"
+#include "tests/experiments/thesis_experiment_support.h"
+
+namespace riskplan::experiments {
+namespace {
+
+using testing::RunQuick;
+
+std::vector<std::string> Column(const CsvTable& t, const std::string& name) {
+  EXPECT_GE(t.ColumnIndex(name), 0) << t.path << ": no column " << name;
+  return t.Strings(name);
+}
+
+TEST(StrategiesExperiment, OneRowPerRunAndStrategyConsistentWithTheFlightLogs) {
+  auto tables = RunQuick("strategies", 11, 1, {{"goals", "1"}});
+  ASSERT_TRUE(tables.count("missions") && tables.count("goals"));
+  const CsvTable& m = tables.at("missions");
+  ASSERT_EQ(m.rows.size(), 5u);
+  const std::vector<std::string> strategy = Column(m, "strategy");
+  EXPECT_EQ(std::set<std::string>(strategy.begin(), strategy.end()),
+            (std::set<std::string>{"2d", "3d", "risk", "prior", "smooth"}));
+  // Every strategy flew the same mission seed.
+  const std::vector<std::string> seeds = Column(m, "mission_seed");
+  EXPECT_EQ(std::set<std::string>(seeds.begin(), seeds.end()).size(), 1u);
+  const std::vector<double> crashes = m.Numbers("crashes"), log_crashes = m.Numbers("log_crashes"),
+                            reached = m.Numbers("goals_reached"),
+                            log_reached = m.Numbers("log_goals_reached"),
+                            attempted = m.Numbers("goals_attempted");
+  const std::vector<std::string> status = Column(m, "status");
+  const CsvTable& g = tables.at("goals");
+  const std::vector<std::string> goal_strategy = Column(g, "strategy"),
+                                 outcome = Column(g, "outcome");
+  for (std::size_t i = 0; i < m.rows.size(); ++i) {
+    SCOPED_TRACE(strategy[i]);
+    EXPECT_EQ(crashes[i], log_crashes[i]);  // summary vs the log's crash records
+    EXPECT_EQ(reached[i], log_reached[i]);  // summary vs the log's end record
+    EXPECT_EQ(status[i] == "crashed", crashes[i] > 0);
+    EXPECT_LE(reached[i], attempted[i]);
+    // goals.csv: one row per attempted goal, outcomes adding up to the mission's counts.
+    int rows = 0, reached_rows = 0, crashed_rows = 0;
+    for (std::size_t j = 0; j < g.rows.size(); ++j) {
+      if (goal_strategy[j] != strategy[i]) continue;
+      ++rows;
+      reached_rows += outcome[j] == "reached";
+      crashed_rows += outcome[j] == "crashed";
+    }
+    EXPECT_EQ(rows, attempted[i]);
+    EXPECT_EQ(reached_rows, reached[i]);
+    EXPECT_EQ(crashed_rows, crashes[i]);
+  }
+}
+
+TEST(LatencyExperiment, SameSeedGivesIdenticalNonTimingColumnsAndOneRowPerReplan) {
+  const std::map<std::string, std::string> p{{"goals", "1"}, {"planners", "staged,dstar-lite"}};
+  auto a = RunQuick("latency", 5, 1, p);
+  auto b = RunQuick("latency", 5, 1, p);
+  for (const char* name : {"missions", "replans"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(a.count(name) && b.count(name));
+    const CsvTable& ta = a.at(name);
+    const CsvTable& tb = b.at(name);
+    ASSERT_EQ(ta.header, tb.header);
+    ASSERT_EQ(ta.rows.size(), tb.rows.size());
+    for (const std::string& column : ta.header) {
+      if (column.find("latency") != std::string::npos || column == "cpu_time_s") continue;
+      EXPECT_EQ(ta.Strings(column), tb.Strings(column)) << column;
+    }
+  }
+  // One replans row per plan of the mission, and their expansions add up to the mission's.
+  const CsvTable& m = a.at("missions");
+  const CsvTable& r = a.at("replans");
+  ASSERT_EQ(m.rows.size(), 2u);
+  const std::vector<std::string> planner = Column(m, "planner"), rp = Column(r, "planner");
+  const std::vector<double> plans = m.Numbers("plans"), expansions = m.Numbers("expansions"),
+                            rexp = r.Numbers("expansions"), latency = r.Numbers("latency_s");
+  for (std::size_t i = 0; i < m.rows.size(); ++i) {
+    double n = 0, sum = 0;
+    for (std::size_t j = 0; j < r.rows.size(); ++j) {
+      if (rp[j] != planner[i]) continue;
+      ++n;
+      sum += rexp[j];
+      EXPECT_GE(latency[j], 0.0);
+    }
+    EXPECT_EQ(n, plans[i]) << planner[i];
+    EXPECT_EQ(sum, expansions[i]) << planner[i];
+  }
+  // D* Lite repairs on every map update (10 Hz), the staged pipeline replans at 1 Hz plus events:
+  // per simulated second D* Lite plans more often.
+  const std::vector<double> sim_time = m.Numbers("simulated_time_s");
+  const int s = planner[0] == "staged" ? 0 : 1;
+  EXPECT_GT(plans[1 - s] / sim_time[1 - s], plans[s] / sim_time[s]);
+}
+
+TEST(LatencyExperiment, UnknownPlannerIsNamed) {
+  const Experiment* e = FindExperiment("latency");
+  ASSERT_NE(e, nullptr);
+  ExperimentOptions o;
+  o.quick = true;
+  o.progress = false;
+  o.out_dir = ::testing::TempDir() + "/latency_bad_planner";
+  o.parameters = {{"planners", "staged,foo"}};
+  try {
+    RunExperiment(*e, o);
+    FAIL() << "accepted an unknown planner";
+  } catch (const ExperimentError& error) {
+    EXPECT_NE(std::string(error.what()).find("--planners: unknown planner 'foo'"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(o.out_dir + "/missions.csv"));
+}
+
+TEST(VisualExperiment, ShapeMeasuresAgreeWithTheTrajectory) {
+  auto tables = RunQuick("visual", 2, 1);
+  ASSERT_TRUE(tables.count("flights") && tables.count("trajectory") && tables.count("obstacles"));
+  const CsvTable& f = tables.at("flights");
+  ASSERT_EQ(f.rows.size(), 3u);
+  EXPECT_EQ(tables.at("obstacles").rows.size(), 4u);  // two houses, two roofs
+  const CsvTable& t = tables.at("trajectory");
+  const std::vector<std::string> ts = Column(t, "strategy"), fs = Column(f, "strategy");
+  const std::vector<double> x = t.Numbers("x_m"), y = t.Numbers("y_m"), z = t.Numbers("z_m");
+  const std::vector<double> lateral = f.Numbers("max_lateral_m"),
+                            gap = f.Numbers("gap_min_altitude_m"), samples = f.Numbers("samples");
+  for (std::size_t i = 0; i < f.rows.size(); ++i) {
+    SCOPED_TRACE(fs[i]);
+    if (samples[i] == 0) continue;
+    // The trajectory (10 Hz) is a subset of the log's states (20 Hz) the measures came from.
+    double lat = 0, low = 1e9;
+    for (std::size_t j = 0; j < t.rows.size(); ++j) {
+      if (ts[j] != fs[i]) continue;
+      if (x[j] >= 15 && x[j] <= 45) lat = std::max(lat, std::abs(y[j] - 12.0));
+      if (x[j] >= 26 && x[j] <= 34) low = std::min(low, z[j]);
+    }
+    EXPECT_LE(lat, lateral[i] + 1e-9);
+    EXPECT_GT(lat, lateral[i] - 0.5);
+    if (low < 1e9) {
+      EXPECT_GE(low, gap[i] - 1e-9);
+      EXPECT_LT(low, gap[i] + 0.5);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace riskplan::experiments

@@ -1,0 +1,79 @@
+// Regression test for session 1's report "D* Lite as the fly planner crashed on the first goal"
+// (`riskplan fly --strategy smooth --planner dstar-lite --seed 1`, default world). Reproduced: the
+// vehicle crashes into an office (too-close) on goal 0. The crash is not a planner defect: every
+// solved D* Lite repair of that mission equals a fresh A* from the same start pose on the same map
+// (this test), and every plan's cells are legal when planned. The vehicle crashes because the
+// optimal paths run through unknown top-layer cells beside the offices' roof edges (at the
+// grid's 10 m ceiling), turn sharply in the cell next to a wall it has not seen, and change at
+// 10 Hz; the follower's corner error exceeds the 0.2 m that a 1 m cell leaves the 0.3 m hull
+// (sim/README.md). The test pins the planner side of that diagnosis.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "maps/world_file.h"
+#include "planners/moves.h"
+#include "planners/planner.h"
+#include "sim/mission.h"
+
+namespace riskplan::sim {
+namespace {
+
+// The start heading the incremental policy uses (sim/replanning.cc HeadingOf), restated.
+int HeadingOfVelocity(const Eigen::Vector3d& v) {
+  const double h = std::hypot(v.x(), v.y());
+  if (std::max(h, std::abs(v.z())) < 0.5) return kAnyHeading;
+  if (std::abs(v.z()) > 2.0 * h) return v.z() > 0 ? kHeadingUp : kHeadingDown;
+  const int k = static_cast<int>(std::lround(std::atan2(v.y(), v.x()) / (std::numbers::pi / 4)));
+  return ((k % 8) + 8) % 8;
+}
+
+TEST(IncrementalMission, DStarLiteRepairsEqualAFreshSearchInTheReportedMission) {
+  maps::World world;
+  std::string error;
+  ASSERT_TRUE(maps::LoadBuiltinWorld("default", &world, &error)) << error;
+  MissionOptions o;
+  o.strategy = Strategy::kSmooth;
+  o.planner.planner = "dstar-lite";
+  o.num_goals = 1;
+  o.seed = 1;
+  o.goal_timeout_in_seconds = 40.0;
+  auto mission = Mission::Create(world, o, &error);
+  ASSERT_NE(mission, nullptr) << error;
+  const StrategyConfig& strategy = mission->strategy();
+  PlannerOptions fresh_options;
+  fresh_options.planner = PlannerKind::kAStar;
+  fresh_options.graph = strategy.graph;
+  fresh_options.connectivity = Connectivity::k10;
+  fresh_options.cost = strategy.cost;
+  int solved = 0, compared = 0;
+  mission->SetPlanObserver([&](int, const ReplanInput& in, const PlanResult& r) {
+    const maps::RiskOcTree& map = mission->map();
+    const GridGeometry& g = map.geometry();
+    for (const Cell& c : r.cells) {
+      EXPECT_LE(map.Risk(g.Id(c)), strategy.cost.max_cell_risk) << "t = " << in.time_in_seconds;
+    }
+    if (!r.summary.solved()) return;
+    ++solved;
+    ASSERT_FALSE(r.cells.empty());
+    EXPECT_EQ(r.cells.front(), r.start_cell) << "t = " << in.time_in_seconds;
+    EXPECT_EQ(r.cells.back(), r.goal_cell) << "t = " << in.time_in_seconds;
+    SearchQuery q;
+    q.start = r.start_cell;
+    q.goal = r.goal_cell;
+    q.start_heading =
+        r.start_repaired ? kAnyHeading : HeadingOfVelocity(in.velocity_in_meters_per_second);
+    Planner<maps::RiskOcTree> fresh(map, fresh_options);
+    const SearchSummary f = fresh.Solve(q);
+    ASSERT_TRUE(f.solved()) << "t = " << in.time_in_seconds;
+    EXPECT_NEAR(r.summary.cost, f.cost, 1e-6 * f.cost) << "t = " << in.time_in_seconds;
+    ++compared;
+  });
+  const MissionSummary s = mission->Run(nullptr, {});
+  EXPECT_GT(solved, 20) << s.FullReport();
+  EXPECT_EQ(compared, solved);
+}
+
+}  // namespace
+}  // namespace riskplan::sim
