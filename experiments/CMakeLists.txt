@@ -12,8 +12,19 @@ target_include_directories(riskplan_experiments PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/riskplan>)
 target_compile_features(riskplan_experiments PUBLIC cxx_std_20)
-# Experiments that need maps/, sim/ or calibration/ add them here (guarded by if(TARGET ...)).
+# The experiments use every module below them (experiment_list.h); CLI11 stays in the CLI.
 target_link_libraries(riskplan_experiments PUBLIC riskplan::planners)
+foreach(dependency maps sim calibration)
+  if(TARGET riskplan::${dependency})
+    target_link_libraries(riskplan_experiments PUBLIC riskplan::${dependency})
+  endif()
+endforeach()
+# Where RunPlotScript finds experiments/plots/*.py (the checked-in scripts).
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/experiment_report.cc APPEND PROPERTY
+  COMPILE_DEFINITIONS RISKPLAN_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
+# The MovingAI maps the unknown-terrain experiment navigates by default.
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/unknown_terrain_experiment.cc APPEND PROPERTY
+  COMPILE_DEFINITIONS RISKPLAN_MOVINGAI_2D_DIR="${PROJECT_SOURCE_DIR}/tests/data/movingai/2d")
 
 # The revision the build was configured from, for the self-describing headers of every record
 # (experiments/run_info.h). Re-run CMake to refresh it; only run_info.cc sees it.

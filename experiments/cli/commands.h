@@ -25,4 +25,11 @@ void RegisterCalibrateCommand(CLI::App& app);
 // replanning searches; CSV per scenario x planner and ratios against repeated A*.
 void RegisterNavigateCommand(CLI::App& app);
 
+// riskplan experiment: list, run (optionally one shard) and merge the experiments of
+// experiments/experiment_list.h.
+void RegisterExperimentCommand(CLI::App& app);
+
+// riskplan demo: the main job's demonstration (one mission, staged from scratch vs D* Lite).
+void RegisterDemoCommand(CLI::App& app);
+
 }  // namespace riskplan::cli

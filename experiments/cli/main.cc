@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   riskplan::cli::RegisterMapCommand(app);
   riskplan::cli::RegisterCalibrateCommand(app);
   riskplan::cli::RegisterNavigateCommand(app);
+  riskplan::cli::RegisterExperimentCommand(app);
+  riskplan::cli::RegisterDemoCommand(app);
 
   try {
     app.parse(argc, argv);  // runs the chosen subcommand
