@@ -175,6 +175,58 @@ Knee ChordKnee(const std::vector<double>& x, const std::vector<double>& y) {
   return knee;
 }
 
+std::vector<Column> PictureColumns() {
+  return {{"config"}, {"kind"}, {"x_m"}, {"y_m"}, {"z_m"}, {"count"}};
+}
+
+void AddPictureObstacles(Table& table, int run, const VoxelGrid& grid) {
+  const GridGeometry& g = grid.geometry();
+  for (int y = 0; y < g.ny(); ++y) {
+    for (int x = 0; x < g.nx(); ++x) {
+      int top = -1;
+      for (int z = 0; z < g.nz(); ++z) {
+        if (grid.IsOccupied(g.Id(x, y, z))) top = z;
+      }
+      if (top < 0) continue;
+      const Point3 c = g.Center(Cell{x, y, top});
+      AddRunRow(
+          table, run,
+          {Table::Cell(std::string("map")), Table::Cell(std::string("obstacle")), Table::Cell(c.x),
+           Table::Cell(c.y), Table::Cell(c.z + 0.5 * g.resolution()), Table::Cell(1)});
+    }
+  }
+}
+
+void AddPictureExpanded(Table& table, int run, const std::string& config, GraphKind graph,
+                        const GridGeometry& geometry, const std::vector<VertexId>& expanded) {
+  const std::size_t columns = static_cast<std::size_t>(geometry.nx()) * geometry.ny();
+  std::vector<int> count(columns, 0), top(columns, -1);
+  for (VertexId v : expanded) {
+    const Cell c = VertexCell(graph, geometry, v);
+    const std::size_t k = static_cast<std::size_t>(c.y) * geometry.nx() + c.x;
+    ++count[k];
+    top[k] = std::max(top[k], c.z);
+  }
+  for (std::size_t k = 0; k < columns; ++k) {
+    if (count[k] == 0) continue;
+    const Point3 c = geometry.Center(
+        Cell{static_cast<int>(k % geometry.nx()), static_cast<int>(k / geometry.nx()), top[k]});
+    AddRunRow(table, run,
+              {Table::Cell(config), Table::Cell(std::string("expanded")), Table::Cell(c.x),
+               Table::Cell(c.y), Table::Cell(c.z), Table::Cell(count[k])});
+  }
+}
+
+void AddPicturePath(Table& table, int run, const std::string& config, const GridGeometry& geometry,
+                    const std::vector<Cell>& path) {
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Point3 c = geometry.Center(path[i]);
+    AddRunRow(table, run,
+              {Table::Cell(config), Table::Cell(std::string("path")), Table::Cell(c.x),
+               Table::Cell(c.y), Table::Cell(c.z), Table::Cell(static_cast<int>(i))});
+  }
+}
+
 std::string RecordedParameter(const SummaryInput& input, const std::string& name,
                               const std::string& fallback) {
   auto it = input.parameters.find(name);

@@ -61,6 +61,17 @@ struct Knee {
 };
 Knee ChordKnee(const std::vector<double>& x, const std::vector<double>& y);
 
+// Top-view pictures of searches (table "picture"): columns config, kind, x_m, y_m, z_m, count.
+// kind "obstacle": per map column the top of the highest known occupied cell (z_m), count 1;
+// "expanded": per column the number of expanded vertices (count) and the highest one (z_m);
+// "path": the path's cells in order (count = index). Coordinates are cell centres.
+std::vector<Column> PictureColumns();
+void AddPictureObstacles(Table& table, int run, const VoxelGrid& grid);
+void AddPictureExpanded(Table& table, int run, const std::string& config, GraphKind graph,
+                        const GridGeometry& geometry, const std::vector<VertexId>& expanded);
+void AddPicturePath(Table& table, int run, const std::string& config, const GridGeometry& geometry,
+                    const std::vector<Cell>& path);
+
 // A parameter as recorded in the result files, or `fallback`.
 std::string RecordedParameter(const SummaryInput& input, const std::string& name,
                               const std::string& fallback);

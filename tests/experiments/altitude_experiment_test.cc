@@ -1,0 +1,81 @@
+// `riskplan experiment altitude` (thesis fig. 6.3) against the closed-form optimum: over empty
+// unknown space with a height prior that decreases with altitude, the cheapest 10-connected path
+// climbs straight up to one layer K, cruises there and descends at the goal, so its cost is
+//   D (c_h + lambda p_K) + sum_{j=2..K} (c_u + lambda p_j) + sum_{j=1..K-1} (c_d + lambda p_j)
+// (D horizontal cells, start and goal in layer 1, every move priced by the cell it enters).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "planners/risk_model.h"
+#include "tests/experiments/thesis_experiment_support.h"
+
+namespace riskplan::experiments {
+namespace {
+
+struct Optimum {
+  int layer = 1;
+  double cost = 0.0;
+  double runner_up = std::numeric_limits<double>::infinity();
+};
+
+// Layers 1..top-1 (the grid is `top` layers of 1 m), reference prior at the cell centres, stored
+// as float as the risk map does.
+Optimum ClosedForm(int d, int top, double lambda, double up, double down) {
+  const HeightPrior prior = HeightPrior::Reference();
+  auto p = [&](int k) { return static_cast<double>(static_cast<float>(prior.At(k + 0.5))); };
+  Optimum best;
+  best.cost = std::numeric_limits<double>::infinity();
+  for (int k = 1; k < top; ++k) {
+    double c = d * (1.0 + lambda * p(k));
+    for (int j = 2; j <= k; ++j) c += up + lambda * p(j);
+    for (int j = 1; j <= k - 1; ++j) c += down + lambda * p(j);
+    if (c < best.cost) {
+      best.runner_up = best.cost;
+      best.cost = c;
+      best.layer = k;
+    } else {
+      best.runner_up = std::min(best.runner_up, c);
+    }
+  }
+  return best;
+}
+
+TEST(AltitudeExperiment, CruiseAltitudeAndCostEqualTheClosedFormOptimum) {
+  const auto tables = testing::RunInMemory("altitude", 1, 9, {{"max-distance", "100"}});
+  ASSERT_EQ(tables.count("altitude"), 1u);
+  const Table& t = tables.at("altitude");
+  ASSERT_EQ(t.rows().size(), 9u);
+  const auto d = testing::Numbers(t, "distance_m");
+  const auto cruise = testing::Numbers(t, "cruise_altitude_m");
+  const auto cost = testing::Numbers(t, "cost");
+  std::set<int> layers;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Optimum o = ClosedForm(static_cast<int>(d[i]), 15, 500.0, 5.0, 1.0);
+    EXPECT_NEAR(cost[i], o.cost, 1e-6 * o.cost) << "distance " << d[i];
+    if (o.runner_up - o.cost > 1e-6 * o.cost) {
+      EXPECT_EQ(cruise[i], o.layer + 0.5) << "distance " << d[i];
+    }
+    layers.insert(o.layer);
+  }
+  // The sweep is not degenerate: the oracle itself changes layer over these distances.
+  EXPECT_GE(layers.size(), 3u);
+}
+
+TEST(AltitudeExperiment, SameSeedRepeatsEveryNonTimingColumn) {
+  const auto a = testing::RunInMemory("altitude", 5, 3);
+  const auto b = testing::RunInMemory("altitude", 5, 3);
+  ASSERT_EQ(a.at("altitude").rows().size(), 3u);
+  for (const auto& [name, table] : a) testing::ExpectSameNonTimingColumns(table, b.at(name));
+}
+
+TEST(AltitudeExperiment, AnIllegalStartLayerIsReportedAsBadInput) {
+  // The 0-1 m layer has prior 1.0: above any ceiling below 1.
+  EXPECT_THROW(testing::RunInMemory("altitude", 1, 2, {{"altitude", "0.5"}}), ExperimentError);
+  EXPECT_THROW(testing::RunInMemory("altitude", 1, 2, {{"max-distance", "nan"}}), ExperimentError);
+}
+
+}  // namespace
+}  // namespace riskplan::experiments
