@@ -228,8 +228,16 @@ FitSummary FitLogisticModel(const std::vector<AggregatedRow>& rows, const FitOpt
     const double rate = (y[p] + 0.5) / (n[p] + 1.0);
     theta[p] = std::clamp(std::log(rate / (1.0 - rate)), d.lower[p] + 1.0, d.upper[p] - 1.0);
   }
-  const std::vector<bool> none(k, false);
-  const ceres::Solver::Summary solver = Minimise(d, options, none, &theta);
+  // An intercept whose group has no crash has its MLE at -infinity: it is pinned at the lower
+  // bound (at-bound, profile interval below) rather than left to drift towards it, where its
+  // vanishing information would make the Fisher matrix of the others singular.
+  std::vector<bool> pinned(k, false);
+  for (std::size_t p = 0; p < k; ++p) {
+    if (p == kOccupancy || p == kNeighbour || !d.identifiable[p] || y[p] > 0.0) continue;
+    theta[p] = d.lower[p];
+    pinned[p] = true;
+  }
+  const ceres::Solver::Summary solver = Minimise(d, options, pinned, &theta);
   s.solver_brief_report = solver.BriefReport();
   s.solver_full_report = solver.FullReport();
   s.solver_iterations = static_cast<int>(solver.iterations.size());
@@ -316,7 +324,7 @@ FitSummary FitLogisticModel(const std::vector<AggregatedRow>& rows, const FitOpt
     if (e.status != ParameterStatus::kAtBound) continue;
     const bool at_lower = theta[p] < 0.5 * (d.lower[p] + d.upper[p]);
     const double dir = at_lower ? 1.0 : -1.0;
-    std::vector<bool> fixed(k, false);
+    std::vector<bool> fixed = pinned;
     fixed[p] = true;
     bool failed = false;
     auto profile = [&](double u) {

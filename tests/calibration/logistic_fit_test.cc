@@ -6,10 +6,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <vector>
 
 #include "calibration/records.h"
 #include "calibration/risk_fit.h"
+#include "calibration/risk_params_io.h"
 #include "calibration/synthetic.h"
 
 namespace riskplan::calibration {
@@ -81,6 +83,23 @@ TEST(LogisticFit, NoCrashesGivesNoEstimate) {
       FitRiskModel(std::vector<AggregatedRow>{UnknownRow(0, 500, 0)}, Logistic({0.0}));
   EXPECT_EQ(fit.status, FitStatus::kNoCrashes);
   EXPECT_FALSE(fit.HasEstimate());
+}
+
+// A fit stopped by its iteration limit has no estimate, and nothing is written from it.
+TEST(LogisticFit, IterationLimitGivesNoConvergenceAndNothingWritten) {
+  SyntheticOptions so;
+  so.num_flights = 300;
+  FitOptions o = Logistic(LogisticTruth{}.band_min_altitude_in_meters);
+  o.max_num_iterations = 1;
+  const FitSummary fit = FitRiskModel(GenerateSyntheticFlights(LogisticTruth{}, so), o);
+  EXPECT_EQ(fit.status, FitStatus::kNoConvergence) << fit.FullReport();
+  EXPECT_NE(fit.message.find("max_num_iterations"), std::string::npos) << fit.message;
+  EXPECT_FALSE(fit.HasEstimate());
+  const std::string path = ::testing::TempDir() + "/logistic_no_convergence.yaml";
+  std::remove(path.c_str());
+  std::string error;
+  EXPECT_FALSE(WriteRiskParams(path, fit, RiskModelOptions{}, {}, &error));
+  EXPECT_FALSE(std::ifstream(path).good());
 }
 
 // 100 seeds of 1000 flights from the logistic truth: each 95% interval covers the truth in 88-99

@@ -22,8 +22,30 @@ if(TARGET riskplan AND TARGET riskplan::calibration AND
   add_test(NAME calibrate.UnknownVersionExitsTwo
     COMMAND ${CMAKE_COMMAND} -E env sh -c
       "$<TARGET_FILE:riskplan> calibrate --logs '${_data}/version2.csv' --out '${_dir}/v2.yaml' 2>&1 | grep -q 'format version 2 is not supported'; $<TARGET_FILE:riskplan> calibrate --logs '${_data}/version2.csv' --out '${_dir}/v2.yaml'; test $? -eq 2 && test ! -e '${_dir}/v2.yaml'")
+  # An empty file (no magic line, no CSV header) is bad input: exit 2, nothing written.
+  add_test(NAME calibrate.EmptyFileExitsTwo
+    COMMAND ${CMAKE_COMMAND} -E env sh -c
+      "rm -f '${_dir}/empty.yaml'; : > '${_dir}/empty.log'; $<TARGET_FILE:riskplan> calibrate --logs '${_dir}/empty.log' --out '${_dir}/empty.yaml' > '${_dir}/empty.out' 2>&1; rc=$?; cat '${_dir}/empty.out'; test $rc -eq 2 && grep -q 'empty.log' '${_dir}/empty.out' && test ! -e '${_dir}/empty.yaml'")
+  # --model logistic cannot be written (no planner form): exit 2 before anything is read.
+  add_test(NAME calibrate.LogisticCannotBeWritten
+    COMMAND ${CMAKE_COMMAND} -E env sh -c
+      "$<TARGET_FILE:riskplan> calibrate --logs '${_data}/no_crash.csv' --out '${_dir}/l.yaml' --model logistic 2>&1 | grep -q 'no logistic form'; $<TARGET_FILE:riskplan> calibrate --logs '${_data}/no_crash.csv' --out '${_dir}/l.yaml' --model logistic; test $? -eq 2 && test ! -e '${_dir}/l.yaml'")
+  # riskplan fly --risk-params: the fitted p_n and prior reach the planner (the strategy line of
+  # summary.txt) and the flight log's header; a malformed file names file and line, exit 2, no
+  # output folder; a strategy without a risk model refuses the option.
+  add_test(NAME calibrate.FlyUsesRiskParams
+    COMMAND ${CMAKE_COMMAND} -E env sh -c
+      "rm -rf '${_dir}/fly_ok'; $<TARGET_FILE:riskplan> fly --world two-houses --strategy smooth --goals 1 --seed 1 --camera-width 32 --camera-height 24 --no-plots --no-progress --risk-params '${_data}/fitted_ok.yaml' --out '${_dir}/fly_ok' > /dev/null && grep -q 'risk_params .*fitted_ok.yaml' '${_dir}/fly_ok/summary.txt' && grep -q 'p_n 0.05, prior \\[0.3 0.1 0.01\\]' '${_dir}/fly_ok/summary.txt' && grep -q 'option.strategy.neighbour_risk.0.05' '${_dir}/fly_ok/flight.log' && grep -q 'option.strategy.height_prior.probability.0.3 0.1 0.01' '${_dir}/fly_ok/flight.log'")
+  add_test(NAME calibrate.FlyBadRiskParamsExitsTwo
+    COMMAND ${CMAKE_COMMAND} -E env sh -c
+      "rm -rf '${_dir}/fly_bad'; $<TARGET_FILE:riskplan> fly --goals 1 --risk-params '${_data}/fitted_bad.yaml' --out '${_dir}/fly_bad' > '${_dir}/fly_bad.out' 2>&1; rc=$?; cat '${_dir}/fly_bad.out'; test $rc -eq 2 && grep -q 'fitted_bad.yaml:3: height_prior' '${_dir}/fly_bad.out' && test ! -e '${_dir}/fly_bad' && test ! -e '${_dir}/fly_bad.tmp'")
+  add_test(NAME calibrate.FlyRiskParamsNeedARiskStrategy
+    COMMAND ${CMAKE_COMMAND} -E env sh -c
+      "$<TARGET_FILE:riskplan> fly --strategy 3d --goals 1 --risk-params '${_data}/fitted_ok.yaml' --out '${_dir}/fly_3d' 2>&1 | grep -q 'uses no risk model'; $<TARGET_FILE:riskplan> fly --strategy 3d --goals 1 --risk-params '${_data}/fitted_ok.yaml' --out '${_dir}/fly_3d'; test $? -eq 2 && test ! -e '${_dir}/fly_3d'")
   set_tests_properties(calibrate.WritesSyntheticRecords calibrate.FitsAndWritesYaml
     calibrate.NoCrashesExitsOneAndWritesNothing calibrate.UnknownVersionExitsTwo
+    calibrate.EmptyFileExitsTwo calibrate.LogisticCannotBeWritten calibrate.FlyUsesRiskParams
+    calibrate.FlyBadRiskParamsExitsTwo calibrate.FlyRiskParamsNeedARiskStrategy
     PROPERTIES LABELS calibration)
   unset(_dir)
   unset(_data)
