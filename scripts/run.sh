@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# The main job: installs missing Debian packages, builds riskplan (Release, in build/), then runs
-#   build/bin/riskplan scenarios --map tests/data/movingai/2d/arena.map \
-#     --scen tests/data/movingai/2d/arena.map.scen --out results/arena.csv
+# The main job: installs missing Debian packages, builds the riskplan program (Release, in build/;
+# scripts/test.sh builds the tests), then runs the demonstration
+#   build/bin/riskplan demo --out results/demo
+# one 5-goal mission in the built-in default world flown with the staged pipeline from scratch and
+# with D* Lite: a comparison table on stdout, CSVs, summary.md and plots in results/demo/.
 # Arguments, if any, are passed to build/bin/riskplan instead of that job:
 #   scripts/run.sh --help
+#   scripts/run.sh scenarios --map tests/data/movingai/2d/arena.map \
+#     --scen tests/data/movingai/2d/arena.map.scen --out results/arena.csv
 set -euo pipefail
 # shellcheck source=scripts/common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 riskplan_install_dependencies
 riskplan_configure build -DCMAKE_BUILD_TYPE=Release
-riskplan_build build
+cmake --build "$RISKPLAN_ROOT/build" -j "$RISKPLAN_JOBS" --target riskplan
 
 cli="$RISKPLAN_ROOT/build/bin/riskplan"
 if [[ ! -x "$cli" ]]; then
@@ -22,5 +26,4 @@ if (($# > 0)); then
 fi
 cd "$RISKPLAN_ROOT"
 mkdir -p results
-exec "$cli" scenarios --map tests/data/movingai/2d/arena.map \
-  --scen tests/data/movingai/2d/arena.map.scen --out results/arena.csv
+exec "$cli" demo --out results/demo
