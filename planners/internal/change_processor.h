@@ -118,6 +118,12 @@ class ChangeProcessor {
                CellId goal_cell, RepairCounters& counters, Update&& update) {
     const GridGeometry& geo = graph.map().geometry();
     const CellId num_cells = geo.NumCells();
+    // A graph that changed size since the snapshot: the search re-initialises on its next Solve
+    // (ids changed meaning), so there is nothing to repair.
+    if (static_cast<CellId>(enterable_.size()) != (num_cells + 63) / 64 ||
+        records.size() != static_cast<std::size_t>(graph.NumVertices())) {
+      return;
+    }
     cells_seen_.Clear(static_cast<std::size_t>(num_cells));
     if constexpr (HasCellLookahead<Graph>) {
       recompute_seen_.Clear(static_cast<std::size_t>(num_cells));
