@@ -57,8 +57,12 @@ TEST(HeuristicsExperiment, RatiosRespectTheWeightedAStarBoundAndRepeatForTheSame
     ASSERT_TRUE(std::isfinite(cost[i])) << "row " << i << " unsolved";
     // Exact A* is optimal, so nothing is cheaper; weighted A* stays within alpha (eq. 5.9).
     EXPECT_GE(cost[i], 1.0 - 1e-9) << "row " << i;
-    if (risk[i] == 0.0) EXPECT_LE(cost[i], alpha[i] + 1e-9) << "row " << i;
-    if (alpha[i] == 1.0 && risk[i] == 0.0) EXPECT_EQ(expansions[i], 1.0);
+    if (risk[i] == 0.0) {
+      EXPECT_LE(cost[i], alpha[i] + 1e-9) << "row " << i;
+    }
+    if (alpha[i] == 1.0 && risk[i] == 0.0) {
+      EXPECT_EQ(expansions[i], 1.0);
+    }
   }
   // Only run 0 is pictured, with obstacles, expansions and paths.
   std::set<std::string> kinds;
@@ -87,7 +91,9 @@ TEST(BidirectionalExperiment, ExactSearchesAgreeOnTheCostAndRunsRepeat) {
   // Rows come in (one-way, bidirectional) pairs; with alpha 1 both are exact.
   for (std::size_t i = 0; i + 1 < alpha.size(); i += 2) {
     ASSERT_TRUE(std::isfinite(cost[i]) && std::isfinite(cost[i + 1]));
-    if (alpha[i] == 1.0) EXPECT_NEAR(cost[i], cost[i + 1], 1e-9 * cost[i]);
+    if (alpha[i] == 1.0) {
+      EXPECT_NEAR(cost[i], cost[i + 1], 1e-9 * cost[i]);
+    }
   }
   EXPECT_FALSE(a.at("picture").rows().empty());
 }
