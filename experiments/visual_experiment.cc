@@ -1,8 +1,8 @@
 // `riskplan experiment visual`: thesis ch. 6.3, fig. 6.4-6.6 — the trajectories of the `risk`,
 // `prior` and `smooth` strategies over the two-house world (maps/worlds/two-houses.yaml: houses
 // at x 15-25 and 35-45, y 8-16, 6 m high with an 8 m ridge over y 10-14; the street at y 18-24),
-// from (start-x, 12) to (goal-x, 12) on the 2.5 m goal layer, along the row of houses. Run r is a
-// seed (camera noise, gusts) derived from the master seed and r; every strategy flies it.
+// from (start-x, 12.5) to (goal-x, 12.5) on the 2.5 m goal layer, along the row of houses. Run r is
+// a seed (camera noise, gusts) derived from the master seed and r; every strategy flies it.
 //
 // The thesis's claims become numbers per flight (flights.csv), from the flight log's states:
 //   gap_min_altitude_m  lowest altitude while x is between the houses (26-34 m);
@@ -10,8 +10,8 @@
 //   dip_m               house_altitude_m - gap_min_altitude_m: "descends between the houses"
 //                       when above 1.5 m (more than a cell), "holds its altitude" below 1 m;
 //   altitude_std_m      the altitude's standard deviation over x 15-45 m;
-//   max_lateral_m       the largest |y - 12| over x 15-45 m: the street's middle is 9 m away, so
-//                       "swerves to the street's middle" means more than half that (4.5 m).
+//   max_lateral_m       the largest |y - 12.5| over x 15-45 m: the street's middle (y = 21) is
+//                       8.5 m away, so "swerves to the street's middle" means more than half that.
 // trajectory.csv holds the positions at 10 Hz for the plots, obstacles.csv the houses.
 #include <algorithm>
 #include <cmath>
@@ -26,7 +26,10 @@ namespace {
 
 constexpr sim::Strategy kVisualStrategies[] = {sim::Strategy::kRisk, sim::Strategy::kPrior,
                                                sim::Strategy::kSmooth};
-constexpr double kRowY = 12.0;
+// The row of houses is centred on y = 12, a cell boundary of the 1 m planning grid: the flight
+// line is the cell row 12-13 (centre 12.5), so that start and goal are cell centres (a goal off a
+// centre can be further than the 0.5 m goal tolerance from where the path ends).
+constexpr double kRowY = 12.5;
 
 struct Shape {
   double gap_min = 0, house = 0, dip = 0, std = 0, lateral = 0;
@@ -153,12 +156,13 @@ SummaryOutput SummariseVisual(const SummaryInput& input) {
   }
   SummaryOutput out;
   out.markdown = "Two-house world, from x = " + input.parameters.at("start-x") +
-                 " to x = " + input.parameters.at("goal-x") + " along y = 12 at 2.5 m, planner `" +
-                 input.parameters.at("planner") + "`, " + std::to_string(input.runs) +
+                 " to x = " + input.parameters.at("goal-x") +
+                 " along y = 12.5 at 2.5 m, planner `" + input.parameters.at("planner") + "`, " +
+                 std::to_string(input.runs) +
                  " seed(s). Median [min, max] over the seeds; metres.\n\n" +
                  MarkdownTable({"strategy", "flights", "reached", "crashed", "altitude over houses",
                                 "lowest altitude between houses", "dip", "altitude std (x 15-45)",
-                                "max |y - 12| (x 15-45)"},
+                                "max |y - 12.5| (x 15-45)"},
                                rows);
   auto get = [&](const std::string& name) -> const Agg* {
     return agg.count(name) ? &agg.at(name) : nullptr;
@@ -191,7 +195,7 @@ SummaryOutput SummariseVisual(const SummaryInput& input) {
     const double l = med(a->lateral);
     out.claims.push_back(
         {"`smooth` does not swerve to the street's middle (ch. 6.3, fig. 6.6)",
-         "median max |y - 12| " + FormatFixed(l, 2) + " m (the street's middle is 9 m away)",
+         "median max |y - 12.5| " + FormatFixed(l, 2) + " m (the street's middle is 8.5 m away)",
          std::isnan(l) ? "not testable here"
          : l < 4.5     ? "holds"
                        : "does not hold"});
@@ -220,8 +224,8 @@ Experiment MakeVisualExperiment() {
   e.parameters = {
       {"world", ParameterSpec::Type::kString, "two-houses", "built-in world"},
       {"planner", ParameterSpec::Type::kString, "staged", "search algorithm (sim/replanning.h)"},
-      {"start-x", ParameterSpec::Type::kDouble, "5", "start x (m), y = 12, z = 2.5"},
-      {"goal-x", ParameterSpec::Type::kDouble, "55", "goal x (m), y = 12, z = 2.5"},
+      {"start-x", ParameterSpec::Type::kDouble, "5.5", "start x (m), y = 12.5, z = 2.5"},
+      {"goal-x", ParameterSpec::Type::kDouble, "55.5", "goal x (m), y = 12.5, z = 2.5"},
   };
   e.run = RunVisual;
   e.summarise = SummariseVisual;

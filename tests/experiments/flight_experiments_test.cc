@@ -139,7 +139,7 @@ TEST(VisualExperiment, ShapeMeasuresAgreeWithTheTrajectory) {
     double lat = 0, low = 1e9;
     for (std::size_t j = 0; j < t.rows.size(); ++j) {
       if (ts[j] != fs[i]) continue;
-      if (x[j] >= 15 && x[j] <= 45) lat = std::max(lat, std::abs(y[j] - 12.0));
+      if (x[j] >= 15 && x[j] <= 45) lat = std::max(lat, std::abs(y[j] - 12.5));
       if (x[j] >= 26 && x[j] <= 34) low = std::min(low, z[j]);
     }
     EXPECT_LE(lat, lateral[i] + 1e-9);
