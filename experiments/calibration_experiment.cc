@@ -83,7 +83,8 @@ struct Setup {
   LoopSettings settings;
   std::vector<double> bands;
   bool upper_limits = false;
-  RiskModelOptions defaults;  // the strategy's p_n and prior
+  cal::RiskFitModel model = cal::RiskFitModel::kDefault;  // whose p_n and prior the planner gets
+  RiskModelOptions defaults;                              // the strategy's p_n and prior
   maps::World world;
 };
 
@@ -129,6 +130,11 @@ Setup ReadSetup(ExperimentContext& ctx) {
     throw ExperimentError("--use: '" + use + "' is not one of estimate, upper-limit");
   }
   s.upper_limits = use == "upper-limit";
+  if (!EnumFromString(ctx.String("model"), &s.model, nullptr) ||
+      s.model == cal::RiskFitModel::kLogistic) {
+    throw ExperimentError("--model: '" + ctx.String("model") +
+                          "' is not one of default, scaled (logistic has no planner form)");
+  }
   const sim::MissionOptions defaults = LoopMissionOptions(s.settings, 1, nullptr);
   s.defaults.neighbour_risk = defaults.strategy_parameters.neighbour_risk;
   s.defaults.height_prior = defaults.strategy_parameters.height_prior;
@@ -222,6 +228,7 @@ std::optional<RiskModelOptions> FitTraining(ExperimentContext& ctx, const Setup&
   }
   cal::FitOptions options;
   options.band_min_altitude_in_meters = s.bands;
+  options.model = s.model;
   const cal::FitSummary fit = cal::FitRiskModel(records, options);
   RiskModelOptions fitted;
   std::vector<std::string> notes;
@@ -238,9 +245,10 @@ std::optional<RiskModelOptions> FitTraining(ExperimentContext& ctx, const Setup&
     }
     AddRunRow(
         table, run,
-        {"default", p.name, Table::Cell(std::string(EnumToString(p.status))),
-         Table::Cell(p.estimate), Table::Cell(p.standard_error), Table::Cell(p.lower_95),
-         Table::Cell(p.upper_95), Table::Cell(p.interval_method), Table::Cell(used),
+        {std::string(EnumToString(s.model)), p.name,
+         Table::Cell(std::string(EnumToString(p.status))), Table::Cell(p.estimate),
+         Table::Cell(p.standard_error), Table::Cell(p.lower_95), Table::Cell(p.upper_95),
+         Table::Cell(p.interval_method), Table::Cell(used),
          Table::Cell(usable ? p.note : std::string(EnumToString(fit.status)) + ": " + error)});
   }
   if (!usable) return std::nullopt;
@@ -310,6 +318,9 @@ Experiment MakeCalibrationExperiment() {
       {"gusts", T::kDouble, "3", "gust standard deviation per axis, m/s"},
       {"goal-timeout", T::kDouble, "120", "seconds before a goal is given up"},
       {"bands", T::kString, "0,3,6", "lower edges of the fitted height-prior bands, metres"},
+      {"model", T::kString, "default",
+       "fit whose p_n and prior the planner gets: default (the planner's form) or scaled (its "
+       "occupancy factor s is dropped: the planner has none)"},
   };
   e.run = RunCalibration;
   e.summarise = SummariseCalibration;

@@ -185,7 +185,15 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     o.model = model;
     fits.push_back(cal::FitRiskModel(train, o));
   }
-  const cal::FitSummary& fit = fits.front();  // default: the planner's form
+  // The fit whose p_n and prior the planner got (--model; default: the planner's own form).
+  cal::RiskFitModel chosen = cal::RiskFitModel::kDefault;
+  EnumFromString(Param(in, "model").empty() ? std::string("default") : Param(in, "model"), &chosen,
+                 nullptr);
+  const cal::FitSummary* chosen_fit = &fits.front();
+  for (const cal::FitSummary& f : fits) {
+    if (f.options.model == chosen) chosen_fit = &f;
+  }
+  const cal::FitSummary& fit = *chosen_fit;
   if (!train.empty()) {
     md << "## Fit of the training traversals\n\nThe planner's form is model `default` (the "
        << "others are fitted for comparison: `scaled` puts a free factor on the occupancy term, "
@@ -228,9 +236,10 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
        << MarkdownTable(header, crash_rows) << "\n";
   }
   if (fit.HasEstimate()) {
-    const std::string csv = in.out_dir + "/reliability.csv";
+    const std::string csv = in.out_dir + "/reliability-plot-data.txt";
     if (WriteText(csv, ReliabilityCsv(fit, cal::ComputeCalibrationTable(fit, train_rows),
-                                      "training traversals, model default")) &&
+                                      "training traversals, model " +
+                                          std::string(EnumToString(fit.options.model)))) &&
         RunPlotScript("plot_reliability.py", {csv, in.out_dir + "/reliability.png"})) {
       out.plots.push_back("reliability.png");
     }
@@ -247,7 +256,8 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
       provenance.inputs = {in.out_dir + "/traversals.csv"};
       provenance.git_revision = CurrentRunInfo("riskplan experiment").git_revision;
       if (cal::WriteRiskParams(in.out_dir + "/fitted.yaml", fit, fallback, provenance, &error)) {
-        md << "Wrote `fitted.yaml` (model default; parameters the data cannot identify keep the "
+        md << "Wrote `fitted.yaml` (model " << EnumToString(fit.options.model)
+           << "; parameters the data cannot identify keep the "
            << "strategy's values, see its comments).\n\n";
       }
     }
@@ -341,13 +351,14 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
       const double z = variance > 0.0 ? (observed - expected) / std::sqrt(variance) : 0.0;
       check.push_back({std::string(EnumToString(f.options.model)), std::to_string(observed),
                        FormatFixed(expected, 2), FormatFixed(z, 2)});
-      if (&f != &fits.front()) continue;
-      const std::string m =
-          "model default on held-out default missions: " + std::to_string(observed) +
-          " crashes observed, " + FormatFixed(expected, 2) +
-          " predicted (z = " + FormatFixed(z, 2) + ")";
+      if (&f != &fit) continue;
+      const std::string m = "model " + std::string(EnumToString(f.options.model)) +
+                            " on held-out default missions: " + std::to_string(observed) +
+                            " crashes observed, " + FormatFixed(expected, 2) +
+                            " predicted (z = " + FormatFixed(z, 2) + ")";
       out.claims.push_back(
-          {"the fitted per-cell crash probabilities (the planner's form) predict the crashes of "
+          {"the fitted per-cell crash probabilities (of the model the planner got) predict the "
+           "crashes of "
            "held-out missions flown with the same parameters",
            m, std::abs(z) < cal::kNormalQuantile975 ? "holds" : "does not hold"});
     }

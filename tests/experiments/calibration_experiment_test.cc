@@ -1,0 +1,117 @@
+// The `calibration` experiment (experiments/calibration_experiment.cc): bad input is refused
+// before anything flies, naming the parameter; an evaluate run flies the same mission with the
+// defaults and with the fitted file's parameters (paired: same seed and goals), records the
+// parameters each side used, and its rows do not depend on the shard.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "experiments/calibration_loop.h"
+#include "experiments/experiment.h"
+#include "experiments/experiment_list.h"
+#include "tests/experiments/thesis_experiment_support.h"
+
+namespace riskplan::experiments {
+namespace {
+
+std::string Message(const std::map<std::string, std::string>& parameters, int runs = 4,
+                    int shard_count = 1) {
+  const Experiment* e = FindExperiment("calibration");
+  EXPECT_NE(e, nullptr);
+  ExperimentOptions o;
+  o.runs = runs;
+  o.quick = true;
+  o.progress = false;
+  o.shard_count = shard_count;
+  o.out_dir = ::testing::TempDir();
+  o.parameters = parameters;
+  try {
+    ExperimentContext ctx(*e, o);
+    e->run(ctx);
+  } catch (const ExperimentError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+TEST(CalibrationExperiment, RejectsBadInputNamingTheParameter) {
+  EXPECT_NE(Message({{"phase", "fit"}}).find("--phase: 'fit'"), std::string::npos);
+  EXPECT_NE(Message({{"strategy", "3d"}}).find("uses no risk model"), std::string::npos);
+  EXPECT_NE(Message({{"train-missions", "4"}}).find("--train-missions"), std::string::npos);
+  EXPECT_NE(Message({{"bands", "0,3,2"}}).find("--bands: '0,3,2' must be increasing"),
+            std::string::npos);
+  EXPECT_NE(Message({{"bands", "0,x"}}).find("'x' is not a number"), std::string::npos);
+  EXPECT_NE(Message({{"use", "median"}}).find("--use"), std::string::npos);
+  EXPECT_NE(Message({{"train-missions", "1"}}, 2, 2).find("cannot be sharded"), std::string::npos);
+  EXPECT_NE(Message({{"phase", "evaluate"}}).find("needs --fitted-params"), std::string::npos);
+  const std::string missing = ::testing::TempDir() + "/no_such_fitted.yaml";
+  EXPECT_NE(Message({{"phase", "evaluate"}, {"fitted-params", missing}}).find(missing),
+            std::string::npos);
+}
+
+TEST(CalibrationExperiment, EvaluateRunFliesTheSameMissionWithDefaultsAndFittedParameters) {
+  const std::string path = ::testing::TempDir() + "/calibration_experiment_fitted.yaml";
+  std::ofstream(path) << "neighbour_risk: 0.03\nheight_prior:\n  min_altitude_in_meters: [0, 5]\n"
+                         "  probability: [0.15, 0.01]\n";
+  const std::map<std::string, std::string> p{{"phase", "evaluate"}, {"fitted-params", path}};
+  const auto tables = testing::RunInMemory("calibration", 5, 1, p);
+  ASSERT_EQ(tables.count("missions"), 1u);
+  const Table& m = tables.at("missions");
+  ASSERT_EQ(m.rows().size(), 2u);
+  auto column = [&](const std::string& name) {
+    for (std::size_t c = 0; c < m.columns().size(); ++c) {
+      if (m.columns()[c].name == name) return c;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  EXPECT_EQ(m.rows()[0][column("params")], "default");
+  EXPECT_EQ(m.rows()[1][column("params")], "fitted");
+  EXPECT_EQ(m.rows()[0][column("mission_seed")], m.rows()[1][column("mission_seed")]);
+  EXPECT_EQ(m.rows()[0][column("neighbour_risk")], "0.1");  // the prior strategy's default
+  EXPECT_EQ(m.rows()[1][column("neighbour_risk")], "0.03");
+  EXPECT_EQ(m.rows()[1][column("height_prior")], "0:0.15 5:0.01");
+  // The same goals on both sides: straight distances per goal agree.
+  const Table& g = tables.at("goals");
+  ASSERT_EQ(g.rows().size(), 2u);
+  const auto straight = testing::Numbers(g, "straight_distance_m");
+  EXPECT_EQ(straight[0], straight[1]);
+  // Every traversal of a run is logged, in the run's own rows.
+  const auto traversals = testing::Numbers(tables.at("traversals"), "run");
+  EXPECT_FALSE(traversals.empty());
+  std::filesystem::remove(path);
+}
+
+// A run's rows depend on its index and the master seed only: shard 1 of 2 repeats run 1 of the
+// unsharded experiment (phase train).
+TEST(CalibrationExperiment, TrainRunsDoNotDependOnTheShard) {
+  const Experiment* e = FindExperiment("calibration");
+  ASSERT_NE(e, nullptr);
+  auto run = [&](int shard_index, int shard_count) {
+    ExperimentOptions o;
+    o.runs = 2;
+    o.seed = 9;
+    o.quick = true;
+    o.progress = false;
+    o.shard_index = shard_index;
+    o.shard_count = shard_count;
+    o.out_dir = ::testing::TempDir();
+    o.parameters = {{"phase", "train"}};
+    ExperimentContext ctx(*e, o);
+    e->run(ctx);
+    Table missions = ctx.table("missions");
+    return missions;
+  };
+  const Table whole = run(0, 1), shard = run(1, 2);
+  ASSERT_EQ(whole.rows().size(), 2u);
+  ASSERT_EQ(shard.rows().size(), 1u);
+  for (std::size_t c = 0; c < whole.columns().size(); ++c) {
+    if (whole.columns()[c].timing) continue;
+    EXPECT_EQ(whole.rows()[1][c], shard.rows()[0][c]) << whole.columns()[c].name;
+  }
+}
+
+}  // namespace
+}  // namespace riskplan::experiments
