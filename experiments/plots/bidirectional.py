@@ -65,7 +65,8 @@ def main():
                                         "heuristics.py"))
     heuristics = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(heuristics)
-    heuristics.draw_view(read_rows(args.picture), args.view_out)
+    heuristics.draw_view(read_rows(args.picture), args.view_out,
+                         title="fig. 6.10 / 6.11: one-way vs bidirectional, expanded vertices")
 
 
 if __name__ == "__main__":

@@ -83,7 +83,7 @@ def draw_curve(rows, knee, path):
     fig.savefig(path, dpi=120)
 
 
-def draw_view(rows, path):
+def draw_view(rows, path, title="fig. 6.7: expanded vertices, top view"):
     if not rows:
         fig, ax = plt.subplots(figsize=(5, 4))
         ax.text(0.5, 0.5, "no pictured run", ha="center")
@@ -119,7 +119,7 @@ def draw_view(rows, path):
                      f"{int(sum(float(r['count']) for r in exp))} expansions", fontsize=9)
         ax.set_xlabel("x (m)")
         ax.set_ylabel("y (m)")
-    fig.suptitle(f"fig. 6.7: expanded vertices, top view (run {run})")
+    fig.suptitle(f"{title} (run {run})")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
