@@ -194,6 +194,10 @@ void RunNavigate3D(const Navigate3DArgs& a) {
       out << k << ',' << p.start.x << ',' << p.start.y << ',' << p.start.z << ',' << p.goal.x << ','
           << p.goal.y << ',' << p.goal.z << ',' << sensor_seed << ','
           << Join(experiments::Navigation3DCells(t)) << '\n';
+      if (t.outcome != NavigationOutcome::kReachedGoal) {
+        std::cerr << "problem " << k << ", " << EnumToString(t.planner) << ": "
+                  << EnumToString(t.outcome) << (t.message.empty() ? "" : ": " + t.message) << "\n";
+      }
       experiments::PlannerAggregate& ag = agg[i];
       ++ag.problems;
       ag.reached += t.outcome == NavigationOutcome::kReachedGoal;
