@@ -80,7 +80,7 @@ std::map<std::string, std::string> Settings(const std::map<std::string, std::str
 
 std::vector<std::string> MergeShards(const std::vector<std::string>& shard_dirs,
                                      const std::string& out_dir, bool overwrite) {
-  if (shard_dirs.empty()) throw ExperimentError("merge: no shard folders given");
+  if (shard_dirs.empty()) throw ExperimentError("no shard folders given");
   std::vector<ShardFolder> folders;
   for (const std::string& dir : shard_dirs) folders.push_back(ReadShardFolder(dir));
 
@@ -116,8 +116,7 @@ std::vector<std::string> MergeShards(const std::vector<std::string>& shard_dirs,
     for (int i = 0; i < count; ++i) {
       if (!seen.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
     }
-    throw ExperimentError("merge: shards " + missing + " of " + std::to_string(count) +
-                          " are missing");
+    throw ExperimentError("shards " + missing + " of " + std::to_string(count) + " are missing");
   }
 
   PrepareOutputDir(out_dir, overwrite);

@@ -82,7 +82,9 @@ void AddExperiment(CLI::App& parent, const Experiment& experiment) {
   sub->add_flag("--no-progress", args->no_progress, "no progress line on a terminal");
   for (const ParameterSpec& spec : experiment.parameters) {
     args->values[spec.name] = spec.default_value;
-    sub->add_option("--" + spec.name, args->values[spec.name], spec.help);
+    static constexpr const char* kTypeNames[] = {"INT", "FLOAT", "TEXT", "BOOL"};
+    sub->add_option("--" + spec.name, args->values[spec.name], spec.help)
+        ->type_name(kTypeNames[static_cast<int>(spec.type)]);
   }
   sub->callback([&experiment, args, sub] { RunOne(experiment, *args, *sub); });
 }

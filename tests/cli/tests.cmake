@@ -119,3 +119,30 @@ riskplan_cli_test(scenarios_help_lists_planners_and_defaults
 riskplan_cli_test(plan_help_lists_units_and_presets
   EXPECT success REGEX "--c-h.*metre.*--lambda.*--height-prior.*thesis"
   ARGS plan --help)
+
+# --- experiment ------------------------------------------------------------------------------
+riskplan_cli_test(experiment_list_names_every_experiment_with_a_line
+  EXPECT success REGEX "selftest +the framework's own check"
+  ARGS experiment list)
+riskplan_cli_test(experiment_help_lists_the_parameters_with_defaults
+  EXPECT success REGEX "--shard.*--samples INT=1000 +uniform samples per run"
+  ARGS experiment selftest --help)
+riskplan_cli_test(experiment_quick_run_writes_tables_and_summary
+  EXPECT success REGEX "wrote [^\n]*samples.csv.*wrote [^\n]*summary.md"
+  OUT ${_w}/experiment_selftest/summary.md OUT_STATE created
+  ARGS experiment selftest --quick --seed 3 --overwrite --no-progress --out ${_w}/experiment_selftest)
+riskplan_cli_test(experiment_shard_out_of_range_is_refused
+  EXPECT 2 REGEX "--shard i/N needs 0 <= i < N \\(got 3/2\\)"
+  OUT ${_w}/experiment_bad_shard/samples.csv OUT_STATE absent
+  ARGS experiment selftest --quick --shard 3/2 --out ${_w}/experiment_bad_shard)
+riskplan_cli_test(experiment_bad_parameter_names_it
+  EXPECT 2 REGEX "--samples: 'many' is not an integer"
+  ARGS experiment selftest --quick --samples many --out ${_w}/experiment_bad_parameter)
+file(MAKE_DIRECTORY ${_w}/experiment_keep)
+riskplan_cli_test(experiment_refuses_to_replace_saved_results
+  EXPECT 2 REGEX "already holds results.*--overwrite"
+  OUT ${_w}/experiment_keep/samples.csv OUT_STATE unchanged
+  ARGS experiment selftest --quick --out ${_w}/experiment_keep)
+riskplan_cli_test(experiment_merge_of_a_lone_shard_says_which_are_missing
+  EXPECT 2 REGEX "shards 1 of 2 are missing"
+  ARGS experiment merge ${_d}/experiment_shard0 --out ${_w}/experiment_merge_incomplete)
