@@ -207,6 +207,7 @@ std::vector<std::string> RunExperiment(const Experiment& experiment,
                                        const ExperimentOptions& options) {
   ExperimentContext context(experiment, options);  // validates the options and parameters
   PrepareOutputDir(options.out_dir, options.overwrite);
+  SetPlotsEnabled(options.plots);
   experiment.run(context);
   if (context.tables().empty()) {
     throw ExperimentError(experiment.name + ": the runs produced no table");

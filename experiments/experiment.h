@@ -126,6 +126,7 @@ struct ExperimentOptions {
   bool quick = false;
   bool overwrite = false;  // replace existing results in out_dir (else refuse)
   bool progress = true;    // progress lines on stderr when it is a terminal
+  bool plots = true;       // false: RunPlotScript draws nothing (tests, batch runs without Python)
   std::map<std::string, std::string> parameters;  // overrides of the declared defaults
 
   bool IsValid(std::string* error) const;
@@ -198,6 +199,7 @@ std::vector<std::string> MergeShards(const std::vector<std::string>& shard_dirs,
 // Draws plots with experiments/plots/<script> (matplotlib, /usr/bin/python3 or python3 on PATH):
 // `args` are passed through. Returns false (and prints why on stderr) if Python or matplotlib is
 // missing or the script fails: plots are optional, CSVs and the summary are not.
+// Draws nothing (and returns false) while the running experiment has ExperimentOptions::plots off.
 bool RunPlotScript(const std::string& script, const std::vector<std::string>& args);
 
 // Markdown helpers for summaries.

@@ -120,6 +120,7 @@ std::vector<std::string> MergeShards(const std::vector<std::string>& shard_dirs,
   }
 
   PrepareOutputDir(out_dir, overwrite);
+  SetPlotsEnabled(true);
   std::ostringstream header;
   const auto& meta = first.meta();
   auto line = [&](const std::string& key) {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "experiments/experiment.h"
+#include "experiments/internal/experiment_output.h"
 
 // The checked-in plot scripts; set by experiments/CMakeLists.txt.
 #ifndef RISKPLAN_PLOTS_DIR
@@ -123,8 +124,15 @@ std::string ShellQuote(const std::string& s) {
 }
 }  // namespace
 
+namespace {
+bool plots_enabled = true;
+}  // namespace
+
+void SetPlotsEnabled(bool enabled) { plots_enabled = enabled; }
+
 bool RunPlotScript(const std::string& script, const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
+  if (!plots_enabled) return false;
   const fs::path path = fs::path(RISKPLAN_PLOTS_DIR) / script;
   if (!fs::exists(path)) {
     std::cerr << "riskplan experiment: plot script " << path.string()

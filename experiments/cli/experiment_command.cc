@@ -23,6 +23,7 @@ struct ExperimentArgs {
   ExperimentOptions options;
   std::string shard = "0/1";
   bool no_progress = false;
+  bool no_plots = false;
   std::map<std::string, std::string> values;  // parameter name -> text as given
 };
 
@@ -46,6 +47,7 @@ void RunOne(const Experiment& experiment, ExperimentArgs& args, CLI::App& sub) {
     Fail(command, kExitBadInput, "--shard '" + args.shard + "': expected i/N, e.g. 0/4");
   }
   options.progress = !args.no_progress;
+  options.plots = !args.no_plots;
   for (const ParameterSpec& spec : experiment.parameters) {
     if (sub.get_option("--" + spec.name)->count() > 0) {
       options.parameters[spec.name] = args.values[spec.name];
@@ -80,6 +82,7 @@ void AddExperiment(CLI::App& parent, const Experiment& experiment) {
   sub->add_flag("--quick", args->options.quick, "a small, fast configuration (tests, demos)");
   sub->add_flag("--overwrite", args->options.overwrite, "replace results already in --out");
   sub->add_flag("--no-progress", args->no_progress, "no progress line on a terminal");
+  sub->add_flag("--no-plots", args->no_plots, "write the CSVs and summary.md but draw no plots");
   for (const ParameterSpec& spec : experiment.parameters) {
     args->values[spec.name] = spec.default_value;
     static constexpr const char* kTypeNames[] = {"INT", "FLOAT", "TEXT", "BOOL"};

@@ -22,6 +22,9 @@ std::string WriteTable(const std::string& dir, const Table& table, const std::st
 // links to the plots). Returns the files written.
 std::vector<std::string> WriteSummary(const Experiment& experiment, const std::string& dir);
 
+// Whether RunPlotScript draws (ExperimentOptions::plots of the experiment being run).
+void SetPlotsEnabled(bool enabled);
+
 // The command line that reproduces the run recorded in `meta` (a table's header).
 std::string ReproduceCommand(const std::map<std::string, std::string>& meta);
 

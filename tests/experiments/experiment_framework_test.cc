@@ -39,6 +39,7 @@ class ExperimentFramework : public ::testing::Test {
     o.shard_count = shards;
     o.out_dir = (root_ / dir).string();
     o.progress = false;
+    o.plots = false;
     o.parameters["samples"] = "50";
     return o;
   }
