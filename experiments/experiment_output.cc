@@ -70,6 +70,19 @@ std::string WriteTable(const std::string& dir, const Table& table, const std::st
   return path;
 }
 
+namespace {
+// A value as the shell reads it back: empty or special text in single quotes.
+std::string ShellWord(const std::string& text) {
+  if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789._,/:=+-") == std::string::npos) {
+    return text;
+  }
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+}  // namespace
+
 std::string ReproduceCommand(const std::map<std::string, std::string>& meta) {
   auto get = [&](const std::string& key) {
     const auto it = meta.find(key);
@@ -79,7 +92,7 @@ std::string ReproduceCommand(const std::map<std::string, std::string>& meta) {
   command += " --runs " + get("runs") + " --seed " + get("seed");
   if (get("quick") == "1") command += " --quick";
   for (const auto& [key, value] : meta) {
-    if (key.rfind("parameter.", 0) == 0) command += " --" + key.substr(10) + " " + value;
+    if (key.rfind("parameter.", 0) == 0) command += " --" + key.substr(10) + " " + ShellWord(value);
   }
   return command + " --out DIR";
 }

@@ -12,6 +12,7 @@
 
 #include "experiments/experiment.h"
 #include "experiments/experiment_list.h"
+#include "experiments/internal/experiment_output.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -211,6 +212,26 @@ TEST(ExperimentRegistry, NamesAreUniqueAndEveryExperimentIsComplete) {
     EXPECT_GE(e.quick_runs, 1) << e.name;
   }
   EXPECT_TRUE(names.count("selftest"));
+}
+
+}  // namespace
+}  // namespace riskplan::experiments
+
+namespace riskplan::experiments {
+namespace {
+
+TEST(ExperimentSummary, ReproduceCommandQuotesWhatTheShellWouldSplit) {
+  const std::map<std::string, std::string> meta{{"experiment", "x"},
+                                                {"runs", "2"},
+                                                {"seed", "1"},
+                                                {"quick", "0"},
+                                                {"parameter.empty", ""},
+                                                {"parameter.list", "1,2"},
+                                                {"parameter.text", "a b"},
+                                                {"parameter.q", "it's"}};
+  EXPECT_EQ(ReproduceCommand(meta),
+            "riskplan experiment x --runs 2 --seed 1 --empty '' --list 1,2 --q 'it'\\''s' --text "
+            "'a b' --out DIR");
 }
 
 }  // namespace
