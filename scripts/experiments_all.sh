@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every experiment of `riskplan experiment list` (but selftest) into OUT/<name> and writes
-# OUT/RESULTS.md, the concatenation of their summaries (what docs/RESULTS.md is made from).
+# OUT/RESULTS.md, their summaries joined by scripts/results_page.sh (as docs/RESULTS.md is).
 #   scripts/experiments_all.sh OUT [--seed S] [--quick] [other options for every experiment]
 # Runs per experiment: its default, or RISKPLAN_RUNS_<name> (dashes as underscores), e.g.
 #   RISKPLAN_RUNS_strategies=10 RISKPLAN_RUNS_unknown_terrain=40 scripts/experiments_all.sh out
@@ -35,22 +35,12 @@ for name in $names; do
   fi
 done
 
-{
-  echo "# Results of every experiment"
-  echo
-  echo "Made by \`scripts/experiments_all.sh $out $*\` on $(date -u +%Y-%m-%dT%H:%M:%SZ)."
-  echo "Each section is \`$out/<name>/summary.md\`; its first lines give the exact command."
-  for name in $names; do
-    echo
-    if [[ -f "$out/$name/summary.md" ]]; then
-      # One level down: the summary's "# name" becomes "## name", its "## x" becomes "### x".
-      sed -e 's/^#/##/' -e "s#](\([^)]*\.png\))#]($name/\1)#g" "$out/$name/summary.md"
-    else
-      echo "## $name"
-      echo
-      echo "Failed: see \`$out/$name.log\`."
-    fi
-  done
-} >"$out/RESULTS.md.tmp" && mv "$out/RESULTS.md.tmp" "$out/RESULTS.md"
-echo "wrote $out/RESULTS.md" >&2
+dirs=()
+for name in $names; do
+  [[ -f "$out/$name/summary.md" ]] && dirs+=("$out/$name")
+done
+printf '# Results of every experiment\n\nMade by `scripts/experiments_all.sh %s` on %s.\n' \
+  "$out $*" "$(date -u +%Y-%m-%dT%H:%M:%SZ)" >"$out/intro.md"
+((${#failed[@]} == 0)) || printf '\nFailed (see OUT/<name>.log): %s\n' "${failed[*]}" >>"$out/intro.md"
+((${#dirs[@]} == 0)) || "$root/scripts/results_page.sh" "$out/RESULTS.md" "$out/intro.md" "${dirs[@]}"
 ((${#failed[@]} == 0)) || { echo "failed: ${failed[*]}" >&2; exit 1; }
