@@ -70,8 +70,6 @@ std::string WriteTable(const std::string& dir, const Table& table, const std::st
   return path;
 }
 
-namespace {
-// A value as the shell reads it back: empty or special text in single quotes.
 std::string ShellWord(const std::string& text) {
   if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                                               "0123456789._,/:=+-") == std::string::npos) {
@@ -81,7 +79,6 @@ std::string ShellWord(const std::string& text) {
   for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
-}  // namespace
 
 std::string ReproduceCommand(const std::map<std::string, std::string>& meta) {
   auto get = [&](const std::string& key) {

@@ -117,14 +117,6 @@ std::string FormatInterval(const Interval& interval, int digits) {
 }
 
 namespace {
-std::string ShellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-}  // namespace
-
-namespace {
 bool plots_enabled = true;
 }  // namespace
 
@@ -141,8 +133,8 @@ bool RunPlotScript(const std::string& script, const std::vector<std::string>& ar
   }
   // Debian's interpreter has python3-matplotlib; a pyenv/venv python3 first in PATH may not.
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string command = "MPLBACKEND=Agg " + ShellQuote(python) + " " + ShellQuote(path.string());
-  for (const auto& arg : args) command += " " + ShellQuote(arg);
+  std::string command = "MPLBACKEND=Agg " + ShellWord(python) + " " + ShellWord(path.string());
+  for (const auto& arg : args) command += " " + ShellWord(arg);
   const int status = std::system(command.c_str());
   if (status != 0) {
     std::cerr << "riskplan experiment: " << script << " failed (exit status "

@@ -22,6 +22,9 @@ std::string WriteTable(const std::string& dir, const Table& table, const std::st
 // links to the plots). Returns the files written.
 std::vector<std::string> WriteSummary(const Experiment& experiment, const std::string& dir);
 
+// `text` as one shell word: unchanged when it is plain, else single-quoted.
+std::string ShellWord(const std::string& text);
+
 // Whether RunPlotScript draws (ExperimentOptions::plots of the experiment being run).
 void SetPlotsEnabled(bool enabled);
 
