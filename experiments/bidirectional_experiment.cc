@@ -104,8 +104,8 @@ void RunBidirectional(ExperimentContext& ctx) {
       const DenseRiskMap probe(grid, model.risk);
       const GridGeometry& g = grid.geometry();
       ok = g.CellAt(p.start, &q.start) && g.CellAt(p.goal, &q.goal) &&
-           probe.Risk(g.Id(q.start)) <= model.cost.max_cell_risk &&
-           probe.Risk(g.Id(q.goal)) <= model.cost.max_cell_risk;
+           model.cost.AllowsCellRisk(probe.Risk(g.Id(q.start))) &&
+           model.cost.AllowsCellRisk(probe.Risk(g.Id(q.goal)));
     }
     if (!ok) throw ExperimentError("no enterable start and goal found around the wall");
     const DenseRiskMap map(grid, model.risk);

@@ -63,6 +63,10 @@ FlightResult FlyMission(const maps::World& world, const sim::MissionOptions& opt
     s.cost = r.summary.solved() ? r.summary.cost : 0.0;
     s.start_repaired = r.start_repaired;
     s.latency_in_seconds = r.wall_time_in_seconds;
+    for (const StageSummary& st : r.summary.stages) {
+      if (st.status == SearchStatus::kSolved) s.path_graph = st.graph;
+      if (st.status == SearchStatus::kBudgetExhausted) s.stage_budget_exhausted = true;
+    }
     out.replans.push_back(std::move(s));
   });
   const std::string path = TemporaryLogPath();

@@ -46,6 +46,10 @@ struct ReplanSample {
   double cost = 0.0;
   bool start_repaired = false;
   double latency_in_seconds = 0.0;  // wall clock
+  // Staged pipeline only (empty otherwise): the graph of the stage whose path was taken ("cell",
+  // "pose" or "2d"; empty when no stage solved), and whether a stage ran out of the budget.
+  std::string path_graph;
+  bool stage_budget_exhausted = false;
 };
 
 struct FlightResult {

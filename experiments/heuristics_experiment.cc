@@ -69,7 +69,7 @@ void RunHeuristics(ExperimentContext& ctx) {
   for (int y = 0; y < g.ny(); ++y) {
     for (int x = 0; x < g.nx(); ++x) {
       const CellId id = g.Id(x, y, layer);
-      if (!truth.IsOccupied(id) && truth_map.Risk(id) <= model.cost.max_cell_risk) {
+      if (!truth.IsOccupied(id) && model.cost.AllowsCellRisk(truth_map.Risk(id))) {
         candidates.push_back({x, y, layer});
       }
     }

@@ -52,6 +52,9 @@ void RunStrategies(ExperimentContext& ctx) {
                                            {"failed_plans"},
                                            {"expansions"},
                                            {"path_cost"},
+                                           {"staged_plans_solved"},
+                                           {"pose_path_plans"},
+                                           {"budget_stopped_plans"},
                                            {"log_crashes"},
                                            {"log_goals_reached"},
                                            {"latency_median_s", true},
@@ -78,6 +81,13 @@ void RunStrategies(ExperimentContext& ctx) {
       sim::EndRecord end;
       const bool complete = f.log.End(&end);
       const std::string name(EnumToString(strategy));
+      // Which stage's path the staged pipeline flew: smoothness is priced only on a pose path.
+      std::int64_t staged_solved = 0, pose_paths = 0, budget_stopped = 0;
+      for (const ReplanSample& r : f.replans) {
+        staged_solved += !r.path_graph.empty();
+        pose_paths += r.path_graph == "pose";
+        budget_stopped += r.stage_budget_exhausted;
+      }
       AddRunRow(missions, run,
                 {Table::Cell(std::to_string(c.seed)),
                  Table::Cell(name),
@@ -98,6 +108,9 @@ void RunStrategies(ExperimentContext& ctx) {
                  Table::Cell(s.failed_plans),
                  Table::Cell(s.expansions),
                  Table::Cell(s.path_cost),
+                 Table::Cell(staged_solved),
+                 Table::Cell(pose_paths),
+                 Table::Cell(budget_stopped),
                  Table::Cell(static_cast<std::int64_t>(f.log.Crashes().size())),
                  Table::Cell(complete ? end.goals_reached : -1),
                  Table::Cell(s.latency_median_in_seconds),
@@ -180,25 +193,80 @@ Paired Compare(const GoalsByStrategy& g, const std::string& a, const std::string
   return p;
 }
 
+// Per strategy: crashes per attempted goal, per-reached-goal means, and where the plans came from.
+struct Agg {
+  std::int64_t missions = 0, attempted = 0, reached = 0, crashes = 0;
+  std::int64_t plans = 0, staged_solved = 0, pose_paths = 0, budget_stopped = 0;
+  std::vector<double> time, energy, cost, expansions;
+};
+
+// Which stage of the staged pipeline produced the flown paths. The pipeline takes the path of the
+// last stage that finished inside the shared budget, so a strategy with turn costs flies a
+// smoothness-priced path only when a pose-graph stage finished: this table says how often.
+std::string StageTable(const std::map<std::string, Agg>& agg, bool has_stages,
+                       const std::string& budget) {
+  if (!has_stages) return "";
+  std::vector<std::vector<std::string>> rows;
+  auto share = [](std::int64_t k, std::int64_t n) {
+    return n > 0 ? FormatInterval(ProportionInterval(k, n), 3) : std::string("n/a");
+  };
+  for (sim::Strategy s : kStrategies) {
+    const std::string name(EnumToString(s));
+    if (!agg.count(name) || agg.at(name).staged_solved == 0) continue;
+    const Agg& a = agg.at(name);
+    rows.push_back({name, std::to_string(a.plans), std::to_string(a.staged_solved),
+                    share(a.pose_paths, a.staged_solved), share(a.budget_stopped, a.plans)});
+  }
+  if (rows.empty()) return "";
+  std::string note;
+  if (agg.count("smooth") && agg.at("smooth").staged_solved > 0) {
+    const Agg& a = agg.at("smooth");
+    const double f = static_cast<double>(a.pose_paths) / static_cast<double>(a.staged_solved);
+    if (f < 0.5) {
+      note = "\n`smooth` flew a pose-graph path in only " + FormatFixed(100.0 * f, 1) +
+             " % of its solved plans, so at this budget it mostly flies `prior`'s paths: the "
+             "smoothness claims below are then a test of the budget, not of turn costs. A larger "
+             "--max-expansions lets the pose-graph stages finish.\n";
+    }
+  }
+  return "\nWhere the flown paths came from (staged pipeline, shared budget of " + budget +
+         " expansions per plan). A strategy with turn costs flies a path priced for smoothness "
+         "only when a pose-graph stage finished inside the budget; otherwise it flies the "
+         "cell-graph "
+         "path of an earlier stage, which ignores turns (Wilson 95 % intervals):\n\n" +
+         MarkdownTable({"strategy", "plans", "solved by a stage", "path from the pose graph",
+                        "plans with a stage stopped by the budget"},
+                       rows) +
+         note;
+}
+
 SummaryOutput SummariseStrategies(const SummaryInput& input) {
   const CsvTable& m = input.tables.at("missions");
   const CsvTable& goal_table = input.tables.at("goals");
   const GoalsByStrategy goals = ReadGoals(goal_table);
-  // Per strategy: crashes per attempted goal, per-reached-goal means.
-  struct Agg {
-    std::int64_t missions = 0, attempted = 0, reached = 0, crashes = 0;
-    std::vector<double> time, energy, cost, expansions;
-  };
   std::map<std::string, Agg> agg;
   const std::vector<std::string> strategy = m.Strings("strategy");
   const std::vector<double> attempted = m.Numbers("goals_attempted"),
                             reached = m.Numbers("goals_reached"), crashes = m.Numbers("crashes");
+  // Older result folders have no stage columns: the stage table is then left out.
+  const bool has_stages = m.ColumnIndex("pose_path_plans") >= 0;
+  const std::vector<double> plans = m.Numbers("plans"),
+                            staged_solved = has_stages ? m.Numbers("staged_plans_solved")
+                                                       : std::vector<double>(m.rows.size(), 0.0),
+                            pose_paths = has_stages ? m.Numbers("pose_path_plans")
+                                                    : std::vector<double>(m.rows.size(), 0.0),
+                            budget_stopped = has_stages ? m.Numbers("budget_stopped_plans")
+                                                        : std::vector<double>(m.rows.size(), 0.0);
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
     Agg& a = agg[strategy[i]];
     ++a.missions;
     a.attempted += static_cast<std::int64_t>(attempted[i]);
     a.reached += static_cast<std::int64_t>(reached[i]);
     a.crashes += static_cast<std::int64_t>(crashes[i]);
+    a.plans += static_cast<std::int64_t>(plans[i]);
+    a.staged_solved += static_cast<std::int64_t>(staged_solved[i]);
+    a.pose_paths += static_cast<std::int64_t>(pose_paths[i]);
+    a.budget_stopped += static_cast<std::int64_t>(budget_stopped[i]);
   }
   for (const auto& [name, rows] : goals) {
     for (const auto& [key, r] : rows) {
@@ -236,6 +304,7 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
             {"strategy", "missions", "goals attempted", "reached", "crashes", "failure rate",
              "time / goal (s)", "energy / goal (kJ)", "cost / goal", "expansions / goal"},
             rows)
+     << StageTable(agg, has_stages, input.parameters.at("max-expansions"))
      << "\nPaired comparisons below use the goals both strategies reached (same run, same "
         "goal): `xR` is the ratio of the sums, `diff` the mean paired difference.\n";
   out.markdown = md.str();

@@ -59,7 +59,7 @@ class CellGraph3D {
   bool ContainsCell(const Cell& c) const { return map_->geometry().Contains(c); }
   CellId CellIdOf(VertexId v) const { return v; }
   Cell CellOf(VertexId v) const { return Decode(v); }
-  bool IsEnterable(CellId c) const { return map_->Risk(c) <= cost_.max_cell_risk; }
+  bool IsEnterable(CellId c) const { return cost_.AllowsCellRisk(map_->Risk(c)); }
   template <class F>
   void ForEachVertexAt(const Cell& c, int /*heading*/, F&& f) const {
     f(static_cast<VertexId>(map_->geometry().Id(c)));

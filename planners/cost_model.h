@@ -64,6 +64,14 @@ struct TurnCosts {
   double Between(int from, int to) const;
 };
 
+// Whether a cell of risk `risk` is enterable under the ceiling: risk <= ceiling, compared at float
+// precision because maps store cell risks as float. Compared in double, a cell whose risk is
+// exactly the ceiling (the reference prior's 0.2 at 1-2 m under the ceiling 0.2) is stored as 0.2f,
+// 3e-9 above the double 0.2, and would be silently closed.
+inline bool WithinRiskCeiling(double risk, double ceiling) {
+  return static_cast<float>(risk) <= static_cast<float>(ceiling);
+}
+
 struct CostModelOptions {
   double horizontal_cost_per_meter = 1.0;  // c_h
   double up_cost_per_meter = 1.0;          // c_u
@@ -84,6 +92,9 @@ struct CostModelOptions {
   static CostModelOptions Reference();
 
   bool IsValid(std::string* error) const;
+
+  // Whether a cell of this risk may be entered: WithinRiskCeiling(risk, max_cell_risk).
+  bool AllowsCellRisk(double risk) const { return WithinRiskCeiling(risk, max_cell_risk); }
 
   double VerticalCostPerMeter(int dz) const {
     return dz > 0 ? up_cost_per_meter : down_cost_per_meter;
@@ -113,11 +124,11 @@ struct CostBreakdown {
   double horizontal_meters = 0.0;
   double up_meters = 0.0;
   double down_meters = 0.0;
-  double distance_cost = 0.0;  // F_d (0 for the safest objective)
-  double turn_cost = 0.0;      // F_s (only graphs that model headings)
-  double expected_failures = 0.0;       // R_E = sum r(e), eq. 3.12
-  double failure_probability = 0.0;     // R_P = 1 - prod (1 - r(e)), eq. 3.7
-  double risk_cost = 0.0;               // the objective's risk part
+  double distance_cost = 0.0;        // F_d (0 for the safest objective)
+  double turn_cost = 0.0;            // F_s (only graphs that model headings)
+  double expected_failures = 0.0;    // R_E = sum r(e), eq. 3.12
+  double failure_probability = 0.0;  // R_P = 1 - prod (1 - r(e)), eq. 3.7
+  double risk_cost = 0.0;            // the objective's risk part
   double total = 0.0;
 
   // Adds one edge: a move of `m` entering a cell of risk `r`, with turn cost `turn`.

@@ -50,7 +50,7 @@ class GridGraph2D {
     const int y = div_nx_.Div(v);
     return Cell{v - y * nx_, y, layer_};
   }
-  bool IsEnterable(CellId c) const { return map_->Risk(c) <= cost_.max_cell_risk; }
+  bool IsEnterable(CellId c) const { return cost_.AllowsCellRisk(map_->Risk(c)); }
   bool VertexEnterable(VertexId v) const { return IsEnterable(layer_offset_ + v); }
   // The vertices located at a cell (one here); the heading is ignored.
   template <class F>

@@ -59,7 +59,7 @@ class PoseGraph {
   static VertexId VertexOf(CellId c, int heading) {
     return static_cast<VertexId>(c * kNumHeadings + heading);
   }
-  bool IsEnterable(CellId c) const { return map_->Risk(c) <= cost_.max_cell_risk; }
+  bool IsEnterable(CellId c) const { return cost_.AllowsCellRisk(map_->Risk(c)); }
   // The vertices at a cell: the one with `heading`, or all ten for kAnyHeading.
   template <class F>
   void ForEachVertexAt(const Cell& c, int heading, F&& f) const {

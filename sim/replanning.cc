@@ -54,7 +54,7 @@ class ViewTools {
 
   bool Legal(const Cell& c) const {
     const GridGeometry& g = view_->geometry();
-    return g.Contains(c) && view_->Risk(g.Id(c)) <= max_cell_risk_;
+    return g.Contains(c) && WithinRiskCeiling(view_->Risk(g.Id(c)), max_cell_risk_);
   }
 
   // The view's cell containing p, clamped into the grid.
@@ -211,7 +211,7 @@ class FixedRateReplanner final : public ReplanningPolicy {
     std::unordered_set<CellId> ahead;
     for (std::size_t i = from; i < path_cells_.size(); ++i) ahead.insert(g.Id(path_cells_[i]));
     for (CellId c : tools_.ToView(in.changed_cells)) {
-      if (ahead.count(c) && view.Risk(c) > options_.cost.max_cell_risk) return true;
+      if (ahead.count(c) && !options_.cost.AllowsCellRisk(view.Risk(c))) return true;
     }
     return false;
   }

@@ -28,7 +28,8 @@ double BestSuccessByEnumeration(const DenseRiskMap& map, const Cell& s, const Ce
       const Cell n{c.x + kDx[k], c.y + kDy[k], 0};
       if (!g.Contains(n)) continue;
       const CellId id = g.Id(n);
-      if (on_path[static_cast<std::size_t>(id)] || map.Risk(id) > max_cell_risk) continue;
+      if (on_path[static_cast<std::size_t>(id)] || !WithinRiskCeiling(map.Risk(id), max_cell_risk))
+        continue;
       on_path[static_cast<std::size_t>(id)] = 1;
       walk(n, p * (1.0 - map.Risk(id)));
       on_path[static_cast<std::size_t>(id)] = 0;

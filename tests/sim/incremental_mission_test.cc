@@ -52,7 +52,8 @@ TEST(IncrementalMission, DStarLiteRepairsEqualAFreshSearchInTheReportedMission) 
     const maps::RiskOcTree& map = mission->map();
     const GridGeometry& g = map.geometry();
     for (const Cell& c : r.cells) {
-      EXPECT_LE(map.Risk(g.Id(c)), strategy.cost.max_cell_risk) << "t = " << in.time_in_seconds;
+      EXPECT_TRUE(strategy.cost.AllowsCellRisk(map.Risk(g.Id(c))))
+          << map.Risk(g.Id(c)) << "t = " << in.time_in_seconds;
     }
     if (!r.summary.solved()) return;
     // A fresh pose-graph A* costs about 0.1 s here: compare every 8th solved repair.
