@@ -25,6 +25,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 include(cmake/RiskplanDependencies.cmake)
+include(cmake/RiskplanRevision.cmake)
 
 # Modules, in dependency order: planners <- maps <- sim <- calibration <- experiments (the CLI).
 foreach(module planners maps sim calibration experiments)

@@ -26,21 +26,11 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/experiment_report.cc APPEND PROP
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/unknown_terrain_experiment.cc APPEND PROPERTY
   COMPILE_DEFINITIONS RISKPLAN_MOVINGAI_2D_DIR="${PROJECT_SOURCE_DIR}/tests/data/movingai/2d")
 
-# The revision the build was configured from, for the self-describing headers of every record
-# (experiments/run_info.h). Re-run CMake to refresh it; only run_info.cc sees it.
-set(RISKPLAN_GIT_REVISION "unknown")
-find_package(Git QUIET)
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
-                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE _riskplan_revision OUTPUT_STRIP_TRAILING_WHITESPACE
-                  RESULT_VARIABLE _riskplan_git_result ERROR_QUIET)
-  if(_riskplan_git_result EQUAL 0 AND _riskplan_revision)
-    set(RISKPLAN_GIT_REVISION ${_riskplan_revision})
-  endif()
-endif()
+# The version and git revision for the self-describing headers of every record
+# (experiments/run_info.h); the revision is refreshed at every build (cmake/RiskplanRevision.cmake).
+riskplan_uses_revision(riskplan_experiments)
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/run_info.cc APPEND PROPERTY COMPILE_DEFINITIONS
-  RISKPLAN_VERSION="${PROJECT_VERSION}" RISKPLAN_GIT_REVISION="${RISKPLAN_GIT_REVISION}")
+  RISKPLAN_VERSION="${PROJECT_VERSION}")
 
 # build/bin/riskplan (CMAKE_RUNTIME_OUTPUT_DIRECTORY is set at the top level).
 file(GLOB riskplan_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)

@@ -13,6 +13,7 @@
 // Latency is wall clock (timing column): on a shared machine it carries the load; expansions do
 // not.
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 #include "experiments/experiment_list.h"
@@ -126,6 +127,40 @@ void RunLatency(ExperimentContext& ctx) {
   }
 }
 
+// Planners whose median replan spent the whole expansion budget and that mostly found no path:
+// their latency is the price of an exhausted budget, not of a solved search, and they mostly
+// hover until the goal times out.
+std::string BudgetNote(const std::vector<PlannerLatency>& planners, const CsvTable& replans,
+                       const std::map<std::string, std::string>& parameters) {
+  const auto it = parameters.find("max-expansions");
+  if (it == parameters.end()) return "";
+  const double budget = std::stod(it->second);
+  std::map<std::string, std::pair<std::int64_t, std::int64_t>> solved;  // planner: solved, all
+  const std::vector<std::string> planner = replans.Strings("planner"),
+                                 status = replans.Strings("status");
+  for (std::size_t i = 0; i < planner.size(); ++i) {
+    auto& [k, n] = solved[planner[i]];
+    k += status[i] == "solved";
+    ++n;
+  }
+  std::ostringstream s;
+  for (const PlannerLatency& p : planners) {
+    const auto& [k, n] = solved[p.planner];
+    // The staged pipeline also spends its budget, but returns an earlier stage's path.
+    if (budget <= 0 || p.expansions_median < budget || 2 * k >= n) continue;
+    s << (s.tellp() == 0 ? "\n" : "") << "- `" << p.planner
+      << "`: the median replan used the whole budget of " << it->second << " expansions; " << k
+      << " of " << n << " replans (" << FormatFixed(n > 0 ? 100.0 * k / n : 0.0, 1)
+      << " %) found a path, and it reached " << p.goals_reached << " of " << p.goals_attempted
+      << " goals. Its latency is the cost of an exhausted budget, not of a solved search.\n";
+  }
+  if (s.tellp() == 0) return "";
+  return s.str() +
+         "\nA search from scratch on the pose-lifted graph needs far more than this budget here: "
+         "its distance heuristic is weak against lambda 500 and the height prior (unknown-terrain "
+         "measures the 3-D A* baseline unbounded). A larger --max-expansions lets it finish.\n";
+}
+
 SummaryOutput SummariseLatency(const SummaryInput& input) {
   const CsvTable& missions = input.tables.at("missions");
   const CsvTable& replans = input.tables.at("replans");
@@ -139,7 +174,7 @@ SummaryOutput SummariseLatency(const SummaryInput& input) {
         "at 1 Hz (and at once for a new goal or a blocked path); incremental ones repair on "
         "every map update (10 Hz). Latency is wall clock over every replan (median / p95 / "
         "max); on a shared machine it includes the load.\n\n"
-     << PlannerLatencyMarkdown(planners);
+     << PlannerLatencyMarkdown(planners) << BudgetNote(planners, replans, input.parameters);
   out.markdown = md.str();
   // The question of the benchmark: does incremental repair cut the latency of a replan?
   const PlannerLatency* staged = nullptr;

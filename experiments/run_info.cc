@@ -7,12 +7,11 @@
 #include <fstream>
 #include <sstream>
 
-// Set by experiments/CMakeLists.txt for this file only, so a new revision recompiles one file.
+#include "riskplan/revision.h"  // generated at build time: cmake/RiskplanRevision.cmake
+
+// Set by experiments/CMakeLists.txt for this file only.
 #ifndef RISKPLAN_VERSION
 #define RISKPLAN_VERSION "unknown"
-#endif
-#ifndef RISKPLAN_GIT_REVISION
-#define RISKPLAN_GIT_REVISION "unknown"
 #endif
 
 namespace riskplan::experiments {

@@ -10,7 +10,7 @@ namespace riskplan::experiments {
 struct RunInfo {
   std::string program;       // e.g. "riskplan scenarios"
   std::string version;       // the CMake project version
-  std::string git_revision;  // `git describe --always --dirty` when CMake configured, or "unknown"
+  std::string git_revision;  // `git describe --always --dirty` at build time, or "unknown"
   std::string host;
   std::string cpu;          // /proc/cpuinfo "model name", or "unknown"
   std::string started_utc;  // ISO 8601, e.g. 2026-12-12T17:28:21Z

@@ -36,6 +36,7 @@
 
 #include "planners/anytime_options.h"
 #include "planners/dstar_lite.h"
+#include "planners/internal/backward_repair.h"
 #include "planners/internal/endpoints.h"
 #include "planners/internal/key_heap.h"
 #include "planners/internal/lazy_records.h"
@@ -181,11 +182,8 @@ class AnytimeDStar {
     changed_ = true;
     if (graph_->ContainsCell(cell)) {
       if (!(cell == last_start_)) {
-        const Heuristic from_last = graph_->MakeHeuristic(last_start_, HeuristicOptions{}, true);
-        double step = std::numeric_limits<double>::infinity();
-        graph_->ForEachVertexAt(cell, kAnyHeading,
-                                [&](VertexId v) { step = std::min(step, from_last(v)); });
-        k_m_ += alpha_ * step;  // both key forms grow by at most alpha * h(s_last, s_start)
+        // Both key forms grow by at most alpha * h(s_last, s_start).
+        k_m_ += alpha_ * internal::StartMoveStep(*graph_, last_start_, cell);
         heuristic_.emplace(graph_->MakeHeuristic(cell, HeuristicOptions{}, true));
       }
       last_start_ = cell;
@@ -260,12 +258,7 @@ class AnytimeDStar {
   }
   internal::Key StartKey() const { return {rhs_start_ + k_m_, rhs_start_}; }
   internal::Lookahead ComputeRhs(VertexId u) const {
-    internal::Lookahead best{kInf, kInvalidVertex};
-    graph_->ForEachSuccessor(u, [&](VertexId v, double c) {
-      const double t = c + G(v);
-      if (t < best.rhs) best = {t, v};
-    });
-    return best;
+    return internal::MinLookahead(*graph_, u, [this](VertexId v) { return G(v); });
   }
   void SetStartVertices() {
     start_vertices_.clear();
@@ -375,6 +368,7 @@ class AnytimeDStar {
     internal::StopChecker stop_checker(options_.stop, watch);
     UpdateStartRhs();
     if (stop_checker.CancelledAtStart(s)) return false;
+    const auto update = [this, s](VertexId p, Node& m) { UpdateState(p, m, *s); };
     while (!heap_.Empty()) {
       const typename Heap::Entry top = heap_.Top();
       if (start_dirty_) UpdateStartRhs();
@@ -400,33 +394,13 @@ class AnytimeDStar {
       if (n.g > n.rhs) {
         n.g = n.rhs;
         n.closed = iteration_;
-        const double gu = n.g;
-        graph_->ForEachPredecessor(u, [&](VertexId p, double c) {
-          if (IsGoal(p)) return;
-          Node& m = records_.Touch(p);
-          const double through = c + gu;
-          if (through < m.rhs) {
-            m.rhs = through;
-            m.bp = u;
-            ++s->generated;
-            UpdateState(p, m, *s);
-          }
-        });
+        internal::LowerPredecessors(*graph_, u, n.g, goal_cell_, records_, s, update);
       } else {
         const double g_old = n.g;
         n.g = kInf;
-        graph_->ForEachPredecessor(u, [&](VertexId p, double c) {
-          if (IsGoal(p)) return;
-          Node& m = records_.Touch(p);
-          const double through = c + g_old;
-          if (m.rhs >= through - internal::SupportTolerance(through)) {
-            const internal::Lookahead r = ComputeRhs(p);
-            m.rhs = r.rhs;
-            m.bp = r.bp;
-            ++s->rhs_updates;
-            UpdateState(p, m, *s);
-          }
-        });
+        internal::RaisePredecessors(
+            *graph_, u, g_old, goal_cell_, records_, s,
+            [this](VertexId p) { return ComputeRhs(p); }, update);
         UpdateState(u, n, *s);
       }
     }
@@ -438,11 +412,8 @@ class AnytimeDStar {
   // Back-pointers first (reusing the previous path's valid part, internal/path_cache.h), accepted
   // when the path costs no more than rhs(s*); else the paper's walk over argmin c(s, s') + g(s').
   bool ExtractPath(SearchSummary* s) {
-    VertexId first = kInvalidVertex;
-    double best = kInf;
-    for (VertexId w : start_vertices_) {
-      if (G(w) < best) best = G(w), first = w;
-    }
+    const auto g_of = [this](VertexId v) { return G(v); };
+    const VertexId first = internal::BestStartVertex(start_vertices_, g_of);
     if (first == kInvalidVertex) return false;
     const std::size_t limit = static_cast<std::size_t>(graph_->NumVertices());
     auto bp_of = [&](VertexId v) {
@@ -457,22 +428,7 @@ class AnytimeDStar {
       }
     }
     path_cache_.Reset();
-    std::vector<VertexId> path{first};
-    for (VertexId v = first; graph_->CellIdOf(v) != goal_cell_;) {
-      VertexId next = kInvalidVertex;
-      double next_total = kInf;
-      graph_->ForEachSuccessor(v, [&](VertexId w, double c) {
-        const double t = c + G(w);
-        if (t < next_total) next_total = t, next = w;
-      });
-      if (next == kInvalidVertex || path.size() > limit) return false;
-      path.push_back(next);
-      v = next;
-    }
-    internal::FillPath(*graph_, std::move(path), s);
-    s->cost = s->breakdown.total;
-    s->status = SearchStatus::kSolved;
-    return true;
+    return internal::WalkLookaheadPath(*graph_, first, goal_cell_, g_of, limit, s);
   }
 
   const Graph* graph_;

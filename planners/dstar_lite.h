@@ -81,6 +81,7 @@
 #include <utility>
 #include <vector>
 
+#include "planners/internal/backward_repair.h"
 #include "planners/internal/change_processor.h"
 #include "planners/internal/endpoints.h"
 #include "planners/internal/key_heap.h"
@@ -195,13 +196,7 @@ class DStarLite {
     if (!initialized_ || reinit_pending_) return;
     if (graph_->ContainsCell(cell)) {
       if (!(cell == last_start_) && options_.use_heuristic) {
-        // The heuristics are cell-based lower bounds; take the smallest over the new cell's
-        // vertices so the increment never exceeds h(s_last, s) for any of them.
-        const Heuristic from_last = graph_->MakeHeuristic(last_start_, HeuristicOptions{}, true);
-        double step = std::numeric_limits<double>::infinity();
-        graph_->ForEachVertexAt(cell, kAnyHeading,
-                                [&](VertexId v) { step = std::min(step, from_last(v)); });
-        k_m_ += step;
+        k_m_ += internal::StartMoveStep(*graph_, last_start_, cell);
         heuristic_.emplace(graph_->MakeHeuristic(cell, HeuristicOptions{}, true));
       }
       last_start_ = cell;
@@ -309,12 +304,7 @@ class DStarLite {
   internal::Key StartKey() const { return {rhs_start_ + k_m_, rhs_start_}; }
 
   internal::Lookahead ComputeRhs(VertexId u) const {
-    internal::Lookahead best{kInf, kInvalidVertex};
-    graph_->ForEachSuccessor(u, [&](VertexId v, double c) {
-      const double t = c + G(v);
-      if (t < best.rhs) best = {t, v};
-    });
-    return best;
+    return internal::MinLookahead(*graph_, u, [this](VertexId v) { return G(v); });
   }
   // rhs(s*) and whether a start vertex supporting it is underconsistent (see the file comment).
   void UpdateStartRhs() {
@@ -384,6 +374,7 @@ class DStarLite {
     internal::StopChecker stop_checker(options_.stop, watch);
     UpdateStartRhs();
     if (stop_checker.CancelledAtStart(s)) return;
+    const auto update = [this, s](VertexId p, Node& m) { UpdateVertex(p, m, *s); };
     while (!heap_.Empty()) {
       const typename Heap::Entry top = heap_.Top();
       if (start_dirty_) UpdateStartRhs();
@@ -409,32 +400,13 @@ class DStarLite {
         ++s->heap_pops;
         const double gu = n.g;
         if (graph_->CellIdOf(u) == start_cell_) start_dirty_ = true;
-        graph_->ForEachPredecessor(u, [&](VertexId p, double c) {
-          if (IsGoal(p)) return;
-          Node& m = records_.Touch(p);
-          const double through = c + gu;
-          if (through < m.rhs) {
-            m.rhs = through;
-            m.bp = u;
-            ++s->generated;
-            UpdateVertex(p, m, *s);
-          }
-        });
+        internal::LowerPredecessors(*graph_, u, gu, goal_cell_, records_, s, update);
       } else {  // {22''}-{28''}: underconsistent, g raised to infinity
         const double g_old = n.g;
         n.g = kInf;
-        graph_->ForEachPredecessor(u, [&](VertexId p, double c) {
-          if (IsGoal(p)) return;
-          Node& m = records_.Touch(p);
-          const double through = c + g_old;
-          if (m.rhs >= through - internal::SupportTolerance(through)) {  // {26''}
-            const internal::Lookahead r = ComputeRhs(p);                 // {27''}
-            m.rhs = r.rhs;
-            m.bp = r.bp;
-            ++s->rhs_updates;
-            UpdateVertex(p, m, *s);
-          }
-        });
+        internal::RaisePredecessors(
+            *graph_, u, g_old, goal_cell_, records_, s,
+            [this](VertexId p) { return ComputeRhs(p); }, update);
         UpdateVertex(u, n, *s);  // {28''} for s = u: rhs(u) does not depend on g(u)
       }
     }
@@ -447,11 +419,8 @@ class DStarLite {
   // (rounding ties can leave a back-pointer on an equally good but different successor, never on
   // a worse one), the paper's walk over argmin c(s, s') + g(s') (O(length x degree)).
   void ExtractPath(SearchSummary* s) {
-    VertexId first = kInvalidVertex;
-    double best = kInf;
-    for (VertexId w : start_vertices_) {
-      if (G(w) < best) best = G(w), first = w;
-    }
+    const auto g_of = [this](VertexId v) { return G(v); };
+    const VertexId first = internal::BestStartVertex(start_vertices_, g_of);
     const std::size_t limit = static_cast<std::size_t>(graph_->NumVertices());
     auto bp_of = [&](VertexId v) {
       const internal::IncrementalNode* n = records_.Find(v);
@@ -466,25 +435,11 @@ class DStarLite {
       }
     }
     path_cache_.Reset();
-    std::vector<VertexId> path{first};
-    for (VertexId v = first; graph_->CellIdOf(v) != goal_cell_;) {
-      VertexId next = kInvalidVertex;
-      double next_total = kInf;
-      graph_->ForEachSuccessor(v, [&](VertexId w, double c) {
-        const double t = c + G(w);
-        if (t < next_total) next_total = t, next = w;
-      });
-      if (next == kInvalidVertex || path.size() > limit) {
-        s->status = SearchStatus::kNoPath;
-        s->message = "internal error: the g-values do not lead from the start to the goal";
-        return;
-      }
-      path.push_back(next);
-      v = next;
+    if (!internal::WalkLookaheadPath(*graph_, first, goal_cell_, g_of, limit, s)) {
+      s->status = SearchStatus::kNoPath;
+      s->message = "internal error: the g-values do not lead from the start to the goal";
+      return;
     }
-    internal::FillPath(*graph_, std::move(path), s);
-    s->cost = s->breakdown.total;
-    s->status = SearchStatus::kSolved;
     s->quality = ResultQuality::kExact;
   }
 

@@ -40,16 +40,5 @@ target_compile_features(riskplan_sim PUBLIC cxx_std_20)
 target_link_libraries(riskplan_sim
   PUBLIC riskplan::maps riskplan::planners Eigen3::Eigen ${riskplan_sim_bullet_target})
 
-# The git revision of the source tree at configure time, for flight-log headers.
-find_package(Git QUIET)
-set(riskplan_sim_revision "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE riskplan_sim_revision
-    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE riskplan_sim_git_result)
-  if(NOT riskplan_sim_git_result EQUAL 0)
-    set(riskplan_sim_revision "unknown")
-  endif()
-endif()
-set_source_files_properties(mission.cc PROPERTIES
-  COMPILE_DEFINITIONS RISKPLAN_GIT_REVISION="${riskplan_sim_revision}")
+# The git revision for flight-log headers (cmake/RiskplanRevision.cmake).
+riskplan_uses_revision(riskplan_sim)

@@ -9,12 +9,9 @@
 #include <limits>
 #include <sstream>
 
+#include "riskplan/revision.h"  // generated: cmake/RiskplanRevision.cmake
 #include "sim/random.h"
 #include "sim/world_adapter.h"
-
-#ifndef RISKPLAN_GIT_REVISION
-#define RISKPLAN_GIT_REVISION "unknown"
-#endif
 
 namespace riskplan::sim {
 namespace {

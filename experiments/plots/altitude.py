@@ -8,18 +8,12 @@ Right: the height profiles of a few of the paths (altitude against distance flow
 Lines starting with '#' describe the run and are skipped.
 """
 import argparse
-import csv
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read_rows(path):
-    with open(path, newline="") as f:
-        lines = [line for line in f if line.strip() and not line.startswith("#")]
-    return list(csv.DictReader(lines))
+from result_csv import read_rows  # noqa: E402
 
 
 def main():

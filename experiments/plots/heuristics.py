@@ -11,7 +11,6 @@ per recorded configuration: expanded columns shaded by count, obstacles (top alt
 the path in magenta. Lines starting with '#' describe the run and are skipped.
 """
 import argparse
-import csv
 import math
 
 import matplotlib
@@ -19,12 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-
-
-def read_rows(path):
-    with open(path, newline="") as f:
-        lines = [line for line in f if line.strip() and not line.startswith("#")]
-    return list(csv.DictReader(lines))
+from result_csv import read_rows  # noqa: E402
 
 
 def curve(rows):

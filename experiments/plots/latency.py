@@ -14,7 +14,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from world_boxes import draw_footprints, first_run_boxes, read_rows  # noqa: E402
+from world_boxes import draw_footprints, first_run_boxes  # noqa: E402
+from result_csv import read_rows  # noqa: E402
 
 
 def planners_in(rows):

@@ -12,7 +12,6 @@ P.shapes.csv (worlds) kind,label,cx_m,cy_m,cz_m,sx_m,sy_m,sz_m,yaw_rad   boxes, 
 Lines starting with '#' describe the run and are skipped. Unknown space is drawn hatched grey.
 """
 import argparse
-import csv
 import math
 import sys
 
@@ -22,12 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.patches as patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-
-
-def read_rows(path):
-    with open(path, newline="") as f:
-        lines = [line for line in f if line.strip() and not line.startswith("#")]
-    return list(csv.DictReader(lines))
+from result_csv import read_rows  # noqa: E402
 
 
 def to_grid(rows, xkey, ykey, value):

@@ -8,21 +8,15 @@ reached goal, and a bar chart of the failure rate (crashes per attempted goal, w
 interval). Lines starting with '#' describe the run and are skipped.
 """
 import argparse
-import csv
 import math
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from result_csv import read_rows  # noqa: E402
 
 STRATEGIES = ["2d", "3d", "risk", "prior", "smooth"]
-
-
-def read_rows(path):
-    with open(path, newline="") as f:
-        lines = [line for line in f if line.strip() and not line.startswith("#")]
-    return list(csv.DictReader(lines))
 
 
 def wilson(k, n, z=1.96):

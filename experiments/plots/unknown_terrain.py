@@ -10,17 +10,12 @@ every planner on the same map updates). Log-scaled time axes. Lines starting wit
 the run and are skipped.
 """
 import argparse
-import csv
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read_rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+from result_csv import read_rows  # noqa: E402
 
 
 def cdf(ax, rows, column, title):

@@ -14,7 +14,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from world_boxes import draw_footprints, draw_silhouettes, first_run_boxes, read_rows  # noqa
+from world_boxes import draw_footprints, draw_silhouettes, first_run_boxes  # noqa
+from result_csv import read_rows  # noqa: E402
 
 COLOURS = {"risk": "tab:red", "prior": "tab:blue", "smooth": "tab:green"}
 

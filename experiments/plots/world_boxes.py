@@ -1,16 +1,8 @@
-"""Shared by the flight plots (latency.py, visual.py): read a result CSV and draw the world's boxes
-(the experiments' obstacles.csv: label, centre, size, yaw) as footprints or side silhouettes."""
-import csv
+"""Shared by the flight plots (latency.py, visual.py): draw the world's boxes (the experiments'
+obstacles.csv: label, centre, size, yaw) as footprints or side silhouettes."""
 import math
 
 from matplotlib.patches import Polygon, Rectangle
-
-
-def read_rows(path):
-    """Rows of a result CSV as dicts; lines starting with '#' describe the run and are skipped."""
-    with open(path, newline="") as f:
-        lines = [line for line in f if line.strip() and not line.startswith("#")]
-    return list(csv.DictReader(lines))
 
 
 def first_run_boxes(rows):

@@ -16,6 +16,16 @@ if(TARGET riskplan AND TARGET riskplan::calibration AND
   set_tests_properties(calibrate.FitsAndWritesYaml PROPERTIES
     FIXTURES_REQUIRED calibrate_records
     PASS_REGULAR_EXPRESSION "neighbour_risk +estimated.*wrote .*fitted.yaml")
+  # The reliability plot (experiments/plots/plot_reliability.py), with Debian's matplotlib.
+  execute_process(COMMAND /usr/bin/python3 -c "import matplotlib"
+                  RESULT_VARIABLE _matplotlib_missing OUTPUT_QUIET ERROR_QUIET)
+  if(NOT _matplotlib_missing)
+    add_test(NAME calibrate.DrawsTheReliabilityPlot
+      COMMAND ${CMAKE_COMMAND} -E env sh -c
+        "rm -f '${_dir}/plotted.reliability.png' && $<TARGET_FILE:riskplan> calibrate --logs '${_dir}/synthetic.csv' --out '${_dir}/plotted.yaml' --bands 0,10,20 && test -s '${_dir}/plotted.reliability.png'")
+    set_tests_properties(calibrate.DrawsTheReliabilityPlot PROPERTIES
+      FIXTURES_REQUIRED calibrate_records LABELS calibration)
+  endif()
   add_test(NAME calibrate.NoCrashesExitsOneAndWritesNothing
     COMMAND ${CMAKE_COMMAND} -E env sh -c
       "rm -f '${_dir}/none.yaml'; $<TARGET_FILE:riskplan> calibrate --logs '${_data}/no_crash.csv' --out '${_dir}/none.yaml'; rc=$?; test $rc -eq 1 && test ! -e '${_dir}/none.yaml'")

@@ -28,3 +28,29 @@ riskplan_cli_test(navigate_world_nan_goal_is_named
 riskplan_cli_test(navigate_map_rejects_the_3d_only_staged_planner
   EXPECT 2 REGEX "planner 'staged' runs only in 3-D \\(--world\\)"
   ARGS navigate --map ${CMAKE_CURRENT_LIST_DIR}/../data/movingai/2d/arena.map --planners staged)
+
+# Every experiment's plot scripts (experiments/plots/) draw from the CSVs of a --quick run: the
+# run only warns when a plot fails, so these check that each PNG the summary links is written.
+# They need Debian's python3 with matplotlib (scripts/packages.txt); without it they are skipped.
+# (calibration's reliability plot needs a fit, which a crash-free --quick run cannot give: its
+# script is tested through `riskplan calibrate` in tests/calibration/tests.cmake.)
+execute_process(COMMAND /usr/bin/python3 -c "import matplotlib"
+                RESULT_VARIABLE _matplotlib_missing OUTPUT_QUIET ERROR_QUIET)
+if(_matplotlib_missing)
+  message(STATUS "python3-matplotlib not found: the experiment plot tests are skipped")
+  return()
+endif()
+set(_pw ${CMAKE_CURRENT_BINARY_DIR}/cli_plots)
+file(MAKE_DIRECTORY ${_pw})
+foreach(_case IN ITEMS risk-bounds:risk_bounds altitude:altitude heuristics:heuristics_expanded
+                      bidirectional:bidirectional_expanded strategies:strategies
+                      visual:visual_top latency:latency
+                      unknown-terrain:unknown_terrain)
+  string(REPLACE ":" ";" _pair ${_case})
+  list(GET _pair 0 _name)
+  list(GET _pair 1 _png)
+  riskplan_cli_test(experiment_${_name}_quick_run_draws_${_png}
+    EXPECT success REGEX "wrote [^\n]*summary.md"
+    OUT ${_pw}/${_name}/${_png}.png OUT_STATE created
+    ARGS experiment ${_name} --quick --overwrite --no-progress --out ${_pw}/${_name})
+endforeach()

@@ -1,0 +1,115 @@
+// The steps D* Lite (planners/dstar_lite.h) and Anytime D* (planners/anytime_dstar.h) share
+// (planners-internal). Both search backwards from the goal cell with one-step lookaheads
+//   rhs(s) = min over edges s -> s' of c(s, s') + g(s'),
+// treat the start as a virtual vertex joined to the start cell's vertices by zero-cost edges, and
+// differ only in how a vertex that became inconsistent is queued (D* Lite's UpdateVertex, Anytime
+// D*'s UpdateState with CLOSED and INCONS) and in the keys. Records are any node type with the
+// fields g, rhs and bp (internal::IncrementalNode, internal::AnytimeNode) in internal::LazyRecords.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "planners/internal/change_processor.h"
+#include "planners/internal/endpoints.h"
+#include "planners/search_summary.h"
+
+namespace riskplan::internal {
+
+// rhs(u) and its argmin over u's successors, g read through `g_of(v)`.
+template <class Graph, class GOf>
+Lookahead MinLookahead(const Graph& graph, VertexId u, const GOf& g_of) {
+  Lookahead best{std::numeric_limits<double>::infinity(), kInvalidVertex};
+  graph.ForEachSuccessor(u, [&](VertexId v, double c) {
+    const double t = c + g_of(v);
+    if (t < best.rhs) best = {t, v};
+  });
+  return best;
+}
+
+// How much k_m grows when the start moves from cell `last` to `cell` ({38''}): h(last, s) at the
+// new start. The heuristics are cell-based lower bounds; the smallest over the new cell's vertices
+// never exceeds h(last, s) for any of them.
+template <class Graph>
+double StartMoveStep(const Graph& graph, const Cell& last, const Cell& cell) {
+  const auto from_last = graph.MakeHeuristic(last, HeuristicOptions{}, true);
+  double step = std::numeric_limits<double>::infinity();
+  graph.ForEachVertexAt(cell, kAnyHeading,
+                        [&](VertexId v) { step = std::min(step, from_last(v)); });
+  return step;
+}
+
+// The start vertex of least g (kInvalidVertex when none has a finite g).
+template <class GOf>
+VertexId BestStartVertex(const std::vector<VertexId>& starts, const GOf& g_of) {
+  VertexId first = kInvalidVertex;
+  double best = std::numeric_limits<double>::infinity();
+  for (VertexId w : starts) {
+    if (g_of(w) < best) best = g_of(w), first = w;
+  }
+  return first;
+}
+
+// The papers' path: from `first`, repeatedly the successor s' minimising c(s, s') + g(s'), until
+// the goal cell (O(length x degree)). Fills s's path, breakdown and cost and returns true; false
+// when the g-values do not lead to the goal within `limit` vertices.
+template <class Graph, class GOf>
+bool WalkLookaheadPath(const Graph& graph, VertexId first, CellId goal_cell, const GOf& g_of,
+                       std::size_t limit, SearchSummary* s) {
+  if (first == kInvalidVertex) return false;
+  std::vector<VertexId> path{first};
+  for (VertexId v = first; graph.CellIdOf(v) != goal_cell;) {
+    const VertexId next = MinLookahead(graph, v, g_of).bp;
+    if (next == kInvalidVertex || path.size() > limit) return false;
+    path.push_back(next);
+    v = next;
+  }
+  FillPath(graph, std::move(path), s);
+  s->cost = s->breakdown.total;
+  s->status = SearchStatus::kSolved;
+  return true;
+}
+
+// Expanding an overconsistent u whose g just fell to `gu` ({16''}-{21''}): every predecessor p
+// (not at the goal) that u offers a better lookahead takes rhs(p) = c(p, u) + g(u), bp(p) = u, and
+// is handed to `update(p, node)` to be (re)queued.
+template <class Graph, class Records, class Update>
+void LowerPredecessors(const Graph& graph, VertexId u, double gu, CellId goal_cell,
+                       Records& records, SearchSummary* s, const Update& update) {
+  graph.ForEachPredecessor(u, [&](VertexId p, double c) {
+    if (graph.CellIdOf(p) == goal_cell) return;
+    auto& m = records.Touch(p);
+    const double through = c + gu;
+    if (through < m.rhs) {
+      m.rhs = through;
+      m.bp = u;
+      ++s->generated;
+      update(p, m);
+    }
+  });
+}
+
+// Expanding an underconsistent u whose g was `g_old` and is now infinite ({22''}-{27''}): every
+// predecessor whose rhs u supported ({26''}, with SupportTolerance: see dstar_lite.h, "Floating
+// point") recomputes its lookahead through `lookahead(p)` and is handed to `update`.
+template <class Graph, class Records, class LookaheadOf, class Update>
+void RaisePredecessors(const Graph& graph, VertexId u, double g_old, CellId goal_cell,
+                       Records& records, SearchSummary* s, const LookaheadOf& lookahead,
+                       const Update& update) {
+  graph.ForEachPredecessor(u, [&](VertexId p, double c) {
+    if (graph.CellIdOf(p) == goal_cell) return;
+    auto& m = records.Touch(p);
+    const double through = c + g_old;
+    if (m.rhs >= through - SupportTolerance(through)) {
+      const Lookahead r = lookahead(p);
+      m.rhs = r.rhs;
+      m.bp = r.bp;
+      ++s->rhs_updates;
+      update(p, m);
+    }
+  });
+}
+
+}  // namespace riskplan::internal
