@@ -150,15 +150,17 @@ std::string BudgetNote(const std::vector<PlannerLatency>& planners, const CsvTab
     if (budget <= 0 || p.expansions_median < budget || 2 * k >= n) continue;
     s << (s.tellp() == 0 ? "\n" : "") << "- `" << p.planner
       << "`: the median replan used the whole budget of " << it->second << " expansions; " << k
-      << " of " << n << " replans (" << FormatFixed(n > 0 ? 100.0 * k / n : 0.0, 1)
+      << " of " << n << " replans (" << FormatFixed(n > 0 ? 100.0 * k / n : 0.0, 2)
       << " %) found a path, and it reached " << p.goals_reached << " of " << p.goals_attempted
       << " goals. Its latency is the cost of an exhausted budget, not of a solved search.\n";
   }
   if (s.tellp() == 0) return "";
   return s.str() +
-         "\nA search from scratch on the pose-lifted graph needs far more than this budget here: "
-         "its distance heuristic is weak against lambda 500 and the height prior (unknown-terrain "
-         "measures the 3-D A* baseline unbounded). A larger --max-expansions lets it finish.\n";
+         "\nA forward search on the pose-lifted graph (from scratch, or with Adaptive A*'s and "
+         "MPGAA*'s learned heuristics) needs far more than this budget here: the distance "
+         "heuristic is weak against lambda 500 and the height prior (unknown-terrain measures "
+         "the 3-D A* baseline without a budget). D* Lite and Anytime D* repair a backward "
+         "search instead. A larger --max-expansions lets the forward searches finish.";
 }
 
 SummaryOutput SummariseLatency(const SummaryInput& input) {

@@ -1,9 +1,11 @@
 // The staged pipeline of thesis ch. 5.3 (Algorithm 3): searches with a decreasing overestimation
 // factor alpha under one shared expansion budget; the cell graph (distance + risk, "search3D")
-// while alpha > pose_graph_max_alpha, the pose-lifted graph (+ smoothness, "search4D") below; if no
-// stage finds a path, a 2-D search at the highest altitude layer ("search2d": climb, cross, descend).
-// The result is the path of the last stage that found one. Every stage restarts from scratch, as
-// in the thesis and the reference implementation (incremental reuse between stages is ARA*).
+// while alpha > pose_graph_max_alpha, the pose-lifted graph (+ smoothness, "search4D") below when
+// the cost model prices turns (without turn costs every stage stays on the cell graph); if no
+// stage finds a path, a 2-D search at the highest altitude layer ("search2d": climb, cross,
+// descend). The result is the path of the last stage that found one. Every stage restarts from
+// scratch, as in the thesis and the reference implementation (incremental reuse between stages is
+// ARA*).
 #pragma once
 
 #include <memory>
@@ -20,8 +22,14 @@ namespace riskplan {
 struct PipelineOptions {
   // Decreasing alpha per stage (each >= 1).
   std::vector<double> alpha_schedule{8.0, 4.0, 2.0, 1.0};
-  // Stages with alpha <= this use the pose-lifted graph (the thesis switches below 2).
+  // Stages with alpha <= this use the pose-lifted graph (the thesis switches below 2), when the
+  // cost model prices turns. Without turn costs the pose graph prices exactly what the cell graph
+  // does, with ten times the vertices, so the pipeline stays on the cell graph -- the thesis's own
+  // reason for search3D at large alpha ("no point in doing the smoothness transformation").
   double pose_graph_max_alpha = 2.0;
+  // true: lift below pose_graph_max_alpha even without turn costs (the behaviour before the rule
+  // above; only the number of expansions differs).
+  bool lift_without_turn_costs = false;
   // Shared by all stages (the reference's max_iterations); 0: no limit.
   std::int64_t max_total_expansions = 0;
   double max_time_in_seconds = 0.0;
@@ -86,7 +94,8 @@ class StagedPipeline {
         so.stop.max_time_in_seconds = o.max_time_in_seconds - watch.Seconds();
         if (so.stop.max_time_in_seconds <= 0.0) break;
       }
-      const bool pose = alpha <= o.pose_graph_max_alpha;
+      const bool pose =
+          alpha <= o.pose_graph_max_alpha && (o.lift_without_turn_costs || HasTurnCosts(cost_));
       SearchSummary stage = pose ? pose_search_.Solve(q, so) : cell_search_.Solve(q, so);
       Record(pose ? "pose" : "cell", alpha, stage, &result);
       if (stage.solved()) {
@@ -146,7 +155,7 @@ class StagedPipeline {
     result->breakdown = stage.breakdown;
     // A cell-graph path ignores turn costs, so it is only bounded when there are none.
     const bool bounded = (pose || !HasTurnCosts(cost_)) && !o.risk_heuristic;
-    result->quality = !bounded ? ResultQuality::kHeuristic
+    result->quality = !bounded       ? ResultQuality::kHeuristic
                       : alpha == 1.0 ? ResultQuality::kExact
                                      : ResultQuality::kBoundedSuboptimal;
     result->suboptimality_bound = alpha;
@@ -179,7 +188,8 @@ class StagedPipeline {
     for (std::size_t i = 0; i < path.size(); ++i) {
       int heading = 0;
       if (i > 0) {
-        const Move m{path[i].x - path[i - 1].x, path[i].y - path[i - 1].y, path[i].z - path[i - 1].z};
+        const Move m{path[i].x - path[i - 1].x, path[i].y - path[i - 1].y,
+                     path[i].z - path[i - 1].z};
         for (int h = 0; h < kNumHeadings; ++h) {
           const Move& k = kHeadingMoves[static_cast<std::size_t>(h)];
           if (k.dx == m.dx && k.dy == m.dy && k.dz == m.dz) heading = h;

@@ -1,9 +1,10 @@
 // The staged pipeline of thesis Algorithm 3.
+#include "planners/staged_pipeline.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "planners/staged_pipeline.h"
 #include "tests/support/graph_cases.h"
 #include "tests/support/reference_dijkstra.h"
 
@@ -39,6 +40,40 @@ TEST(StagedPipeline, UnlimitedBudgetEndsWithTheExactPoseGraphOptimum) {
     std::int64_t sum = 0;
     for (const StageSummary& st : s.stages) sum += st.expansions;
     EXPECT_EQ(sum, s.expansions);
+  }
+}
+
+TEST(StagedPipeline, WithoutTurnCostsEveryStageStaysOnTheCellGraphWithThePoseGraphsOptimum) {
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const DenseRiskMap map = testing::RandomMap(testing::RiskyMapOptions(10, 10, 5), seed);
+    CostModelOptions cost = testing::FullCostModel();
+    cost.turn = TurnCosts{};
+    StagedPipeline pipeline(map, cost);
+    PoseGraph<DenseRiskMap> pose(map, cost);
+    std::mt19937_64 rng(seed);
+    const SearchQuery q{testing::RandomEnterableCell(pose, rng), kAnyHeading,
+                        testing::RandomEnterableCell(pose, rng)};
+    std::vector<VertexId> sources;
+    pose.ForEachVertexAt(q.start, kAnyHeading, [&](VertexId v) { sources.push_back(v); });
+    // The oracle is the pose graph's: without turn costs it prices what the cell graph prices.
+    const double oracle = testing::ReferenceDijkstra(pose, sources, map.geometry().Id(q.goal));
+    const SearchSummary s = pipeline.Solve(q, PipelineOptions::Thesis());
+    PipelineOptions lifted = PipelineOptions::Thesis();
+    lifted.lift_without_turn_costs = true;
+    const SearchSummary l = pipeline.Solve(q, lifted);
+    if (std::isinf(oracle)) {
+      EXPECT_FALSE(s.solved());
+      EXPECT_FALSE(l.solved());
+      continue;
+    }
+    ASSERT_EQ(s.status, SearchStatus::kSolved) << s.message;
+    ASSERT_EQ(l.status, SearchStatus::kSolved) << l.message;
+    ASSERT_EQ(s.stages.size(), 4u);
+    for (const StageSummary& st : s.stages) EXPECT_EQ(st.graph, "cell");
+    EXPECT_EQ(l.stages.back().graph, "pose");
+    EXPECT_EQ(s.quality, ResultQuality::kExact);
+    EXPECT_NEAR(s.cost, oracle, 1e-9 * std::max(1.0, oracle));
+    EXPECT_NEAR(l.cost, oracle, 1e-9 * std::max(1.0, oracle));
   }
 }
 
