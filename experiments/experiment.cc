@@ -121,7 +121,9 @@ std::uint64_t SplitMix64(std::uint64_t x) {
 }  // namespace
 
 ExperimentContext::ExperimentContext(const Experiment& experiment, const ExperimentOptions& options)
-    : experiment_(experiment), options_(options) {
+    : experiment_(experiment),
+      options_(options),
+      started_utc_(CurrentRunInfo("riskplan experiment").started_utc) {
   std::string error;
   if (!options.IsValid(&error)) throw ExperimentError(error);
   runs_ = options.runs > 0 ? options.runs
@@ -192,7 +194,10 @@ void ExperimentContext::UnitDone(std::int64_t units) { progress_->Done(units); }
 
 std::string ExperimentContext::HeaderComment() const {
   std::ostringstream s;
-  s << RunInfoComment(CurrentRunInfo("riskplan experiment " + experiment_.name));
+  // The header is written after the runs: only the start time is from before them.
+  RunInfo info = CurrentRunInfo("riskplan experiment " + experiment_.name);
+  info.started_utc = started_utc_;
+  s << RunInfoComment(info);
   s << "# experiment " << experiment_.name << "\n"
     << "# description " << experiment_.description << "\n"
     << "# seed " << options_.seed << "\n"

@@ -172,6 +172,7 @@ class ExperimentContext {
  private:
   const Experiment& experiment_;
   ExperimentOptions options_;
+  std::string started_utc_;  // when the context was made, i.e. the runs started
   int runs_ = 1;
   std::map<std::string, std::string> parameters_;
   std::map<std::string, std::unique_ptr<Table>> tables_;

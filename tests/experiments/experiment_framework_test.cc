@@ -4,15 +4,18 @@
 // values.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "experiments/experiment.h"
 #include "experiments/experiment_list.h"
 #include "experiments/internal/experiment_output.h"
+#include "experiments/run_info.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -94,6 +97,25 @@ TEST_F(ExperimentFramework, MergedShardsEqualAnUnshardedRun) {
     return text.substr(text.find("## Claims"));
   };
   EXPECT_EQ(claims(Dir("whole") + "/summary.md"), claims(Dir("merged") + "/summary.md"));
+}
+
+TEST_F(ExperimentFramework, HeadersGiveTheTimeTheRunsStartedNotWhenTheFilesWereWritten) {
+  // Runs that start in one second (UTC, whole seconds) and end in a later one.
+  Experiment slow = *experiment_;
+  std::string inside;
+  slow.run = [&](ExperimentContext& ctx) {
+    inside = CurrentRunInfo("test").started_utc;
+    while (CurrentRunInfo("test").started_utc == inside) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    experiment_->run(ctx);
+  };
+  RunExperiment(slow, Options("slow"));
+  const std::string after = CurrentRunInfo("test").started_utc;
+  const CsvTable t = ReadCsvTable(Dir("slow") + "/samples.csv");
+  const std::string started = t.meta.at("started_utc");
+  EXPECT_LE(started, inside);  // ISO 8601 in UTC compares as text
+  EXPECT_LT(started, after);
 }
 
 TEST_F(ExperimentFramework, RunSeedsDoNotDependOnTheSharding) {
