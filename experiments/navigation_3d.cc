@@ -8,9 +8,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "maps/voxelise.h"
 #include "planners/best_first_search.h"
-#include "planners/cell_graph_3d.h"
 #include "planners/pose_graph.h"
 #include "planners/staged_pipeline.h"
 #include "sim/random.h"
@@ -25,10 +23,6 @@ double ThreadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-std::string CellText(const Cell& c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
 }
 
 // The staged pipeline (thesis Algorithm 3) behind the replanning interface: from scratch on every
@@ -280,132 +274,6 @@ TimeStats Stats(const PlannerTrack& t, bool cpu) {
 }
 
 }  // namespace
-
-bool DepthSensorOptions::IsValid(std::string* error) const {
-  std::ostringstream m;
-  auto bad_fov = [](double f) { return !std::isfinite(f) || f <= 0.0 || f >= 180.0; };
-  if (bad_fov(horizontal_fov_in_degrees)) {
-    m << "sensor horizontal_fov_in_degrees = " << horizontal_fov_in_degrees
-      << " must be in (0, 180)";
-  } else if (bad_fov(vertical_fov_in_degrees)) {
-    m << "sensor vertical_fov_in_degrees = " << vertical_fov_in_degrees << " must be in (0, 180)";
-  } else if (horizontal_rays < 1 || vertical_rays < 1) {
-    m << "sensor rays = " << horizontal_rays << " x " << vertical_rays << " must be >= 1 x 1";
-  } else if (!std::isfinite(max_range_in_meters) || max_range_in_meters <= 0.0) {
-    m << "sensor max_range_in_meters = " << max_range_in_meters << " must be finite and > 0";
-  }
-  if (m.str().empty()) return true;
-  if (error) *error = m.str();
-  return false;
-}
-
-bool Navigation3DOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& s) {
-    if (error) *error = s;
-    return false;
-  };
-  if (planners.empty()) return fail("planners is empty: choose at least one");
-  auto bad_res = [](double r) { return !std::isfinite(r) || r <= 0.0; };
-  if (bad_res(octomap_resolution_in_meters)) {
-    return fail("octomap_resolution_in_meters = " + std::to_string(octomap_resolution_in_meters) +
-                " must be finite and > 0");
-  }
-  if (bad_res(truth_resolution_in_meters)) {
-    return fail("truth_resolution_in_meters = " + std::to_string(truth_resolution_in_meters) +
-                " must be finite and > 0");
-  }
-  if (max_moves < 1) return fail("max_moves = " + std::to_string(max_moves) + " must be >= 1");
-  if (!sensor.IsValid(error) || !map_sensor.IsValid(error) || !strategy.IsValid(error)) {
-    return false;
-  }
-  return anytime.IsValid(error);
-}
-
-std::unique_ptr<NavigationWorld> NavigationWorld::Create(const maps::World& world,
-                                                         const Navigation3DOptions& options,
-                                                         std::string* error) {
-  if (!options.IsValid(error)) return nullptr;
-  auto w = std::unique_ptr<NavigationWorld>(new NavigationWorld());
-  w->world_ = world;
-  maps::VoxeliseOptions vo;
-  vo.resolution_in_meters = options.truth_resolution_in_meters;
-  w->truth_ = maps::VoxeliseWorld(world, vo, error);
-  if (!w->truth_) return nullptr;
-  w->strategy_ = sim::MakeStrategy(sim::Strategy::kSmooth, options.strategy);
-  const double cell = options.strategy.cell_size_in_meters;
-  const GridGeometry full = maps::WorldGrid(world, cell);
-  const int nz = std::min(full.nz(), w->strategy_.num_layers);
-  w->grid_ = GridGeometry(full.nx(), full.ny(), nz, cell, full.origin());
-  std::string e;
-  maps::RiskOcTreeOptions to;
-  to.planning_grid = w->grid_;
-  to.risk = w->strategy_.risk;
-  to.sensor = options.map_sensor;
-  if (!to.IsValid(options.octomap_resolution_in_meters, &e)) {
-    if (error) *error = "planning grid over the agent's map: " + e;
-    return nullptr;
-  }
-  w->true_risk_ = std::make_unique<DenseRiskMap>(maps::VoxeliseWorldToGrid(world, w->grid_, vo),
-                                                 w->strategy_.risk);
-  return w;
-}
-
-bool NavigationWorld::CheckEndpoint(const Cell& c, const std::string& what,
-                                    std::string* error) const {
-  auto fail = [&](const std::string& s) {
-    if (error) *error = what + " " + CellText(c) + ": " + s;
-    return false;
-  };
-  if (!grid_.Contains(c)) {
-    return fail("outside the planning grid (cells 0.." + std::to_string(grid_.nx() - 1) + " x 0.." +
-                std::to_string(grid_.ny() - 1) + " x 0.." + std::to_string(grid_.nz() - 1) + ")");
-  }
-  const CellId id = grid_.Id(c);
-  if (!true_risk_->IsKnown(id)) return fail("unknown in the ground truth (outside the world)");
-  if (true_risk_->grid().Occupancy(id) > 0.5f) return fail("inside an obstacle of the world");
-  const double ceiling = strategy_.cost.max_cell_risk;
-  if (true_risk_->Risk(id) > ceiling) {
-    return fail("its true risk " + std::to_string(true_risk_->Risk(id)) +
-                " exceeds the risk ceiling " + std::to_string(ceiling) +
-                " (too close to an obstacle)");
-  }
-  return true;
-}
-
-bool NavigationWorld::CheckReachable(const Problem3D& p, std::string* error) const {
-  const CellGraph3D<DenseRiskMap> graph(*true_risk_, strategy_.cost, Connectivity::k10);
-  BestFirstSearch<CellGraph3D<DenseRiskMap>> search(graph);
-  const SearchSummary s = search.Solve({p.start, kAnyHeading, p.goal}, SearchOptions{});
-  if (s.solved()) return true;
-  if (error) {
-    *error = "goal " + CellText(p.goal) + " cannot be reached from start " + CellText(p.start) +
-             " in the true map (" + std::string(EnumToString(s.status)) + ")";
-  }
-  return false;
-}
-
-std::vector<Problem3D> NavigationWorld::RandomProblems(int count, int layer,
-                                                       double min_distance_in_meters,
-                                                       std::uint64_t seed) const {
-  sim::Rng rng(seed);
-  std::vector<Problem3D> out;
-  const double min_cells = min_distance_in_meters / grid_.resolution();
-  for (int attempt = 0; static_cast<int>(out.size()) < count && attempt < 1000 * count; ++attempt) {
-    auto pick = [&] {
-      return Cell{static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(grid_.nx()))),
-                  static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(grid_.ny()))), layer};
-    };
-    const Problem3D p{pick(), pick()};
-    const double dx = p.goal.x - p.start.x, dy = p.goal.y - p.start.y;
-    if (std::sqrt(dx * dx + dy * dy) < min_cells) continue;
-    if (!CheckEndpoint(p.start, "start", nullptr) || !CheckEndpoint(p.goal, "goal", nullptr)) {
-      continue;
-    }
-    if (!CheckReachable(p, nullptr)) continue;
-    out.push_back(p);
-  }
-  return out;
-}
 
 Navigation3DResult RunNavigation3D(const NavigationWorld& world, const Problem3D& problem,
                                    const Navigation3DOptions& options, std::uint64_t seed) {
