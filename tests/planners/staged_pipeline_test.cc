@@ -11,19 +11,32 @@
 namespace riskplan {
 namespace {
 
+// A random risky map, a random query between enterable cells, and its optimum on the pose graph
+// (the oracle: reference Dijkstra from every start heading), for the cost model `cost`.
+struct RandomCase {
+  DenseRiskMap map;
+  SearchQuery query;
+  double oracle = 0.0;
+};
+RandomCase MakeRandomCase(std::uint64_t seed, const CostModelOptions& cost) {
+  RandomCase c{testing::RandomMap(testing::RiskyMapOptions(10, 10, 5), seed), {}, 0.0};
+  PoseGraph<DenseRiskMap> pose(c.map, cost);
+  std::mt19937_64 rng(seed);
+  c.query = {testing::RandomEnterableCell(pose, rng), kAnyHeading,
+             testing::RandomEnterableCell(pose, rng)};
+  std::vector<VertexId> sources;
+  pose.ForEachVertexAt(c.query.start, kAnyHeading, [&](VertexId v) { sources.push_back(v); });
+  c.oracle = testing::ReferenceDijkstra(pose, sources, c.map.geometry().Id(c.query.goal));
+  return c;
+}
+
 TEST(StagedPipeline, UnlimitedBudgetEndsWithTheExactPoseGraphOptimum) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    const DenseRiskMap map = testing::RandomMap(testing::RiskyMapOptions(10, 10, 5), seed);
     const CostModelOptions cost = testing::FullCostModel();
-    StagedPipeline pipeline(map, cost);
-    PoseGraph<DenseRiskMap> pose(map, cost);
-    std::mt19937_64 rng(seed);
-    const SearchQuery q{testing::RandomEnterableCell(pose, rng), kAnyHeading,
-                        testing::RandomEnterableCell(pose, rng)};
-    std::vector<VertexId> sources;
-    pose.ForEachVertexAt(q.start, kAnyHeading, [&](VertexId v) { sources.push_back(v); });
-    const double oracle = testing::ReferenceDijkstra(pose, sources, map.geometry().Id(q.goal));
-    const SearchSummary s = pipeline.Solve(q, PipelineOptions::Thesis());
+    const RandomCase c = MakeRandomCase(seed, cost);
+    const double oracle = c.oracle;
+    StagedPipeline pipeline(c.map, cost);
+    const SearchSummary s = pipeline.Solve(c.query, PipelineOptions::Thesis());
     if (std::isinf(oracle)) {
       EXPECT_FALSE(s.solved());
       continue;
@@ -45,22 +58,16 @@ TEST(StagedPipeline, UnlimitedBudgetEndsWithTheExactPoseGraphOptimum) {
 
 TEST(StagedPipeline, WithoutTurnCostsEveryStageStaysOnTheCellGraphWithThePoseGraphsOptimum) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    const DenseRiskMap map = testing::RandomMap(testing::RiskyMapOptions(10, 10, 5), seed);
     CostModelOptions cost = testing::FullCostModel();
     cost.turn = TurnCosts{};
-    StagedPipeline pipeline(map, cost);
-    PoseGraph<DenseRiskMap> pose(map, cost);
-    std::mt19937_64 rng(seed);
-    const SearchQuery q{testing::RandomEnterableCell(pose, rng), kAnyHeading,
-                        testing::RandomEnterableCell(pose, rng)};
-    std::vector<VertexId> sources;
-    pose.ForEachVertexAt(q.start, kAnyHeading, [&](VertexId v) { sources.push_back(v); });
     // The oracle is the pose graph's: without turn costs it prices what the cell graph prices.
-    const double oracle = testing::ReferenceDijkstra(pose, sources, map.geometry().Id(q.goal));
-    const SearchSummary s = pipeline.Solve(q, PipelineOptions::Thesis());
+    const RandomCase c = MakeRandomCase(seed, cost);
+    const double oracle = c.oracle;
+    StagedPipeline pipeline(c.map, cost);
+    const SearchSummary s = pipeline.Solve(c.query, PipelineOptions::Thesis());
     PipelineOptions lifted = PipelineOptions::Thesis();
     lifted.lift_without_turn_costs = true;
-    const SearchSummary l = pipeline.Solve(q, lifted);
+    const SearchSummary l = pipeline.Solve(c.query, lifted);
     if (std::isinf(oracle)) {
       EXPECT_FALSE(s.solved());
       EXPECT_FALSE(l.solved());
