@@ -138,7 +138,9 @@ Setup ReadSetup(ExperimentContext& ctx) {
   const sim::MissionOptions defaults = LoopMissionOptions(s.settings, 1, nullptr);
   s.defaults.neighbour_risk = defaults.strategy_parameters.neighbour_risk;
   s.defaults.height_prior = defaults.strategy_parameters.height_prior;
-  if (s.settings.strategy == sim::Strategy::kRisk) s.defaults.height_prior = HeightPrior::Zero();
+  // The prior the strategy flies (risk: the table averaged over altitude).
+  s.defaults.height_prior =
+      sim::MakeStrategy(s.settings.strategy, defaults.strategy_parameters).risk.height_prior;
   std::string error;
   if (!maps::LoadWorld(ctx.String("world"), &s.world, &error)) {
     throw ExperimentError("--world: " + error);

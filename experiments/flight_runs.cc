@@ -26,6 +26,8 @@ std::string TemporaryLogPath() {
 sim::MissionOptions MakeFlightOptions(const FlightConfig& c) {
   sim::MissionOptions o;
   o.strategy = c.strategy;
+  o.strategy_parameters = sim::StrategyParameters::ForPresets(c.risk_preset, c.cost_preset);
+  o.map_sensor = sim::MapSensorForPreset(c.risk_preset);
   o.planner.planner = c.planner;
   o.planner.max_expansions = c.max_expansions;
   o.num_goals = c.goals;

@@ -23,6 +23,9 @@ namespace riskplan::experiments {
 struct FlightConfig {
   sim::Strategy strategy = sim::Strategy::kSmooth;
   std::string planner = "staged";  // sim/replanning.h's names
+  // The risk formula with its sensor model, and the cost numbers (sim/strategy.h).
+  RiskPreset risk_preset = RiskPreset::kReference;
+  sim::CostPreset cost_preset = sim::CostPreset::k2017;
   int goals = 25;
   std::uint64_t seed = 1;
   // Small camera (32 x 24 instead of 64 x 48) and a 60 s goal timeout: the --quick configuration.

@@ -93,7 +93,7 @@ struct Navigation3DOptions {
   double octomap_resolution_in_meters = 1.0;  // the agent's map (the mission's default)
   double truth_resolution_in_meters = 0.25;   // the voxelised ground truth the rays hit
   // The agent's map's sensor model: the mission's (sim/mission.h).
-  maps::SensorModelOptions map_sensor{0.7, 0.12, 0.001, 0.999, 0.5};
+  maps::SensorModelOptions map_sensor = maps::SensorModelOptions::Reference();
   DepthSensorOptions sensor;
   // The `smooth` strategy's parameters (cell size, layers, costs, prior).
   sim::StrategyParameters strategy;

@@ -112,17 +112,19 @@ void RiskOcTree::Init() {
   known_.assign(n, 0);
   flags_.assign(n, 0);
   dirty_.clear();
-  prior_by_layer_.resize(static_cast<std::size_t>(g.nz()));
-  for (int z = 0; z < g.nz(); ++z) {
-    prior_by_layer_[static_cast<std::size_t>(z)] =
-        options_.risk.height_prior.At(g.origin().z + (z + 0.5) * g.resolution());
-  }
-  offsets_ = NeighbourhoodOffsets(options_.risk, g.resolution());
+  hit_.assign(n, 0);
+  newly_hit_.clear();
+  formula_ = CellRiskFormula(options_.risk, g);
   linear_offsets_.clear();
   margin_ = 0;
-  for (const Cell& d : offsets_) {
+  for (const Cell& d : formula_.offsets()) {
     linear_offsets_.push_back(g.Id(d.x, d.y, d.z));
     margin_ = std::max({margin_, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+  }
+  neighbour_term_.resize(n);
+  for (CellId id = 0; id < g.NumCells(); ++id) {
+    neighbour_term_[static_cast<std::size_t>(id)] =
+        formula_.NeighbourTerm(CellEvidence{}, g.CellOf(id).z);
   }
   pending_log_odds_.assign(ratio_ == 1 ? n : 0, 0.0f);
   risk_.resize(n);
@@ -141,45 +143,47 @@ template <class F>
 void RiskOcTree::ForEachNeighbour(CellId id, F&& f) const {
   const GridGeometry& g = geometry();
   const Cell c = g.CellOf(id);
-  if (c.x >= margin_ && c.y >= margin_ && c.z >= margin_ && c.x < g.nx() - margin_ &&
-      c.y < g.ny() - margin_ && c.z < g.nz() - margin_) {
+  if (Interior(c)) {
     for (CellId d : linear_offsets_) f(id + d);
     return;
   }
-  for (const Cell& d : offsets_) {
+  for (const Cell& d : formula_.offsets()) {
     const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
     if (g.Contains(n)) f(g.Id(n));
   }
 }
 
-float RiskOcTree::LayerRisk(CellId id) const {
-  // DenseRiskMap::ComputeRisk's terms in its order, so that the result is bit-identical to it
-  // and to ComputeRisk below.
+bool RiskOcTree::Interior(const Cell& c) const {
   const GridGeometry& g = geometry();
-  const Cell c = g.CellOf(id);
-  const std::size_t i = static_cast<std::size_t>(id);
-  double r = known_[i] ? occupancy_[i] : prior_by_layer_[static_cast<std::size_t>(c.z)];
-  if (options_.risk.neighbour_risk > 0.0) {
-    double sum = 0.0;
-    if (c.x >= margin_ && c.y >= margin_ && c.z >= margin_ && c.x < g.nx() - margin_ &&
-        c.y < g.ny() - margin_ && c.z < g.nz() - margin_) {
-      // Unknown cells hold occupancy 0, and adding 0.0 leaves the sum bit for bit.
-      for (CellId d : linear_offsets_) sum += occupancy_[static_cast<std::size_t>(id + d)];
-    } else {
-      for (const Cell& d : offsets_) {
-        const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
-        if (n.z < 0 && options_.risk.ground_is_occupied && n.x >= 0 && n.y >= 0 && n.x < g.nx() &&
-            n.y < g.ny()) {
-          sum += 1.0;
-        } else if (g.Contains(n)) {
-          const std::size_t k = static_cast<std::size_t>(g.Id(n));
-          if (known_[k]) sum += occupancy_[k];
-        }
-      }
-    }
-    r += options_.risk.neighbour_risk * sum;
+  return c.x >= margin_ && c.y >= margin_ && c.z >= margin_ && c.x < g.nx() - margin_ &&
+         c.y < g.ny() - margin_ && c.z < g.nz() - margin_;
+}
+
+float RiskOcTree::LayerRisk(CellId id) const {
+  const Cell c = geometry().CellOf(id);
+  const CellEvidence e = Evidence(id);
+  const double own = formula_.OwnTerm(e, c.z);
+  if (!formula_.HasNeighbourhood()) return formula_.Combine(e, own, 0.0);
+  double sum = 0.0;
+  if (Interior(c)) {
+    // The stored terms, in the formula's offset order: the same sum as NeighbourSum's.
+    for (CellId d : linear_offsets_) sum += neighbour_term_[static_cast<std::size_t>(id + d)];
+  } else {
+    sum = formula_.NeighbourSum(c, [this](CellId n) { return Evidence(n); });
   }
-  return static_cast<float>(r);
+  return formula_.Combine(e, own, sum);
+}
+
+RiskOcTree::RiskTerms RiskOcTree::Terms(CellId id) const {
+  const Cell c = geometry().CellOf(id);
+  const CellEvidence e = Evidence(id);
+  RiskTerms t;
+  t.own = static_cast<float>(formula_.OwnTerm(e, c.z));
+  if (formula_.HasNeighbourhood()) {
+    t.neighbourhood = formula_.NeighbourSum(c, [this](CellId n) { return Evidence(n); });
+  }
+  t.risk = Risk(id);
+  return t;
 }
 
 octomap::OcTreeKey RiskOcTree::CellKey(const Cell& c) const {
@@ -239,6 +243,8 @@ void RiskOcTree::toMaxLikelihood() {
 void RiskOcTree::clear() {
   all_dirty_ = true;
   octomap::OcTree::clear();
+  // The tree forgets everything, hits included.
+  for (std::size_t i = 0; i < hit_.size(); ++i) hit_[i] = 0;
 }
 
 void RiskOcTree::InsertScan(const Scan& scan) {
@@ -248,9 +254,22 @@ void RiskOcTree::InsertScan(const Scan& scan) {
   auto finite = [](const Point3& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
   };
+  const GridGeometry& g = geometry();
+  const double max_range = scan.max_range_in_meters;
   for (const Point3& p : scan.hits) {
-    if (finite(p))
-      cloud.push_back(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
+    if (!finite(p)) continue;
+    cloud.push_back(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
+    // A return farther than the maximum range becomes a free ray (OctoMap's rule): no hit.
+    const double dx = p.x - scan.origin.x, dy = p.y - scan.origin.y, dz = p.z - scan.origin.z;
+    if (max_range > 0.0 && dx * dx + dy * dy + dz * dz > max_range * max_range) continue;
+    Cell c;
+    if (!g.CellAt(p, &c)) continue;
+    const CellId id = g.Id(c);
+    std::uint8_t& h = hit_[static_cast<std::size_t>(id)];
+    if (h == 0) {
+      h = 1;
+      newly_hit_.push_back(id);
+    }
   }
   // OctoMap inserts a ray whose endpoint is at most max_range away as a hit, and truncates longer
   // ones to free rays of length max_range: put no-return endpoints safely beyond it.
@@ -285,27 +304,15 @@ bool RiskOcTree::ComputeCellOccupancy(CellId id, float* occupancy) const {
 }
 
 float RiskOcTree::ComputeRisk(CellId id) const {
-  // The formula of planners/risk_model.h, term for term in DenseRiskMap::ComputeRisk's order, so
-  // that the result is bit-identical to the cached value after Finalize.
-  const GridGeometry& g = geometry();
-  const Cell c = g.CellOf(id);
-  float occ = 0.0f;
-  double r = ComputeCellOccupancy(id, &occ) ? occ : PriorRisk(c.z);
-  if (options_.risk.neighbour_risk > 0.0) {
-    double sum = 0.0;
-    for (const Cell& d : offsets_) {
-      const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
-      if (n.z < 0 && options_.risk.ground_is_occupied && n.x >= 0 && n.y >= 0 && n.x < g.nx() &&
-          n.y < g.ny()) {
-        sum += 1.0;
-      } else if (g.Contains(n)) {
-        float o = 0.0f;
-        if (ComputeCellOccupancy(g.Id(n), &o)) sum += o;
-      }
-    }
-    r += options_.risk.neighbour_risk * sum;
-  }
-  return static_cast<float>(r);
+  // The formula over evidence read from the tree as it is now (pending changes included).
+  auto evidence = [this](CellId n) {
+    CellEvidence e;
+    e.known = ComputeCellOccupancy(n, &e.occupancy);
+    if (!e.known) e.occupancy = 0.0f;
+    e.hit = hit_[static_cast<std::size_t>(n)] != 0;
+    return e;
+  };
+  return formula_.Risk(geometry().CellOf(id), evidence);
 }
 
 std::vector<CellId> RiskOcTree::Finalize() {
@@ -343,6 +350,14 @@ std::vector<CellId> RiskOcTree::Finalize() {
   }
   dirty_.clear();
   all_dirty_ = false;
+  // Cells first hit: their evidence changed even where the occupancy did not.
+  changed_occupancy.insert(changed_occupancy.end(), newly_hit_.begin(), newly_hit_.end());
+  newly_hit_.clear();
+  // Their neighbour terms, before any risk reads them.
+  for (CellId id : changed_occupancy) {
+    neighbour_term_[static_cast<std::size_t>(id)] =
+        formula_.NeighbourTerm(Evidence(id), geometry().CellOf(id).z);
+  }
   // 2. A cell's risk depends on its own occupancy and, when p_n > 0, on its neighbourhood's; the
   // neighbourhood is symmetric, so the affected cells are the changed ones and their neighbours.
   std::vector<CellId> affected;
@@ -354,7 +369,7 @@ std::vector<CellId> RiskOcTree::Finalize() {
   };
   for (CellId id : changed_occupancy) {
     touch(id);
-    if (options_.risk.neighbour_risk > 0.0) ForEachNeighbour(id, touch);
+    if (formula_.HasNeighbourhood()) ForEachNeighbour(id, touch);
   }
   // 3. Their risk, anew; report those that differ.
   std::vector<CellId> changed;

@@ -80,10 +80,26 @@ class RiskOcTree : public octomap::OcTree {
   const GridGeometry& geometry() const { return options_.planning_grid; }
   float Risk(CellId c) const { return risk_[static_cast<std::size_t>(c)]; }
   bool IsKnown(CellId c) const { return known_[static_cast<std::size_t>(c)] != 0; }
-  double PriorRisk(int z) const { return prior_by_layer_[static_cast<std::size_t>(z)]; }
+  // The risk of a never-observed cell of layer z among never-observed cells (CellRiskFormula).
+  double PriorRisk(int z) const { return formula_.UnknownRisk(z); }
 
   // occ(c) of the file comment as of the last Finalize; meaningful where IsKnown(c).
   float CellOccupancy(CellId c) const { return occupancy_[static_cast<std::size_t>(c)]; }
+  // Whether a range return ever landed in the cell (InsertScan's hits; never cleared).
+  bool EverHit(CellId c) const { return hit_[static_cast<std::size_t>(c)] != 0; }
+  // What the risk layer knows of a cell, as of the last Finalize.
+  CellEvidence Evidence(CellId c) const {
+    const std::size_t i = static_cast<std::size_t>(c);
+    return CellEvidence{known_[i] != 0, occupancy_[i], hit_[i] != 0};
+  }
+  // The terms of Risk(c) as of the last Finalize: own(c) and the neighbourhood sum.
+  struct RiskTerms {
+    float own = 0.0f;
+    double neighbourhood = 0.0;
+    float risk = 0.0f;
+  };
+  RiskTerms Terms(CellId c) const;
+  const CellRiskFormula& formula() const { return formula_; }
   // m: voxels per planning-cell edge.
   int voxels_per_cell_edge() const { return ratio_; }
   const RiskOcTreeOptions& options() const { return options_; }
@@ -93,7 +109,8 @@ class RiskOcTree : public octomap::OcTree {
 
   // --- Batch updates ---
   // Inserts one frame (OcTree::insertPointCloud; no-return rays end beyond the maximum range, since
-  // OctoMap marks a ray ending exactly at it as a hit). Takes effect on Risk() at Finalize().
+  // OctoMap marks a ray ending exactly at it as a hit), and marks the planning cells of its hits
+  // as ever hit. Takes effect on Risk() at Finalize().
   void InsertScan(const Scan& scan);
   // Applies the pending changes to the risk layer; returns the planning cells whose risk changed
   // (sorted, unique, exact: a cell is listed iff its Risk() differs from before the call).
@@ -127,8 +144,9 @@ class RiskOcTree : public octomap::OcTree {
 
  private:
   void Init();
-  // r(c) from the layer's occupancies (planners/risk_model.h, DenseRiskMap's order of terms).
+  // r(c) from the layer's evidence (planners/risk_model.h's CellRiskFormula).
   float LayerRisk(CellId c) const;
+  bool Interior(const Cell& c) const;
   // f(n) for every cell n of the grid in c's neighbourhood.
   template <class F>
   void ForEachNeighbour(CellId c, F&& f) const;
@@ -140,15 +158,17 @@ class RiskOcTree : public octomap::OcTree {
   RiskOcTreeOptions options_;
   int ratio_ = 1;
   int origin_key_[3] = {0, 0, 0};
-  // The risk layer, dense over the planning grid (14 bytes per cell; 18 when m = 1).
+  // The risk layer, dense over the planning grid (19 bytes per cell; 23 when m = 1).
   std::vector<float> occupancy_;
   std::vector<float> cell_log_odds_;  // what occupancy_ was computed from, where known
   std::vector<std::uint8_t> known_;
+  std::vector<std::uint8_t> hit_;
+  std::vector<float> neighbour_term_;  // term(n) of every cell, as of the last Finalize
   std::vector<float> risk_;
-  std::vector<double> prior_by_layer_;
-  std::vector<Cell> offsets_;
-  std::vector<CellId> linear_offsets_;  // offsets_ as id differences
+  CellRiskFormula formula_;
+  std::vector<CellId> linear_offsets_;  // the formula's offsets as id differences
   int margin_ = 0;                      // largest |component| of an offset
+  std::vector<CellId> newly_hit_;       // cells first hit since the last Finalize
   // Bit kDirty: queued in dirty_ for Finalize; kPendingValue: pending_log_odds_ holds the cell's
   // voxel's value (m = 1 only); kAffected: scratch of Finalize.
   static constexpr std::uint8_t kDirty = 1, kPendingValue = 2, kAffected = 4;

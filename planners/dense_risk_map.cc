@@ -6,38 +6,15 @@
 namespace riskplan {
 
 DenseRiskMap::DenseRiskMap(VoxelGrid grid, const RiskModelOptions& options)
-    : grid_(std::move(grid)), options_(options) {
+    : grid_(std::move(grid)), formula_(options, grid_.geometry()) {
   assert(options.IsValid(nullptr));
   const GridGeometry& g = grid_.geometry();
-  offsets_ = NeighbourhoodOffsets(options_, g.resolution());
-  prior_by_layer_.resize(static_cast<std::size_t>(g.nz()));
-  for (int z = 0; z < g.nz(); ++z) {
-    prior_by_layer_[static_cast<std::size_t>(z)] =
-        options_.height_prior.At(g.origin().z + (z + 0.5) * g.resolution());
-  }
   risk_.resize(static_cast<std::size_t>(g.NumCells()));
   for (CellId c = 0; c < g.NumCells(); ++c) risk_[static_cast<std::size_t>(c)] = ComputeRisk(c);
 }
 
 float DenseRiskMap::ComputeRisk(CellId id) const {
-  const GridGeometry& g = grid_.geometry();
-  const Cell c = g.CellOf(id);
-  double r = grid_.IsKnown(id) ? grid_.Occupancy(id) : prior_by_layer_[static_cast<std::size_t>(c.z)];
-  if (options_.neighbour_risk > 0.0) {
-    double sum = 0.0;
-    for (const Cell& d : offsets_) {
-      const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
-      if (n.z < 0 && options_.ground_is_occupied && n.x >= 0 && n.y >= 0 && n.x < g.nx() &&
-          n.y < g.ny()) {
-        sum += 1.0;
-      } else if (g.Contains(n)) {
-        const CellId nid = g.Id(n);
-        if (grid_.IsKnown(nid)) sum += grid_.Occupancy(nid);
-      }
-    }
-    r += options_.neighbour_risk * sum;
-  }
-  return static_cast<float>(r);
+  return formula_.Risk(grid_.geometry().CellOf(id), [this](CellId n) { return Evidence(n); });
 }
 
 void DenseRiskMap::SetKnown(CellId c, float occupancy) {
@@ -58,9 +35,9 @@ std::vector<CellId> DenseRiskMap::Finalize() {
   std::vector<CellId> affected;
   for (CellId d : dirty_) {
     affected.push_back(d);
-    if (options_.neighbour_risk <= 0.0) continue;
+    if (!formula_.HasNeighbourhood()) continue;
     const Cell c = g.CellOf(d);
-    for (const Cell& o : offsets_) {
+    for (const Cell& o : formula_.offsets()) {
       const Cell n{c.x + o.x, c.y + o.y, c.z + o.z};
       if (g.Contains(n)) affected.push_back(g.Id(n));
     }

@@ -20,11 +20,12 @@ class DenseRiskMap {
   const GridGeometry& geometry() const { return grid_.geometry(); }
   float Risk(CellId c) const { return risk_[static_cast<std::size_t>(c)]; }
   bool IsKnown(CellId c) const { return grid_.IsKnown(c); }
-  // p_prior at the centre altitude of layer z.
-  double PriorRisk(int z) const { return prior_by_layer_[static_cast<std::size_t>(z)]; }
+  // The risk of a never-observed cell of layer z among never-observed cells (CellRiskFormula).
+  double PriorRisk(int z) const { return formula_.UnknownRisk(z); }
 
   const VoxelGrid& grid() const { return grid_; }
-  const RiskModelOptions& options() const { return options_; }
+  const RiskModelOptions& options() const { return formula_.options(); }
+  const CellRiskFormula& formula() const { return formula_; }
 
   // Batch update: change cells, then Finalize() recomputes the risk where it can have changed and
   // returns the cells whose risk did change (sorted, unique).
@@ -36,10 +37,12 @@ class DenseRiskMap {
   float ComputeRisk(CellId c) const;
 
  private:
+  CellEvidence Evidence(CellId c) const {
+    return grid_.IsKnown(c) ? CellEvidence{true, grid_.Occupancy(c), false} : CellEvidence{};
+  }
+
   VoxelGrid grid_;
-  RiskModelOptions options_;
-  std::vector<Cell> offsets_;
-  std::vector<double> prior_by_layer_;
+  CellRiskFormula formula_;
   std::vector<float> risk_;
   std::vector<CellId> dirty_;
 };

@@ -8,6 +8,8 @@ namespace riskplan {
 
 HeightPrior HeightPrior::Zero() { return HeightPrior{{0.0}, {0.0}}; }
 
+HeightPrior HeightPrior::Uniform(double probability) { return HeightPrior{{0.0}, {probability}}; }
+
 HeightPrior HeightPrior::ThesisFigure51() { return HeightPrior{{0.0, 10.0}, {0.5, 0.2}}; }
 
 HeightPrior HeightPrior::Reference() {
@@ -68,10 +70,48 @@ bool HeightPrior::IsValid(std::string* error) const {
   return false;
 }
 
+RiskModelOptions RiskModelOptions::Thesis() {
+  RiskModelOptions o;
+  o.neighbour_risk = 0.1;
+  o.neighbourhood = Neighbourhood::k6;
+  o.height_prior = HeightPrior::Reference();
+  o.ground_is_occupied = true;
+  o.obstacle_floor = true;
+  return o;
+}
+
+RiskModelOptions RiskModelOptions::Reference() {
+  RiskModelOptions o;
+  o.neighbour_risk = 1.0;
+  o.neighbourhood = Neighbourhood::k6;
+  o.height_prior = HeightPrior::Reference();
+  o.ground_is_occupied = true;
+  o.neighbourhood_includes_centre = true;
+  o.neighbour_term = NeighbourTerm::kSingleRisk;
+  o.explore_penalty = 0.005;
+  o.prior_as_evidence = true;
+  o.hits_are_obstacles = true;
+  o.ground_clearance_in_meters = 1.0;
+  o.prior_layer_shift = 1;
+  o.obstacle_floor = true;
+  return o;
+}
+
+RiskModelOptions RiskModelOptions::ForPreset(RiskPreset preset) {
+  return preset == RiskPreset::kReference ? Reference() : Thesis();
+}
+
 bool RiskModelOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
   if (!(neighbour_risk >= 0.0 && std::isfinite(neighbour_risk))) {
     msg << "neighbour_risk (p_n) = " << neighbour_risk << " must be finite and >= 0";
+  } else if (!(explore_penalty > 0.0 && explore_penalty <= 1.0)) {
+    msg << "explore_penalty = " << explore_penalty << " must be in (0, 1]";
+  } else if (!(ground_clearance_in_meters >= 0.0 && std::isfinite(ground_clearance_in_meters))) {
+    msg << "ground_clearance_in_meters = " << ground_clearance_in_meters
+        << " must be finite and >= 0";
+  } else if (prior_layer_shift < -1000 || prior_layer_shift > 1000) {
+    msg << "prior_layer_shift = " << prior_layer_shift << " must be within +-1000 layers";
   } else if (neighbourhood == Neighbourhood::kBall &&
              !(robot_radius_in_meters > 0.0 && std::isfinite(robot_radius_in_meters))) {
     msg << "robot_radius_in_meters = " << robot_radius_in_meters << " must be finite and > 0";
@@ -106,7 +146,77 @@ std::vector<Cell> NeighbourhoodOffsets(const RiskModelOptions& options, double r
       break;
     }
   }
+  if (options.neighbourhood_includes_centre) out.insert(out.begin(), Cell{0, 0, 0});
   return out;
+}
+
+CellRiskFormula::CellRiskFormula(const RiskModelOptions& options, const GridGeometry& grid)
+    : options_(options), grid_(grid), offsets_(NeighbourhoodOffsets(options, grid.resolution())) {
+  const int nz = grid_.nz();
+  prior_by_layer_.resize(static_cast<std::size_t>(nz));
+  unknown_risk_.resize(static_cast<std::size_t>(nz));
+  for (int z = 0; z < nz; ++z) prior_by_layer_[static_cast<std::size_t>(z)] = PriorOfLayer(z);
+  // A cell of layer z among unobserved cells, with the x-y position taken inside the grid so
+  // that only the vertical neighbours can lie beyond it (the ground below, the sky above).
+  const CellEvidence unknown;
+  for (int z = 0; z < nz; ++z) {
+    const double own = OwnTerm(unknown, z);
+    double sum = 0.0;
+    if (HasNeighbourhood()) {
+      for (const Cell& d : offsets_) {
+        const Cell n{d.x, d.y, z + d.z};
+        sum += n.z >= 0 && n.z < nz ? NeighbourTerm(unknown, n.z) : OutsideTerm({0, 0, n.z});
+      }
+    }
+    unknown_risk_[static_cast<std::size_t>(z)] = Combine(unknown, own, sum);
+  }
+}
+
+double CellRiskFormula::PriorOfLayer(int z) const {
+  return options_.height_prior.At(grid_.origin().z +
+                                  (z + options_.prior_layer_shift + 0.5) * grid_.resolution());
+}
+
+bool CellRiskFormula::IsGroundLayer(int z) const {
+  return grid_.origin().z + (z + 0.5) * grid_.resolution() < options_.ground_clearance_in_meters;
+}
+
+double CellRiskFormula::OwnTermWithPrior(const CellEvidence& e, double prior, bool ground) const {
+  if (ground) return 1.0;
+  const double penalty = options_.explore_penalty;
+  if (!e.known) return penalty == 1.0 ? prior : penalty * prior;
+  const double p = e.occupancy;
+  double v = p;
+  if (options_.prior_as_evidence) {
+    v = prior * p / (prior * p + (1.0 - prior) * (1.0 - p) + 1e-4);
+  }
+  return IsObstacle(e) || penalty == 1.0 ? v : penalty * v;
+}
+
+double CellRiskFormula::OwnTerm(const CellEvidence& e, int z) const {
+  return OwnTermWithPrior(e, prior_by_layer_[static_cast<std::size_t>(z)], IsGroundLayer(z));
+}
+
+float CellRiskFormula::NeighbourTerm(const CellEvidence& e, int z) const {
+  if (options_.neighbour_term == NeighbourTerm::kSingleRisk) {
+    return static_cast<float>(OwnTerm(e, z));
+  }
+  return e.known ? e.occupancy : 0.0f;
+}
+
+float CellRiskFormula::OutsideTerm(const Cell& n) const {
+  const bool column_inside = n.x >= 0 && n.y >= 0 && n.x < grid_.nx() && n.y < grid_.ny();
+  if (n.z < 0 && options_.ground_is_occupied && column_inside) return 1.0f;
+  if (options_.neighbour_term == NeighbourTerm::kOccupancy) return 0.0f;
+  return static_cast<float>(
+      OwnTermWithPrior(CellEvidence{}, PriorOfLayer(n.z), n.z < 0 || IsGroundLayer(n.z)));
+}
+
+float CellRiskFormula::Combine(const CellEvidence& e, double own, double neighbour_sum) const {
+  double r = own;
+  if (options_.neighbour_risk > 0.0) r += options_.neighbour_risk * neighbour_sum;
+  if (options_.obstacle_floor && IsObstacle(e)) r = std::max(r, 1.0);
+  return static_cast<float>(r);
 }
 
 }  // namespace riskplan

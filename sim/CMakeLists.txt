@@ -22,6 +22,8 @@ endif()
 add_library(riskplan_sim
   collision_scene.cc
   controller.cc
+  crash_attribution.cc
+  path_follower_corridor.cc
   flight_log.cc
   mission.cc
   obstacles.cc

@@ -70,6 +70,9 @@ bool PathFollowerOptions::IsValid(std::string* error) const {
   RequirePositive(m, "max_yaw_rate_in_radians_per_second", max_yaw_rate_in_radians_per_second);
   RequirePositive(m, "max_up_speed_in_meters_per_second", max_up_speed_in_meters_per_second);
   RequirePositive(m, "max_down_speed_in_meters_per_second", max_down_speed_in_meters_per_second);
+  RequirePositive(m, "corner_velocity_change_in_meters_per_second",
+                  corner_velocity_change_in_meters_per_second);
+  RequirePositive(m, "max_lead_in_meters", max_lead_in_meters);
   return Finish(m, error);
 }
 
@@ -102,7 +105,8 @@ std::array<double, 4> CascadedController::Update(const VehicleState& s, const Se
   velocity_integral_ += o.velocity_integral_gain_per_second2 * v_err * dt;
   const double i_max = o.max_integral_acceleration_in_meters_per_second2;
   velocity_integral_ = velocity_integral_.cwiseMax(-i_max).cwiseMin(i_max);
-  const Eigen::Vector3d a_sp = o.velocity_gain_per_second * v_err + velocity_integral_;
+  const Eigen::Vector3d a_sp =
+      sp.acceleration_in_meters_per_second2 + o.velocity_gain_per_second * v_err + velocity_integral_;
 
   // Acceleration -> thrust vector, tilt-limited.
   const double m = vehicle_.mass_in_kg;
@@ -175,6 +179,7 @@ std::array<double, 4> CascadedController::Mix(double collective,
 // --- PathFollower ---
 
 void PathFollower::SetPath(std::vector<Eigen::Vector3d> waypoints) {
+  reference_lead_ = reference_placed_ ? std::max(0.0, reference_s_ - progress_) : 0.0;
   path_ = std::move(waypoints);
   cumulative_.assign(path_.size(), 0.0);
   for (std::size_t i = 1; i < path_.size(); ++i) {
@@ -183,7 +188,26 @@ void PathFollower::SetPath(std::vector<Eigen::Vector3d> waypoints) {
   progress_ = 0.0;
   segment_ = 0;
   scan_rate_ = 0.0;
+  reference_s_ = 0.0;
+  reference_placed_ = false;
+  if (path_.size() < 2) reference_speed_ = 0.0;
   if (!path_.empty()) carrot_ = path_.front();
+}
+
+double DistanceToPolyline(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& p) {
+  if (points.empty()) return std::numeric_limits<double>::infinity();
+  double best = (p - points.front()).norm();
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const Eigen::Vector3d ab = points[k + 1] - points[k];
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - points[k]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (p - (points[k] + t * ab)).norm());
+  }
+  return best;
+}
+
+double PathFollower::CrossTrackDistance(const Eigen::Vector3d& p) const {
+  return path_.empty() ? 0.0 : DistanceToPolyline(path_, p);
 }
 
 Eigen::Vector3d PathFollower::PointAt(double s) const {
@@ -224,7 +248,6 @@ double PathFollower::SpeedLimit(double s_near) const {
 }
 
 Setpoint PathFollower::Update(const VehicleState& state, double dt) {
-  const PathFollowerOptions& o = options_;
   const Eigen::Vector3d& p = state.position_in_meters;
   if (!yaw_initialised_) {
     yaw_ = state.Yaw();
@@ -236,16 +259,21 @@ Setpoint PathFollower::Update(const VehicleState& state, double dt) {
   if (path_.size() == 1) {
     carrot_ = path_.front();
     sp.position_in_meters = path_.front();
+    reference_speed_ = 0.0;
     if (scan_rate_ != 0.0) {
       yaw_ = WrapAngle(yaw_ + scan_rate_ * dt);
       sp.yaw_in_radians = yaw_;
     }
     return sp;
   }
+  return options_.mode == FollowMode::kCorridor ? UpdateCorridor(state, dt, sp)
+                                                 : UpdatePursuit(state, dt, sp);
+}
 
-  // Project onto the path, looking only a little ahead of the last projection so a path that
-  // passes near itself later does not capture the vehicle early.
-  const double window = progress_ + o.lookahead_in_meters + 1.0;
+void PathFollower::Project(const Eigen::Vector3d& p, double* distance) {
+  // Looks only a little ahead of the last projection so a path that passes near itself later
+  // does not capture the vehicle early.
+  const double window = progress_ + options_.lookahead_in_meters + 1.0;
   double best_distance = std::numeric_limits<double>::infinity();
   double best_s = progress_;
   std::size_t best_k = segment_;
@@ -264,6 +292,22 @@ Setpoint PathFollower::Update(const VehicleState& state, double dt) {
     progress_ = best_s;
     segment_ = best_k;
   }
+  *distance = best_distance;
+}
+
+void PathFollower::TurnTowards(const Eigen::Vector3d& dir, double dt) {
+  // Nose towards `dir` when it is not (nearly) vertical, rate-limited.
+  if (!options_.face_direction_of_travel || std::hypot(dir.x(), dir.y()) < 1e-6) return;
+  const double wanted = std::atan2(dir.y(), dir.x());
+  const double step = options_.max_yaw_rate_in_radians_per_second * dt;
+  yaw_ = WrapAngle(yaw_ + std::clamp(WrapAngle(wanted - yaw_), -step, step));
+}
+
+Setpoint PathFollower::UpdatePursuit(const VehicleState& state, double dt, Setpoint sp) {
+  const PathFollowerOptions& o = options_;
+  const Eigen::Vector3d& p = state.position_in_meters;
+  double best_distance = 0.0;
+  Project(p, &best_distance);
   const double total = PathLength();
   carrot_ = PointAt(std::min(progress_ + o.lookahead_in_meters, total));
   const double to_end = (path_.back() - p).norm();
@@ -284,12 +328,7 @@ Setpoint PathFollower::Update(const VehicleState& state, double dt) {
   sp.velocity_only = true;
   sp.velocity_in_meters_per_second = speed * unit;
   sp.position_in_meters = carrot_;
-  // Nose towards the carrot when it is not (nearly) straight above or below, rate-limited.
-  if (o.face_direction_of_travel && std::hypot(dir.x(), dir.y()) > 0.25 * o.lookahead_in_meters) {
-    const double wanted = std::atan2(dir.y(), dir.x());
-    const double step = o.max_yaw_rate_in_radians_per_second * dt;
-    yaw_ = WrapAngle(yaw_ + std::clamp(WrapAngle(wanted - yaw_), -step, step));
-  }
+  if (std::hypot(dir.x(), dir.y()) > 0.25 * o.lookahead_in_meters) TurnTowards(dir, dt);
   sp.yaw_in_radians = yaw_;
   return sp;
 }

@@ -6,7 +6,7 @@
 // The cascade, every physics step (dt):
 //   velocity set-point  v* = v_ff + K_p (p* - p)                  (position mode; else v* = v_ff)
 //                       clamped to the horizontal / up / down speed limits;
-//   acceleration        a* = K_v (v* - v) + K_i int (v* - v) dt   (|integral| <= a_i,max);
+//   acceleration        a* = a_ff + K_v (v* - v) + K_i int (v* - v) dt   (|integral| <= a_i,max);
 //   thrust vector       f  = m (a* + g e_z) + c_drag v            (drag feed-forward, no wind);
 //                       the horizontal part is cut to the tilt limit |f_xy| <= f_z tan(theta_max);
 //   attitude            z_d = f / |f|,  x_d from the yaw set-point psi* (Lee et al. 2010):
@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "planners/enum_names.h"
 #include "sim/quadrotor.h"
 
 namespace riskplan::sim {
@@ -57,6 +58,8 @@ struct ControllerOptions {
 struct Setpoint {
   Eigen::Vector3d position_in_meters = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_in_meters_per_second = Eigen::Vector3d::Zero();
+  // Feed-forward added to the velocity loop's acceleration command.
+  Eigen::Vector3d acceleration_in_meters_per_second2 = Eigen::Vector3d::Zero();
   bool velocity_only = false;
   double yaw_in_radians = 0.0;
 };
@@ -82,7 +85,13 @@ class CascadedController {
   Eigen::Vector3d velocity_integral_ = Eigen::Vector3d::Zero();
 };
 
+enum class FollowMode {
+  kCorridor,  // a reference point moves along the path with a speed profile (default)
+  kPursuit,   // pure pursuit of a look-ahead carrot
+};
+
 struct PathFollowerOptions {
+  FollowMode mode = FollowMode::kCorridor;
   // Distance along the path from the vehicle's projection to the carrot it flies towards.
   double lookahead_in_meters = 1.5;
   double cruise_speed_in_meters_per_second = 3.0;
@@ -100,15 +109,28 @@ struct PathFollowerOptions {
   // Limits used to keep the commanded direction (copied from the controller by the mission).
   double max_up_speed_in_meters_per_second = 2.0;
   double max_down_speed_in_meters_per_second = 1.5;
+  // kCorridor: at a corner the reference's velocity vector may change by at most this much (the
+  // speed there is this / (2 sin(theta / 2)) for a turn of theta), and the reference may lead the
+  // vehicle's projection on the path by at most max_lead_in_meters.
+  double corner_velocity_change_in_meters_per_second = 0.25;
+  double max_lead_in_meters = 0.2;
 
   bool IsValid(std::string* error) const;
 };
 
-// Follows a polyline (world frame, metres): the vehicle's projection on the path advances
-// monotonically; the carrot is `lookahead` further along; the commanded velocity points at the
-// carrot with the smallest of the speed limits (cruise, corners ahead, end of path). This is pure
-// pursuit in 3-D: at a corner of turn angle theta the carrot's chord passes (L / 2) sin(theta / 2)
-// inside the corner (0.35 L at 90 degrees), plus the vehicle's lag behind the set-point.
+// Follows a polyline (world frame, metres); the vehicle's projection on the path advances
+// monotonically.
+// kCorridor (sim/path_follower_corridor.cc): a reference point moves along the path at a speed
+// profile that brakes (braking_acceleration) to a corner speed before each corner, accelerates at
+// the same rate after it, respects the cruise and climb/descent limits and stops at the end; the
+// controller tracks it in position mode with the reference velocity as feed-forward. Because the
+// reference stays on the path and its velocity changes by at most
+// corner_velocity_change_in_meters_per_second at a corner, the vehicle stays close to the planned
+// cells: tests/sim/follower_test.cc measures the cross-track bound.
+// kPursuit: the carrot is `lookahead` further along; the commanded velocity points at the carrot
+// with the smallest of the speed limits (cruise, corners ahead, end of path). At a corner of turn
+// angle theta the carrot's chord passes (L / 2) sin(theta / 2) inside the corner (0.35 L at
+// 90 degrees), plus the vehicle's lag: it cuts corners by more than half a cell.
 class PathFollower {
  public:
   explicit PathFollower(const PathFollowerOptions& options) : options_(options) {}
@@ -135,10 +157,19 @@ class PathFollower {
   double RemainingInMeters() const { return PathLength() - progress_; }
   // The point the vehicle flies towards (for logs).
   const Eigen::Vector3d& carrot() const { return carrot_; }
+  // Distance from `p` to the path polyline (a single point's distance for a held point).
+  double CrossTrackDistance(const Eigen::Vector3d& p) const;
 
  private:
   Eigen::Vector3d PointAt(double s) const;
   double SpeedLimit(double s_near) const;
+  void Project(const Eigen::Vector3d& p, double* distance);
+  Setpoint UpdatePursuit(const VehicleState& state, double dt, Setpoint sp);
+  Setpoint UpdateCorridor(const VehicleState& state, double dt, Setpoint sp);
+  // kCorridor: the profile's speed limit at arc length s, and the path's direction there.
+  double CorridorSpeedLimit(double s) const;
+  Eigen::Vector3d TangentAt(double s) const;
+  void TurnTowards(const Eigen::Vector3d& direction, double dt);
 
   PathFollowerOptions options_;
   std::vector<Eigen::Vector3d> path_;
@@ -149,7 +180,27 @@ class PathFollower {
   bool yaw_initialised_ = false;
   double yaw_ = 0.0;
   double scan_rate_ = 0.0;
+  // kCorridor: the reference's arc length and speed; a new path keeps the speed.
+  double reference_s_ = 0.0;
+  double reference_speed_ = 0.0;
+  double reference_lead_ = 0.0;  // ahead of the vehicle's projection when the path was replaced
+  bool reference_placed_ = false;
 };
+
+}  // namespace riskplan::sim
+
+namespace riskplan {
+template <>
+struct EnumNames<sim::FollowMode> {
+  static constexpr std::array<std::pair<sim::FollowMode, std::string_view>, 2> kNames{
+      {{sim::FollowMode::kCorridor, "corridor"}, {sim::FollowMode::kPursuit, "pursuit"}}};
+};
+}  // namespace riskplan
+
+namespace riskplan::sim {
+
+// Distance from `p` to a polyline (to its single point when it has one; +infinity when empty).
+double DistanceToPolyline(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& p);
 
 // Wraps an angle to (-pi, pi].
 double WrapAngle(double a);

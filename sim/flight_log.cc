@@ -144,7 +144,11 @@ struct Schema<CrashRecord> {
                                             RP_D(R, y_m, 4),
                                             RP_D(R, z_m, 4),
                                             RP_D(R, hull_distance_m, 4),
-                                            RP_F(R, nearest)};
+                                            RP_F(R, nearest),
+                                            RP_F(R, attribution),
+                                            RP_F(R, obstacle_observed),
+                                            RP_F(R, path_legal),
+                                            RP_D(R, cross_track_m, 4)};
     return f;
   }
 };

@@ -114,6 +114,11 @@ struct CrashRecord {
   std::string cause;
   double x_m = 0, y_m = 0, z_m = 0, hull_distance_m = 0;
   std::string nearest;
+  // The crash's class (sim/crash_attribution.h) and the facts it was decided from.
+  std::string attribution;
+  bool obstacle_observed = false;
+  bool path_legal = true;
+  double cross_track_m = 0;
 };
 
 struct EndRecord {

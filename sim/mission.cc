@@ -135,6 +135,17 @@ bool MissionOptions::IsValid(std::string* error) const {
   return false;
 }
 
+double MissionOptions::CorridorTolerance() const {
+  if (corridor_tolerance_in_meters >= 0.0) return corridor_tolerance_in_meters;
+  return std::max(0.0, 0.5 * strategy_parameters.cell_size_in_meters -
+                           vehicle.body_radius_in_meters);
+}
+
+maps::SensorModelOptions MapSensorForPreset(RiskPreset preset) {
+  return preset == RiskPreset::kReference ? maps::SensorModelOptions::Reference()
+                                          : maps::SensorModelOptions::OctoMapDefault();
+}
+
 Mission::~Mission() = default;
 
 std::unique_ptr<Mission> Mission::Create(const maps::World& world, const MissionOptions& options,
@@ -170,7 +181,6 @@ std::unique_ptr<Mission> Mission::Create(const maps::World& world, const Mission
     if (error) *error = "map: " + e;
     return nullptr;
   }
-  m->neighbour_offsets_ = NeighbourhoodOffsets(m->strategy_.risk, res);
   m->policy_ = MakeReplanningPolicy(*m->map_, m->strategy_, options.planner, &e);
   if (!m->policy_) {
     if (error) *error = "planner: " + e;
@@ -456,16 +466,9 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     const CellId id = g.Id(c);
     b.known = map_->IsKnown(id);
     b.occupancy = b.known ? map_->CellOccupancy(id) : 0.0;
-    b.risk = map_->Risk(id);
-    for (const Cell& d : neighbour_offsets_) {
-      const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
-      if (n.z < 0 && strategy_.risk.ground_is_occupied && n.x >= 0 && n.y >= 0 && n.x < g.nx() &&
-          n.y < g.ny()) {
-        b.neighbourhood += 1.0;
-      } else if (g.Contains(n) && map_->IsKnown(g.Id(n))) {
-        b.neighbourhood += map_->CellOccupancy(g.Id(n));
-      }
-    }
+    const maps::RiskOcTree::RiskTerms terms = map_->Terms(id);
+    b.neighbourhood = terms.neighbourhood;
+    b.risk = terms.risk;
     b.band = BandOf(strategy_.risk.height_prior, g.Center(c).z - g.origin().z);
     return b;
   };
@@ -490,6 +493,49 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     for (const maps::Cylinder& cyl : world_.cylinders) {
       if (maps::TestBlock(cyl, block, kEpsilon).overlaps) return true;
     }
+    return false;
+  };
+
+  // Crash attribution (sim/crash_attribution.h).
+  const double corridor = o.CorridorTolerance();
+  summary.corridor_tolerance_in_meters = corridor;
+  bool path_legal = true;  // the path being flown, when it was planned
+  std::vector<Eigen::Vector3d> stopped_path;  // the path a failed plan stopped the vehicle on
+  const CellRiskFormula& formula = map_->formula();
+  auto legal_when_planned = [&](const std::vector<Cell>& cells) {
+    for (std::size_t i = 1; i < cells.size(); ++i) {
+      if (!g.Contains(cells[i])) return false;
+      const CellId id = g.Id(cells[i]);
+      if (!strategy_.cost.AllowsCellRisk(map_->Risk(id)) ||
+          formula.IsObstacle(map_->Evidence(id))) {
+        return false;
+      }
+    }
+    return true;
+  };
+  // Whether a solid within reach of the hull was an obstacle in the map before the crash.
+  auto obstacle_observed = [&](const Eigen::Vector3d& p, const NearestObstacle& n) {
+    if (n.what == "ground") {
+      return strategy_.risk.ground_is_occupied || strategy_.risk.ground_clearance_in_meters > 0.0;
+    }
+    const double reach =
+        o.vehicle.body_radius_in_meters + o.distance_sensor.crash_distance_in_meters + 0.05;
+    Cell lo, hi;
+    const Eigen::Vector3d r = Eigen::Vector3d::Constant(reach);
+    const Eigen::Vector3d a = p - r, b = p + r;
+    lo = {static_cast<int>(std::floor((a.x() - g.origin().x) / g.resolution())),
+          static_cast<int>(std::floor((a.y() - g.origin().y) / g.resolution())),
+          static_cast<int>(std::floor((a.z() - g.origin().z) / g.resolution()))};
+    hi = {static_cast<int>(std::floor((b.x() - g.origin().x) / g.resolution())),
+          static_cast<int>(std::floor((b.y() - g.origin().y) / g.resolution())),
+          static_cast<int>(std::floor((b.z() - g.origin().z) / g.resolution()))};
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y)
+        for (int x = lo.x; x <= hi.x; ++x) {
+          const Cell c{x, y, z};
+          if (g.Contains(c) && truth_occupied(c) && formula.IsObstacle(map_->Evidence(g.Id(c))))
+            return true;
+        }
     return false;
   };
 
@@ -546,14 +592,19 @@ MissionSummary Mission::Run(FlightLogWriter* log,
         gs.expansions += plan->summary.expansions;
         summary.expansions += plan->summary.expansions;
         latencies.push_back(plan->wall_time_in_seconds);
+        if (plan->summary.status == SearchStatus::kBudgetExhausted) ++summary.budget_stopped_plans;
         if (plan->summary.solved()) {
           if (gs.first_plan_cost == 0.0) gs.first_plan_cost = plan->summary.cost;
+          path_legal = legal_when_planned(plan->cells);
+          stopped_path.clear();
           follower.SetPath(plan->waypoints);
         } else {
           ++summary.failed_plans;
           // A blocked path or a new goal without a path: stop, look around, and wait for the
           // next plan (a plan failing at the rate keeps the current path, or the scan).
           if (plan->trigger != PlanTrigger::kRate && !follower.scanning()) {
+            if (follower.path().size() >= 2) stopped_path = follower.path();
+            path_legal = true;  // holding where it is
             follower.HoldAndScan(state.position_in_meters, o.scan_yaw_rate_in_radians_per_second);
           }
         }
@@ -587,6 +638,17 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     }
     ++step;
     const VehicleState& now = quad.state();
+    double cross_track = 0.0;
+    {
+      ScopedTimer timer(&split.control);
+      cross_track = follower.CrossTrackDistance(now.position_in_meters);
+      if (!stopped_path.empty()) {
+        cross_track = std::min(cross_track, DistanceToPolyline(stopped_path, now.position_in_meters));
+      }
+      if (follower.path().size() >= 2) {
+        summary.max_cross_track_in_meters = std::max(summary.max_cross_track_in_meters, cross_track);
+      }
+    }
     const double power = quad.ElectricalPowerInWatts();
     energy += power * dt;
     distance += (now.position_in_meters - before).norm();
@@ -651,15 +713,25 @@ MissionSummary Mission::Run(FlightLogWriter* log,
       ++summary.crashes;
       summary.crash_cause = std::string(EnumToString(cause));
       const NearestObstacle n = Nearest(obstacles_, now.position_in_meters);
+      CrashFacts facts;
+      facts.path_legal = path_legal;
+      facts.cross_track_in_meters = cross_track;
+      facts.corridor_tolerance_in_meters = corridor;
+      facts.obstacle_observed = obstacle_observed(now.position_in_meters, n);
+      const CrashClass crash_class = AttributeCrash(facts);
+      summary.crash_attribution = std::string(EnumToString(crash_class));
+      summary.crash_is_defect = IsDefect(crash_class);
       if (log) {
         ScopedTimer timer(&split.logging);
         log->Write(CrashRecord{now.time_in_seconds, goal, summary.crash_cause,
                                now.position_in_meters.x(), now.position_in_meters.y(),
-                               now.position_in_meters.z(), hull, n.what});
+                               now.position_in_meters.z(), hull, n.what,
+                               summary.crash_attribution, facts.obstacle_observed, path_legal,
+                               cross_track});
       }
-      summary.message = "crashed (" + summary.crash_cause + ") near " + n.what + " at (" +
-                        Vec(now.position_in_meters) + ") on the way to goal " +
-                        std::to_string(goal);
+      summary.message = "crashed (" + summary.crash_cause + ", " + summary.crash_attribution +
+                        ") near " + n.what + " at (" + Vec(now.position_in_meters) +
+                        ") on the way to goal " + std::to_string(goal);
       end_goal(GoalOutcome::kCrashed);
       break;
     }
@@ -723,7 +795,7 @@ std::string MissionSummary::BriefReport() const {
   std::ostringstream s;
   s << EnumToString(status) << ": " << goals_reached << "/" << goals.size() << " goals reached";
   if (goals_timed_out) s << ", " << goals_timed_out << " timed out";
-  if (crashes) s << ", crashed (" << crash_cause << ")";
+  if (crashes) s << ", crashed (" << crash_cause << ", " << crash_attribution << ")";
   s << std::fixed << std::setprecision(1) << ", " << simulated_time_in_seconds << " s flown, "
     << distance_flown_in_meters << " m, " << energy_in_joules / 1000.0 << " kJ, " << plans
     << " plans, real-time factor " << real_time_factor << "x wall, " << cpu_real_time_factor
@@ -739,7 +811,10 @@ std::string MissionSummary::FullReport() const {
   s << "  planning: " << plans << " plans (" << failed_plans << " failed), " << expansions
     << " expansions, path cost (first plans) " << path_cost << ", latency median "
     << latency_median_in_seconds * 1e3 << " ms, p95 " << latency_p95_in_seconds * 1e3 << " ms, max "
-    << latency_max_in_seconds * 1e3 << " ms\n";
+    << latency_max_in_seconds * 1e3 << " ms, " << budget_stopped_plans
+    << " stopped by the expansion budget\n";
+  s << "  following: largest distance from the planned path " << max_cross_track_in_meters
+    << " m (corridor tolerance " << corridor_tolerance_in_meters << " m)\n";
   const double total = time_split.Total();
   auto part = [&](const char* name, double v) {
     s << "    " << std::left << std::setw(12) << name << std::right << std::setw(9) << v << " s "
@@ -781,6 +856,8 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   auto add = [&](const std::string& k, const std::string& v) { d.emplace_back("option." + k, v); };
   add("mission.strategy", std::string(EnumToString(o.strategy)));
   const StrategyParameters& sp = o.strategy_parameters;
+  add("strategy.risk_preset", std::string(EnumToString(sp.risk_preset)));
+  add("strategy.cost_preset", std::string(EnumToString(sp.cost_preset)));
   add("strategy.cell_size_in_meters", Num(sp.cell_size_in_meters));
   add("strategy.max_altitude_in_meters", Num(sp.max_altitude_in_meters));
   add("strategy.altitude_2d_in_meters", Num(sp.altitude_2d_in_meters));
@@ -792,6 +869,7 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   add("strategy.max_cell_risk", Num(sp.max_cell_risk));
   add("strategy.obstacle_occupancy_threshold", Num(sp.obstacle_occupancy_threshold));
   add("strategy.smooth_factor", Num(sp.smooth_factor));
+  add("strategy.vertical_switch_cost", Num(sp.vertical_switch_cost));
   {
     std::string bands, probs;
     for (double v : sp.height_prior.min_altitude_in_meters)
@@ -851,6 +929,10 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   add("controller.max_yaw_rate_in_radians_per_second", Num(c.max_yaw_rate_in_radians_per_second));
   add("controller.rate_gain_per_second", Num(c.rate_gain_per_second));
   const PathFollowerOptions& f = o.follower;
+  add("follower.mode", std::string(EnumToString(f.mode)));
+  add("follower.corner_velocity_change_in_meters_per_second",
+      Num(f.corner_velocity_change_in_meters_per_second));
+  add("follower.max_lead_in_meters", Num(f.max_lead_in_meters));
   add("follower.lookahead_in_meters", Num(f.lookahead_in_meters));
   add("follower.cruise_speed_in_meters_per_second", Num(f.cruise_speed_in_meters_per_second));
   add("follower.braking_acceleration_in_meters_per_second2",
@@ -874,6 +956,7 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   add("camera.noise_quadratic_per_meter", Num(cam.noise_quadratic_per_meter));
   add("camera.noise_offset_in_meters", Num(cam.noise_offset_in_meters));
   add("camera.dropout_probability", Num(cam.dropout_probability));
+  add("camera.no_return_clears", cam.no_return_clears ? "true" : "false");
   add("distance_sensor.crash_distance_in_meters", Num(o.distance_sensor.crash_distance_in_meters));
   add("wind.mean_in_meters_per_second", Vec(o.wind.mean_in_meters_per_second));
   add("wind.gust_sigma_in_meters_per_second", Num(o.wind.gust_sigma_in_meters_per_second));
@@ -902,6 +985,7 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   add("mission.physics_rate_in_hertz", Num(o.physics_rate_in_hertz));
   add("mission.log_rate_in_hertz", Num(o.log_rate_in_hertz));
   add("mission.scan_yaw_rate_in_radians_per_second", Num(o.scan_yaw_rate_in_radians_per_second));
+  add("mission.corridor_tolerance_in_meters", Num(o.CorridorTolerance()));
   add("mission.seed", std::to_string(o.seed));
   return d;
 }

@@ -38,6 +38,7 @@
 #include "maps/world.h"
 #include "sim/collision_scene.h"
 #include "sim/controller.h"
+#include "sim/crash_attribution.h"
 #include "sim/flight_log.h"
 #include "sim/quadrotor.h"
 #include "sim/replanning.h"
@@ -59,14 +60,14 @@ struct MissionOptions {
   WindOptions wind;
   CollisionSceneOptions scene;
 
-  // The live map: OctoMap voxel edge (the planning cell must be a multiple) and sensor model.
-  // hit 0.7, miss 0.12, clamping 0.001-0.999. With no explore penalty in the risk model
-  // (sim/strategy.h), a voxel's first free observation must already leave it, and a cell
-  // beside others seen once, below the 0.2 ceiling: 0.12 + p_n 6 x 0.12 = 0.19 at p_n = 0.1;
-  // observed free space then settles at 0.001 (risk 0.0016, lambda r = 0.8 per cell). An
-  // obstacle voxel seen once free needs 3 hits to cross 0.5, one at the floor 9 (0.9 s at 10 Hz).
+  // The live map: OctoMap voxel edge (the planning cell must be a multiple) and sensor model,
+  // by default the reference preset's (MapSensorForPreset: hit 0.9, miss 0.45, clamping
+  // 0.01-0.99).
   double map_resolution_in_meters = 1.0;
-  maps::SensorModelOptions map_sensor{0.7, 0.12, 0.001, 0.999, 0.5};
+  maps::SensorModelOptions map_sensor = maps::SensorModelOptions::Reference();
+  // Crash attribution (sim/crash_attribution.h): farther than this from the planned path is a
+  // follower failure; < 0: half a planning cell minus the vehicle's body radius.
+  double corridor_tolerance_in_meters = -1.0;
   // When a plan for a new goal or a blocked path fails, hover and turn at this rate to look
   // around until a plan succeeds (rad/s; 0: just hover).
   double scan_yaw_rate_in_radians_per_second = 0.5;
@@ -92,7 +93,12 @@ struct MissionOptions {
   std::uint64_t seed = 1;
 
   bool IsValid(std::string* error) const;
+  double CorridorTolerance() const;
 };
+
+// The sensor model each risk preset flies with: reference -> SensorModelOptions::Reference(),
+// thesis -> OctoMap's defaults.
+maps::SensorModelOptions MapSensorForPreset(RiskPreset preset);
 
 enum class MissionStatus {
   kCompleted,  // every goal reached or timed out, no crash
@@ -156,6 +162,14 @@ struct MissionSummary {
   int goals_timed_out = 0;
   int crashes = 0;
   std::string crash_cause;
+  // The crash's class (sim/crash_attribution.h); "none" without a crash.
+  std::string crash_attribution = "none";
+  bool crash_is_defect = false;
+  // The largest distance from the planned path while following one, and the tolerance.
+  double max_cross_track_in_meters = 0.0;
+  double corridor_tolerance_in_meters = 0.0;
+  // Plans the expansion budget stopped before a path was found.
+  int budget_stopped_plans = 0;
   double simulated_time_in_seconds = 0.0;
   double energy_in_joules = 0.0;
   double distance_flown_in_meters = 0.0;
@@ -232,7 +246,6 @@ class Mission {
   std::unique_ptr<ReplanningPolicy> policy_;
   std::vector<Eigen::Vector3d> goals_;
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero();
-  std::vector<Cell> neighbour_offsets_;
   PlanObserver plan_observer_;
   bool ran_ = false;
 };

@@ -112,14 +112,17 @@ class ViewTools {
   void FillPath(const ReplanInput& in, const SearchQuery& q, PlanResult* r) const {
     if (!r->summary.solved()) return;
     const GridGeometry& g = view_->geometry();
-    std::vector<Eigen::Vector3d> points{in.position_in_meters};
-    for (std::size_t i = r->start_repaired ? 0 : 1; i < r->summary.path.size(); ++i) {
+    // The polyline through the cells' centres, so that a replanned path that keeps the cells
+    // keeps the line (the follower's corridor); a repaired start is flown to from where the
+    // vehicle is.
+    std::vector<Eigen::Vector3d> points;
+    if (r->start_repaired) points.push_back(in.position_in_meters);
+    for (std::size_t i = 0; i < r->summary.path.size(); ++i) {
       const Point3 c = g.Center(r->summary.path[i]);
       points.emplace_back(c.x, c.y, c.z);
     }
-    if (points.size() == 1) {  // already in the goal cell: fly to its centre
-      const Point3 c = g.Center(q.goal);
-      points.emplace_back(c.x, c.y, c.z);
+    if (points.size() == 1) {  // already in the goal cell: fly to its centre from here
+      points.insert(points.begin(), in.position_in_meters);
     }
     r->waypoints = DropCollinear(points);
     for (const Cell& c : r->summary.path) r->cells.push_back(FullCell(c));

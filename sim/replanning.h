@@ -68,8 +68,9 @@ struct ReplanInput {
 struct PlanResult {
   PlanTrigger trigger = PlanTrigger::kRate;
   SearchSummary summary;
-  // The path to fly: the vehicle's position, then the centres of the path's cells after the start
-  // cell (collinear interior points dropped). Empty when the search failed.
+  // The path to fly: the centres of the path's cells from the start cell on (collinear interior
+  // points dropped), preceded by the vehicle's position when the start was repaired or the path
+  // is the start cell alone. Empty when the search failed.
   std::vector<Eigen::Vector3d> waypoints;
   // Planning cells of the path in the full map's grid (the summary's are the planner's view).
   std::vector<Cell> cells;

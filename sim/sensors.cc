@@ -62,7 +62,7 @@ maps::Scan DepthFrame::ToScan() const {
     if (status[i] == PixelStatus::kHit) {
       const Eigen::Vector3d p = origin_in_meters + range_in_meters[i] * d;
       scan.hits.push_back({p.x(), p.y(), p.z()});
-    } else if (status[i] == PixelStatus::kNoReturn) {
+    } else if (status[i] == PixelStatus::kNoReturn && no_return_clears) {
       scan.no_return_directions.push_back({d.x(), d.y(), d.z()});
     }
   }
@@ -100,6 +100,7 @@ void DepthCamera::Capture(const CollisionScene& scene, const Eigen::Vector3d& po
   frame->origin_in_meters = position + orientation * o.mount_position_in_meters;
   frame->orientation = orientation * mount_rotation_;
   frame->max_range_in_meters = o.max_range_in_meters;
+  frame->no_return_clears = o.no_return_clears;
   frame->range_in_meters.resize(n);
   frame->status.resize(n);
   frame->directions.resize(n);

@@ -14,7 +14,9 @@
 //   z' = z + sigma(z) n,  sigma(z) = a + b (z - c)^2,  a = 0.0012 m, b = 0.0019 / m, c = 0.4 m,
 // n ~ N(0, 1) from the camera's seeded generator; range' = z' / d_x. A dropout (probability p per
 // pixel with a return) loses the pixel: it neither marks a hit nor clears space. A ray with no
-// return within max_range clears space up to max_range (Scan::no_return_directions).
+// return within max_range clears nothing by default, as with the thesis's stereo camera (ch. 6.3:
+// space is known free only where an obstacle is seen behind it); with no_return_clears it clears
+// space up to max_range (Scan::no_return_directions), as a lidar would.
 #pragma once
 
 #include <Eigen/Core>
@@ -49,6 +51,7 @@ struct DepthCameraOptions {
   double noise_quadratic_per_meter = 0.0019;
   double noise_offset_in_meters = 0.4;
   double dropout_probability = 0.01;
+  bool no_return_clears = false;
   std::uint64_t seed = 1;
 
   bool IsValid(std::string* error) const;
@@ -72,10 +75,12 @@ struct DepthFrame {
   std::vector<PixelStatus> status;
   std::vector<Eigen::Vector3d> directions;
   double max_range_in_meters = 0.0;
+  bool no_return_clears = false;  // DepthCameraOptions::no_return_clears
 
   int CountStatus(PixelStatus s) const;
-  // The frame in the form maps::RiskOcTree::InsertScan takes: hit points, and the directions of
-  // no-return rays, which clear space up to max_range; dropouts are left out.
+  // The frame in the form maps::RiskOcTree::InsertScan takes: hit points, and, with
+  // no_return_clears, the directions of no-return rays, which clear space up to max_range;
+  // dropouts are left out.
   maps::Scan ToScan() const;
 };
 

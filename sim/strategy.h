@@ -1,26 +1,28 @@
 // Planner strategies as named configurations: the five of the thesis's fig. 6.2, each a risk model
-// for the map plus a cost model for the search, built on the reference implementation's effective
-// defaults (design.md section 3: up 5, down 1, lambda 500, smooth factor 20, risk ceiling 0.2,
-// 1 m cells, maximum altitude 10 m). The search algorithm is chosen separately (sim/replanning.h).
+// for the map plus a cost model for the search. The search algorithm is chosen separately
+// (sim/replanning.h). Two presets set the numbers (docs/risk_model.md):
+//
+//   risk preset  reference (default): PX4-Avoidance global_planner's per-cell risk (p_n 1, explore
+//                penalty 0.005, posterior with the prior, cells ever hit are obstacles, centre +
+//                6 faces, the ground at risk 1) with its sensor model (hit 0.9, miss 0.45,
+//                clamping 0.01-0.99);
+//                thesis: ch. 5.1.3 literally (occupancy + p_n 0.1 x the neighbours' occupancy, the
+//                prior for unknown cells) with OctoMap's default sensor model.
+//   cost preset  2017 (default): c_u 5, smooth factor 20, horizontal/vertical switch 3 (the
+//                reference's effective defaults); thesis-era: c_u 3, smooth factor 10, switch 1.
+//                Both: c_h 1, c_d 1, lambda 500, risk ceiling 0.2, 1 m cells, up to 10 m.
 //
 //   2d      one layer at 2 m altitude (the layer containing 2 m: cells 2-3 m, flown at 2.5 m);
-//           distance only; a cell is illegal when its occupancy exceeds 0.5 (known obstacle).
-//   3d      every layer below the maximum altitude (10 m); distance only (c_h 1, c_u 5, c_d 1);
-//           occupancy > 0.5 illegal.
-//   risk    3d + lambda * R_E (lambda 500) with the neighbourhood term p_n (6-neighbourhood, the
-//           ground counts as occupied) and the risk ceiling 0.2; unknown space carries no risk.
-//   prior   risk + the reference's height prior for unknown cells (by metre: 1.0, 0.2, 0.133, 0.1,
-//           0.083, 0.05, 0.033, 0.025, 0.0166, 0.0125, then 0.001).
-//   smooth  prior + turn costs (the reference's: quadratic, f(45 deg) = 20 / 16 ... f(180) = 20,
-//           a horizontal/vertical switch as 90 degrees); needs the pose-lifted graph.
-//
-// p_n. The reference uses p_n = 1, which with its explore penalty (x0.005 on the risk of unknown
-// and seen-free cells) leaves observed free space legal. Our risk model has no explore penalty,
-// so a free cell's risk is its clamped occupancy plus p_n times that of its neighbours: with
-// p_n = 1 every cell beside a barely observed one would exceed the 0.2 ceiling. The default here
-// is p_n = 0.1: a cell beside one wall voxel costs about lambda * 0.1 = 50 (a detour of up to 50 m
-// is preferred) and stays legal; one in a corner (two walls) does not. The calibration module
-// fits p_n from flight logs.
+//           distance only; a cell is illegal when it is an obstacle (occupancy > 0.5, or ever hit
+//           under the reference preset).
+//   3d      every layer below the maximum altitude; distance only (c_h, c_u, c_d); obstacles
+//           illegal.
+//   risk    3d + lambda * R_E with the preset's cell risk and the risk ceiling; every unknown cell
+//           has the same prior, the preset's height prior averaged over the layers above the
+//           ground: no altitude dependence.
+//   prior   risk with the height prior by altitude.
+//   smooth  prior + turn costs: f(k x 45 deg) = smooth_factor k^2 (20, 80, 180, 320 at factor 20)
+//           and the horizontal/vertical switch; needs the pose-lifted graph.
 #pragma once
 
 #include <array>
@@ -36,6 +38,7 @@
 namespace riskplan::sim {
 
 enum class Strategy { k2D, k3D, kRisk, kPrior, kSmooth };
+enum class CostPreset { kThesisEra, k2017 };
 
 }  // namespace riskplan::sim
 
@@ -49,12 +52,19 @@ struct EnumNames<sim::Strategy> {
        {sim::Strategy::kPrior, "prior"},
        {sim::Strategy::kSmooth, "smooth"}}};
 };
+template <>
+struct EnumNames<sim::CostPreset> {
+  static constexpr std::array<std::pair<sim::CostPreset, std::string_view>, 2> kNames{
+      {{sim::CostPreset::kThesisEra, "thesis-era"}, {sim::CostPreset::k2017, "2017"}}};
+};
 }  // namespace riskplan
 
 namespace riskplan::sim {
 
-// The knobs the strategies share, with the reference's values.
+// The knobs the strategies share; the defaults are ForPresets(kReference, k2017).
 struct StrategyParameters {
+  RiskPreset risk_preset = RiskPreset::kReference;
+  CostPreset cost_preset = CostPreset::k2017;
   double cell_size_in_meters = 1.0;
   // The planning grid spans [ground, max_altitude); 3-D strategies may use every layer.
   double max_altitude_in_meters = 10.0;
@@ -64,13 +74,18 @@ struct StrategyParameters {
   double up_cost_per_meter = 5.0;
   double down_cost_per_meter = 1.0;
   double risk_weight = 500.0;                 // lambda
-  double neighbour_risk = 0.1;                // p_n (see the file comment)
+  double neighbour_risk = 1.0;                // p_n
   double max_cell_risk = 0.2;                 // risk, prior, smooth
   double obstacle_occupancy_threshold = 0.5;  // 2d, 3d: the ceiling on occupancy alone
-  // f(45 deg) = smooth_factor / 16, ..., f(180 deg) = smooth_factor (TurnCosts::Quadratic).
+  // f(k x 45 deg) = smooth_factor k^2 (TurnCosts::Quadratic).
   double smooth_factor = 20.0;
+  double vertical_switch_cost = 3.0;
   HeightPrior height_prior = HeightPrior::Reference();
 
+  // The presets' values (file comment); every field above is set.
+  static StrategyParameters ForPresets(RiskPreset risk, CostPreset cost);
+  // The cell-risk formula these parameters give for the map (before the strategy's choices).
+  RiskModelOptions RiskModel() const;
   bool IsValid(std::string* error) const;
 };
 

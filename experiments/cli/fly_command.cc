@@ -69,6 +69,10 @@ struct FlyArgs {
   double gusts = 0.0;
   double log_rate = 20.0;
   double goal_timeout = sim::MissionOptions{}.goal_timeout_in_seconds;
+  std::string risk_preset = "reference";
+  std::string cost_preset = "2017";
+  std::string follower = "corridor";
+  bool no_return_clears = false;
   double p_n = sim::StrategyParameters{}.neighbour_risk;
   double lambda = sim::StrategyParameters{}.risk_weight;
   bool p_n_given = false;
@@ -138,7 +142,13 @@ sim::MissionOptions Options(const FlyArgs& a) {
   o.wind.gust_sigma_in_meters_per_second = a.gusts;
   o.log_rate_in_hertz = a.log_rate;
   o.goal_timeout_in_seconds = a.goal_timeout;
-  o.strategy_parameters.neighbour_risk = a.p_n;
+  const RiskPreset risk_preset = EnumOf<RiskPreset>(a.risk_preset);
+  o.strategy_parameters =
+      sim::StrategyParameters::ForPresets(risk_preset, EnumOf<sim::CostPreset>(a.cost_preset));
+  o.map_sensor = sim::MapSensorForPreset(risk_preset);
+  o.follower.mode = EnumOf<sim::FollowMode>(a.follower);
+  o.camera.no_return_clears = a.no_return_clears;
+  if (a.p_n_given) o.strategy_parameters.neighbour_risk = a.p_n;
   o.strategy_parameters.risk_weight = a.lambda;
   o.num_goals = a.goals;
   o.seed = a.seed;
@@ -173,9 +183,8 @@ sim::MissionOptions Options(const FlyArgs& a) {
     o.strategy_parameters.neighbour_risk = risk.neighbour_risk;
     o.strategy_parameters.height_prior = risk.height_prior;
     if (o.strategy == sim::Strategy::kRisk) {
-      std::cerr << "riskplan fly: note: strategy 'risk' has no height prior; only neighbour_risk "
-                   "of '"
-                << a.risk_params << "' is used\n";
+      std::cerr << "riskplan fly: note: strategy 'risk' flies the height prior of '"
+                << a.risk_params << "' averaged over altitude\n";
     }
   }
   if (!o.IsValid(&error)) Fail(kCommand, kExitBadInput, "invalid option: " + error);
@@ -313,7 +322,24 @@ void RegisterFlyCommand(CLI::App& app) {
   sub->add_option("--gusts", a->gusts, "Gust standard deviation per axis, m/s");
   sub->add_option("--log-rate", a->log_rate, "State records per simulated second (0: every step)");
   sub->add_option("--goal-timeout", a->goal_timeout, "Seconds before a goal is given up");
-  sub->add_option("--p-n", a->p_n, "Neighbourhood risk p_n of the risk strategies")
+  sub->add_option("--risk-preset", a->risk_preset,
+                  "Cell-risk formula and map sensor model: reference (PX4-Avoidance "
+                  "global_planner's, the default) or thesis (ch. 5.1.3 literally)")
+      ->check(EnumValidator<RiskPreset>("risk preset"));
+  sub->add_option("--cost-preset", a->cost_preset,
+                  "Distance and turn costs: 2017 (c_u 5, smooth factor 20, switch 3; the "
+                  "default) or thesis-era (c_u 3, smooth factor 10, switch 1)")
+      ->check(EnumValidator<sim::CostPreset>("cost preset"));
+  sub->add_option("--follower", a->follower,
+                  "Path follower: corridor (a reference point with a speed profile, stays "
+                  "inside the planned cells; the default) or pursuit (pure pursuit)")
+      ->check(EnumValidator<sim::FollowMode>("follower"));
+  sub->add_flag("--no-return-clears", a->no_return_clears,
+                "A depth ray without a return clears space up to the camera's range (a lidar); "
+                "by default it clears nothing (a stereo camera)");
+  sub->add_option("--p-n", a->p_n,
+                  "Neighbourhood risk p_n of the risk strategies (default: the risk preset's, "
+                  "1 for reference, 0.1 for thesis)")
       ->each([a](const std::string&) { a->p_n_given = true; });
   sub->add_option("--risk-params", a->risk_params,
                   "Fitted risk parameters (YAML of riskplan calibrate): p_n and height prior of "

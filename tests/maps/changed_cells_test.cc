@@ -18,13 +18,14 @@ struct Config {
   int voxels_per_cell = 1;  // m
   Neighbourhood neighbourhood = Neighbourhood::k6;
   bool ground = false;
+  bool reference = false;  // the reference preset's terms (hits, centre, explore penalty, ...)
 };
 
 std::string Name(const ::testing::TestParamInfo<Config>& info) {
   const Config& c = info.param;
   std::ostringstream name;
   name << "m" << c.voxels_per_cell << "_n" << EnumToString(c.neighbourhood)
-       << (c.ground ? "_ground" : "");
+       << (c.ground ? "_ground" : "") << (c.reference ? "_reference" : "");
   return name.str();
 }
 
@@ -43,6 +44,18 @@ class ChangedCells : public ::testing::TestWithParam<Config> {
     o.risk.robot_radius_in_meters = 1.6 * c.voxels_per_cell * kVoxel;
     o.risk.ground_is_occupied = c.ground;
     o.risk.height_prior = HeightPrior{{0.0, 0.5}, {0.3, 0.1}};
+    if (c.reference) {
+      const RiskModelOptions r = RiskModelOptions::Reference();
+      o.risk.neighbourhood_includes_centre = r.neighbourhood_includes_centre;
+      o.risk.neighbour_term = r.neighbour_term;
+      o.risk.explore_penalty = r.explore_penalty;
+      o.risk.prior_as_evidence = r.prior_as_evidence;
+      o.risk.hits_are_obstacles = r.hits_are_obstacles;
+      o.risk.ground_clearance_in_meters = 0.1;  // the lowest layer of this grid is the ground
+      o.risk.prior_layer_shift = r.prior_layer_shift;
+      o.risk.obstacle_floor = r.obstacle_floor;
+      o.risk.neighbour_risk = 0.5;
+    }
     return o;
   }
 };
@@ -142,6 +155,9 @@ std::vector<Config> AllConfigs() {
   for (int m : {1, 2, 3, 4, 5})
     for (Neighbourhood nb : {Neighbourhood::k6, Neighbourhood::k26, Neighbourhood::kBall})
       for (bool ground : {false, true}) out.push_back({m, nb, ground});
+  for (int m : {1, 2, 3})
+    for (Neighbourhood nb : {Neighbourhood::k6, Neighbourhood::kBall})
+      for (bool ground : {false, true}) out.push_back({m, nb, ground, /*reference=*/true});
   return out;
 }
 

@@ -300,3 +300,50 @@ TEST_F(SearchOnRiskOcTree, PoseAndLayerGraphsRunUnchanged) {
 
 }  // namespace
 }  // namespace riskplan::maps
+
+namespace riskplan::maps {
+namespace {
+
+// The reference preset on the live map: a return marks its cell as hit for good, so misses that
+// bring the voxel's occupancy below 0.5 leave it an obstacle (risk >= 1); the cached risk is the
+// oracle's throughout.
+TEST(RiskOcTree, ReferencePresetKeepsEverHitCellsObstacles) {
+  RiskOcTreeOptions o = Options(GridGeometry(8, 4, 6, 1.0, {0, 0, 0}));
+  o.risk = RiskModelOptions::Reference();
+  o.sensor = SensorModelOptions::Reference();
+  RiskOcTree tree(1.0, o);
+  const GridGeometry& g = tree.geometry();
+  const CellId target = g.Id(6, 2, 3);
+  Scan hit;
+  hit.origin = {0.5, 2.5, 3.5};
+  hit.hits = {{6.5, 2.5, 3.5}};
+  tree.InsertScan(hit);
+  tree.Finalize();
+  EXPECT_TRUE(tree.EverHit(target));
+  EXPECT_GT(tree.CellOccupancy(target), 0.5f);
+  EXPECT_GE(tree.Risk(target), 1.0f);
+  // Rays through the cell to a farther return: its voxel turns free (a hit is +2.2 in log-odds,
+  // a miss -0.2: 11 misses undo it), it stays an obstacle.
+  Scan through;
+  through.origin = {0.5, 2.5, 3.5};
+  through.hits = {{7.9, 2.5, 3.5}};
+  for (int i = 0; i < 15; ++i) {
+    tree.InsertScan(through);
+    tree.Finalize();
+  }
+  EXPECT_LT(tree.CellOccupancy(target), 0.5f);
+  EXPECT_GE(tree.Risk(target), 1.0f);
+  for (CellId c = 0; c < g.NumCells(); ++c) {
+    ASSERT_EQ(tree.Risk(c), testing::OracleRisk(tree, g, o.risk, g.CellOf(c)))
+        << ToString(g.CellOf(c));
+    ASSERT_EQ(tree.Risk(c), tree.ComputeRisk(c));
+  }
+  // A cell the rays crossed is seen free, and cheaper than unknown space of its layer.
+  const CellId crossed = g.Id(3, 2, 3);
+  EXPECT_TRUE(tree.IsKnown(crossed));
+  EXPECT_FALSE(tree.EverHit(crossed));
+  EXPECT_LT(tree.Terms(crossed).own, tree.formula().OwnTerm(CellEvidence{}, 3));
+}
+
+}  // namespace
+}  // namespace riskplan::maps

@@ -34,60 +34,101 @@ inline bool OracleCellOccupancy(const octomap::OcTree& tree, const GridGeometry&
   return any;
 }
 
-// r(c) of planners/risk_model.h from the oracle occupancies: own term (occupancy or height prior
-// at the cell's centre altitude) + p_n * sum over the neighbourhood of known occupancies, the
-// ground counting as occupied below layer 0 when asked.
-inline float OracleRisk(const octomap::OcTree& tree, const GridGeometry& g,
-                        const RiskModelOptions& o, const Cell& c) {
-  float occ = 0.0f;
-  double r = OracleCellOccupancy(tree, g, c, &occ) ? occ : o.height_prior.At(g.Center(c).z);
+// The risk formula of planners/risk_model.h written out again, for both presets' terms, from
+// per-cell evidence: known, occupancy, and whether a return ever hit the cell (`hit`, read from the
+// tree's own record of its scans: the oracle checks the arithmetic, not the bookkeeping of hits).
+struct OracleEvidence {
+  std::vector<char> known, hit;
+  std::vector<float> occ;
+};
+
+inline double OraclePrior(const GridGeometry& g, const RiskModelOptions& o, int z) {
+  return o.height_prior.At(g.origin().z + (z + o.prior_layer_shift + 0.5) * g.resolution());
+}
+inline bool OracleGround(const GridGeometry& g, const RiskModelOptions& o, int z) {
+  return z < 0 || g.origin().z + (z + 0.5) * g.resolution() < o.ground_clearance_in_meters;
+}
+inline bool OracleObstacle(const RiskModelOptions& o, bool known, float occ, bool hit) {
+  return known && (occ > 0.5f || (o.hits_are_obstacles && hit));
+}
+// own(c) of a cell of layer z with the given evidence.
+inline double OracleOwn(const GridGeometry& g, const RiskModelOptions& o, int z, bool known,
+                        float occ, bool hit) {
+  if (OracleGround(g, o, z) && o.ground_clearance_in_meters > 0.0) return 1.0;
+  const double prior = OraclePrior(g, o, z);
+  const double e = o.explore_penalty;
+  if (!known) return e == 1.0 ? prior : e * prior;
+  double v = occ;
+  if (o.prior_as_evidence) v = prior * v / (prior * v + (1 - prior) * (1 - v) + 1e-4);
+  return OracleObstacle(o, known, occ, hit) || e == 1.0 ? v : e * v;
+}
+
+inline float OracleRiskFrom(const GridGeometry& g, const RiskModelOptions& o,
+                            const OracleEvidence& ev, const Cell& c) {
+  auto at = [&](const Cell& n) { return static_cast<std::size_t>(g.Id(n)); };
+  const std::size_t i = at(c);
+  double r = OracleOwn(g, o, c.z, ev.known[i], ev.occ[i], ev.hit[i]);
   if (o.neighbour_risk > 0.0) {
     double sum = 0.0;
     for (const Cell& d : NeighbourhoodOffsets(o, g.resolution())) {
       const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
       const bool column_inside = n.x >= 0 && n.y >= 0 && n.x < g.nx() && n.y < g.ny();
+      const bool single = o.neighbour_term == NeighbourTerm::kSingleRisk;
       if (n.z < 0 && o.ground_is_occupied && column_inside) {
         sum += 1.0;
       } else if (g.Contains(n)) {
-        float on = 0.0f;
-        if (OracleCellOccupancy(tree, g, n, &on)) sum += on;
+        const std::size_t k = at(n);
+        sum += single ? static_cast<float>(OracleOwn(g, o, n.z, ev.known[k], ev.occ[k], ev.hit[k]))
+                      : (ev.known[k] ? ev.occ[k] : 0.0f);
+      } else if (single) {
+        sum += OracleGround(g, o, n.z)
+                   ? 1.0
+                   : static_cast<float>(o.explore_penalty * OraclePrior(g, o, n.z));
       }
     }
     r += o.neighbour_risk * sum;
   }
+  if (o.obstacle_floor && OracleObstacle(o, ev.known[i], ev.occ[i], ev.hit[i])) {
+    r = std::max(r, 1.0);
+  }
   return static_cast<float>(r);
 }
 
-// Every cell's oracle risk (the occupancies computed once per cell, then the same formula).
-inline std::vector<float> OracleRisks(const octomap::OcTree& tree, const GridGeometry& g,
-                                      const RiskModelOptions& o) {
+inline OracleEvidence OracleEvidenceOf(const RiskOcTree& tree, const GridGeometry& g) {
   const std::size_t n = static_cast<std::size_t>(g.NumCells());
-  std::vector<float> occ(n, 0.0f);
-  std::vector<char> known(n, 0);
+  OracleEvidence ev{std::vector<char>(n, 0), std::vector<char>(n, 0), std::vector<float>(n, 0)};
   for (CellId id = 0; id < g.NumCells(); ++id) {
-    known[static_cast<std::size_t>(id)] =
-        OracleCellOccupancy(tree, g, g.CellOf(id), &occ[static_cast<std::size_t>(id)]);
-  }
-  const std::vector<Cell> offsets = NeighbourhoodOffsets(o, g.resolution());
-  std::vector<float> out(n);
-  for (CellId id = 0; id < g.NumCells(); ++id) {
-    const Cell c = g.CellOf(id);
     const std::size_t i = static_cast<std::size_t>(id);
-    double r = known[i] ? occ[i] : o.height_prior.At(g.Center(c).z);
-    if (o.neighbour_risk > 0.0) {
-      double sum = 0.0;
-      for (const Cell& d : offsets) {
-        const Cell nb{c.x + d.x, c.y + d.y, c.z + d.z};
-        const bool column_inside = nb.x >= 0 && nb.y >= 0 && nb.x < g.nx() && nb.y < g.ny();
-        if (nb.z < 0 && o.ground_is_occupied && column_inside) {
-          sum += 1.0;
-        } else if (g.Contains(nb) && known[static_cast<std::size_t>(g.Id(nb))]) {
-          sum += occ[static_cast<std::size_t>(g.Id(nb))];
-        }
-      }
-      r += o.neighbour_risk * sum;
-    }
-    out[i] = static_cast<float>(r);
+    ev.known[i] = OracleCellOccupancy(tree, g, g.CellOf(id), &ev.occ[i]);
+    ev.hit[i] = tree.EverHit(id);
+  }
+  return ev;
+}
+
+// A plain OcTree has no record of hits.
+inline OracleEvidence OracleEvidenceOf(const octomap::OcTree& tree, const GridGeometry& g) {
+  const std::size_t n = static_cast<std::size_t>(g.NumCells());
+  OracleEvidence ev{std::vector<char>(n, 0), std::vector<char>(n, 0), std::vector<float>(n, 0)};
+  for (CellId id = 0; id < g.NumCells(); ++id) {
+    const std::size_t i = static_cast<std::size_t>(id);
+    ev.known[i] = OracleCellOccupancy(tree, g, g.CellOf(id), &ev.occ[i]);
+  }
+  return ev;
+}
+
+template <class Tree>
+float OracleRisk(const Tree& tree, const GridGeometry& g, const RiskModelOptions& o,
+                 const Cell& c) {
+  return OracleRiskFrom(g, o, OracleEvidenceOf(tree, g), c);
+}
+
+// Every cell's oracle risk (the evidence computed once per cell, then the formula).
+inline std::vector<float> OracleRisks(const RiskOcTree& tree, const GridGeometry& g,
+                                      const RiskModelOptions& o) {
+  const OracleEvidence ev = OracleEvidenceOf(tree, g);
+  std::vector<float> out(static_cast<std::size_t>(g.NumCells()));
+  for (CellId id = 0; id < g.NumCells(); ++id) {
+    out[static_cast<std::size_t>(id)] = OracleRiskFrom(g, o, ev, g.CellOf(id));
   }
   return out;
 }

@@ -240,15 +240,35 @@ TEST(Strategy, NamedConfigurationsFollowTheThesis) {
   const StrategyConfig r = MakeStrategy(Strategy::kRisk, p);
   EXPECT_EQ(r.cost.risk_weight, 500.0);
   EXPECT_EQ(r.cost.max_cell_risk, 0.2);
-  EXPECT_GT(r.risk.neighbour_risk, 0.0);
-  EXPECT_EQ(r.risk.height_prior.At(1.5), 0.0);
+  EXPECT_EQ(r.risk.neighbour_risk, 1.0);  // the reference preset
+  EXPECT_EQ(r.risk.explore_penalty, 0.005);
+  // risk: one prior at every altitude, the reference table's mean over the layers 1-9 as the
+  // formula reads them (one metre up: 0.1333 ... 0.001).
+  const double flat =
+      (0.1333 + 0.1 + 0.0833 + 0.05 + 0.033 + 0.025 + 0.0166 + 0.0125 + 0.001) / 9.0;
+  EXPECT_NEAR(r.risk.height_prior.At(1.5), flat, 1e-12);
+  EXPECT_NEAR(r.risk.height_prior.At(8.5), flat, 1e-12);
   const StrategyConfig pr = MakeStrategy(Strategy::kPrior, p);
   EXPECT_NEAR(pr.risk.height_prior.At(1.5), 0.2, 1e-12);
   EXPECT_EQ(pr.cost.turn.deg90, 0.0);
   EXPECT_EQ(pr.graph, GraphKind::kCell);
+  // smooth: the reference's turn costs, smooth_factor k^2 for k steps of 45 degrees.
   const StrategyConfig sm = MakeStrategy(Strategy::kSmooth, p);
-  EXPECT_NEAR(sm.cost.turn.deg180, 20.0, 1e-12);
+  EXPECT_NEAR(sm.cost.turn.deg45, 20.0, 1e-12);
+  EXPECT_NEAR(sm.cost.turn.deg90, 80.0, 1e-12);
+  EXPECT_NEAR(sm.cost.turn.deg135, 180.0, 1e-12);
+  EXPECT_NEAR(sm.cost.turn.deg180, 320.0, 1e-12);
+  EXPECT_NEAR(sm.cost.turn.vertical_switch, 3.0, 1e-12);
   EXPECT_EQ(sm.graph, GraphKind::kPose);
+  // The thesis-era cost preset: c_u 3, factor 10, switch 1.
+  const StrategyConfig era = MakeStrategy(
+      Strategy::kSmooth, StrategyParameters::ForPresets(RiskPreset::kThesis, CostPreset::kThesisEra));
+  EXPECT_EQ(era.cost.up_cost_per_meter, 3.0);
+  EXPECT_NEAR(era.cost.turn.deg45, 10.0, 1e-12);
+  EXPECT_NEAR(era.cost.turn.deg180, 160.0, 1e-12);
+  EXPECT_NEAR(era.cost.turn.vertical_switch, 1.0, 1e-12);
+  EXPECT_EQ(era.risk.neighbour_risk, 0.1);  // the thesis risk preset
+  EXPECT_EQ(era.risk.explore_penalty, 1.0);
   for (const Strategy s :
        {Strategy::k2D, Strategy::k3D, Strategy::kRisk, Strategy::kPrior, Strategy::kSmooth}) {
     Strategy back;

@@ -134,7 +134,7 @@ TEST(DepthCamera, DepthMatchesYawedBox) {
 
 // Looking straight at a wall: the depth (along the optical axis) of every pixel equals the
 // wall's distance; a camera looking up at an empty sky gets only no-return rays.
-TEST(DepthCamera, DepthOfAWallIsItsDistanceAndSkyClearsSpace) {
+TEST(DepthCamera, DepthOfAWallIsItsDistanceAndTheSkyReturnsNothing) {
   Obstacles w = World();
   w.boxes.push_back(Box({5.5, 0, 10}, {1, 40, 40}));  // face at x = 5 (corner rays: 7.9 m)
   auto scene = MakeScene(w);
@@ -151,10 +151,46 @@ TEST(DepthCamera, DepthOfAWallIsItsDistanceAndSkyClearsSpace) {
   EXPECT_EQ(sky.CountStatus(PixelStatus::kNoReturn), 64 * 48);
   const maps::Scan scan = sky.ToScan();
   EXPECT_TRUE(scan.hits.empty());
-  EXPECT_EQ(scan.no_return_directions.size(), 64u * 48u);
-  EXPECT_DOUBLE_EQ(scan.max_range_in_meters, 10.0);
+  EXPECT_TRUE(scan.no_return_directions.empty());  // a stereo camera learns nothing from the sky
   std::string error;
   EXPECT_TRUE(scan.IsValid(&error)) << error;
+  // With no_return_clears (a lidar), every ray clears space up to the range.
+  DepthCameraOptions lidar = Noiseless();
+  lidar.no_return_clears = true;
+  DepthCamera lidar_camera(lidar);
+  const maps::Scan cleared = lidar_camera.Capture(*scene, {-20, 0, 10}, up, 0.0).ToScan();
+  EXPECT_EQ(cleared.no_return_directions.size(), 64u * 48u);
+  EXPECT_DOUBLE_EQ(cleared.max_range_in_meters, 10.0);
+}
+
+// Into the map: a frame of sky leaves every planning cell unknown by default, and clears the
+// cells above the camera with no_return_clears.
+TEST(DepthCamera, ARayIntoTheSkyClearsNothingInTheMap) {
+  auto scene = MakeScene(World());
+  const Eigen::Quaterniond up(Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitY()));
+  maps::RiskOcTreeOptions to;
+  to.planning_grid = GridGeometry(20, 20, 30, 1.0, Point3{-10, -10, 0});
+  to.risk = RiskModelOptions::Reference();
+  to.sensor = maps::SensorModelOptions::Reference();
+  for (const bool clears : {false, true}) {
+    SCOPED_TRACE(clears ? "no_return_clears" : "default");
+    std::string error;
+    auto map = maps::RiskOcTree::Create(1.0, to, &error);
+    ASSERT_NE(map, nullptr) << error;
+    DepthCameraOptions o = Noiseless();
+    o.no_return_clears = clears;
+    DepthCamera camera(o);
+    map->InsertScan(camera.Capture(*scene, {0.5, 0.5, 5.5}, up, 0.0).ToScan());
+    const std::vector<CellId> changed = map->Finalize();
+    const CellId above = to.planning_grid.Id(10, 10, 10);  // 5 m above the camera
+    if (clears) {
+      EXPECT_FALSE(changed.empty());
+      EXPECT_TRUE(map->IsKnown(above));
+    } else {
+      EXPECT_TRUE(changed.empty());
+      EXPECT_FALSE(map->IsKnown(above));
+    }
+  }
 }
 
 // A cylinder of radius 1 at x = 5: the central pixel sees x = 4 (a vertex of the inscribed

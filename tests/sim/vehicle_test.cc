@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "sim/collision_scene.h"
 #include "sim/controller.h"
@@ -216,6 +218,94 @@ TEST(PathFollower, ClimbsAndDescends) {
   EXPECT_LT(max_up, 1.15 * ControllerOptions{}.max_up_speed_in_meters_per_second);
   EXPECT_LT(worst, 0.5);
   EXPECT_LT((flight.state().position_in_meters - d).norm(), 0.1);
+}
+
+// Distance from p to a polyline.
+double PolylineDistance(const std::vector<Eigen::Vector3d>& path, const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    best = std::min(best, SegmentDistance(p, path[k], path[k + 1]));
+  }
+  return best;
+}
+
+// The largest distance from the path while following it at 3 m/s cruise, and whether it arrived.
+struct Tracking {
+  double worst = 0.0;
+  bool arrived = false;
+  double seconds = 0.0;
+};
+Tracking Track(const std::vector<Eigen::Vector3d>& path, const PathFollowerOptions& options,
+               double seconds) {
+  Flight flight(QuadrotorOptions::Iris(), path.front());
+  PathFollower follower{options};
+  follower.SetPath(path);
+  Tracking t;
+  double clock = 0.0;
+  flight.Follow(&follower, seconds, [&](const VehicleState& s) {
+    clock += kDt;
+    t.worst = std::max(t.worst, PolylineDistance(path, s.position_in_meters));
+    if (!t.arrived && (s.position_in_meters - path.back()).norm() < 0.3) {
+      t.arrived = true;
+      t.seconds = clock;
+    }
+  });
+  return t;
+}
+
+// Paths as the planners make them: cell centres of a 1 m grid with 45, 90 and 135 degree turns,
+// a staircase of 45 degree turns, and a climb. The corridor follower keeps within 0.2 m of the
+// path everywhere (the clearance a 1 m cell leaves around the Iris's 0.3 m hull), at 3 m/s cruise.
+TEST(PathFollower, CorridorModeStaysWithinTheCellClearance) {
+  using V = Eigen::Vector3d;
+  const std::vector<std::vector<V>> paths = {
+      {V(0.5, 0.5, 2.5), V(10.5, 0.5, 2.5), V(17.5, 7.5, 2.5)},                      // 45
+      {V(0.5, 0.5, 2.5), V(10.5, 0.5, 2.5), V(10.5, 10.5, 2.5)},                     // 90
+      {V(0.5, 0.5, 2.5), V(10.5, 0.5, 2.5), V(3.5, 7.5, 2.5)},                       // 135
+      {V(0.5, 0.5, 2.5), V(4.5, 0.5, 2.5), V(5.5, 1.5, 2.5), V(6.5, 1.5, 2.5),
+       V(7.5, 2.5, 2.5), V(8.5, 2.5, 2.5), V(12.5, 2.5, 2.5)},                        // steps
+      {V(0.5, 0.5, 2.5), V(5.5, 0.5, 2.5), V(5.5, 0.5, 6.5), V(12.5, 0.5, 6.5)},     // climb
+  };
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    SCOPED_TRACE("path " + std::to_string(i));
+    const Tracking t = Track(paths[i], PathFollowerOptions{}, 40.0);
+    EXPECT_LT(t.worst, 0.2);
+    EXPECT_TRUE(t.arrived);
+  }
+}
+
+// The same 90 degree corner under pure pursuit leaves the corridor: the bound above is the
+// corridor mode's doing.
+TEST(PathFollower, PursuitCutsTheCornerBeyondTheCellClearance) {
+  using V = Eigen::Vector3d;
+  PathFollowerOptions pursuit;
+  pursuit.mode = FollowMode::kPursuit;
+  const Tracking t =
+      Track({V(0.5, 0.5, 2.5), V(10.5, 0.5, 2.5), V(10.5, 10.5, 2.5)}, pursuit, 30.0);
+  EXPECT_GT(t.worst, 0.2);
+}
+
+// A mission replaces the path at every plan (10 Hz for D* Lite), each new one starting at the
+// vehicle's position: the reference keeps its speed, so the vehicle neither stops nor leaves the
+// corridor, and the 20 m leg takes less than twice its time at cruise speed.
+TEST(PathFollower, CorridorModeKeepsItsSpeedAcrossReplacedPaths) {
+  const Eigen::Vector3d a(0.5, 0.5, 2.5), b(20.5, 0.5, 2.5);
+  Flight flight(QuadrotorOptions::Iris(), a);
+  PathFollower follower{PathFollowerOptions{}};
+  follower.SetPath({a, b});
+  double worst = 0.0, clock = 0.0, arrived = -1.0;
+  int step = 0;
+  flight.Follow(&follower, 20.0, [&](const VehicleState& s) {
+    clock += kDt;
+    if (++step % 24 == 0 && (s.position_in_meters - b).norm() > 0.5) {
+      follower.SetPath({s.position_in_meters, b});
+    }
+    worst = std::max(worst, SegmentDistance(s.position_in_meters, a, b));
+    if (arrived < 0 && (s.position_in_meters - b).norm() < 0.3) arrived = clock;
+  });
+  EXPECT_LT(worst, 0.2);
+  ASSERT_GT(arrived, 0.0);
+  EXPECT_LT(arrived, 2.0 * 20.0 / 3.0);
 }
 
 TEST(WrapAngle, MapsIntoHalfOpenInterval) {
