@@ -13,7 +13,6 @@
 // Latency is wall clock (timing column): on a shared machine it carries the load; expansions do
 // not.
 #include <algorithm>
-#include <map>
 #include <sstream>
 
 #include "experiments/experiment_list.h"
@@ -77,6 +76,9 @@ void RunLatency(ExperimentContext& ctx) {
                                            {"goals_reached"},
                                            {"goals_attempted"},
                                            {"crashes"},
+                                           {"crash_class"},
+                                           {"max_cross_track_m"},
+                                           {"budget_stopped_plans"},
                                            {"simulated_time_s"},
                                            {"time_per_goal_s"},
                                            {"energy_per_goal_j"},
@@ -111,6 +113,8 @@ void RunLatency(ExperimentContext& ctx) {
                  Table::Cell(std::string(EnumToString(c.strategy))), Table::Cell(c.goals),
                  Table::Cell(std::string(EnumToString(s.status))), Table::Cell(s.goals_reached),
                  Table::Cell(GoalsAttempted(s)), Table::Cell(s.crashes),
+                 Table::Cell(s.crash_attribution), Table::Cell(s.max_cross_track_in_meters),
+                 Table::Cell(s.budget_stopped_plans),
                  Table::Cell(s.simulated_time_in_seconds), Table::Cell(MeanTimePerReachedGoal(s)),
                  Table::Cell(MeanEnergyPerReachedGoal(s)), Table::Cell(s.plans),
                  Table::Cell(s.failed_plans), Table::Cell(s.expansions),
@@ -228,7 +232,8 @@ std::vector<PlannerLatency> SummarisePlanners(const CsvTable& missions, const Cs
     return out.back();
   };
   const std::vector<std::string> planner = missions.Strings("planner"),
-                                 status = missions.Strings("status");
+                                 status = missions.Strings("status"),
+                                 crash_class = missions.Strings("crash_class");
   const std::vector<double> reached = missions.Numbers("goals_reached"),
                             attempted = missions.Numbers("goals_attempted"),
                             time = missions.Numbers("time_per_goal_s"),
@@ -239,6 +244,10 @@ std::vector<PlannerLatency> SummarisePlanners(const CsvTable& missions, const Cs
     ++p.missions;
     p.completed += status[i] == "completed";
     p.crashed += status[i] == "crashed";
+    if (status[i] == "crashed") {
+      p.defect_crashes += crash_class[i] == "planner" || crash_class[i] == "follower";
+      p.crash_classes += (p.crash_classes.empty() ? "" : ", ") + crash_class[i];
+    }
     p.goals_attempted += static_cast<int>(attempted[i]);
     p.goals_reached += static_cast<int>(reached[i]);
     // Sums weighted by the goals reached, divided below: the mean over all reached goals.
@@ -251,7 +260,8 @@ std::vector<PlannerLatency> SummarisePlanners(const CsvTable& missions, const Cs
       p.energy_per_goal_kj /= p.goals_reached;
     }
   }
-  const std::vector<std::string> rp = replans.Strings("planner");
+  const std::vector<std::string> rp = replans.Strings("planner"),
+                                 replan_status = replans.Strings("status");
   const std::vector<double> latency = replans.Numbers("latency_s"),
                             expansions = replans.Numbers("expansions");
   for (PlannerLatency& p : out) {
@@ -260,6 +270,7 @@ std::vector<PlannerLatency> SummarisePlanners(const CsvTable& missions, const Cs
       if (rp[i] != p.planner) continue;
       l.push_back(latency[i] * 1000.0);
       e.push_back(expansions[i]);
+      p.budget_stopped_replans += replan_status[i] == "budget-exhausted";
     }
     p.replans = static_cast<std::int64_t>(l.size());
     if (l.empty()) continue;
@@ -280,16 +291,20 @@ std::string PlannerLatencyMarkdown(const std::vector<PlannerLatency>& planners) 
   for (const PlannerLatency& p : planners) {
     rows.push_back(
         {p.planner,
-         std::to_string(p.completed) + " completed, " + std::to_string(p.crashed) + " crashed",
+         std::to_string(p.completed) + " completed, " + std::to_string(p.crashed) + " crashed" +
+             (p.crashed > 0 ? " (" + p.crash_classes + ")" : ""),
          std::to_string(p.goals_reached) + "/" + std::to_string(p.goals_attempted),
          FormatFixed(p.time_per_goal_s, 1), FormatFixed(p.energy_per_goal_kj, 2),
-         std::to_string(p.replans), FormatFixed(p.latency_median_ms, 3),
+         std::to_string(p.replans),
+         FormatFixed(p.replans > 0 ? 100.0 * p.budget_stopped_replans / p.replans : 0.0, 1),
+         FormatFixed(p.latency_median_ms, 3),
          FormatFixed(p.latency_p95_ms, 3), FormatFixed(p.latency_max_ms, 2),
          FormatFixed(p.expansions_median, 0), FormatFixed(p.expansions_p95, 0),
          FormatFixed(p.expansions_mean, 0)});
   }
   return MarkdownTable({"planner", "missions", "goals reached/attempted", "time / goal (s)",
-                        "energy / goal (kJ)", "replans", "latency median (ms)", "p95 (ms)",
+                        "energy / goal (kJ)", "replans", "stopped by the budget (%)",
+                        "latency median (ms)", "p95 (ms)",
                         "max (ms)", "expansions median", "p95", "mean"},
                        rows);
 }

@@ -76,7 +76,9 @@ Paired Compare(const GoalsByStrategy& g, const std::string& a, const std::string
 
 // Per strategy: crashes per attempted goal, per-reached-goal means, and where the plans came from.
 struct Agg {
-  std::int64_t missions = 0, attempted = 0, reached = 0, crashes = 0;
+  std::int64_t missions = 0, attempted = 0, reached = 0, crashes = 0, defect_crashes = 0;
+  double max_cross_track = 0.0;
+  std::map<std::string, int> crash_classes;
   std::int64_t plans = 0, staged_solved = 0, pose_paths = 0, budget_stopped = 0;
   std::vector<double> time, energy, cost, expansions;
 };
@@ -140,9 +142,20 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
                                                     : std::vector<double>(m.rows.size(), 0.0),
                             budget_stopped = has_stages ? m.Numbers("budget_stopped_plans")
                                                         : std::vector<double>(m.rows.size(), 0.0);
+  // Older result folders have no crash classes.
+  const bool has_classes = m.ColumnIndex("crash_class") >= 0;
+  const std::vector<std::string> crash_class =
+      has_classes ? m.Strings("crash_class") : std::vector<std::string>(m.rows.size(), "n/a");
+  const std::vector<double> cross = has_classes ? m.Numbers("max_cross_track_m")
+                                                : std::vector<double>(m.rows.size(), 0.0);
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
     Agg& a = agg[strategy[i]];
     ++a.missions;
+    if (crashes[i] > 0) {
+      ++a.crash_classes[crash_class[i]];
+      a.defect_crashes += crash_class[i] == "planner" || crash_class[i] == "follower";
+    }
+    a.max_cross_track = std::max(a.max_cross_track, cross[i]);
     a.attempted += static_cast<std::int64_t>(attempted[i]);
     a.reached += static_cast<std::int64_t>(reached[i]);
     a.crashes += static_cast<std::int64_t>(crashes[i]);
@@ -170,8 +183,13 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
     auto mean = [](const std::vector<double>& v, int d) {
       return v.size() >= 2 ? FormatInterval(MeanInterval(v), d) : std::string("n/a");
     };
+    std::string classes;
+    for (const auto& [k, n] : a.crash_classes) {
+      classes += (classes.empty() ? "" : ", ") + k + " " + std::to_string(n);
+    }
     rows.push_back({name, std::to_string(a.missions), std::to_string(a.attempted),
                     std::to_string(a.reached), std::to_string(a.crashes),
+                    classes.empty() ? std::string("-") : classes, FormatFixed(a.max_cross_track, 2),
                     FormatInterval(failure[name], 3), mean(a.time, 1), mean(a.energy, 2),
                     mean(a.cost, 0), mean(a.expansions, 0)});
   }
@@ -184,7 +202,9 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
      << "the first plan's cost in each strategy's own objective, so it compares like with like "
      << "only between strategies of the same cost model (2d/3d: distance only).\n\n"
      << MarkdownTable(
-            {"strategy", "missions", "goals attempted", "reached", "crashes", "failure rate",
+            {"strategy", "missions", "goals attempted", "reached", "crashes",
+             "crash classes (planner and follower are defects)", "largest distance from path (m)",
+             "failure rate",
              "time / goal (s)", "energy / goal (kJ)", "cost / goal", "expansions / goal"},
             rows)
      << StageTable(agg, has_stages, input.parameters.at("max-expansions"))

@@ -178,7 +178,8 @@ double CellRiskFormula::PriorOfLayer(int z) const {
 }
 
 bool CellRiskFormula::IsGroundLayer(int z) const {
-  return grid_.origin().z + (z + 0.5) * grid_.resolution() < options_.ground_clearance_in_meters;
+  return options_.ground_clearance_in_meters > 0.0 &&
+         grid_.origin().z + (z + 0.5) * grid_.resolution() < options_.ground_clearance_in_meters;
 }
 
 double CellRiskFormula::OwnTermWithPrior(const CellEvidence& e, double prior, bool ground) const {

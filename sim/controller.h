@@ -184,6 +184,7 @@ class PathFollower {
   double reference_s_ = 0.0;
   double reference_speed_ = 0.0;
   double reference_lead_ = 0.0;  // ahead of the vehicle's projection when the path was replaced
+  Eigen::Vector3d reference_direction_ = Eigen::Vector3d::Zero();  // its last tangent
   bool reference_placed_ = false;
 };
 

@@ -3,7 +3,9 @@
 //   planner        (d) the path being flown entered, when it was planned, a cell above the risk
 //                      ceiling or known to be an obstacle: the planner broke its own rule;
 //   follower       (c) the vehicle was farther than the corridor tolerance from the planned path
-//                      (or from the point it held): the follower left the planned cells;
+//                      (or from the point it held; while it turns onto a new path, from the
+//                      nearer of the new and the replaced one): the follower left the planned
+//                      cells;
 //   unobserved     (a) no planning cell the solid occupies within reach of the hull was an
 //                      obstacle in the map before the crash: the planner could not have known;
 //   accepted-risk  (b) the obstacle was observed and the path was legal: a risk the planner took.

@@ -500,7 +500,11 @@ MissionSummary Mission::Run(FlightLogWriter* log,
   const double corridor = o.CorridorTolerance();
   summary.corridor_tolerance_in_meters = corridor;
   bool path_legal = true;  // the path being flown, when it was planned
-  std::vector<Eigen::Vector3d> stopped_path;  // the path a failed plan stopped the vehicle on
+  // The path flown before the current one: until the vehicle is back within the tolerance of the
+  // current path, it is still inside cells the previous plan made legal (a new plan seldom starts
+  // in the direction the vehicle is moving, and it cannot turn on the spot), and a failed plan
+  // stops the vehicle on it.
+  std::vector<Eigen::Vector3d> previous_path;
   const CellRiskFormula& formula = map_->formula();
   auto legal_when_planned = [&](const std::vector<Cell>& cells) {
     for (std::size_t i = 1; i < cells.size(); ++i) {
@@ -596,14 +600,14 @@ MissionSummary Mission::Run(FlightLogWriter* log,
         if (plan->summary.solved()) {
           if (gs.first_plan_cost == 0.0) gs.first_plan_cost = plan->summary.cost;
           path_legal = legal_when_planned(plan->cells);
-          stopped_path.clear();
+          if (follower.path().size() >= 2) previous_path = follower.path();
           follower.SetPath(plan->waypoints);
         } else {
           ++summary.failed_plans;
           // A blocked path or a new goal without a path: stop, look around, and wait for the
           // next plan (a plan failing at the rate keeps the current path, or the scan).
           if (plan->trigger != PlanTrigger::kRate && !follower.scanning()) {
-            if (follower.path().size() >= 2) stopped_path = follower.path();
+            if (follower.path().size() >= 2) previous_path = follower.path();
             path_legal = true;  // holding where it is
             follower.HoldAndScan(state.position_in_meters, o.scan_yaw_rate_in_radians_per_second);
           }
@@ -642,8 +646,13 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     {
       ScopedTimer timer(&split.control);
       cross_track = follower.CrossTrackDistance(now.position_in_meters);
-      if (!stopped_path.empty()) {
-        cross_track = std::min(cross_track, DistanceToPolyline(stopped_path, now.position_in_meters));
+      if (!previous_path.empty()) {
+        if (cross_track <= corridor) {
+          previous_path.clear();  // back on the current path
+        } else {
+          cross_track =
+              std::min(cross_track, DistanceToPolyline(previous_path, now.position_in_meters));
+        }
       }
       if (follower.path().size() >= 2) {
         summary.max_cross_track_in_meters = std::max(summary.max_cross_track_in_meters, cross_track);

@@ -73,9 +73,19 @@ Setpoint PathFollower::UpdateCorridor(const VehicleState& state, double dt, Setp
   Project(state.position_in_meters, &distance);
   const double total = PathLength();
   if (!reference_placed_) {
-    // A new path: the reference keeps its lead and its speed.
+    // A new path: the reference keeps its lead, and its speed as far as the turn from its last
+    // direction onto the new path allows (a corner at the start).
     reference_s_ = std::min(total, progress_ + std::min(reference_lead_, o.max_lead_in_meters));
     reference_placed_ = true;
+    const Eigen::Vector3d t = TangentAt(reference_s_);
+    if (reference_direction_.squaredNorm() > 0.0 && t.squaredNorm() > 0.0) {
+      const double cos_theta = std::clamp(reference_direction_.dot(t), -1.0, 1.0);
+      const double jump = std::sqrt(2.0 * (1.0 - cos_theta));
+      if (jump > 1e-9) {
+        reference_speed_ =
+            std::min(reference_speed_, o.corner_velocity_change_in_meters_per_second / jump);
+      }
+    }
   }
   reference_s_ = std::max(reference_s_, progress_);
   const double a = o.braking_acceleration_in_meters_per_second2;
@@ -88,6 +98,7 @@ Setpoint PathFollower::UpdateCorridor(const VehicleState& state, double dt, Setp
   reference_speed_ = v;
   reference_s_ = std::min(total, reference_s_ + v * dt);
   const Eigen::Vector3d tangent = TangentAt(reference_s_);
+  if (v > 0.0) reference_direction_ = tangent;
   carrot_ = PointAt(reference_s_);
   sp.position_in_meters = carrot_;
   sp.velocity_only = false;

@@ -94,7 +94,7 @@ inline float OracleRiskFrom(const GridGeometry& g, const RiskModelOptions& o,
   return static_cast<float>(r);
 }
 
-inline OracleEvidence OracleEvidenceOf(const RiskOcTree& tree, const GridGeometry& g) {
+inline OracleEvidence OracleEvidenceOf(const maps::RiskOcTree& tree, const GridGeometry& g) {
   const std::size_t n = static_cast<std::size_t>(g.NumCells());
   OracleEvidence ev{std::vector<char>(n, 0), std::vector<char>(n, 0), std::vector<float>(n, 0)};
   for (CellId id = 0; id < g.NumCells(); ++id) {
@@ -123,7 +123,7 @@ float OracleRisk(const Tree& tree, const GridGeometry& g, const RiskModelOptions
 }
 
 // Every cell's oracle risk (the evidence computed once per cell, then the formula).
-inline std::vector<float> OracleRisks(const RiskOcTree& tree, const GridGeometry& g,
+inline std::vector<float> OracleRisks(const maps::RiskOcTree& tree, const GridGeometry& g,
                                       const RiskModelOptions& o) {
   const OracleEvidence ev = OracleEvidenceOf(tree, g);
   std::vector<float> out(static_cast<std::size_t>(g.NumCells()));
