@@ -13,6 +13,7 @@
 #include "planners/internal/fast_divide.h"
 #include "planners/internal/neighbourhood_mask.h"
 #include "planners/planning_map.h"
+#include "planners/search_graph.h"
 
 namespace riskplan {
 
@@ -189,5 +190,7 @@ class CellGraph3D {
     return Cell{cell - t * nx_, t - z * ny_, z};
   }
 };
+
+static_assert(SearchGraph<CellGraph3D<PlanningMapArchetype>>);
 
 }  // namespace riskplan

@@ -13,6 +13,7 @@
 #include "planners/heuristics.h"
 #include "planners/internal/fast_divide.h"
 #include "planners/planning_map.h"
+#include "planners/search_graph.h"
 
 namespace riskplan {
 
@@ -173,5 +174,7 @@ class GridGraph2D {
   std::array<VertexId, 8> offset_{};
   std::array<double, 8> move_cost_{};
 };
+
+static_assert(SearchGraph<GridGraph2D<PlanningMapArchetype>>);
 
 }  // namespace riskplan

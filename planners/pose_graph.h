@@ -15,6 +15,7 @@
 #include "planners/internal/fast_divide.h"
 #include "planners/internal/neighbourhood_mask.h"
 #include "planners/planning_map.h"
+#include "planners/search_graph.h"
 
 namespace riskplan {
 
@@ -232,5 +233,7 @@ class PoseGraph {
   }
   SmoothnessBound smoothness_;
 };
+
+static_assert(SearchGraph<PoseGraph<PlanningMapArchetype>>);
 
 }  // namespace riskplan
