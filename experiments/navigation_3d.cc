@@ -25,58 +25,12 @@ double ThreadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// The staged pipeline (thesis Algorithm 3) behind the replanning interface: from scratch on every
-// Solve, every stage of the anytime schedule on the pose graph, no fallback (an exact last stage
-// that finds no path proves there is none).
-class StagedReplanner final : public ReplanningPlanner {
- public:
-  StagedReplanner(const Map& map, const CostModelOptions& cost, const SearchQuery& query,
-                  const AnytimeOptions& anytime)
-      : pipeline_(map, cost), query_(query) {
-    options_.alpha_schedule = anytime.weight_schedule;
-    options_.pose_graph_max_alpha = anytime.weight_schedule.front();
-    options_.max_total_expansions = anytime.stop.max_expansions;
-    options_.fallback_2d = false;
-  }
-  SearchSummary Solve() override { return pipeline_.Solve(query_, options_); }
-  void MoveStart(const Cell& cell, int heading) override {
-    query_.start = cell;
-    query_.start_heading = heading;
-  }
-  void NotifyCellsChanged(std::span<const CellId>) override {}
-  const SearchQuery& query() const override { return query_; }
-
- private:
-  StagedPipeline<Map> pipeline_;
-  SearchQuery query_;
-  PipelineOptions options_;
-};
-
-std::unique_ptr<ReplanningPlanner> MakePlanner(NavPlanner p, const Map& map, const Graph& graph,
+std::unique_ptr<ReplanningPlanner> MakePlanner(PlannerKind p, const Graph& graph,
                                                const SearchQuery& q, const Navigation3DOptions& o) {
   ReplannerOptions ro;
   ro.anytime = o.anytime;
   ro.stop = o.anytime.stop;
-  auto make = [&](ReplannerKind k) { return MakeReplanningPlanner(k, graph, q, ro); };
-  switch (p) {
-    case NavPlanner::kAStar:
-      return make(ReplannerKind::kRepeatedAStar);
-    case NavPlanner::kBackwardAStar:
-      return make(ReplannerKind::kRepeatedBackwardAStar);
-    case NavPlanner::kDStarLite:
-      return make(ReplannerKind::kDStarLite);
-    case NavPlanner::kAdaptiveAStar:
-      return make(ReplannerKind::kAdaptiveAStar);
-    case NavPlanner::kMultipathAStar:
-      return make(ReplannerKind::kMultipathAStar);
-    case NavPlanner::kAraStar:
-      return make(ReplannerKind::kAraStar);
-    case NavPlanner::kAnytimeDStar:
-      return make(ReplannerKind::kAnytimeDStar);
-    case NavPlanner::kStaged:
-      return std::make_unique<StagedReplanner>(map, graph.cost(), q, o.anytime);
-  }
-  return nullptr;
+  return MakeReplanningPlanner(p, graph, q, ro);
 }
 
 // One depth frame from the centre of `cell`, looking along `yaw`, into `map`.
@@ -146,7 +100,7 @@ bool Matches(const SearchSummary& s, const SearchSummary& fresh) {
 // The shared-belief loop of the file comment of navigation_3d.h, for `planners` (the first
 // drives). Appends one track per planner to `result`.
 void RunShared(const NavigationWorld& w, const Problem3D& problem,
-               const std::vector<NavPlanner>& planners, const Navigation3DOptions& o,
+               const std::vector<PlannerKind>& planners, const Navigation3DOptions& o,
                std::uint64_t seed, Navigation3DResult* result) {
   maps::RiskOcTreeOptions to;
   to.planning_grid = w.grid();
@@ -171,8 +125,8 @@ void RunShared(const NavigationWorld& w, const Problem3D& problem,
   std::vector<CellId> changed = sense(problem.start);
   const SearchQuery q0{problem.start, kAnyHeading, problem.goal};
   std::vector<std::unique_ptr<ReplanningPlanner>> live;
-  for (NavPlanner p : planners) {
-    live.push_back(MakePlanner(p, map, graph, q0, o));
+  for (PlannerKind p : planners) {
+    live.push_back(MakePlanner(p, graph, q0, o));
     PlannerTrack t;
     t.planner = p;
     result->planners.push_back(std::move(t));
@@ -281,7 +235,7 @@ Navigation3DResult RunNavigation3D(const NavigationWorld& world, const Problem3D
   if (!options.own_agents) {
     RunShared(world, problem, options.planners, options, seed, &result);
   } else {
-    for (NavPlanner p : options.planners) RunShared(world, problem, {p}, options, seed, &result);
+    for (PlannerKind p : options.planners) RunShared(world, problem, {p}, options, seed, &result);
   }
   return result;
 }
@@ -297,9 +251,9 @@ double NearestRankPercentile(std::vector<double> v, double p) {
 TimeStats CpuTimes(const PlannerTrack& track) { return Stats(track, true); }
 TimeStats WallTimes(const PlannerTrack& track) { return Stats(track, false); }
 
-NavPlanner BaselineOf(NavPlanner p) {
-  return p == NavPlanner::kAnytimeDStar || p == NavPlanner::kAraStar ? NavPlanner::kStaged
-                                                                     : NavPlanner::kAStar;
+PlannerKind BaselineOf(PlannerKind p) {
+  return p == PlannerKind::kAnytimeDStar || p == PlannerKind::kAraStar ? PlannerKind::kStaged
+                                                                     : PlannerKind::kAStar;
 }
 
 }  // namespace riskplan::experiments

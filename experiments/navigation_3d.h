@@ -44,36 +44,9 @@
 
 namespace riskplan::experiments {
 
-// The planners of the 3-D benchmark: the replanning searches of planners/navigation.h plus the
-// thesis's staged pipeline run from scratch on every replan (the Anytime D* baseline).
-enum class NavPlanner {
-  kAStar,
-  kBackwardAStar,
-  kDStarLite,
-  kAdaptiveAStar,
-  kMultipathAStar,
-  kAraStar,
-  kAnytimeDStar,
-  kStaged,
-};
-
-}  // namespace riskplan::experiments
-
-template <>
-struct riskplan::EnumNames<riskplan::experiments::NavPlanner> {
-  using P = riskplan::experiments::NavPlanner;
-  static constexpr std::array<std::pair<P, std::string_view>, 8> kNames{
-      {{P::kAStar, "astar"},
-       {P::kBackwardAStar, "backward-astar"},
-       {P::kDStarLite, "dstar-lite"},
-       {P::kAdaptiveAStar, "adaptive-astar"},
-       {P::kMultipathAStar, "mpgaa"},
-       {P::kAraStar, "ara"},
-       {P::kAnytimeDStar, "anytime-dstar"},
-       {P::kStaged, "staged"}}};
-};
-
-namespace riskplan::experiments {
+// The planners of the 3-D benchmark: those the registry offers for PlannerUse::kReplan (the
+// replanning searches plus the thesis's staged pipeline run from scratch on every replan, the
+// Anytime D* baseline).
 
 struct DepthSensorOptions {
   double horizontal_fov_in_degrees = 90.0;
@@ -87,8 +60,8 @@ struct DepthSensorOptions {
 struct Navigation3DOptions {
   // The first one drives the agent (file comment); baselines: astar for dstar-lite and the warm
   // starts, staged for anytime-dstar and ara.
-  std::vector<NavPlanner> planners{NavPlanner::kAStar, NavPlanner::kDStarLite, NavPlanner::kStaged,
-                                   NavPlanner::kAnytimeDStar};
+  std::vector<PlannerKind> planners{PlannerKind::kAStar, PlannerKind::kDStarLite, PlannerKind::kStaged,
+                                   PlannerKind::kAnytimeDStar};
   bool own_agents = false;
   double octomap_resolution_in_meters = 1.0;  // the agent's map (the mission's default)
   double truth_resolution_in_meters = 0.25;   // the voxelised ground truth the rays hit
@@ -158,7 +131,7 @@ struct ReplanSample {
 };
 
 struct PlannerTrack {
-  NavPlanner planner = NavPlanner::kAStar;
+  PlannerKind planner = PlannerKind::kAStar;
   std::vector<ReplanSample> replans;
   std::int64_t mismatches = 0;
   // Own-agent runs: this planner's outcome (in shared runs, the driver's).
@@ -191,6 +164,6 @@ TimeStats WallTimes(const PlannerTrack& track);
 double NearestRankPercentile(std::vector<double> v, double p);  // p in [0, 1]; 0 when empty
 
 // The baseline a planner is compared with: staged for the anytime ones, else astar.
-NavPlanner BaselineOf(NavPlanner p);
+PlannerKind BaselineOf(PlannerKind p);
 
 }  // namespace riskplan::experiments

@@ -27,6 +27,15 @@ bool NavigationExperimentOptions::IsValid(std::string* error) const {
     if (error) *error = "planners is empty: choose at least one";
     return false;
   }
+  for (PlannerKind p : planners) {
+    if (!Offers(p, PlannerUse::kReplanOnGraph)) {
+      if (error) {
+        *error = "planners: '" + std::string(TraitsOf(p).name) + "' does not replan on 2-D maps (valid: " +
+                 PlannerNames(PlannerUse::kReplanOnGraph) + ")";
+      }
+      return false;
+    }
+  }
   if (sensor_radius_in_cells < 1) {
     if (error) {
       *error = "sensor_radius_in_cells = " + std::to_string(sensor_radius_in_cells) +
@@ -60,7 +69,7 @@ std::vector<PlannerRun> RunNavigation2D(const VoxelGrid& truth, const SearchQuer
                                         const NavigationExperimentOptions& options) {
   using Graph = GridGraph2D<DenseRiskMap>;
   std::vector<PlannerRun> runs;
-  for (ReplannerKind kind : options.planners) {
+  for (PlannerKind kind : options.planners) {
     // The agent's map: every cell unknown, and unknown cells carry no risk (free space).
     DenseRiskMap believed(VoxelGrid(truth.geometry()), RiskModelOptions{});
     const Graph graph(believed, CostModelOptions::Distance(), query.start.z);
@@ -98,7 +107,7 @@ std::vector<PlannerRun> RunNavigation2D(const VoxelGrid& truth, const SearchQuer
 }
 
 std::vector<SummaryRow> Summarize(const std::vector<PlannerTotals>& totals,
-                                  ReplannerKind baseline) {
+                                  PlannerKind baseline) {
   const PlannerTotals* base = nullptr;
   for (const PlannerTotals& t : totals) {
     if (t.planner == baseline) base = &t;
@@ -124,7 +133,7 @@ std::vector<SummaryRow> Summarize(const std::vector<PlannerTotals>& totals,
   return rows;
 }
 
-std::string SummaryTable(const std::vector<SummaryRow>& rows, ReplannerKind baseline) {
+std::string SummaryTable(const std::vector<SummaryRow>& rows, PlannerKind baseline) {
   std::ostringstream s;
   s << "planner          problems reached  replans  search_s    expansions   heap_ops  "
        "median_us   p95_us  mismatch | x_time x_exp  x_heap x_median  (ratios: "

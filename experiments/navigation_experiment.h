@@ -20,7 +20,7 @@
 namespace riskplan::experiments {
 
 struct NavigationExperimentOptions {
-  std::vector<ReplannerKind> planners{ReplannerKind::kRepeatedAStar, ReplannerKind::kDStarLite};
+  std::vector<PlannerKind> planners{PlannerKind::kAStar, PlannerKind::kDStarLite};
   int sensor_radius_in_cells = 10;
   std::int64_t max_moves = 0;  // 0: 4 x the cells of the map
   // Check every replan against a fresh A* on the agent's current map (exact planners: equal cost
@@ -41,7 +41,7 @@ struct ReplanTimes {
 ReplanTimes SummarizeTimes(const std::vector<ReplanRecord>& replans);
 
 struct PlannerRun {
-  ReplannerKind planner = ReplannerKind::kRepeatedAStar;
+  PlannerKind planner = PlannerKind::kAStar;
   NavigationResult result;
   ReplanTimes times;
   std::int64_t expansions = 0;
@@ -57,7 +57,7 @@ std::vector<PlannerRun> RunNavigation2D(const VoxelGrid& truth, const SearchQuer
 
 // Totals per planner over many problems, and ratios baseline / planner (higher is better).
 struct PlannerTotals {
-  ReplannerKind planner = ReplannerKind::kRepeatedAStar;
+  PlannerKind planner = PlannerKind::kAStar;
   int problems = 0;
   int reached = 0;
   std::int64_t replans = 0;
@@ -78,7 +78,7 @@ struct SummaryRow {
 };
 // `baseline` must be among the totals; rows in the order given.
 std::vector<SummaryRow> Summarize(const std::vector<PlannerTotals>& totals,
-                                  ReplannerKind baseline);
-std::string SummaryTable(const std::vector<SummaryRow>& rows, ReplannerKind baseline);
+                                  PlannerKind baseline);
+std::string SummaryTable(const std::vector<SummaryRow>& rows, PlannerKind baseline);
 
 }  // namespace riskplan::experiments

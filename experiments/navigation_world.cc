@@ -43,6 +43,12 @@ bool Navigation3DOptions::IsValid(std::string* error) const {
     return false;
   };
   if (planners.empty()) return fail("planners is empty: choose at least one");
+  for (PlannerKind p : planners) {
+    if (!Offers(p, PlannerUse::kReplan)) {
+      return fail("planners: '" + std::string(TraitsOf(p).name) +
+                  "' does not replan (valid: " + PlannerNames(PlannerUse::kReplan) + ")");
+    }
+  }
   auto bad_res = [](double r) { return !std::isfinite(r) || r <= 0.0; };
   if (bad_res(octomap_resolution_in_meters)) {
     return fail("octomap_resolution_in_meters = " + std::to_string(octomap_resolution_in_meters) +

@@ -33,15 +33,15 @@
 namespace riskplan::experiments {
 namespace {
 
-template <class E>
-std::vector<E> ParseList(const std::string& field, const std::string& text) {
-  std::vector<E> out;
+std::vector<PlannerKind> ParseList(const std::string& field, const std::string& text,
+                                   PlannerUse use) {
+  std::vector<PlannerKind> out;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    E value{};
+    PlannerKind value{};
     std::string error;
-    if (!EnumFromString(item, &value, &error, "planner"))
+    if (!PlannerFromString(item, use, &value, &error))
       throw ExperimentError("--" + field + ": " + error);
     if (std::find(out.begin(), out.end(), value) == out.end()) out.push_back(value);
   }
@@ -156,10 +156,10 @@ void Run3D(ExperimentContext& ctx, int run, const NavigationWorld& world,
 void RunUnknownTerrain(ExperimentContext& ctx) {
   const bool quick = ctx.quick();
   NavigationExperimentOptions o2;
-  o2.planners = ParseList<ReplannerKind>("planners-2d", ctx.String("planners-2d"));
-  if (std::find(o2.planners.begin(), o2.planners.end(), ReplannerKind::kRepeatedAStar) ==
+  o2.planners = ParseList("planners-2d", ctx.String("planners-2d"), PlannerUse::kReplanOnGraph);
+  if (std::find(o2.planners.begin(), o2.planners.end(), PlannerKind::kAStar) ==
       o2.planners.end()) {
-    o2.planners.insert(o2.planners.begin(), ReplannerKind::kRepeatedAStar);
+    o2.planners.insert(o2.planners.begin(), PlannerKind::kAStar);
   }
   o2.sensor_radius_in_cells = static_cast<int>(ctx.Int("sensor-radius"));
   std::string error;
@@ -170,10 +170,10 @@ void RunUnknownTerrain(ExperimentContext& ctx) {
       LoadMaps(dir, quick ? std::vector<std::string>{"arena"} : SplitNames(ctx.String("maps-2d")));
 
   Navigation3DOptions o3;
-  o3.planners = {NavPlanner::kAStar};
-  for (NavPlanner p : ParseList<NavPlanner>("planners-3d", ctx.String("planners-3d"))) {
-    if (quick && p != NavPlanner::kDStarLite) continue;  // quick: A* and D* Lite, a few moves
-    const NavPlanner b = BaselineOf(p);
+  o3.planners = {PlannerKind::kAStar};
+  for (PlannerKind p : ParseList("planners-3d", ctx.String("planners-3d"), PlannerUse::kReplan)) {
+    if (quick && p != PlannerKind::kDStarLite) continue;  // quick: A* and D* Lite, a few moves
+    const PlannerKind b = BaselineOf(p);
     if (std::find(o3.planners.begin(), o3.planners.end(), b) == o3.planners.end()) {
       o3.planners.push_back(b);
     }
@@ -181,7 +181,7 @@ void RunUnknownTerrain(ExperimentContext& ctx) {
       o3.planners.push_back(p);
     }
   }
-  if (quick && o3.planners.size() == 1) o3.planners.push_back(NavPlanner::kDStarLite);
+  if (quick && o3.planners.size() == 1) o3.planners.push_back(PlannerKind::kDStarLite);
   o3.max_moves = quick ? 4 : ctx.Int("max-moves-3d");
   o3.verify = ctx.Bool("verify-3d");
   maps::World world;

@@ -23,8 +23,9 @@ std::vector<PlannerAggregate> Aggregate(const CsvTable& rows, const CsvTable& re
     if (it != index.end()) return out[it->second];
     PlannerAggregate a;
     a.planner = planner;
-    NavPlanner p{};
-    if (three_d && EnumFromString(planner, &p, nullptr) && BaselineOf(p) != p) {
+    PlannerKind p{};
+    if (three_d && PlannerFromString(planner, PlannerUse::kReplan, &p, nullptr) &&
+        BaselineOf(p) != p) {
       a.baseline = std::string(EnumToString(BaselineOf(p)));
     } else if (!three_d && planner != "astar") {
       a.baseline = "astar";

@@ -6,6 +6,7 @@ add_library(riskplan_planners
   moves.cc
   pipeline_options.cc
   planner_options.cc
+  planner_registry.cc
   risk_model.cc
   search_summary.cc
   types.cc

@@ -149,10 +149,13 @@ class BidirectionalSearch {
       path.push_back(v);
     }
     internal::FillPath(*graph_, std::move(path), s);
-    s->cost = mu;
     s->status = SearchStatus::kSolved;
     const bool exact = !o.risk_heuristic && (o.algorithm != SearchAlgorithm::kWeightedAStar ||
                                              o.heuristic_weight == 1.0);
+    // mu is the cost of the path through `meet` when it was found; the parents along it may have
+    // improved since. Exact searches stop only once mu is optimal, so the path costs mu; otherwise
+    // the path's own edges give its cost.
+    s->cost = exact ? mu : s->breakdown.total;
     s->quality = exact ? ResultQuality::kExact : ResultQuality::kHeuristic;
   }
 

@@ -1,7 +1,7 @@
-// Navigation in unknown terrain (issue 4, section 3): an agent that starts knowing nothing of
-// the map, senses the true map within a radius after every move, replans with one of the
-// replanning searches, and moves one cell along its path, until it reaches the goal or its
-// (optimistic) map proves the goal unreachable.
+// Navigation in unknown terrain: an agent that starts knowing nothing of the map, senses the true
+// map within a radius after every move, replans with one of the replanning searches, and moves one
+// cell along its path, until it reaches the goal or its (optimistic) map proves the goal
+// unreachable.
 //
 // * The agent's map is a DenseRiskMap whose unknown cells carry the risk model's height prior:
 //   with HeightPrior::Zero() that is the free-space assumption. Unknown space is never more
@@ -10,8 +10,8 @@
 //   cells; a disc in the 2-D graph's layer, a ball otherwise) into the agent's map, and
 //   DenseRiskMap::Finalize() gives the cells whose risk changed: the change feed of the
 //   incremental searches.
-// * Every replanning search here has D* Lite's interface; ReplanningPlanner erases the type so a
-//   run can compare any subset (MakeReplanningPlanner).
+// * Every replanning search has D* Lite's interface; ReplanningPlanner (planner_factory.h) erases
+//   the type so a run can compare any subset (MakeReplanningPlanner).
 //
 // All of it is header-only and on the planners' graph concept: the `riskplan navigate` command,
 // the benchmarks and the tests share it.
@@ -28,120 +28,10 @@
 #include <utility>
 #include <vector>
 
-#include "planners/anytime_dstar.h"
-#include "planners/ara_star.h"
 #include "planners/dense_risk_map.h"
-#include "planners/dstar_lite.h"
-#include "planners/repeated_search.h"
-#include "planners/warm_start_astar.h"
+#include "planners/planner_factory.h"
 
 namespace riskplan {
-
-enum class ReplannerKind {
-  kRepeatedAStar,          // baseline: forward A* from scratch, lazily reset
-  kRepeatedBackwardAStar,  // baseline: backward A* from the goal, from scratch
-  kDStarLite,
-  kAdaptiveAStar,   // GAA*: heuristic reuse
-  kMultipathAStar,  // MPGAA*: heuristic and path reuse
-  kAraStar,         // anytime, from scratch per replan
-  kAnytimeDStar,    // anytime and incremental
-};
-template <>
-struct EnumNames<ReplannerKind> {
-  static constexpr std::array<std::pair<ReplannerKind, std::string_view>, 7> kNames{
-      {{ReplannerKind::kRepeatedAStar, "astar"},
-       {ReplannerKind::kRepeatedBackwardAStar, "backward-astar"},
-       {ReplannerKind::kDStarLite, "dstar-lite"},
-       {ReplannerKind::kAdaptiveAStar, "adaptive-astar"},
-       {ReplannerKind::kMultipathAStar, "mpgaa"},
-       {ReplannerKind::kAraStar, "ara"},
-       {ReplannerKind::kAnytimeDStar, "anytime-dstar"}}};
-};
-
-// The interface every replanning search offers, type-erased.
-class ReplanningPlanner {
- public:
-  virtual ~ReplanningPlanner() = default;
-  virtual SearchSummary Solve() = 0;
-  virtual void MoveStart(const Cell& cell, int heading) = 0;
-  virtual void NotifyCellsChanged(std::span<const CellId> cells) = 0;
-  virtual const SearchQuery& query() const = 0;
-};
-
-template <class Planner>
-class ReplanningAdapter final : public ReplanningPlanner {
- public:
-  template <class Graph>
-  explicit ReplanningAdapter(const Graph& graph) : planner_(graph) {}
-  SearchSummary Solve() override { return planner_.Solve(); }
-  void MoveStart(const Cell& cell, int heading) override { planner_.MoveStart(cell, heading); }
-  void NotifyCellsChanged(std::span<const CellId> cells) override {
-    planner_.NotifyCellsChanged(cells);
-  }
-  const SearchQuery& query() const override { return planner_.query(); }
-  Planner& planner() { return planner_; }
-
- private:
-  Planner planner_;
-};
-
-// Options of the planners built by MakeReplanningPlanner.
-struct ReplannerOptions {
-  // Expansion / time budget of each replan (0: none).
-  StopCondition stop;
-  // The anytime planners' schedule; the others search exactly.
-  AnytimeOptions anytime;
-};
-
-template <class Graph>
-std::unique_ptr<ReplanningPlanner> MakeReplanningPlanner(ReplannerKind kind, const Graph& graph,
-                                                        const SearchQuery& query,
-                                                        const ReplannerOptions& options) {
-  switch (kind) {
-    case ReplannerKind::kRepeatedAStar:
-    case ReplannerKind::kRepeatedBackwardAStar: {
-      auto p = std::make_unique<ReplanningAdapter<RepeatedSearch<Graph>>>(graph);
-      RepeatedSearchOptions o;
-      o.direction = kind == ReplannerKind::kRepeatedAStar ? SearchDirection::kForward
-                                                          : SearchDirection::kBackward;
-      o.search.algorithm = SearchAlgorithm::kAStar;
-      o.search.stop = options.stop;
-      p->planner().Initialize(query, o);
-      return p;
-    }
-    case ReplannerKind::kDStarLite: {
-      auto p = std::make_unique<ReplanningAdapter<DStarLite<Graph>>>(graph);
-      DStarLiteOptions o;
-      o.stop = options.stop;
-      p->planner().Initialize(query, o);
-      return p;
-    }
-    case ReplannerKind::kAdaptiveAStar:
-    case ReplannerKind::kMultipathAStar: {
-      auto p = std::make_unique<ReplanningAdapter<WarmStartAStar<Graph>>>(graph);
-      WarmStartOptions o;
-      o.mode = kind == ReplannerKind::kAdaptiveAStar ? WarmStart::kAdaptive : WarmStart::kMultipath;
-      o.stop = options.stop;
-      p->planner().Initialize(query, o);
-      return p;
-    }
-    case ReplannerKind::kAraStar: {
-      auto p = std::make_unique<ReplanningAdapter<AraStar<Graph>>>(graph);
-      AnytimeOptions o = options.anytime;
-      o.stop = options.stop;
-      p->planner().Initialize(query, o);
-      return p;
-    }
-    case ReplannerKind::kAnytimeDStar: {
-      auto p = std::make_unique<ReplanningAdapter<AnytimeDStar<Graph>>>(graph);
-      AnytimeOptions o = options.anytime;
-      o.stop = options.stop;
-      p->planner().Initialize(query, o);
-      return p;
-    }
-  }
-  return nullptr;
-}
 
 // Copies the true occupancy of every cell within `radius_in_cells` of `center` into `believed`
 // and returns the cells whose risk changed (sorted). `layer_only`: a disc in center's layer.

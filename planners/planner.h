@@ -1,5 +1,5 @@
-// One entry point for every static planner on every graph: the CLI, the experiments and the
-// simulator choose a planner by name and get a SearchSummary.
+// One entry point for every one-shot planner (planner_registry.h) on every graph: the CLI, the
+// experiments and the simulator choose a planner by name and get a SearchSummary.
 #pragma once
 
 #include <array>
@@ -7,42 +7,14 @@
 #include <string>
 #include <utility>
 
-#include "planners/best_first_search.h"
-#include "planners/bidirectional_search.h"
 #include "planners/cell_graph_3d.h"
 #include "planners/grid_graph_2d.h"
+#include "planners/planner_factory.h"
+#include "planners/planner_registry.h"
 #include "planners/pose_graph.h"
 #include "planners/staged_pipeline.h"
 
 namespace riskplan {
-
-enum class GraphKind { k2D, kCell, kPose };
-template <>
-struct EnumNames<GraphKind> {
-  static constexpr std::array<std::pair<GraphKind, std::string_view>, 3> kNames{
-      {{GraphKind::k2D, "2d"}, {GraphKind::kCell, "cell"}, {GraphKind::kPose, "pose"}}};
-};
-
-enum class PlannerKind {
-  kDijkstra,
-  kAStar,
-  kWeightedAStar,
-  kGreedy,
-  kBidirectional,  // bidirectional A* (Dijkstra with --heuristic off is not offered separately)
-  kSafest,         // Dijkstra on -log(1 - r) weights (thesis ch. 3.2)
-  kStaged,         // the thesis's pipeline (Algorithm 3); ignores `graph`
-};
-template <>
-struct EnumNames<PlannerKind> {
-  static constexpr std::array<std::pair<PlannerKind, std::string_view>, 7> kNames{
-      {{PlannerKind::kDijkstra, "dijkstra"},
-       {PlannerKind::kAStar, "astar"},
-       {PlannerKind::kWeightedAStar, "weighted-astar"},
-       {PlannerKind::kGreedy, "greedy"},
-       {PlannerKind::kBidirectional, "bidirectional"},
-       {PlannerKind::kSafest, "safest"},
-       {PlannerKind::kStaged, "staged"}}};
-};
 
 struct PlannerOptions {
   PlannerKind planner = PlannerKind::kAStar;
@@ -74,7 +46,7 @@ class Planner {
     error_ = error;
     if (!valid_) return;
     CostModelOptions cost = options_.cost;
-    if (options_.planner == PlannerKind::kSafest) cost.objective = Objective::kSafest;
+    if (TraitsOf(options_.planner).safest_objective) cost.objective = Objective::kSafest;
     if (options_.planner == PlannerKind::kStaged) {
       staged_ = std::make_unique<StagedPipeline<Map>>(map, cost);
       return;
@@ -82,12 +54,15 @@ class Planner {
     switch (options_.graph) {
       case GraphKind::k2D:
         g2_ = std::make_unique<GridGraph2D<Map>>(map, cost, options_.layer);
+        g2s_ = std::make_unique<OneShotSearches<GridGraph2D<Map>>>(*g2_);
         break;
       case GraphKind::kCell:
         g3_ = std::make_unique<CellGraph3D<Map>>(map, cost, options_.connectivity);
+        g3s_ = std::make_unique<OneShotSearches<CellGraph3D<Map>>>(*g3_);
         break;
       case GraphKind::kPose:
         gp_ = std::make_unique<PoseGraph<Map>>(map, cost);
+        gps_ = std::make_unique<OneShotSearches<PoseGraph<Map>>>(*gp_);
         break;
     }
   }
@@ -100,48 +75,14 @@ class Planner {
       return s;
     }
     if (staged_) return staged_->Solve(q, options_.pipeline);
-    if (g2_) return Run(*g2_, g2s_, q);
-    if (g3_) return Run(*g3_, g3s_, q);
-    return Run(*gp_, gps_, q);
+    if (g2s_) return g2s_->Solve(options_.planner, q, options_.search);
+    if (g3s_) return g3s_->Solve(options_.planner, q, options_.search);
+    return gps_->Solve(options_.planner, q, options_.search);
   }
 
   const PlannerOptions& options() const { return options_; }
 
  private:
-  template <class Graph, class Searches>
-  SearchSummary Run(const Graph& graph, Searches& searches, const SearchQuery& q) {
-    SearchOptions so = options_.search;
-    switch (options_.planner) {
-      case PlannerKind::kDijkstra:
-      case PlannerKind::kSafest:
-        so.algorithm = SearchAlgorithm::kDijkstra;
-        break;
-      case PlannerKind::kAStar:
-        so.algorithm = SearchAlgorithm::kAStar;
-        break;
-      case PlannerKind::kWeightedAStar:
-      case PlannerKind::kBidirectional:
-        so.algorithm = so.heuristic_weight == 1.0 ? SearchAlgorithm::kAStar
-                                                  : SearchAlgorithm::kWeightedAStar;
-        break;
-      case PlannerKind::kGreedy:
-        so.algorithm = SearchAlgorithm::kGreedy;
-        break;
-      case PlannerKind::kStaged:
-        break;
-    }
-    if (options_.planner == PlannerKind::kBidirectional) {
-      if (!searches.second) searches.second = std::make_unique<BidirectionalSearch<Graph>>(graph);
-      return searches.second->Solve(q, so);
-    }
-    if (!searches.first) searches.first = std::make_unique<BestFirstSearch<Graph>>(graph);
-    return searches.first->Solve(q, so);
-  }
-
-  template <class Graph>
-  using SearchPair =
-      std::pair<std::unique_ptr<BestFirstSearch<Graph>>, std::unique_ptr<BidirectionalSearch<Graph>>>;
-
   const Map* map_;
   PlannerOptions options_;
   bool valid_ = false;
@@ -149,9 +90,9 @@ class Planner {
   std::unique_ptr<GridGraph2D<Map>> g2_;
   std::unique_ptr<CellGraph3D<Map>> g3_;
   std::unique_ptr<PoseGraph<Map>> gp_;
-  SearchPair<GridGraph2D<Map>> g2s_;
-  SearchPair<CellGraph3D<Map>> g3s_;
-  SearchPair<PoseGraph<Map>> gps_;
+  std::unique_ptr<OneShotSearches<GridGraph2D<Map>>> g2s_;
+  std::unique_ptr<OneShotSearches<CellGraph3D<Map>>> g3s_;
+  std::unique_ptr<OneShotSearches<PoseGraph<Map>>> gps_;
   std::unique_ptr<StagedPipeline<Map>> staged_;
 };
 

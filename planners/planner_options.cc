@@ -5,6 +5,13 @@
 namespace riskplan {
 
 bool PlannerOptions::IsValid(std::string* error) const {
+  if (!Offers(planner, PlannerUse::kOneShot)) {
+    if (error) {
+      *error = "planner = " + std::string(TraitsOf(planner).name) +
+               " is not a one-shot planner (valid: " + PlannerNames(PlannerUse::kOneShot) + ")";
+    }
+    return false;
+  }
   if (!cost.IsValid(error) || !search.IsValid(error)) return false;
   if (planner == PlannerKind::kStaged && !pipeline.IsValid(error)) return false;
   if (planner == PlannerKind::kSafest && cost.objective != Objective::kExpectedRisk &&

@@ -234,7 +234,7 @@ template <PlanningMap Map, class Graph>
 class IncrementalReplanner final : public ReplanningPolicy {
  public:
   IncrementalReplanner(const Map& view, int layer_offset, std::unique_ptr<Graph> graph,
-                       ReplannerKind kind, const ReplannerOptions& options, double max_cell_risk,
+                       PlannerKind kind, const ReplannerOptions& options, double max_cell_risk,
                        int repair_radius)
       : tools_(view, layer_offset, max_cell_risk, repair_radius),
         graph_(std::move(graph)),
@@ -275,7 +275,7 @@ class IncrementalReplanner final : public ReplanningPolicy {
  private:
   ViewTools<Map> tools_;
   std::unique_ptr<Graph> graph_;
-  ReplannerKind kind_;
+  PlannerKind kind_;
   ReplannerOptions options_;
   std::unique_ptr<ReplanningPlanner> planner_;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
@@ -308,12 +308,11 @@ class SlicedPolicy final : public ReplanningPolicy {
   std::unique_ptr<ReplanningPolicy> inner_;
 };
 
-// An incremental policy name (planners/navigation.h's ReplannerKind) that is not also a static
-// planner's name ("astar" is both: the static one wins, replanned at the fixed rate).
-bool IncrementalKind(const std::string& name, ReplannerKind* kind) {
-  PlannerKind static_kind;
-  if (EnumFromString(name, &static_kind, nullptr)) return false;
-  return EnumFromString(name, kind, nullptr);
+// A planner that replans on every map update: one the registry offers for a mission that has no
+// one-shot form (one-shot planners, "astar" among them, replan at the fixed rate).
+bool IncrementalKind(const std::string& name, PlannerKind* kind) {
+  return PlannerFromString(name, PlannerUse::kMission, kind, nullptr) &&
+         !TraitsOf(*kind).one_shot;
 }
 
 template <PlanningMap Map>
@@ -321,7 +320,7 @@ std::unique_ptr<ReplanningPolicy> MakePolicyOn(const Map& view, int layer_offset
                                                const StrategyConfig& strategy,
                                                const PlannerOptions& po,
                                                const PlannerChoice& choice) {
-  ReplannerKind kind;
+  PlannerKind kind;
   if (!IncrementalKind(choice.planner, &kind)) {
     return std::make_unique<FixedRateReplanner<Map>>(view, layer_offset, po, choice);
   }
@@ -344,8 +343,7 @@ std::unique_ptr<ReplanningPolicy> MakePolicyOn(const Map& view, int layer_offset
 bool PlannerChoice::IsValid(std::string* error) const {
   std::ostringstream m;
   PlannerKind kind;
-  ReplannerKind incremental;
-  if (!EnumFromString(planner, &kind, nullptr) && !IncrementalKind(planner, &incremental)) {
+  if (!PlannerFromString(planner, PlannerUse::kMission, &kind, nullptr)) {
     m << "planner: unknown planner '" << planner << "' (valid: " << ValidPlannerNames() << ")";
   } else if (max_expansions < 0) {
     m << "max_expansions = " << max_expansions << " must be >= 0 (0: no limit)";
@@ -362,18 +360,12 @@ bool PlannerChoice::IsValid(std::string* error) const {
 }
 
 std::string ValidPlannerNames() {
-  std::string names = EnumValidValues<PlannerKind>();
-  for (const auto& [kind, name] : EnumNames<ReplannerKind>::kNames) {
-    ReplannerKind k;
-    if (IncrementalKind(std::string(name), &k)) names += ", " + std::string(name);
-  }
-  return names;
+  return PlannerNames(PlannerUse::kMission);
 }
 
 bool IsPlannerName(const std::string& name) {
   PlannerKind kind;
-  ReplannerKind incremental;
-  return EnumFromString(name, &kind, nullptr) || IncrementalKind(name, &incremental);
+  return PlannerFromString(name, PlannerUse::kMission, &kind, nullptr);
 }
 
 std::unique_ptr<ReplanningPolicy> MakeReplanningPolicy(const maps::RiskOcTree& map,
@@ -382,7 +374,9 @@ std::unique_ptr<ReplanningPolicy> MakeReplanningPolicy(const maps::RiskOcTree& m
                                                        std::string* error) {
   if (!choice.IsValid(error)) return nullptr;
   PlannerOptions po;
-  if (!EnumFromString(choice.planner, &po.planner, nullptr)) po.planner = PlannerKind::kAStar;
+  if (!PlannerFromString(choice.planner, PlannerUse::kOneShot, &po.planner, nullptr)) {
+    po.planner = PlannerKind::kAStar;
+  }
   po.graph = strategy.graph;
   po.connectivity = Connectivity::k10;
   po.cost = strategy.cost;

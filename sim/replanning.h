@@ -2,12 +2,12 @@
 // (each depth frame, after the OctoMap's Finalize) with the cells whose risk changed. It decides
 // whether to plan, plans, and returns the path to fly.
 //
-// Two policies, chosen by the planner's name (MakeReplanningPolicy):
-// * a static planner (planners/planner.h: the staged pipeline or any single search; names of
-//   PlannerKind) run from scratch at a fixed rate (1 Hz) -- the thesis's and the reference
+// Two policies, chosen by the planner's traits (planners/planner_registry.h, PlannerUse::kMission):
+// * a one-shot planner (planners/planner.h: the staged pipeline or any single search) run from
+//   scratch at a fixed rate (1 Hz) -- the thesis's and the reference
 //   implementation's policy --, immediately for a new goal, and, optionally, as soon as a changed
 //   cell makes the path ahead illegal;
-// * an incremental, warm-started or anytime search (planners/navigation.h's ReplannerKind:
+// * a replanning planner without a one-shot form (incremental, warm-started or anytime:
 //   dstar-lite, anytime-dstar, adaptive-astar, mpgaa, ara, backward-astar) repaired on every map
 //   update: a new goal starts a search; then MoveStart + NotifyCellsChanged + Solve.
 // Another policy implements ReplanningPolicy and adds its name to MakeReplanningPolicy.
@@ -91,8 +91,8 @@ class ReplanningPolicy {
 };
 
 // The planning choices of a mission: the search algorithm and its budget. `planner` names a
-// PlannerKind (dijkstra, astar, weighted-astar, greedy, bidirectional, safest, staged; fixed rate)
-// or an incremental ReplannerKind (dstar-lite, anytime-dstar, adaptive-astar, mpgaa, ara,
+// one-shot planner (dijkstra, astar, weighted-astar, greedy, bidirectional, safest, staged; fixed
+// rate) or a replanning one (dstar-lite, anytime-dstar, adaptive-astar, mpgaa, ara,
 // backward-astar; every map update).
 struct PlannerChoice {
   std::string planner = "staged";

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "planners/enum_names.h"
+#include "planners/planner_registry.h"
 #include "planners/types.h"
 
 namespace riskplan::cli {
@@ -31,6 +32,17 @@ CLI::Validator EnumValidator(const std::string& what) {
         return EnumFromString(text, &value, &error, what) ? std::string() : error;
       },
       "{" + EnumValidValues<E>() + "}");
+}
+// Checks that an option's text names a planner offered for `use` (planners/planner_registry.h);
+// the help text lists them and an unknown name gets "unknown planner 'x' (valid: a, b, c)".
+inline CLI::Validator PlannerValidator(PlannerUse use) {
+  return CLI::Validator(
+      [use](std::string& text) {
+        PlannerKind kind;
+        std::string error;
+        return PlannerFromString(text, use, &kind, &error) ? std::string() : error;
+      },
+      "{" + PlannerNames(use) + "}");
 }
 // Parses a value the validator accepted.
 template <class E>

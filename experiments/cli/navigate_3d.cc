@@ -20,7 +20,6 @@ namespace riskplan::cli {
 namespace {
 
 constexpr const char* kCommand = "navigate";
-using experiments::NavPlanner;
 
 bool ParsePoint(const std::string& text, const std::string& what, Point3* p, std::string* error) {
   std::vector<double> v;
@@ -65,8 +64,10 @@ void RunNavigate3D(const Navigate3DArgs& a) {
           ? std::vector<std::string>{"astar", "dstar-lite", "staged", "anytime-dstar"}
           : a.planners;
   for (const std::string& n : names) {
-    NavPlanner p{};
-    if (!EnumFromString(n, &p, &error, "planner")) Fail(kCommand, kExitBadInput, error);
+    PlannerKind p{};
+    if (!PlannerFromString(n, PlannerUse::kReplan, &p, &error)) {
+      Fail(kCommand, kExitBadInput, error);
+    }
     if (std::find(o.planners.begin(), o.planners.end(), p) == o.planners.end()) {
       o.planners.push_back(p);
     }
@@ -74,8 +75,8 @@ void RunNavigate3D(const Navigate3DArgs& a) {
   // Every planner's baseline runs too; the first planner drives the agent.
   for (bool added = true; added;) {
     added = false;
-    for (const NavPlanner p : o.planners) {
-      const NavPlanner b = experiments::BaselineOf(p);
+    for (const PlannerKind p : o.planners) {
+      const PlannerKind b = experiments::BaselineOf(p);
       if (std::find(o.planners.begin(), o.planners.end(), b) == o.planners.end()) {
         o.planners.insert(o.planners.begin(), b);
         added = true;
@@ -140,7 +141,7 @@ void RunNavigate3D(const Navigate3DArgs& a) {
   if (!to_stdout && !writer.Open(a.out, &error)) Fail(kCommand, kExitBadInput, error);
   std::ostream& out = to_stdout ? std::cout : writer.stream();
   std::vector<std::string> planner_names;
-  for (NavPlanner p : o.planners) planner_names.emplace_back(EnumToString(p));
+  for (PlannerKind p : o.planners) planner_names.emplace_back(EnumToString(p));
   out << experiments::RunInfoComment(experiments::CurrentRunInfo("riskplan navigate"))
       << "# command " << a.command_line << "\n"
       << "# world " << a.world << " (" << world.source << ")\n"
@@ -181,7 +182,7 @@ void RunNavigate3D(const Navigate3DArgs& a) {
   std::vector<experiments::PlannerAggregate> agg(o.planners.size());
   for (std::size_t i = 0; i < o.planners.size(); ++i) {
     agg[i].planner = planner_names[i];
-    const NavPlanner b = experiments::BaselineOf(o.planners[i]);
+    const PlannerKind b = experiments::BaselineOf(o.planners[i]);
     if (b != o.planners[i]) agg[i].baseline = std::string(EnumToString(b));
   }
   std::int64_t mismatches = 0;

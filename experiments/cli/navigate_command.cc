@@ -66,17 +66,17 @@ void Run(const NavigateArgs& a) {
   experiments::NavigationExperimentOptions o;
   o.planners.clear();
   for (const std::string& p : a.planners) {
-    ReplannerKind k{};
-    if (!EnumFromString(p, &k, nullptr)) {
+    PlannerKind k{};
+    if (!PlannerFromString(p, PlannerUse::kReplanOnGraph, &k, nullptr)) {
       Fail(kCommand, kExitBadInput,
            "planner '" + p + "' runs only in 3-D (--world); on 2-D maps choose from " +
-               EnumValidValues<ReplannerKind>());
+               PlannerNames(PlannerUse::kReplanOnGraph));
     }
     o.planners.push_back(k);
   }
-  if (std::find(o.planners.begin(), o.planners.end(), ReplannerKind::kRepeatedAStar) ==
+  if (std::find(o.planners.begin(), o.planners.end(), PlannerKind::kAStar) ==
       o.planners.end()) {
-    o.planners.insert(o.planners.begin(), ReplannerKind::kRepeatedAStar);  // the baseline
+    o.planners.insert(o.planners.begin(), PlannerKind::kAStar);  // the baseline
   }
   o.sensor_radius_in_cells = a.sensor_radius;
   o.max_moves = a.max_moves;
@@ -97,7 +97,7 @@ void Run(const NavigateArgs& a) {
   if (!to_stdout && !writer.Open(a.out, &error)) Fail(kCommand, kExitBadInput, error);
   std::ostream& out = to_stdout ? std::cout : writer.stream();
   std::vector<std::string> planner_names;
-  for (ReplannerKind k : o.planners) planner_names.emplace_back(EnumToString(k));
+  for (PlannerKind k : o.planners) planner_names.emplace_back(EnumToString(k));
   out << experiments::RunInfoComment(experiments::CurrentRunInfo("riskplan navigate")) << "# map "
       << a.map << "\n"
       << "# map_size " << truth.geometry().nx() << " x " << truth.geometry().ny() << "\n"
@@ -149,7 +149,7 @@ void Run(const NavigateArgs& a) {
     out.flush();
   }
   const std::string table = experiments::SummaryTable(
-      experiments::Summarize(totals, ReplannerKind::kRepeatedAStar), ReplannerKind::kRepeatedAStar);
+      experiments::Summarize(totals, PlannerKind::kAStar), PlannerKind::kAStar);
   out << experiments::CommentLines("summary\n" + table);
   if (!to_stdout && !writer.Commit(&error)) Fail(kCommand, kExitBadInput, error);
   (to_stdout ? std::cerr : std::cout) << table;
@@ -181,7 +181,7 @@ void RegisterNavigateCommand(CLI::App& app) {
   sub->add_option("--planners", args->planners,
                   "Replanning searches, comma-separated; astar (the baseline) is always run")
       ->delimiter(',')
-      ->check(EnumValidator<experiments::NavPlanner>("planner"));
+      ->check(PlannerValidator(PlannerUse::kReplan));
   sub->add_option("--count", args->count, "Number of scenarios, counted back from the file's end")
       ->check(CLI::PositiveNumber);
   sub->add_option("--stride", args->stride, "Take every stride-th scenario from the end")

@@ -173,7 +173,7 @@ void RegisterScenariosCommand(CLI::App& app) {
       ->required();
   sub->add_option("--scen", args->scen, "MovingAI scenario file for that map")->required();
   sub->add_option("--planner", args->planner, "Planner")
-      ->check(EnumValidator<PlannerKind>("planner"));
+      ->check(PlannerValidator(PlannerUse::kOneShot));
   sub->add_option("--connectivity", args->connectivity,
                   "Moves per cell: 8 for 2-D maps (the only choice); 6, 10, 18 or 26 for 3-D maps. "
                   "0: 8 for 2-D, 26 for 3-D");

@@ -59,7 +59,7 @@ void Record(Track* t) {
   const NavigationResult r = Navigate(
       t->truth, believed, *graph, t->query,
       [&](const SearchQuery& q) {
-        return MakeReplanningPlanner(ReplannerKind::kDStarLite, *graph, q, {});
+        return MakeReplanningPlanner(PlannerKind::kDStarLite, *graph, q, {});
       },
       no);
   t->poses = r.trajectory;
@@ -124,7 +124,7 @@ double ThreadCpuSeconds() {
 }
 
 template <class Graph>
-void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKind kind,
+void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), PlannerKind kind,
                bool restart_schedule = true, bool binary_heap_dstar = false) {
   const Track& t = track_fn();
   if (t.poses.size() < 3) {
@@ -193,31 +193,31 @@ void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), ReplannerKin
 // behaviour) or, false, keeps the final weight once the schedule has run (then it repairs like
 // D* Lite, with the inflated keys' bookkeeping).
 // `binary`: D* Lite with a binary instead of a 4-ary heap.
-void BM_Repair2D(benchmark::State& state, ReplannerKind kind, bool restart = true,
+void BM_Repair2D(benchmark::State& state, PlannerKind kind, bool restart = true,
                  bool binary = false) {
   BM_Repair<GridGraph2D<DenseRiskMap>>(state, Track2D, kind, restart, binary);
 }
-void BM_RepairPose(benchmark::State& state, ReplannerKind kind, bool restart = true,
+void BM_RepairPose(benchmark::State& state, PlannerKind kind, bool restart = true,
                    bool binary = false) {
   BM_Repair<PoseGraph<DenseRiskMap>>(state, TrackPose, kind, restart, binary);
 }
 
 #define RISKPLAN_REPAIR_BENCHMARKS(FN)                                                          \
-  BENCHMARK_CAPTURE(FN, astar_from_scratch, ReplannerKind::kRepeatedAStar)                      \
+  BENCHMARK_CAPTURE(FN, astar_from_scratch, PlannerKind::kAStar)                      \
       ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, backward_astar_from_scratch, ReplannerKind::kRepeatedBackwardAStar)     \
+  BENCHMARK_CAPTURE(FN, backward_astar_from_scratch, PlannerKind::kBackwardAStar)     \
       ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, dstar_lite, ReplannerKind::kDStarLite)->Unit(benchmark::kMicrosecond);  \
-  BENCHMARK_CAPTURE(FN, dstar_lite_binary_heap, ReplannerKind::kDStarLite, true, true)          \
+  BENCHMARK_CAPTURE(FN, dstar_lite, PlannerKind::kDStarLite)->Unit(benchmark::kMicrosecond);  \
+  BENCHMARK_CAPTURE(FN, dstar_lite_binary_heap, PlannerKind::kDStarLite, true, true)          \
       ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, adaptive_astar, ReplannerKind::kAdaptiveAStar)                          \
+  BENCHMARK_CAPTURE(FN, adaptive_astar, PlannerKind::kAdaptiveAStar)                          \
       ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, mpgaa, ReplannerKind::kMultipathAStar)->Unit(benchmark::kMicrosecond);  \
-  BENCHMARK_CAPTURE(FN, ara_from_scratch, ReplannerKind::kAraStar)                              \
+  BENCHMARK_CAPTURE(FN, mpgaa, PlannerKind::kMultipathAStar)->Unit(benchmark::kMicrosecond);  \
+  BENCHMARK_CAPTURE(FN, ara_from_scratch, PlannerKind::kAraStar)                              \
       ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, anytime_dstar, ReplannerKind::kAnytimeDStar)                            \
+  BENCHMARK_CAPTURE(FN, anytime_dstar, PlannerKind::kAnytimeDStar)                            \
       ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, anytime_dstar_keep_weight, ReplannerKind::kAnytimeDStar, false)         \
+  BENCHMARK_CAPTURE(FN, anytime_dstar_keep_weight, PlannerKind::kAnytimeDStar, false)         \
       ->Unit(benchmark::kMicrosecond)
 
 RISKPLAN_REPAIR_BENCHMARKS(BM_Repair2D);

@@ -31,9 +31,9 @@ maps::World SmallWorld(double wall_length_in_meters) {
 
 Navigation3DOptions SmallOptions() {
   Navigation3DOptions o;
-  o.planners = {NavPlanner::kAStar,         NavPlanner::kDStarLite,      NavPlanner::kBackwardAStar,
-                NavPlanner::kAdaptiveAStar, NavPlanner::kMultipathAStar, NavPlanner::kStaged,
-                NavPlanner::kAraStar,       NavPlanner::kAnytimeDStar};
+  o.planners = {PlannerKind::kAStar,         PlannerKind::kDStarLite,      PlannerKind::kBackwardAStar,
+                PlannerKind::kAdaptiveAStar, PlannerKind::kMultipathAStar, PlannerKind::kStaged,
+                PlannerKind::kAraStar,       PlannerKind::kAnytimeDStar};
   o.strategy.max_altitude_in_meters = 5.0;  // layers 0-4
   o.sensor.horizontal_rays = 12;
   o.sensor.vertical_rays = 8;
@@ -43,7 +43,7 @@ Navigation3DOptions SmallOptions() {
   return o;
 }
 
-bool IsExact(NavPlanner p) { return p != NavPlanner::kAraStar && p != NavPlanner::kAnytimeDStar; }
+bool IsExact(PlannerKind p) { return p != PlannerKind::kAraStar && p != PlannerKind::kAnytimeDStar; }
 
 TEST(Navigation3D, EveryReplanOfEveryPlannerMatchesAFreshSearchAndTheAgentReachesTheGoal) {
   const Navigation3DOptions o = SmallOptions();
@@ -103,7 +103,7 @@ TEST(Navigation3D, EveryReplanOfEveryPlannerMatchesAFreshSearchAndTheAgentReache
 
 TEST(Navigation3D, OwnAgentsEachReachTheGoalWithoutMismatches) {
   Navigation3DOptions o = SmallOptions();
-  o.planners = {NavPlanner::kDStarLite, NavPlanner::kAnytimeDStar};
+  o.planners = {PlannerKind::kDStarLite, PlannerKind::kAnytimeDStar};
   o.own_agents = true;
   std::string error;
   const auto world = NavigationWorld::Create(SmallWorld(12.0), o, &error);
@@ -119,7 +119,7 @@ TEST(Navigation3D, OwnAgentsEachReachTheGoalWithoutMismatches) {
 
 TEST(Navigation3D, SameSeedGivesTheSameRun) {
   Navigation3DOptions o = SmallOptions();
-  o.planners = {NavPlanner::kAStar, NavPlanner::kDStarLite};
+  o.planners = {PlannerKind::kAStar, PlannerKind::kDStarLite};
   o.verify = false;
   std::string error;
   const auto world = NavigationWorld::Create(SmallWorld(12.0), o, &error);
@@ -140,7 +140,7 @@ TEST(Navigation3D, SameSeedGivesTheSameRun) {
 
 TEST(Navigation3D, AWallAcrossTheWorldIsProvenUnreachable) {
   Navigation3DOptions o = SmallOptions();
-  o.planners = {NavPlanner::kAStar, NavPlanner::kDStarLite};
+  o.planners = {PlannerKind::kAStar, PlannerKind::kDStarLite};
   std::string error;
   const auto world = NavigationWorld::Create(SmallWorld(16.0), o, &error);
   ASSERT_NE(world, nullptr) << error;

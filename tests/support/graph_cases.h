@@ -42,26 +42,29 @@ struct Case2D {
   using Graph = GridGraph2D<DenseRiskMap>;
   static constexpr const char* kName = "2d";
   static RandomMapOptions MapOptions() { return RiskyMapOptions(24, 24, 1); }
-  static std::unique_ptr<Graph> Make(const DenseRiskMap& m) {
-    return std::make_unique<Graph>(m, FullCostModel(), 0);
+  static std::unique_ptr<Graph> Make(const DenseRiskMap& m, const CostModelOptions& c) {
+    return std::make_unique<Graph>(m, c, 0);
   }
+  static std::unique_ptr<Graph> Make(const DenseRiskMap& m) { return Make(m, FullCostModel()); }
 };
 
 template <Connectivity kConn>
 struct Case3D {
   using Graph = CellGraph3D<DenseRiskMap>;
   static RandomMapOptions MapOptions() { return RiskyMapOptions(9, 9, 6); }
-  static std::unique_ptr<Graph> Make(const DenseRiskMap& m) {
-    return std::make_unique<Graph>(m, FullCostModel(), kConn);
+  static std::unique_ptr<Graph> Make(const DenseRiskMap& m, const CostModelOptions& c) {
+    return std::make_unique<Graph>(m, c, kConn);
   }
+  static std::unique_ptr<Graph> Make(const DenseRiskMap& m) { return Make(m, FullCostModel()); }
 };
 
 struct CasePose {
   using Graph = PoseGraph<DenseRiskMap>;
   static RandomMapOptions MapOptions() { return RiskyMapOptions(9, 9, 5); }
-  static std::unique_ptr<Graph> Make(const DenseRiskMap& m) {
-    return std::make_unique<Graph>(m, FullCostModel());
+  static std::unique_ptr<Graph> Make(const DenseRiskMap& m, const CostModelOptions& c) {
+    return std::make_unique<Graph>(m, c);
   }
+  static std::unique_ptr<Graph> Make(const DenseRiskMap& m) { return Make(m, FullCostModel()); }
 };
 
 // A random enterable cell of the graph's domain.
