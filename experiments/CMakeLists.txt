@@ -19,12 +19,10 @@ foreach(dependency maps sim calibration)
     target_link_libraries(riskplan_experiments PUBLIC riskplan::${dependency})
   endif()
 endforeach()
-# Where RunPlotScript finds experiments/plots/*.py (the checked-in scripts).
-set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/experiment_report.cc APPEND PROPERTY
-  COMPILE_DEFINITIONS RISKPLAN_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
-# The MovingAI maps the unknown-terrain experiment navigates by default.
-set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/unknown_terrain_experiment.cc APPEND PROPERTY
-  COMPILE_DEFINITIONS RISKPLAN_MOVINGAI_2D_DIR="${PROJECT_SOURCE_DIR}/tests/data/movingai/2d")
+# Where a riskplan run from the build tree finds the plot scripts and the bundled data
+# (plot_runner.cc); an installed one finds them in <prefix>/share/riskplan.
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/plot_runner.cc APPEND PROPERTY
+  COMPILE_DEFINITIONS RISKPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The version and git revision for the self-describing headers of every record
 # (experiments/run_info.h); the revision is refreshed at every build (cmake/RiskplanRevision.cmake).

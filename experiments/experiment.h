@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "planners/statistics.h"
+
 namespace riskplan::experiments {
 
 // One parameter of an experiment, exposed as `--<name>` on its command line and written into
@@ -207,10 +209,10 @@ bool RunPlotScript(const std::string& script, const std::vector<std::string>& ar
 std::string MarkdownTable(const std::vector<std::string>& header,
                           const std::vector<std::vector<std::string>>& rows);
 std::string FormatFixed(double value, int digits);
-// Median, p95 (nearest rank), mean and a 95 % interval of the mean (normal approximation) and of
-// a proportion (Wilson), for the summaries' claim tables.
-double Median(std::vector<double> values);
-double Percentile(std::vector<double> values, double p);
+// Mean and a 95 % interval of the mean (normal approximation) and of a proportion (Wilson), for
+// the summaries' claim tables; Median and Percentile (nearest rank) are planners/statistics.h's.
+using riskplan::Median;
+using riskplan::Percentile;
 struct Interval {
   double estimate = 0.0, low = 0.0, high = 0.0;
 };

@@ -13,11 +13,9 @@
 
 #include "experiments/experiment.h"
 #include "experiments/internal/experiment_output.h"
+#include "experiments/plot_runner.h"
 
 // The checked-in plot scripts; set by experiments/CMakeLists.txt.
-#ifndef RISKPLAN_PLOTS_DIR
-#define RISKPLAN_PLOTS_DIR "experiments/plots"
-#endif
 
 namespace riskplan::experiments {
 
@@ -67,24 +65,6 @@ std::vector<double> Finite(std::vector<double> values) {
 }
 }  // namespace
 
-double Percentile(std::vector<double> values, double p) {
-  values = Finite(std::move(values));
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  // Nearest rank: the smallest value with at least p of the values at or below it.
-  const double rank = std::ceil(std::clamp(p, 0.0, 1.0) * static_cast<double>(values.size()));
-  const std::size_t index = rank < 1.0 ? 0 : static_cast<std::size_t>(rank) - 1;
-  return values[std::min(index, values.size() - 1)];
-}
-
-double Median(std::vector<double> values) {
-  values = Finite(std::move(values));
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 Interval MeanInterval(const std::vector<double>& raw) {
   const std::vector<double> values = Finite(raw);
   Interval interval{std::nan(""), std::nan(""), std::nan("")};
@@ -125,21 +105,15 @@ void SetPlotsEnabled(bool enabled) { plots_enabled = enabled; }
 bool RunPlotScript(const std::string& script, const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
   if (!plots_enabled) return false;
-  const fs::path path = fs::path(RISKPLAN_PLOTS_DIR) / script;
+  const std::string path = PlotScript(script);
   if (!fs::exists(path)) {
-    std::cerr << "riskplan experiment: plot script " << path.string()
-              << " not found; no plot drawn\n";
+    std::cerr << "riskplan experiment: plot script " << path << " not found; no plot drawn\n";
     return false;
   }
-  // Debian's interpreter has python3-matplotlib; a pyenv/venv python3 first in PATH may not.
-  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string command = "MPLBACKEND=Agg " + ShellWord(python) + " " + ShellWord(path.string());
-  for (const auto& arg : args) command += " " + ShellWord(arg);
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    std::cerr << "riskplan experiment: " << script << " failed (exit status "
-              << (WIFEXITED(status) ? WEXITSTATUS(status) : status)
-              << "); is python3-matplotlib installed? The CSVs and summary are complete.\n";
+  std::string error;
+  if (!RunPython(DefaultPython(), path, args, &error)) {
+    std::cerr << "riskplan experiment: " << error
+              << "; is python3-matplotlib installed? The CSVs and summary are complete.\n";
     return false;
   }
   return true;

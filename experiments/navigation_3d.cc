@@ -11,6 +11,7 @@
 #include "planners/best_first_search.h"
 #include "planners/pose_graph.h"
 #include "planners/staged_pipeline.h"
+#include "planners/statistics.h"
 #include "sim/random.h"
 
 namespace riskplan::experiments {
@@ -241,11 +242,7 @@ Navigation3DResult RunNavigation3D(const NavigationWorld& world, const Problem3D
 }
 
 double NearestRankPercentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double rank = std::ceil(p * static_cast<double>(v.size()));
-  const std::size_t i = rank < 1.0 ? 0 : static_cast<std::size_t>(rank) - 1;
-  return v[std::min(i, v.size() - 1)];
+  return v.empty() ? 0.0 : Percentile(std::move(v), p);
 }
 
 TimeStats CpuTimes(const PlannerTrack& track) { return Stats(track, true); }

@@ -7,17 +7,15 @@
 
 #include "planners/best_first_search.h"
 #include "planners/grid_graph_2d.h"
+#include "planners/statistics.h"
 
 namespace riskplan::experiments {
 namespace {
 
+// planners/statistics.h's definitions; 0 without replans.
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  return q == 0.5 ? Median(std::move(v)) : Percentile(std::move(v), q);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// `riskplan experiment unknown-terrain` (issue 7 section 2, the benchmarks of issue 4 section 3):
+// `riskplan experiment unknown-terrain`:
 // navigation in unknown terrain, D* Lite and friends against searches from scratch.
 //  * 2-D: run r takes a scenario of a shipped MovingAI map (map r mod M; a scenario of the
 //    file's longest quarter, drawn with the run's seed); an agent with the free-space assumption
@@ -16,6 +16,7 @@
 #include <map>
 #include <sstream>
 
+#include "experiments/plot_runner.h"
 #include "experiments/experiment_list.h"
 #include "experiments/internal/unknown_terrain_summary.h"
 #include "experiments/navigation_3d.h"
@@ -26,9 +27,6 @@
 #include "planners/io/movingai.h"
 #include "sim/random.h"
 
-#ifndef RISKPLAN_MOVINGAI_2D_DIR
-#define RISKPLAN_MOVINGAI_2D_DIR "tests/data/movingai/2d"
-#endif
 
 namespace riskplan::experiments {
 namespace {
@@ -165,7 +163,7 @@ void RunUnknownTerrain(ExperimentContext& ctx) {
   std::string error;
   if (!o2.IsValid(&error)) throw ExperimentError("2-D options: " + error);
   const std::string dir =
-      ctx.String("movingai-dir").empty() ? RISKPLAN_MOVINGAI_2D_DIR : ctx.String("movingai-dir");
+      ctx.String("movingai-dir").empty() ? MovingAi2DDir().string() : ctx.String("movingai-dir");
   const std::vector<Map2D> maps =
       LoadMaps(dir, quick ? std::vector<std::string>{"arena"} : SplitNames(ctx.String("maps-2d")));
 
@@ -247,8 +245,8 @@ Experiment MakeUnknownTerrainExperiment() {
   Experiment e;
   e.name = "unknown-terrain";
   e.description =
-      "Navigation in unknown terrain (issue 4): D* Lite, warm starts and Anytime D* vs search from "
-      "scratch on MovingAI 2-D maps and the 3-D default world; ratio tables and the issue's "
+      "Navigation in unknown terrain: D* Lite, warm starts and Anytime D* vs search from "
+      "scratch on MovingAI 2-D maps and the 3-D default world; ratio tables against the speed-up "
       "targets";
   e.default_runs = 20;
   e.quick_runs = 1;

@@ -1,7 +1,7 @@
 #include "maps/risk_octree.h"
 
 #include <algorithm>
-#include <cassert>
+#include "planners/check.h"
 #include <cmath>
 #include <sstream>
 
@@ -101,7 +101,8 @@ std::unique_ptr<RiskOcTree> RiskOcTree::Create(const octomap::OcTree& source,
 }
 
 void RiskOcTree::Init() {
-  assert(options_.IsValid(getResolution(), nullptr));
+  std::string error;
+  RISKPLAN_CHECK(options_.IsValid(getResolution(), &error), "risk octree options: " + error);
   options_.sensor.ApplyTo(this);
   const GridGeometry& g = options_.planning_grid;
   const double res = getResolution();
@@ -242,7 +243,8 @@ void RiskOcTree::clear() {
 }
 
 void RiskOcTree::InsertScan(const Scan& scan) {
-  assert(scan.IsValid(nullptr));
+  std::string error;
+  RISKPLAN_CHECK(scan.IsValid(&error), "scan: " + error);
   octomap::Pointcloud cloud;
   cloud.reserve(scan.hits.size() + scan.no_return_directions.size());
   auto finite = [](const Point3& p) {

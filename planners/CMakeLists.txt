@@ -1,4 +1,5 @@
 add_library(riskplan_planners
+  check.cc
   cost_model.cc
   dense_risk_map.cc
   heuristics.cc
@@ -9,6 +10,7 @@ add_library(riskplan_planners
   planner_registry.cc
   risk_model.cc
   search_summary.cc
+  statistics.cc
   types.cc
   voxel_grid.cc
 )

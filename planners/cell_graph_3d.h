@@ -23,8 +23,18 @@ class CellGraph3D {
   static constexpr const char* kName = "cell";
   static constexpr bool kHasHeadings = false;
 
+  static std::int64_t VertexCount(const GridGeometry& g) { return g.NumCells(); }
+  static bool Fits(const GridGeometry& g, std::string* error) {
+    return VertexCountFits(VertexCount(g), "the cell graph", error);
+  }
+
+  // Precondition: Fits(map.geometry()) (checked in every build).
   CellGraph3D(const Map& map, const CostModelOptions& cost, Connectivity connectivity)
       : map_(&map), cost_(cost), connectivity_(connectivity) {
+    {
+      std::string error;
+      RISKPLAN_CHECK(Fits(map.geometry(), &error), error);
+    }
     const GridGeometry& g = map.geometry();
     nx_ = g.nx();
     ny_ = g.ny();
@@ -55,7 +65,8 @@ class CellGraph3D {
   const Map& map() const { return *map_; }
   const CostModelOptions& cost() const { return cost_; }
   Connectivity connectivity() const { return connectivity_; }
-  VertexId NumVertices() const { return static_cast<VertexId>(map_->geometry().NumCells()); }
+  // Exact: the constructor checked that the count fits a VertexId.
+  VertexId NumVertices() const { return static_cast<VertexId>(VertexCount(map_->geometry())); }
 
   bool ContainsCell(const Cell& c) const { return map_->geometry().Contains(c); }
   CellId CellIdOf(VertexId v) const { return v; }

@@ -1,13 +1,14 @@
 #include "planners/dense_risk_map.h"
 
 #include <algorithm>
-#include <cassert>
+#include "planners/check.h"
 
 namespace riskplan {
 
 DenseRiskMap::DenseRiskMap(VoxelGrid grid, const RiskModelOptions& options)
     : grid_(std::move(grid)), options_(options) {
-  assert(options.IsValid(nullptr));
+  std::string error;
+  RISKPLAN_CHECK(options.IsValid(&error), "risk model options: " + error);
   const GridGeometry& g = grid_.geometry();
   offsets_ = NeighbourhoodOffsets(options_, g.resolution());
   prior_by_layer_.resize(static_cast<std::size_t>(g.nz()));

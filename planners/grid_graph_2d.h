@@ -23,9 +23,23 @@ class GridGraph2D {
   static constexpr const char* kName = "2d";
   static constexpr bool kHasHeadings = false;
 
+  static std::int64_t VertexCount(const GridGeometry& g) {
+    return static_cast<std::int64_t>(g.nx()) * g.ny();
+  }
+  static bool Fits(const GridGeometry& g, std::string* error) {
+    return VertexCountFits(VertexCount(g), "the 2-D graph", error);
+  }
+
+  // Precondition: Fits(map.geometry()) and 0 <= layer < nz (checked in every build).
   GridGraph2D(const Map& map, const CostModelOptions& cost, int layer)
       : map_(&map), cost_(cost), layer_(layer) {
     const GridGeometry& g = map.geometry();
+    {
+      std::string error;
+      RISKPLAN_CHECK(Fits(g, &error), error);
+      RISKPLAN_CHECK(layer >= 0 && layer < g.nz(),
+                     "layer " + std::to_string(layer) + " outside 0.." + std::to_string(g.nz() - 1));
+    }
     nx_ = g.nx();
     ny_ = g.ny();
     div_nx_ = internal::FastDivider(static_cast<std::uint32_t>(nx_));

@@ -28,6 +28,15 @@ struct PlannerOptions {
   PipelineOptions pipeline;
 
   bool IsValid(std::string* error) const;
+  // Whether the graphs these options build on a map of geometry g can index their vertices
+  // (32-bit ids: the pose graph, also built by the staged pipeline, has ten per cell).
+  bool FitsMap(const GridGeometry& g, std::string* error) const {
+    if (graph == GraphKind::kPose || planner == PlannerKind::kStaged) {
+      return PoseGraph<PlanningMapArchetype>::Fits(g, error);
+    }
+    return graph == GraphKind::kCell ? CellGraph3D<PlanningMapArchetype>::Fits(g, error)
+                                     : GridGraph2D<PlanningMapArchetype>::Fits(g, error);
+  }
 };
 
 template <PlanningMap Map>
@@ -36,7 +45,7 @@ class Planner {
   // `options` must be valid; check IsValid first (Solve reports kInvalidOptions otherwise).
   Planner(const Map& map, const PlannerOptions& options) : map_(&map), options_(options) {
     std::string error;
-    valid_ = options_.IsValid(&error);
+    valid_ = options_.IsValid(&error) && options_.FitsMap(map.geometry(), &error);
     if (valid_ && options_.graph == GraphKind::k2D && options_.planner != PlannerKind::kStaged &&
         options_.layer >= map.geometry().nz()) {
       valid_ = false;

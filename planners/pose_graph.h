@@ -25,8 +25,17 @@ class PoseGraph {
   static constexpr const char* kName = "pose";
   static constexpr bool kHasHeadings = true;
 
+  // The vertex count of the graph on a map of geometry g: cells x 10 headings.
+  static std::int64_t VertexCount(const GridGeometry& g) { return g.NumCells() * kNumHeadings; }
+  static bool Fits(const GridGeometry& g, std::string* error) {
+    return VertexCountFits(VertexCount(g), "the pose-lifted graph (cells x 10 headings)", error);
+  }
+
+  // Precondition: Fits(map.geometry()) (checked in every build).
   PoseGraph(const Map& map, const CostModelOptions& cost) : map_(&map), cost_(cost) {
     const GridGeometry& g = map.geometry();
+    std::string error;
+    RISKPLAN_CHECK(Fits(g, &error), error);
     nx_ = g.nx();
     ny_ = g.ny();
     nz_ = g.nz();
@@ -49,9 +58,8 @@ class PoseGraph {
 
   const Map& map() const { return *map_; }
   const CostModelOptions& cost() const { return cost_; }
-  VertexId NumVertices() const {
-    return static_cast<VertexId>(map_->geometry().NumCells() * kNumHeadings);
-  }
+  // Exact: the constructor checked that the count fits a VertexId.
+  VertexId NumVertices() const { return static_cast<VertexId>(VertexCount(map_->geometry())); }
 
   bool ContainsCell(const Cell& c) const { return map_->geometry().Contains(c); }
   CellId CellIdOf(VertexId v) const { return v / kNumHeadings; }

@@ -9,7 +9,11 @@
 #pragma once
 
 #include <concepts>
+#include <cstdint>
+#include <limits>
+#include <string>
 
+#include "planners/check.h"
 #include "planners/cost_model.h"
 #include "planners/heuristics.h"
 #include "planners/planning_map.h"
@@ -60,6 +64,20 @@ concept SearchGraph = requires(const G& g, VertexId v, CellId c, const Cell& cel
   // start); admissible unless the options ask for the risk term.
   { g.MakeHeuristic(cell, ho, true)(v) } -> std::convertible_to<double>;
 };
+
+// Vertex ids are 32-bit: a graph indexes at most this many vertices.
+inline constexpr std::int64_t kMaxVertices = std::numeric_limits<VertexId>::max();
+
+// Whether a graph of `vertices` vertices can be indexed; otherwise false and a message naming
+// the graph and the count (`what`: "the pose-lifted graph", "the cell graph").
+inline bool VertexCountFits(std::int64_t vertices, const std::string& what, std::string* error) {
+  if (vertices <= kMaxVertices) return true;
+  if (error) {
+    *error = what + " would have " + std::to_string(vertices) +
+             " vertices, more than the 2^31 - 1 a graph can index";
+  }
+  return false;
+}
 
 // A map with only the declarations PlanningMap asks for: the graph headers instantiate their
 // templates on it to check SearchGraph without depending on a concrete map.

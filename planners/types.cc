@@ -1,6 +1,6 @@
 #include "planners/types.h"
 
-#include <cassert>
+#include "planners/check.h"
 
 namespace riskplan {
 
@@ -10,7 +10,10 @@ std::string ToString(const Cell& c) {
 
 GridGeometry::GridGeometry(int nx, int ny, int nz, double resolution_in_meters, Point3 origin)
     : nx_(nx), ny_(ny), nz_(nz), resolution_(resolution_in_meters), origin_(origin) {
-  assert(nx > 0 && ny > 0 && nz > 0 && resolution_in_meters > 0.0);
+  RISKPLAN_CHECK(nx > 0 && ny > 0 && nz > 0 && resolution_in_meters > 0.0,
+                 "grid " + std::to_string(nx) + " x " + std::to_string(ny) + " x " +
+                     std::to_string(nz) + " cells of " + std::to_string(resolution_in_meters) +
+                     " m");
 }
 
 bool GridGeometry::CellAt(const Point3& p, Cell* c) const {

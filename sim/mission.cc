@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "planners/statistics.h"
 #include "riskplan/revision.h"  // generated: cmake/RiskplanRevision.cmake
 #include "sim/random.h"
 #include "sim/world_adapter.h"
@@ -52,13 +53,10 @@ std::string Vec(const Eigen::Vector3d& v) {
 
 Eigen::Vector3d E(const Point3& p) { return {p.x, p.y, p.z}; }
 
+// planners/statistics.h's definitions; 0 for a mission without plans.
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  return q == 0.5 ? Median(std::move(v)) : Percentile(std::move(v), q);
 }
 
 // The height-prior band of an altitude (HeightPrior::At's semantics).

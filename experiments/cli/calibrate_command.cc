@@ -27,6 +27,7 @@
 #include "calibration/risk_params_io.h"
 #include "calibration/synthetic.h"
 #include "experiments/cli/cli_support.h"
+#include "experiments/plot_runner.h"
 #include "experiments/cli/commands.h"
 #include "experiments/run_info.h"
 #include "planners/risk_model.h"
@@ -47,8 +48,7 @@ struct CalibrateArgs {
   std::string csv;   // default: <out without extension>.reliability.csv
   std::string plot;  // default: <out without extension>.reliability.png
   bool no_plot = false;
-  // Debian's interpreter has python3-matplotlib; a pyenv/venv python3 first in PATH may not.
-  std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  std::string python = experiments::DefaultPython();
   int threads = 1;
   std::string write_synthetic;  // instead of fitting: write synthetic records there
   std::uint64_t seed = 1;
@@ -281,14 +281,12 @@ void Run(const CalibrateArgs& a) {
   std::cout << "wrote " << csv << "\n";
   if (a.no_plot) return;
   const std::string png = a.plot.empty() ? WithoutExtension(a.out) + ".reliability.png" : a.plot;
-  const std::filesystem::path script =
-      std::filesystem::path(__FILE__).parent_path().parent_path() / "plots" / "plot_reliability.py";
-  const std::string cmd =
-      "'" + a.python + "' '" + script.string() + "' '" + csv + "' '" + png + "'";
-  if (std::system(cmd.c_str()) == 0) {
+  std::string plot_error;
+  if (experiments::RunPython(a.python, experiments::PlotScript("plot_reliability.py"), {csv, png},
+                             &plot_error)) {
     std::cout << "wrote " << png << "\n";
   } else {
-    std::cerr << "riskplan calibrate: warning: the plot failed (" << cmd
+    std::cerr << "riskplan calibrate: warning: the plot failed (" << plot_error
               << "); the YAML and CSV are written\n";
   }
 }
@@ -301,9 +299,9 @@ void RegisterCalibrateCommand(CLI::App& app) {
       "calibrate",
       "Fit the risk model's neighbour_risk (p_n) and height prior to logged traversals and "
       "crashes by maximum likelihood (Ceres), with 95% intervals; write them as YAML for the "
-      "planner. --logs takes simulator flight logs (sim/flight_log.h, 'riskplan-flight-log' "
+      "planner. --logs takes simulator flight logs ('riskplan-flight-log' "
       "first line; one flight per file; its cell records are the traversals) and/or record CSV "
-      "files (calibration/record_csv.h): a line 'riskplan-records,1', the header "
+      "files: a line 'riskplan-records,1', the header "
       "'flight,occupancy,neighbourhood,unknown,altitude_in_meters,crashed', one line per "
       "traversed cell. Truncated or unfinished logs keep their complete records (censoring); "
       "NaN lines are dropped and reported; mixed versions are refused. Exit: 0 "

@@ -33,6 +33,7 @@
 
 #include "calibration/risk_params_io.h"
 #include "experiments/cli/cli_support.h"
+#include "experiments/plot_runner.h"
 #include "experiments/cli/commands.h"
 #include "experiments/run_info.h"
 #include "maps/octree_io.h"
@@ -75,9 +76,8 @@ struct FlyArgs {
   std::string risk_params;  // a fitted YAML (riskplan calibrate); empty: the strategy's defaults
   bool progress = true;
   bool no_plots = false;
-  std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string script =
-      (fs::path(__FILE__).parent_path().parent_path() / "plots" / "plot_flight.py").string();
+  std::string python = experiments::DefaultPython();
+  std::string script;  // empty: the bundled plot_flight.py
   std::string command_line;
 };
 
@@ -101,12 +101,6 @@ CLI::Validator PointValidator() {
                                     : "'" + text + "' is not a point: expected x,y,z (metres)";
       },
       "X,Y,Z");
-}
-
-std::string Quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 std::string UtcNow() {
@@ -244,10 +238,11 @@ void Run(const FlyArgs& a) {
     if (!s) fail_output("cannot write '" + (tmp / "summary.txt").string() + "'");
   }
   if (!a.no_plots) {
-    const std::string cmd =
-        Quote(a.python) + " " + Quote(a.script) + " " + Quote(log_path) + " " + Quote(tmp.string());
-    if (std::system(cmd.c_str()) != 0) {
-      std::cerr << "riskplan fly: warning: the plots failed (" << cmd
+    const std::string script =
+        a.script.empty() ? experiments::PlotScript("plot_flight.py") : a.script;
+    std::string plot_error;
+    if (!experiments::RunPython(a.python, script, {log_path, tmp.string()}, &plot_error)) {
+      std::cerr << "riskplan fly: warning: the plots failed (" << plot_error
                 << "); the log, map and summary are written\n";
     }
   }
@@ -322,7 +317,8 @@ void RegisterFlyCommand(CLI::App& app) {
   sub->add_flag("!--no-progress", a->progress, "No progress line (it shows only on a terminal)");
   sub->add_flag("--no-plots", a->no_plots, "Skip the PNG plots");
   sub->add_option("--python", a->python, "Python 3 interpreter with matplotlib");
-  sub->add_option("--plot-script", a->script, "The plotting script");
+  sub->add_option("--plot-script", a->script,
+                  "The plotting script (default: the bundled plot_flight.py)");
   sub->callback([a, sub]() {
     // The options that shape the flight, not those that only choose where and how its results
     // are written, so runs into different folders, with or without plots, log the same bytes.

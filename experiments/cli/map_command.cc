@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "experiments/cli/cli_support.h"
+#include "experiments/plot_runner.h"
 #include "experiments/cli/commands.h"
 #include "experiments/run_info.h"
 #include "maps/conversions.h"
@@ -42,9 +43,8 @@ struct MapArgs {
   double threshold = 0.5;
   double cell = 0.0;  // render: 0 = the map's resolution, coarsened to at most 400 cells a side
   std::string csv_prefix;
-  std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string script =
-      (fs::path(__FILE__).parent_path().parent_path() / "plots" / "render_map.py").string();
+  std::string python = experiments::DefaultPython();
+  std::string script;  // empty: the bundled render_map.py
 };
 
 bool EndsWith(const std::string& s, const char* suffix) {
@@ -199,17 +199,12 @@ bool WriteRenderCsvs(const maps::MapProjections& p, const maps::World* world,
   return shapes.Commit(error);
 }
 
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 void RunRender(const MapArgs& a) {
   const std::string command = "map render";
   if (!EndsWith(a.out, ".png"))
     Fail(command, kExitBadInput, "--out: " + a.out + " must end in .png");
-  if (!fs::exists(a.script)) Fail(command, kExitBadInput, "--script: " + a.script + " not found");
+  const std::string script = a.script.empty() ? experiments::PlotScript("render_map.py") : a.script;
+  if (!fs::exists(script)) Fail(command, kExitBadInput, "--script: " + script + " not found");
   maps::World world;
   const auto tree = LoadInput(command, a, &world);
   const bool is_world = !world.source.empty();
@@ -247,19 +242,23 @@ void RunRender(const MapArgs& a) {
   }
   // The script writes a temporary next to --out; it is renamed only when the plot succeeded.
   const std::string temp = a.out + ".tmp." + std::to_string(::getpid()) + ".png";
-  std::string cmd = Quote(a.python) + " " + Quote(a.script) + " --top " +
-                    Quote(prefix + ".top.csv") + " --side " + Quote(prefix + ".side.csv") +
-                    " --title " +
-                    Quote((is_world ? "world " + world.name : a.input) + " (cells of " +
-                          FormatNumber(cell) + " m)") +
-                    " --out " + Quote(temp);
-  if (is_world) cmd += " --shapes " + Quote(prefix + ".shapes.csv");
-  const int status = std::system(cmd.c_str());
+  const std::string title =
+      (is_world ? "world " + world.name : a.input) + " (cells of " + FormatNumber(cell) + " m)";
+  std::vector<std::string> args{"--top",   prefix + ".top.csv", "--side", prefix + ".side.csv",
+                                "--title", title,               "--out",  temp};
+  if (is_world) {
+    args.push_back("--shapes");
+    args.push_back(prefix + ".shapes.csv");
+  }
+  std::string plot_error;
+  const bool plotted = experiments::RunPython(a.python, script, args, &plot_error);
   cleanup();
   std::error_code ec;
-  if (status != 0 || !fs::exists(temp)) {
+  if (!plotted || !fs::exists(temp)) {
     fs::remove(temp, ec);
-    Fail(command, kExitNotSolved, "the plot failed (" + cmd + "); nothing written");
+    Fail(command, kExitNotSolved,
+         "the plot failed (" + (plotted ? script + " wrote no " + temp : plot_error) +
+             "); nothing written");
   }
   fs::rename(temp, a.out, ec);
   if (ec) {
@@ -331,7 +330,8 @@ void RegisterMapCommand(CLI::App& app) {
   render->add_option("--csv-prefix", a->csv_prefix,
                      "Keep the plotted data as <prefix>.top.csv, .side.csv (and .shapes.csv)");
   render->add_option("--python", a->python, "Python 3 interpreter with matplotlib");
-  render->add_option("--script", a->script, "The plotting script");
+  render->add_option("--script", a->script,
+                     "The plotting script (default: the bundled render_map.py)");
   render->callback([a] { RunRender(*a); });
 }
 

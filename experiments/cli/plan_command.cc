@@ -155,15 +155,8 @@ void Run(const PlanArgs& a) {
     }
   }
   if (!po.IsValid(&error)) FailInvalid(error);
-  // Vertex ids are 32-bit (planners/types.h): the pose graph (also used by the staged pipeline)
-  // has ten vertices per cell.
-  const bool pose = po.graph == GraphKind::kPose || po.planner == PlannerKind::kStaged;
-  if (pose && geometry.NumCells() * kNumHeadings > std::numeric_limits<VertexId>::max()) {
-    Fail(kCommand, kExitBadInput,
-         "the pose-lifted graph of " + a.map + " would have " +
-             std::to_string(geometry.NumCells() * kNumHeadings) +
-             " vertices (cells x 10 headings), more than the 2^31 - 1 a graph can index; use "
-             "--graph cell or a smaller map");
+  if (!po.FitsMap(geometry, &error)) {
+    Fail(kCommand, kExitBadInput, a.map + ": " + error + "; use --graph cell or a smaller map");
   }
 
   const DenseRiskMap map(std::move(grid), risk);

@@ -8,7 +8,7 @@
 
 #include <octomap/OcTree.h>
 
-#include <cassert>
+#include "planners/check.h"
 #include <cmath>
 #include <type_traits>
 
@@ -79,7 +79,7 @@ class Builder : public octomap::OcTree {
       node->setLogOdds(b.log_odds);
       return true;
     }
-    assert(depth < kTreeDepth && "classify answered kMixed for a single voxel");
+    RISKPLAN_CHECK(depth < kTreeDepth, "classify answered kMixed for a single voxel");
     const int half = 1 << (kTreeDepth - depth - 1);
     bool any = false;
     for (unsigned i = 0; i < 8; ++i) {
@@ -117,7 +117,8 @@ class Builder : public octomap::OcTree {
 
 template <class Classify>
 void BuildOcTree(octomap::OcTree* tree, Classify&& classify) {
-  assert(tree->size() == 0);
+  RISKPLAN_CHECK(tree->size() == 0, "the tree to build into has " + std::to_string(tree->size()) +
+                                        " nodes; it must be empty");
   detail::Builder<std::remove_reference_t<Classify>> builder(tree->getResolution(), classify);
   builder.Build();
   tree->swapContent(builder);

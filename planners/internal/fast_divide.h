@@ -5,8 +5,10 @@
 // where a hardware division would cost more than the rest of the expansion.
 #pragma once
 
-#include <cassert>
 #include <cstdint>
+#include <string>
+
+#include "planners/check.h"
 
 namespace riskplan::internal {
 
@@ -14,7 +16,7 @@ class FastDivider {
  public:
   FastDivider() = default;
   explicit FastDivider(std::uint32_t d) : d_(d) {
-    assert(d > 0);
+    RISKPLAN_CHECK(d > 0, "divisor " + std::to_string(d));
     int s = 0;
     while ((std::uint64_t{1} << s) < d) ++s;
     shift_ = 32 + s;
