@@ -111,6 +111,16 @@ foreach(module planners maps sim calibration experiments)
   endforeach()
 endforeach()
 
+# The plot scripts and the bundled MovingAI maps the CLI uses: an installed riskplan finds them in
+# <prefix>/share/riskplan from its own location, <prefix>/bin/riskplan (experiments/plot_runner.h).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/plots/
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/riskplan/plots
+  FILES_MATCHING PATTERN "*.py")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tests/data/movingai/2d/
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/riskplan/data/movingai/2d)
+install(FILES ${PROJECT_SOURCE_DIR}/tests/data/movingai/SOURCE.md
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/riskplan/data/movingai)
+
 # find_dependency lines for the third-party targets the exported libraries link. Static libraries
 # export their PRIVATE dependencies too ($<LINK_ONLY:...>), so every link item is scanned.
 set(_riskplan_links)

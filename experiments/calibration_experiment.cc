@@ -1,4 +1,4 @@
-// `riskplan experiment calibration` (issue 6 section 3): closing the loop of the risk-model
+// `riskplan experiment calibration`: closing the loop of the risk-model
 // calibration. Training missions are flown with the strategy's default p_n and height prior, their
 // traversals are fitted (calibration/risk_fit.h, model default), and held-out missions (other
 // seeds) are flown twice each, with the defaults and with the fitted parameters, so the before /
@@ -297,7 +297,7 @@ Experiment MakeCalibrationExperiment() {
   Experiment e;
   e.name = "calibration";
   e.description =
-      "closing the loop (issue 6): train missions with default risk parameters, fit p_n and the "
+      "closing the loop: train missions with default risk parameters, fit p_n and the "
       "height prior, fly held-out missions with defaults and fitted (paired); --phase "
       "all|train|evaluate for sharding";
   e.default_runs = 50;  // 30 training missions, 20 held-out pairs

@@ -320,14 +320,14 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
       verdict = why.str();
     }
     out.claims.push_back(
-        {"calibrating p_n and the height prior to logged crashes lowers the crash rate (issue 6 "
-         "section 3; thesis ch. 5.1.3: the risk \"needs to be inferred ... and tested "
+        {"calibrating p_n and the height prior to logged crashes lowers the crash rate (thesis "
+         "ch. 5.1.3: the risk \"needs to be inferred ... and tested "
          "empirically\")",
          "crashed missions default " + Rate(before.crashed, before.missions) + ", fitted " +
              Rate(after.crashed, after.missions) + "; difference " + FormatInterval(diff, 3),
          verdict});
   } else {
-    out.claims.push_back({"calibration lowers the crash rate (issue 6 section 3)",
+    out.claims.push_back({"calibration lowers the crash rate",
                           "no held-out mission with fitted parameters", "not testable here"});
   }
 

@@ -1,4 +1,4 @@
-// `riskplan experiment latency` (issue 7 section 2): the replanning latency of every planner over
+// `riskplan experiment latency`: the replanning latency of every planner over
 // the same simulated missions. Run r is one mission seed (derived from the master seed and r):
 // goals, camera noise and gusts are the same for every planner, so the missions differ only in
 // how the planner replans (sim/replanning.h): the static planners (`staged`, `astar`) from scratch
@@ -193,7 +193,7 @@ SummaryOutput SummariseLatency(const SummaryInput& input) {
       << " ms; replans " << dstar->replans << " vs " << staged->replans;
     out.claims.push_back(
         {"D* Lite's repair has a lower median replanning latency than the staged pipeline "
-         "from scratch (issue 7 section 2, not a thesis claim)",
+         "from scratch (not a thesis claim)",
          m.str(),
          dstar->latency_median_ms < staged->latency_median_ms ? "holds" : "does not hold"});
   }
@@ -304,10 +304,10 @@ Experiment MakeLatencyExperiment() {
   e.quick_runs = 1;
   e.parameters = {
       {"world", ParameterSpec::Type::kString, "default", "built-in world"},
-      {"strategy", ParameterSpec::Type::kString, "smooth", "planner strategy (sim/strategy.h)"},
+      {"strategy", ParameterSpec::Type::kString, "smooth", "planner strategy: " + EnumValidValues<sim::Strategy>()},
       {"planners", ParameterSpec::Type::kString,
        "staged,astar,dstar-lite,anytime-dstar,adaptive-astar,mpgaa",
-       "comma-separated planners (sim/replanning.h)"},
+       "comma-separated planners, of: " + PlannerNames(PlannerUse::kMission)},
       {"goals", ParameterSpec::Type::kInt, "10", "goals per mission (--quick: at most 2)"},
       {"max-expansions", ParameterSpec::Type::kInt, "5000", "expansion budget of one replan"},
       {"trajectory-rate", ParameterSpec::Type::kDouble, "0",

@@ -1,5 +1,5 @@
 // The summary of `riskplan experiment unknown-terrain` (unknown_terrain_experiment.cc): ratio
-// tables of every planner against its baseline, pooled over the runs, and the claims of issue 4's
+// tables of every planner against its baseline, pooled over the runs, and the claims of the
 // targets. Computed from the CSVs alone.
 #include "experiments/internal/unknown_terrain_summary.h"
 
@@ -130,8 +130,7 @@ SummaryOutput SummariseUnknownTerrain(const SummaryInput& input) {
   out.markdown = md.str();
 
   AddRatioClaim(out, r2, "dstar-lite",
-                "2-D: D* Lite at least 30x less total search time than repeated forward A* "
-                "(issue 4 section 4)",
+                "2-D: D* Lite at least 30x less total search time than repeated forward A*",
                 &RatioRow::total_ratio, 30.0,
                 "on open maps A* with the free-space assumption is cheap and a repair's fixed "
                 "costs do not shrink with it");

@@ -146,3 +146,10 @@ riskplan_cli_test(experiment_refuses_to_replace_saved_results
 riskplan_cli_test(experiment_merge_of_a_lone_shard_says_which_are_missing
   EXPECT 2 REGEX "shards 1 of 2 are missing"
   ARGS experiment merge ${_d}/experiment_shard0 --out ${_w}/experiment_merge_incomplete)
+
+# --- product voice ---------------------------------------------------------------------------
+add_test(NAME cli.help_and_experiment_list_speak_of_the_product
+         COMMAND ${CMAKE_COMMAND} "-DCLI=$<TARGET_FILE:riskplan>" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 -P ${CMAKE_CURRENT_LIST_DIR}/product_voice.cmake)
+set_tests_properties(cli.help_and_experiment_list_speak_of_the_product PROPERTIES LABELS cli
+                     TIMEOUT 120)
