@@ -13,9 +13,9 @@ namespace riskplan::internal {
 
 // RISKPLAN_CHECK(condition, message): `message` (anything convertible to std::string) is built
 // only when the check fails.
-#define RISKPLAN_CHECK(condition, message)                                        \
-  do {                                                                            \
-    if (!(condition)) [[unlikely]] {                                              \
+#define RISKPLAN_CHECK(condition, message)                                          \
+  do {                                                                              \
+    if (!(condition)) [[unlikely]] {                                                \
       ::riskplan::internal::CheckFailed(#condition, __FILE__, __LINE__, (message)); \
-    }                                                                             \
+    }                                                                               \
   } while (false)
