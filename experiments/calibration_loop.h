@@ -1,4 +1,4 @@
-// The closed loop of the `calibration` experiment (issue 6 section 3), as library calls: a mission
+// The closed loop of the `calibration` experiment, as library calls: a mission
 // flown through the simulator's API (sim/mission.h) with given risk parameters, its traversal
 // records read back from its flight log (the same reader `riskplan calibrate` uses), and the fit
 // of training records into the planner's p_n and height prior.

@@ -1,4 +1,4 @@
-// The experiment framework behind `riskplan experiment NAME|list|merge` (issue 7): an experiment
+// The experiment framework behind `riskplan experiment NAME|list|merge`: an experiment
 // is a named set of independent runs (run 0..runs-1, each with its own seed derived from the
 // master seed and the run index, so sharding never changes a run), that appends rows to CSV
 // tables, and a summary step that reads only the (possibly merged) CSV tables back and writes

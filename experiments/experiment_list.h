@@ -7,14 +7,14 @@
 namespace riskplan::experiments {
 
 Experiment MakeSelfTestExperiment();        // selftest_experiment.cc: the framework's own check
-Experiment MakeCalibrationExperiment();     // calibration_experiment.cc: issue 6, closing the loop
+Experiment MakeCalibrationExperiment();     // calibration_experiment.cc: closing the loop
 Experiment MakeRiskBoundsExperiment();      // risk_bounds_experiment.cc: thesis fig. 3.6, 3.7
 Experiment MakeAltitudeExperiment();        // altitude_experiment.cc: thesis fig. 6.3
 Experiment MakeHeuristicsExperiment();      // heuristics_experiment.cc: thesis fig. 6.7-6.9
 Experiment MakeBidirectionalExperiment();   // bidirectional_experiment.cc: thesis fig. 6.10, 6.11
 Experiment MakeStrategiesExperiment();      // strategies_experiment.cc: thesis fig. 6.2
-Experiment MakeLatencyExperiment();         // latency_experiment.cc: issue 7 section 2
+Experiment MakeLatencyExperiment();         // latency_experiment.cc: replanning latency
 Experiment MakeVisualExperiment();          // visual_experiment.cc: thesis fig. 6.4-6.6
-Experiment MakeUnknownTerrainExperiment();  // unknown_terrain_experiment.cc: issue 4 section 3
+Experiment MakeUnknownTerrainExperiment();  // unknown_terrain_experiment.cc: unknown terrain
 
 }  // namespace riskplan::experiments

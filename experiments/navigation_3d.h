@@ -1,4 +1,4 @@
-// 3-D navigation in unknown terrain (issue 4, section 3, second bullet): in a world of maps/worlds
+// 3-D navigation in unknown terrain: in a world of maps/worlds
 // (the built-in `default`), an agent that knows nothing senses with a simple depth sensor (a fan
 // of rays cast against the voxelised ground truth), its map is a maps::RiskOcTree updated by those
 // rays (Finalize() gives the exact changed cells), and after every map update every chosen planner

@@ -1,4 +1,4 @@
-// The unknown-terrain navigation experiment of issue 4 (section 3, 2-D): on a MovingAI map and
+// The unknown-terrain navigation experiment in 2-D: on a MovingAI map and
 // scenario, every chosen replanning search drives the same agent (free-space assumption, sensing
 // the true map within a radius after every move, one cell per move; planners/navigation.h), and
 // per problem x planner we keep the replans' figures; the summary compares every planner with

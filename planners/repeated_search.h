@@ -1,4 +1,4 @@
-// The repeated-search baseline of issue 4: replanning from scratch after every change, with the
+// The repeated-search baseline: replanning from scratch after every change, with the
 // search state reset lazily (generation stamps, planners/search_state.h) so a replan costs what
 // it searches and nothing for clearing arrays -- the fair comparison for the incremental searches
 // (design.md section 5). It has D* Lite's interface (Initialize, Solve, MoveStart,

@@ -1,4 +1,4 @@
-// Warm-started forward A* for a fixed goal and a moving start, in the two forms of issue 4:
+// Warm-started forward A* for a fixed goal and a moving start, in two forms:
 //
 // * kAdaptive -- heuristic reuse: Generalized Adaptive A* (Sun, Koenig & Yeoh, AAMAS 2008), the
 //   cost-decrease-safe form of Adaptive A* (Koenig & Likhachev, AAMAS 2005). After a search that

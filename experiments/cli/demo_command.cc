@@ -1,4 +1,4 @@
-// riskplan demo: the main job's short demonstration (issue 7 section 4, `scripts/run.sh` with no
+// riskplan demo: the main job's short demonstration (`scripts/run.sh` with no
 // arguments). One mission in the built-in default world, flown twice on the same goals, camera
 // noise and gusts: with the staged pipeline replanning from scratch (1 Hz, as the thesis's
 // reference implementation does) and with D* Lite repairing its search on every map update. It

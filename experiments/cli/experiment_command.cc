@@ -1,4 +1,4 @@
-// riskplan experiment: the experiments of experiments/experiment_list.h (issue 7).
+// riskplan experiment: the experiments of experiments/experiment_list.h.
 //   riskplan experiment list                       one line per experiment
 //   riskplan experiment NAME --out DIR [options]   runs it (or one shard) into DIR
 //   riskplan experiment merge DIR... --out DIR     joins the shards' folders

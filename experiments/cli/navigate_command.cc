@@ -1,4 +1,4 @@
-// riskplan navigate: unknown-terrain navigation on a MovingAI 2-D map (issue 4, section 3): per
+// riskplan navigate: unknown-terrain navigation on a MovingAI 2-D map: per
 // scenario and planner, an agent that knows nothing (free-space assumption) senses the true map
 // within a radius after every move, replans and moves one cell, until it reaches the goal or
 // proves it unreachable. Writes a CSV row per problem x planner (self-describing header), then a

@@ -1,7 +1,7 @@
 // A* on the OctoMap-backed planning map (RiskOcTree) against the dense grid (DenseRiskMap) with
 // the same risks, on the default world voxelised at 0.5 m with 1 m planning cells, for the same
 // seeded queries in the same run (alternating which map goes first). Counters: expansions per
-// second on each (thread CPU time) and their ratio (issue 3 target: >= 0.5).
+// second on each (thread CPU time) and their ratio (target: >= 0.5).
 //
 //   build/bin/maps_astar_benchmark --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>

@@ -16,7 +16,7 @@
 //       (known free / occupied), layers 5-7 never observed (the prior applies), queries are the
 //       lak303d scenarios (every 20th) from layer 1 to layer 2;
 //     * Simple.3dmap (all cells observed), every 10th scenario.
-// Counters: expansions_per_s (expansions / CPU second, the figure the targets are for),
+// Counters: expansions_per_s (expansions / CPU second, the figure the speed targets are for),
 // expansions and solved per iteration, and the number of queries.
 #include <benchmark/benchmark.h>
 

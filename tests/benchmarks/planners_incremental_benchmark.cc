@@ -1,5 +1,5 @@
 // One repair after one simulated sensor update, per replanning search, against A* from scratch on
-// the same problems (issue 4, section 4).
+// the same problems.
 //
 // A track is a navigation recorded once with D* Lite (planners/navigation.h): an agent with the
 // free-space assumption walks from start to goal, sensing the true map within a radius after

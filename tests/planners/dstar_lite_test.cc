@@ -1,5 +1,5 @@
 // D* Lite after any sequence of map changes and start moves must match a fresh search on the
-// current map (style.md), on every graph type, with valid paths; plus the edge cases of issue 4:
+// current map (docs/design.md section 6), on every graph type, with valid paths; plus edge cases:
 // blocked goal, occupied start, repeated changes at one cell, a change far from the path, a cost
 // model change, a grown map, an interrupted repair.
 #include "planners/dstar_lite.h"

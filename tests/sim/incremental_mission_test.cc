@@ -1,4 +1,4 @@
-// Regression test for session 1's report "D* Lite as the fly planner crashed on the first goal"
+// Regression test for "D* Lite as the fly planner crashed on the first goal"
 // (`riskplan fly --strategy smooth --planner dstar-lite --seed 1`, default world). Reproduced: the
 // vehicle crashes into an office (too-close) on goal 0. The crash is not a planner defect: every
 // solved D* Lite repair of that mission equals a fresh A* from the same start pose on the same map

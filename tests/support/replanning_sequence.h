@@ -1,4 +1,4 @@
-// The property every replanning search must have (issue 4): after any seeded random sequence of
+// The property every replanning search must have: after any seeded random sequence of
 // map changes and start moves along the path, its answer agrees with a fresh search on the current
 // map -- equal cost (1e-9 relative) for exact results, within the reported bound for bounded
 // ones -- its status matches the fresh search's, and its path is valid on the current graph.
