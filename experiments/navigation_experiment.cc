@@ -7,17 +7,15 @@
 
 #include "planners/best_first_search.h"
 #include "planners/grid_graph_2d.h"
+#include "planners/statistics.h"
 
 namespace riskplan::experiments {
 namespace {
 
+// planners/statistics.h's definitions; 0 without replans.
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  return q == 0.5 ? Median(std::move(v)) : Percentile(std::move(v), q);
 }
 
 }  // namespace
@@ -26,6 +24,15 @@ bool NavigationExperimentOptions::IsValid(std::string* error) const {
   if (planners.empty()) {
     if (error) *error = "planners is empty: choose at least one";
     return false;
+  }
+  for (PlannerKind p : planners) {
+    if (!Offers(p, PlannerUse::kReplanOnGraph)) {
+      if (error) {
+        *error = "planners: '" + std::string(TraitsOf(p).name) + "' does not replan on 2-D maps (valid: " +
+                 PlannerNames(PlannerUse::kReplanOnGraph) + ")";
+      }
+      return false;
+    }
   }
   if (sensor_radius_in_cells < 1) {
     if (error) {
@@ -60,7 +67,7 @@ std::vector<PlannerRun> RunNavigation2D(const VoxelGrid& truth, const SearchQuer
                                         const NavigationExperimentOptions& options) {
   using Graph = GridGraph2D<DenseRiskMap>;
   std::vector<PlannerRun> runs;
-  for (ReplannerKind kind : options.planners) {
+  for (PlannerKind kind : options.planners) {
     // The agent's map: every cell unknown, and unknown cells carry no risk (free space).
     DenseRiskMap believed(VoxelGrid(truth.geometry()), RiskModelOptions{});
     const Graph graph(believed, CostModelOptions::Distance(), query.start.z);
@@ -98,7 +105,7 @@ std::vector<PlannerRun> RunNavigation2D(const VoxelGrid& truth, const SearchQuer
 }
 
 std::vector<SummaryRow> Summarize(const std::vector<PlannerTotals>& totals,
-                                  ReplannerKind baseline) {
+                                  PlannerKind baseline) {
   const PlannerTotals* base = nullptr;
   for (const PlannerTotals& t : totals) {
     if (t.planner == baseline) base = &t;
@@ -124,7 +131,7 @@ std::vector<SummaryRow> Summarize(const std::vector<PlannerTotals>& totals,
   return rows;
 }
 
-std::string SummaryTable(const std::vector<SummaryRow>& rows, ReplannerKind baseline) {
+std::string SummaryTable(const std::vector<SummaryRow>& rows, PlannerKind baseline) {
   std::ostringstream s;
   s << "planner          problems reached  replans  search_s    expansions   heap_ops  "
        "median_us   p95_us  mismatch | x_time x_exp  x_heap x_median  (ratios: "

@@ -1,4 +1,4 @@
-// `riskplan experiment unknown-terrain` (issue 7 section 2, the benchmarks of issue 4 section 3):
+// `riskplan experiment unknown-terrain`:
 // navigation in unknown terrain, D* Lite and friends against searches from scratch.
 //  * 2-D: run r takes a scenario of a shipped MovingAI map (map r mod M; a scenario of the
 //    file's longest quarter, drawn with the run's seed); an agent with the free-space assumption
@@ -16,6 +16,7 @@
 #include <map>
 #include <sstream>
 
+#include "experiments/plot_runner.h"
 #include "experiments/experiment_list.h"
 #include "experiments/internal/unknown_terrain_summary.h"
 #include "experiments/navigation_3d.h"
@@ -26,22 +27,19 @@
 #include "planners/io/movingai.h"
 #include "sim/random.h"
 
-#ifndef RISKPLAN_MOVINGAI_2D_DIR
-#define RISKPLAN_MOVINGAI_2D_DIR "tests/data/movingai/2d"
-#endif
 
 namespace riskplan::experiments {
 namespace {
 
-template <class E>
-std::vector<E> ParseList(const std::string& field, const std::string& text) {
-  std::vector<E> out;
+std::vector<PlannerKind> ParseList(const std::string& field, const std::string& text,
+                                   PlannerUse use) {
+  std::vector<PlannerKind> out;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    E value{};
+    PlannerKind value{};
     std::string error;
-    if (!EnumFromString(item, &value, &error, "planner"))
+    if (!PlannerFromString(item, use, &value, &error))
       throw ExperimentError("--" + field + ": " + error);
     if (std::find(out.begin(), out.end(), value) == out.end()) out.push_back(value);
   }
@@ -156,24 +154,24 @@ void Run3D(ExperimentContext& ctx, int run, const NavigationWorld& world,
 void RunUnknownTerrain(ExperimentContext& ctx) {
   const bool quick = ctx.quick();
   NavigationExperimentOptions o2;
-  o2.planners = ParseList<ReplannerKind>("planners-2d", ctx.String("planners-2d"));
-  if (std::find(o2.planners.begin(), o2.planners.end(), ReplannerKind::kRepeatedAStar) ==
+  o2.planners = ParseList("planners-2d", ctx.String("planners-2d"), PlannerUse::kReplanOnGraph);
+  if (std::find(o2.planners.begin(), o2.planners.end(), PlannerKind::kAStar) ==
       o2.planners.end()) {
-    o2.planners.insert(o2.planners.begin(), ReplannerKind::kRepeatedAStar);
+    o2.planners.insert(o2.planners.begin(), PlannerKind::kAStar);
   }
   o2.sensor_radius_in_cells = static_cast<int>(ctx.Int("sensor-radius"));
   std::string error;
   if (!o2.IsValid(&error)) throw ExperimentError("2-D options: " + error);
   const std::string dir =
-      ctx.String("movingai-dir").empty() ? RISKPLAN_MOVINGAI_2D_DIR : ctx.String("movingai-dir");
+      ctx.String("movingai-dir").empty() ? MovingAi2DDir().string() : ctx.String("movingai-dir");
   const std::vector<Map2D> maps =
       LoadMaps(dir, quick ? std::vector<std::string>{"arena"} : SplitNames(ctx.String("maps-2d")));
 
   Navigation3DOptions o3;
-  o3.planners = {NavPlanner::kAStar};
-  for (NavPlanner p : ParseList<NavPlanner>("planners-3d", ctx.String("planners-3d"))) {
-    if (quick && p != NavPlanner::kDStarLite) continue;  // quick: A* and D* Lite, a few moves
-    const NavPlanner b = BaselineOf(p);
+  o3.planners = {PlannerKind::kAStar};
+  for (PlannerKind p : ParseList("planners-3d", ctx.String("planners-3d"), PlannerUse::kReplan)) {
+    if (quick && p != PlannerKind::kDStarLite) continue;  // quick: A* and D* Lite, a few moves
+    const PlannerKind b = BaselineOf(p);
     if (std::find(o3.planners.begin(), o3.planners.end(), b) == o3.planners.end()) {
       o3.planners.push_back(b);
     }
@@ -181,7 +179,7 @@ void RunUnknownTerrain(ExperimentContext& ctx) {
       o3.planners.push_back(p);
     }
   }
-  if (quick && o3.planners.size() == 1) o3.planners.push_back(NavPlanner::kDStarLite);
+  if (quick && o3.planners.size() == 1) o3.planners.push_back(PlannerKind::kDStarLite);
   o3.max_moves = quick ? 4 : ctx.Int("max-moves-3d");
   o3.verify = ctx.Bool("verify-3d");
   maps::World world;
@@ -247,8 +245,8 @@ Experiment MakeUnknownTerrainExperiment() {
   Experiment e;
   e.name = "unknown-terrain";
   e.description =
-      "Navigation in unknown terrain (issue 4): D* Lite, warm starts and Anytime D* vs search from "
-      "scratch on MovingAI 2-D maps and the 3-D default world; ratio tables and the issue's "
+      "Navigation in unknown terrain: D* Lite, warm starts and Anytime D* vs search from "
+      "scratch on MovingAI 2-D maps and the 3-D default world; ratio tables against the speed-up "
       "targets";
   e.default_runs = 20;
   e.quick_runs = 1;

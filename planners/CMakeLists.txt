@@ -1,4 +1,5 @@
 add_library(riskplan_planners
+  check.cc
   cost_model.cc
   dense_risk_map.cc
   heuristics.cc
@@ -6,8 +7,10 @@ add_library(riskplan_planners
   moves.cc
   pipeline_options.cc
   planner_options.cc
+  planner_registry.cc
   risk_model.cc
   search_summary.cc
+  statistics.cc
   types.cc
   voxel_grid.cc
 )

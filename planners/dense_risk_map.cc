@@ -1,13 +1,14 @@
 #include "planners/dense_risk_map.h"
 
 #include <algorithm>
-#include <cassert>
+#include "planners/check.h"
 
 namespace riskplan {
 
 DenseRiskMap::DenseRiskMap(VoxelGrid grid, const RiskModelOptions& options)
     : grid_(std::move(grid)), formula_(options, grid_.geometry()) {
-  assert(options.IsValid(nullptr));
+  std::string error;
+  RISKPLAN_CHECK(options.IsValid(&error), "risk model options: " + error);
   const GridGeometry& g = grid_.geometry();
   risk_.resize(static_cast<std::size_t>(g.NumCells()));
   for (CellId c = 0; c < g.NumCells(); ++c) risk_[static_cast<std::size_t>(c)] = ComputeRisk(c);

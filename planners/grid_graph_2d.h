@@ -13,6 +13,7 @@
 #include "planners/heuristics.h"
 #include "planners/internal/fast_divide.h"
 #include "planners/planning_map.h"
+#include "planners/search_graph.h"
 
 namespace riskplan {
 
@@ -22,9 +23,23 @@ class GridGraph2D {
   static constexpr const char* kName = "2d";
   static constexpr bool kHasHeadings = false;
 
+  static std::int64_t VertexCount(const GridGeometry& g) {
+    return static_cast<std::int64_t>(g.nx()) * g.ny();
+  }
+  static bool Fits(const GridGeometry& g, std::string* error) {
+    return VertexCountFits(VertexCount(g), "the 2-D graph", error);
+  }
+
+  // Precondition: Fits(map.geometry()) and 0 <= layer < nz (checked in every build).
   GridGraph2D(const Map& map, const CostModelOptions& cost, int layer)
       : map_(&map), cost_(cost), layer_(layer) {
     const GridGeometry& g = map.geometry();
+    {
+      std::string error;
+      RISKPLAN_CHECK(Fits(g, &error), error);
+      RISKPLAN_CHECK(layer >= 0 && layer < g.nz(),
+                     "layer " + std::to_string(layer) + " outside 0.." + std::to_string(g.nz() - 1));
+    }
     nx_ = g.nx();
     ny_ = g.ny();
     div_nx_ = internal::FastDivider(static_cast<std::uint32_t>(nx_));
@@ -173,5 +188,7 @@ class GridGraph2D {
   std::array<VertexId, 8> offset_{};
   std::array<double, 8> move_cost_{};
 };
+
+static_assert(SearchGraph<GridGraph2D<PlanningMapArchetype>>);
 
 }  // namespace riskplan
