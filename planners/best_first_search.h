@@ -6,7 +6,10 @@
 // f = g + h for Dijkstra (h = 0), A*, weighted A* (h = alpha * h_d + h_s); f = h for greedy.
 // Exact variants re-open a vertex whose g improves after expansion, so an admissible but
 // inconsistent heuristic still yields an optimal path; weighted A* does not re-open (its alpha
-// bound holds with a consistent heuristic, Likhachev et al. 2003).
+// bound holds with a consistent heuristic, Likhachev et al. 2003). An improvement counts only
+// above a relative 1e-12 (internal/improvement.h): with a consistent heuristic no vertex is then
+// re-opened on the rounding noise between equal sums of sqrt 2 and sqrt 3; Summary::reopened
+// counts the re-openings.
 // Planner lifecycle (OMPL): construct on a graph, Solve any number of times (state is reset
 // lazily, by generation stamps), Clear to release memory.
 #pragma once
@@ -15,6 +18,7 @@
 #include <vector>
 
 #include "planners/internal/endpoints.h"
+#include "planners/internal/improvement.h"
 #include "planners/internal/open_list.h"
 #include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
@@ -69,7 +73,7 @@ class BestFirstSearch {
       SearchNode& n = state_.Touch(v, &fresh);
       n.g = 0.0;
       n.h = h(v);
-      open_.Push({n.h, 0.0f, v});
+      open_.Push({n.h, internal::TieKey(o.tie_breaking, 0.0), v});
       ++s->heap_pushes;
     });
 
@@ -95,7 +99,7 @@ class BestFirstSearch {
         bool fresh;
         SearchNode& m = state_.Touch(w, &fresh);
         if (fresh) m.h = h(w);
-        if (!(ng < m.g)) return;
+        if (!internal::Improves(ng, m.g)) return;  // see internal/improvement.h
         if (state_.Closed(w)) {
           if (!reopen) return;
           ++s->reopened;
@@ -103,7 +107,7 @@ class BestFirstSearch {
         m.g = ng;
         m.parent = top.v;
         state_.Reopen(w);
-        open_.Push({g_weight * ng + m.h, static_cast<float>(ng), w});
+        open_.Push({g_weight * ng + m.h, internal::TieKey(o.tie_breaking, ng), w});
         ++s->heap_pushes;
         ++s->generated;
       });

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "planners/internal/endpoints.h"
+#include "planners/internal/improvement.h"
 #include "planners/internal/open_list.h"
 #include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
@@ -114,12 +115,12 @@ class BidirectionalSearch {
         bool fresh;
         SearchNode& m = me.state.Touch(w, &fresh);
         if (fresh) m.h = forward ? hf(w) : hb(w);
-        if (ng < m.g) {
+        if (internal::Improves(ng, m.g)) {  // see internal/improvement.h
           if (me.state.Closed(w)) ++s->reopened;
           m.g = ng;
           m.parent = top.v;
           me.state.Reopen(w);
-          me.open.Push({ng + m.h, static_cast<float>(ng), w});
+          me.open.Push({ng + m.h, internal::TieKey(TieBreaking::kLargerG, ng), w});
           ++s->heap_pushes;
           ++s->generated;
         }

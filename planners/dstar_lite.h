@@ -49,7 +49,11 @@
 // vertex, the successor s' minimising c(s, s') + g(s') traces an optimal path (Koenig & Likhachev,
 // LPA* Theorem on tracing shortest paths, mirrored).
 //
-// Floating point. Two places of the paper assume exact arithmetic.
+// Floating point. Three places of the paper assume exact arithmetic.
+//  * An offer c(s, u) + g(u) lowers rhs(s) only when it is better by more than a relative 1e-12
+//    (internal/improvement.h): otherwise rounding noise between equal sums makes vertices that
+//    were already expanded inconsistent again, and the first search re-expands most of an open
+//    map (Summary::reopened counts the consistent vertices whose rhs fell).
 //  * {26''} asks whether rhs(s) was supported by u, "rhs(s) = c(s, u) + g_old". The predecessor
 //    and successor enumerations of a graph may add the same cost terms in a different order (the
 //    pose graph does), so that test is made with a relative tolerance of 1e-12: a false positive
@@ -62,6 +66,19 @@
 //    relative 1e-10 -- later than the paper's test, never earlier. The extra expansions are the
 //    vertices tied with the start's k1 and with k2 >= rhs(s*), i.e. with h = 0: the start cell's.
 //    The heap is still ordered by the exact keys, so every remaining entry is beyond the tie.
+//
+// Tie-breaking. The paper's second key component min(g, rhs) expands, among vertices whose
+// first components tie, those nearest the goal first; on open grids that is every cell of the
+// parallelogram of optimal paths, and the loop above runs until the first component exceeds the
+// start's, so all of them are expanded. DStarLiteOptions::tie_breaking chooses the order:
+// larger g (-min(g, rhs), nearest the start first: the backward analogue of A*'s larger-g rule),
+// smaller g (the paper's) or none. While U holds no underconsistent vertex (a count kept by
+// UpdateVertex), every queued vertex is overconsistent and its g becomes final when it is
+// expanded (a consistent h, as in A*), so the loop may stop as soon as the start is consistent
+// and the top key is not below the start's, ties decided by the second component: the first
+// search then expands about what forward A* does. While an underconsistent vertex is queued the
+// loop keeps the rounding-robust test on the first component alone, and either order of ties is
+// then correct (it only decides which tied vertex goes first).
 //
 // Lifecycle (OMPL): construct on a graph; Initialize(query, options) (setup); Solve() any number
 // of times -- between calls, MoveStart and NotifyCellsChanged describe what changed, and Solve
@@ -97,6 +114,9 @@ struct DStarLiteOptions {
   // Focus the search with the graph's reverse distance lower bound h(s_start, s); false gives
   // h = 0 (an incremental backward Dijkstra). Either way the result is exact.
   bool use_heuristic = true;
+  // Order among keys with equal first components (their second component, below). Larger g
+  // (closest to the start first) is the default: docs/PERFORMANCE.md measures the three.
+  TieBreaking tie_breaking = TieBreaking::kLargerG;
   StopCondition stop;
 
   bool IsValid(std::string* error) const { return stop.IsValid(error); }
@@ -112,13 +132,16 @@ struct IncrementalNode {
   std::int32_t heap;  // position in U, -1 when absent
   VertexId bp;        // a successor achieving rhs (kInvalidVertex at the goal or rhs = inf)
   std::uint32_t stamp;
+  std::uint32_t under;  // 1 while queued underconsistent (g < rhs), else 0
   static void Init(IncrementalNode& n) {
     n.g = std::numeric_limits<double>::infinity();
     n.rhs = std::numeric_limits<double>::infinity();
     n.heap = -1;
     n.bp = kInvalidVertex;
+    n.under = 0;
   }
 };
+static_assert(sizeof(IncrementalNode) == 32);
 
 }  // namespace internal
 
@@ -272,7 +295,11 @@ class DStarLite {
       const bool queued = n != nullptr && n->heap >= 0;
       if (!IsGoal(v) && graph_->IsEnterable(graph_->CellIdOf(v))) {
         const double want = ComputeRhs(v).rhs;
-        if (!(want == rhs || std::abs(want - rhs) <= internal::SupportTolerance(want))) {
+        // A lookahead may stay a relative kImprovementTolerance above the exact minimum
+        // (internal/improvement.h), plus the rounding of differently ordered sums.
+        const double tol =
+            internal::SupportTolerance(want) + internal::kImprovementTolerance * std::abs(want);
+        if (!(want == rhs || std::abs(want - rhs) <= tol)) {
           *error = "rhs(" + std::to_string(v) + ") = " + std::to_string(rhs) +
                    " but the successors give " + std::to_string(want);
           return false;
@@ -297,11 +324,34 @@ class DStarLite {
 
   bool IsGoal(VertexId v) const { return graph_->CellIdOf(v) == goal_cell_; }
   double H(VertexId v) const { return heuristic_ ? (*heuristic_)(v) : 0.0; }
+  // The second key component: min(g, rhs) for the paper's smaller-g order, its negation for
+  // larger g first, 0 for none (see "Tie-breaking" in the file comment).
+  double SecondKey(double m) const {
+    switch (options_.tie_breaking) {
+      case TieBreaking::kLargerG:
+        return -m;
+      case TieBreaking::kSmallerG:
+        return m;
+      case TieBreaking::kNone:
+        break;
+    }
+    return 0.0;
+  }
   internal::Key CalculateKey(VertexId v, const Node& n) const {  // {01''}
     const double m = std::min(n.g, n.rhs);
-    return {m + H(v) + k_m_, m};
+    return {m + H(v) + k_m_, SecondKey(m)};
   }
-  internal::Key StartKey() const { return {rhs_start_ + k_m_, rhs_start_}; }
+  internal::Key StartKey() const { return {rhs_start_ + k_m_, SecondKey(rhs_start_)}; }
+  // {10''}'s "U.TopKey() < CalculateKey(s_start)" is false: the search may stop.
+  bool ReachedStart(const internal::Key& top) const {
+    if (start_underconsistent_) return false;
+    const internal::Key start = StartKey();
+    const double tol = internal::KeyTieTolerance(rhs_start_ + k_m_);
+    if (top.k1 > start.k1 + tol) return true;
+    // Only overconsistent vertices queued: ties are decided by the second component.
+    return underconsistent_ == 0 && !std::isinf(rhs_start_) && top.k1 >= start.k1 - tol &&
+           top.k2 >= start.k2;
+  }
 
   internal::Lookahead ComputeRhs(VertexId u) const {
     return internal::MinLookahead(*graph_, u, [this](VertexId v) { return G(v); });
@@ -327,6 +377,9 @@ class DStarLite {
   template <class Counters>
   void UpdateVertex(VertexId v, Node& n, Counters& c) {
     if (graph_->CellIdOf(v) == start_cell_) start_dirty_ = true;
+    const std::uint32_t under = n.g < n.rhs ? 1u : 0u;
+    underconsistent_ += static_cast<std::int64_t>(under) - static_cast<std::int64_t>(n.under);
+    n.under = under;
     if (n.g != n.rhs) {
       const internal::Key k = CalculateKey(v, n);
       if (n.heap >= 0) {
@@ -350,6 +403,7 @@ class DStarLite {
     records_.Begin(static_cast<std::size_t>(graph_->NumVertices()));
     heap_.Forget();
     k_m_ = 0.0;
+    underconsistent_ = 0;
     last_start_ = query_.start;
     goal_cell_ = graph_->map().geometry().Id(query_.goal);
     if (options_.use_heuristic) {
@@ -379,10 +433,7 @@ class DStarLite {
       const typename Heap::Entry top = heap_.Top();
       if (start_dirty_) UpdateStartRhs();
       // {10''}, robust to ties: see "Floating point" in the file comment.
-      if (top.key.k1 > StartKey().k1 + internal::KeyTieTolerance(rhs_start_ + k_m_) &&
-          !start_underconsistent_) {
-        break;
-      }
+      if (ReachedStart(top.key)) break;
       if (stop_checker.ShouldStop(s->expansions, s)) return;
       const VertexId u = top.v;
       Node& n = records_.Raw(u);
@@ -462,6 +513,8 @@ class DStarLite {
   std::vector<VertexId> start_vertices_;
   double rhs_start_ = kInf;
   bool start_underconsistent_ = false;
+  // How many queued vertices are underconsistent (see "Tie-breaking"), kept by UpdateVertex.
+  std::int64_t underconsistent_ = 0;
   bool start_dirty_ = true;
   internal::ChangeProcessor<Graph> changes_;
   internal::PathCache<Graph> path_cache_;

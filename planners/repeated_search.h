@@ -18,6 +18,7 @@
 
 #include "planners/best_first_search.h"
 #include "planners/internal/endpoints.h"
+#include "planners/internal/improvement.h"
 #include "planners/internal/open_list.h"
 #include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
@@ -176,7 +177,7 @@ class RepeatedSearch {
         bool fresh;
         SearchNode& m = state_.Touch(p, &fresh);
         if (fresh) m.h = h(p);
-        if (!(ng < m.g)) return;
+        if (!internal::Improves(ng, m.g)) return;  // see internal/improvement.h
         if (state_.Closed(p)) {
           if (!exact) return;
           ++s->reopened;
@@ -184,7 +185,7 @@ class RepeatedSearch {
         m.g = ng;
         m.parent = top.v;
         state_.Reopen(p);
-        open_.Push({ng + m.h, static_cast<float>(ng), p});
+        open_.Push({ng + m.h, internal::TieKey(TieBreaking::kLargerG, ng), p});
         ++s->heap_pushes;
         ++s->generated;
       });

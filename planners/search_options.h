@@ -30,6 +30,23 @@ struct EnumNames<SearchAlgorithm> {
        {SearchAlgorithm::kGreedy, "greedy"}}};
 };
 
+// Which of the open vertices with equal f a best-first search expands first. On grids many
+// vertices tie on f (every cell of the parallelogram spanned by the optimal octile paths);
+// preferring the larger g walks towards the goal, preferring the smaller g widens the front.
+// Every choice returns an optimal path (with an exact algorithm); only the work differs.
+enum class TieBreaking {
+  kLargerG,   // deepest first
+  kSmallerG,  // shallowest first
+  kNone,      // the heap's order among equal f (no second key)
+};
+template <>
+struct EnumNames<TieBreaking> {
+  static constexpr std::array<std::pair<TieBreaking, std::string_view>, 3> kNames{
+      {{TieBreaking::kLargerG, "larger-g"},
+       {TieBreaking::kSmallerG, "smaller-g"},
+       {TieBreaking::kNone, "none"}}};
+};
+
 // Composable stop conditions (OMPL's PlannerTerminationCondition), polled every
 // `poll_interval_in_expansions` expansions; 0 means "no limit".
 struct StopCondition {
@@ -49,6 +66,8 @@ struct SearchOptions {
   bool smoothness_heuristic = true;
   // Add the risk heuristic of eq. 5.8 (not admissible: the result becomes heuristic).
   bool risk_heuristic = false;
+  // Order among equal f. Larger g is the default: docs/PERFORMANCE.md measures the three.
+  TieBreaking tie_breaking = TieBreaking::kLargerG;
   StopCondition stop;
   // Keep the expanded vertices in the Summary, for pictures of the search.
   bool record_expanded = false;

@@ -40,6 +40,7 @@
 
 #include "planners/internal/endpoints.h"
 #include "planners/internal/lazy_records.h"
+#include "planners/internal/improvement.h"
 #include "planners/internal/open_list.h"
 #include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
@@ -321,12 +322,12 @@ class WarmStartAStar {
         bool fresh;
         SearchNode& m = state_.Touch(w, &fresh);
         if (fresh) m.h = H(w);
-        if (!(ng < m.g)) return;
+        if (!internal::Improves(ng, m.g)) return;  // see internal/improvement.h
         if (state_.Closed(w)) ++s->reopened;
         m.g = ng;
         m.parent = top.v;
         state_.Reopen(w);
-        open_.Push({ng + m.h, static_cast<float>(ng), w});
+        open_.Push({ng + m.h, internal::TieKey(TieBreaking::kLargerG, ng), w});
         ++s->heap_pushes;
         ++s->generated;
       });

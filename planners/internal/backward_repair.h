@@ -14,6 +14,7 @@
 
 #include "planners/internal/change_processor.h"
 #include "planners/internal/endpoints.h"
+#include "planners/internal/improvement.h"
 #include "planners/search_summary.h"
 
 namespace riskplan::internal {
@@ -74,7 +75,10 @@ bool WalkLookaheadPath(const Graph& graph, VertexId first, CellId goal_cell, con
 
 // Expanding an overconsistent u whose g just fell to `gu` ({16''}-{21''}): every predecessor p
 // (not at the goal) that u offers a better lookahead takes rhs(p) = c(p, u) + g(u), bp(p) = u, and
-// is handed to `update(p, node)` to be (re)queued.
+// is handed to `update(p, node)` to be (re)queued. An offer counts only above a relative 1e-12
+// (internal/improvement.h), so rounding noise between equal sums does not make consistent
+// vertices inconsistent again; a consistent p (finite g = rhs) whose rhs falls is a re-opening
+// (Summary::reopened).
 template <class Graph, class Records, class Update>
 void LowerPredecessors(const Graph& graph, VertexId u, double gu, CellId goal_cell,
                        Records& records, SearchSummary* s, const Update& update) {
@@ -82,7 +86,8 @@ void LowerPredecessors(const Graph& graph, VertexId u, double gu, CellId goal_ce
     if (graph.CellIdOf(p) == goal_cell) return;
     auto& m = records.Touch(p);
     const double through = c + gu;
-    if (through < m.rhs) {
+    if (Improves(through, m.rhs)) {
+      if (m.g == m.rhs && std::isfinite(m.g)) ++s->reopened;
       m.rhs = through;
       m.bp = u;
       ++s->generated;

@@ -1,24 +1,38 @@
-// The open list of the best-first searches: a binary min-heap of (f, g, vertex) with lazy
+// The open list of the best-first searches: a binary min-heap of (f, tie, vertex) with lazy
 // deletion (a vertex whose g improved is pushed again; the search skips stale entries on pop by
-// comparing the entry's f with the vertex's current f). Ties on f go to the larger g, the usual
-// choice on grids (it reaches the goal sooner); g is kept as a float for that tie-break only, so
-// an entry is 16 bytes.
+// comparing the entry's f with the vertex's current f). Entries of equal f are ordered by `tie`,
+// smaller first: the search stores -g (larger g first), g (smaller g first) or 0 (no preference,
+// TieBreaking in search_options.h), as a float since it only orders ties, so an entry is 16 bytes.
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include "planners/search_options.h"
 #include "planners/types.h"
 
 namespace riskplan::internal {
 
 struct OpenEntry {
   double f;
-  float g;  // tie-break only
+  float tie;  // second key among equal f, smaller first
   VertexId v;
 };
 static_assert(sizeof(OpenEntry) == 16);
+
+// The second key of an entry with cost-so-far g under `rule`.
+inline float TieKey(TieBreaking rule, double g) {
+  switch (rule) {
+    case TieBreaking::kLargerG:
+      return static_cast<float>(-g);
+    case TieBreaking::kSmallerG:
+      return static_cast<float>(g);
+    case TieBreaking::kNone:
+      break;
+  }
+  return 0.0f;
+}
 
 class OpenList {
  public:
@@ -66,7 +80,7 @@ class OpenList {
 
  private:
   static bool Less(const OpenEntry& a, const OpenEntry& b) {
-    return a.f < b.f || (a.f == b.f && a.g > b.g);
+    return a.f < b.f || (a.f == b.f && a.tie < b.tie);
   }
   std::vector<OpenEntry> heap_;
 };

@@ -16,6 +16,9 @@
 //       (known free / occupied), layers 5-7 never observed (the prior applies), queries are the
 //       lak303d scenarios (every 20th) from layer 1 to layer 2;
 //     * Simple.3dmap (all cells observed), every 10th scenario.
+// (d) Tie-breaking among equal f (SearchOptions::tie_breaking, DStarLiteOptions::tie_breaking):
+//     A* and D* Lite's first search on arena (all scenarios), lak303d and Simple (every 5th),
+//     under each rule; the counters add re-openings (0 with these consistent heuristics).
 // Counters: expansions_per_s (expansions / CPU second, the figure the targets are for),
 // expansions and solved per iteration, and the number of queries.
 #include <benchmark/benchmark.h>
@@ -28,6 +31,7 @@
 #include "planners/best_first_search.h"
 #include "planners/cell_graph_3d.h"
 #include "planners/dense_risk_map.h"
+#include "planners/dstar_lite.h"
 #include "planners/grid_graph_2d.h"
 #include "planners/io/movingai.h"
 #include "planners/pose_graph.h"
@@ -117,20 +121,35 @@ const Workload& ExtrudedLak303d(int layers, int observed_layers, int stride) {
   return w;
 }
 
+// `dstar`: D* Lite's first search (Initialize + Solve) instead of A*.
 template <class Graph>
 void RunQueries(benchmark::State& state, const Graph& graph,
-                const std::vector<SearchQuery>& queries) {
+                const std::vector<SearchQuery>& queries,
+                TieBreaking tie_breaking = TieBreaking::kLargerG, bool dstar = false) {
   BestFirstSearch<Graph> search(graph);
+  DStarLite<Graph> incremental(graph);
   SearchOptions options;
   options.algorithm = SearchAlgorithm::kAStar;
-  std::int64_t expansions = 0, solved = 0;
+  options.tie_breaking = tie_breaking;
+  DStarLiteOptions dstar_options;
+  dstar_options.tie_breaking = tie_breaking;
+  std::int64_t expansions = 0, solved = 0, reopened = 0;
   for (auto _ : state) {
     for (const SearchQuery& q : queries) {
-      const SearchSummary s = search.Solve(q, options);
+      SearchSummary s;
+      if (dstar) {
+        incremental.Initialize(q, dstar_options);
+        s = incremental.Solve();
+      } else {
+        s = search.Solve(q, options);
+      }
       expansions += s.expansions;
       solved += s.solved();
+      reopened += s.reopened;
     }
   }
+  state.counters["reopened"] =
+      benchmark::Counter(static_cast<double>(reopened), benchmark::Counter::kAvgIterations);
   state.counters["expansions_per_s"] =
       benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
   state.counters["expansions"] =
@@ -181,6 +200,48 @@ void BM_AStarPoseFullCost_Simple(benchmark::State& state) {
   const PoseGraph<DenseRiskMap> graph(*w.map, testing::FullCostModel());
   RunQueries(state, graph, w.queries);
 }
+
+// (d): map, scenario stride, rule, D* Lite's first search or A*.
+void BM_TieBreaking(benchmark::State& state, const char* map, int stride, TieBreaking rule,
+                    bool dstar) {
+  const bool three_d = std::string(map) == "Simple";
+  const std::string file =
+      three_d ? std::string("3d/") + map + ".3dmap" : std::string("2d/") + map + ".map";
+  const Workload& w =
+      MovingAi(file, stride, RiskModelOptions{}, std::string(map) + "/" + std::to_string(stride));
+  if (!w.map) {
+    state.SkipWithError(w.error.c_str());
+    return;
+  }
+  if (three_d) {
+    const CellGraph3D<DenseRiskMap> graph(*w.map, CostModelOptions::Distance(), Connectivity::k26);
+    RunQueries(state, graph, w.queries, rule, dstar);
+  } else {
+    const GridGraph2D<DenseRiskMap> graph(*w.map, CostModelOptions::Distance(), 0);
+    RunQueries(state, graph, w.queries, rule, dstar);
+  }
+}
+
+#define RISKPLAN_TIE_BENCHMARKS(name, map, stride)                                                 \
+  BENCHMARK_CAPTURE(BM_TieBreaking, astar_##name##_larger_g, map, stride, TieBreaking::kLargerG,   \
+                    false)                                                                         \
+      ->Unit(benchmark::kMillisecond);                                                             \
+  BENCHMARK_CAPTURE(BM_TieBreaking, astar_##name##_smaller_g, map, stride, TieBreaking::kSmallerG, \
+                    false)                                                                         \
+      ->Unit(benchmark::kMillisecond);                                                             \
+  BENCHMARK_CAPTURE(BM_TieBreaking, astar_##name##_none, map, stride, TieBreaking::kNone, false)   \
+      ->Unit(benchmark::kMillisecond);                                                             \
+  BENCHMARK_CAPTURE(BM_TieBreaking, dstar_##name##_larger_g, map, stride, TieBreaking::kLargerG,   \
+                    true)                                                                          \
+      ->Unit(benchmark::kMillisecond);                                                             \
+  BENCHMARK_CAPTURE(BM_TieBreaking, dstar_##name##_smaller_g, map, stride, TieBreaking::kSmallerG, \
+                    true)                                                                          \
+      ->Unit(benchmark::kMillisecond);                                                             \
+  BENCHMARK_CAPTURE(BM_TieBreaking, dstar_##name##_none, map, stride, TieBreaking::kNone, true)    \
+      ->Unit(benchmark::kMillisecond)
+RISKPLAN_TIE_BENCHMARKS(arena, "arena", 1);
+RISKPLAN_TIE_BENCHMARKS(lak303d_every5, "lak303d", 5);
+RISKPLAN_TIE_BENCHMARKS(Simple_every5, "Simple", 5);
 
 BENCHMARK_CAPTURE(BM_AStar2D, arena, "arena", 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AStar2D, lak303d, "lak303d", 1)->Unit(benchmark::kMillisecond);

@@ -28,7 +28,9 @@ class DStarLiteProperty : public ::testing::Test {
     return [](const Graph& g, const SearchQuery& q, std::mt19937_64& rng) {
       auto d = std::make_unique<DStarLite<Graph>>(g);
       DStarLiteOptions o;
-      o.use_heuristic = rng() % 4 != 0;
+      const std::uint64_t r = rng();
+      o.use_heuristic = r % 4 != 0;
+      o.tie_breaking = static_cast<TieBreaking>((r / 4) % 3);  // every rule must stay exact
       d->Initialize(q, o);
       return d;
     };

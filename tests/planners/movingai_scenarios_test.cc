@@ -26,6 +26,7 @@
 #include "planners/best_first_search.h"
 #include "planners/cell_graph_3d.h"
 #include "planners/dense_risk_map.h"
+#include "planners/dstar_lite.h"
 #include "planners/grid_graph_2d.h"
 #include "planners/io/movingai.h"
 
@@ -88,12 +89,16 @@ void Load(const std::string& map_file, bool three_d, Loaded* out) {
   out->map = std::make_unique<DenseRiskMap>(std::move(grid), RiskModelOptions{});
 }
 
-// Runs the sampled scenarios with one reused search; returns how many were checked.
+// Runs the sampled scenarios with one reused search; returns how many were checked. The octile
+// and 26-connected heuristics are consistent, so no search may re-open a vertex (rounding noise
+// between equal sums of sqrt 2 and sqrt 3 once made most expansions of an open map re-openings).
 template <class Graph>
-int ExpectPublishedOptima(const Graph& graph, const MovingAiScenarioFile& scen, int stride) {
+int ExpectPublishedOptima(const Graph& graph, const MovingAiScenarioFile& scen, int stride,
+                          TieBreaking tie_breaking = TieBreaking::kLargerG) {
   BestFirstSearch<Graph> search(graph);  // one search, state reset lazily between queries
   SearchOptions options;
   options.algorithm = SearchAlgorithm::kAStar;
+  options.tie_breaking = tie_breaking;
   int checked = 0, failures = 0;
   for (std::size_t i : Sample(scen.scenarios.size(), stride)) {
     const MovingAiScenario& s = scen.scenarios[i];
@@ -104,6 +109,7 @@ int ExpectPublishedOptima(const Graph& graph, const MovingAiScenarioFile& scen, 
     EXPECT_TRUE(ok) << "scenario " << i << " (line " << s.line << "): " << ToString(s.start)
                     << " -> " << ToString(s.goal) << ": " << r.BriefReport() << ", cost " << r.cost
                     << " vs published " << s.optimal << " +- " << tolerance;
+    EXPECT_EQ(r.reopened, 0) << "scenario " << i << " (line " << s.line << ")";
     if (!ok && ++failures >= 10) {
       ADD_FAILURE() << "stopping after 10 mismatches";
       break;
@@ -144,6 +150,44 @@ INSTANTIATE_TEST_SUITE_P(Maps, MovingAi2D,
                            }
                            return name;
                          });
+
+TEST(MovingAi2D, EveryTieBreakingMatchesThePublishedOptimaOnArenaAndLak303d) {
+  for (const char* name : {"arena", "lak303d"}) {
+    Loaded data;
+    ASSERT_NO_FATAL_FAILURE(Load("2d/" + std::string(name) + ".map", /*three_d=*/false, &data));
+    const GridGraph2D<DenseRiskMap> graph(*data.map, CostModelOptions::Distance(), 0);
+    for (TieBreaking t : {TieBreaking::kLargerG, TieBreaking::kSmallerG, TieBreaking::kNone}) {
+      SCOPED_TRACE(std::string(name) + ", tie-breaking " + std::string(EnumToString(t)));
+      ExpectPublishedOptima(graph, data.scen, Stride(5), t);
+    }
+  }
+}
+
+// D* Lite's first (backward) search: the published optimum, no re-opening, under every rule of
+// tie-breaking (the larger-g rule lets it stop once the start is consistent).
+TEST(MovingAi2D, DStarLiteFirstSearchMatchesThePublishedOptimaWithoutReopening) {
+  for (const char* name : {"arena", "lak303d"}) {
+    Loaded data;
+    ASSERT_NO_FATAL_FAILURE(Load("2d/" + std::string(name) + ".map", /*three_d=*/false, &data));
+    const GridGraph2D<DenseRiskMap> graph(*data.map, CostModelOptions::Distance(), 0);
+    DStarLite<GridGraph2D<DenseRiskMap>> dstar(graph);
+    for (TieBreaking t : {TieBreaking::kLargerG, TieBreaking::kSmallerG, TieBreaking::kNone}) {
+      int failures = 0;
+      for (std::size_t i : Sample(data.scen.scenarios.size(), Stride(5))) {
+        const MovingAiScenario& s = data.scen.scenarios[i];
+        DStarLiteOptions o;
+        o.tie_breaking = t;
+        dstar.Initialize(SearchQuery{s.start, kAnyHeading, s.goal}, o);
+        const SearchSummary r = dstar.Solve();
+        const double tolerance = s.optimal_tolerance + 1e-9 * s.optimal;
+        const bool ok = r.solved() && std::abs(r.cost - s.optimal) <= tolerance && r.reopened == 0;
+        EXPECT_TRUE(ok) << name << " scenario " << i << ", tie-breaking " << EnumToString(t) << ": "
+                        << r.FullReport() << " vs published " << s.optimal;
+        if (!ok && ++failures >= 10) break;
+      }
+    }
+  }
+}
 
 TEST(MovingAi3D, SimpleAStar26ConnectedMatchesThePublishedOptimalCostsOfTheSample) {
   Loaded data;

@@ -74,8 +74,11 @@ TYPED_TEST(SearchContract, OptimalPlannersMatchReferenceDijkstra) {
       for (SearchAlgorithm a : {SearchAlgorithm::kDijkstra, SearchAlgorithm::kAStar}) {
         SearchOptions o;
         o.algorithm = a;
+        // Every tie-breaking rule is exact; the seed picks one so each is covered.
+        o.tie_breaking = static_cast<TieBreaking>((seed + static_cast<std::uint64_t>(k)) % 3);
         const SearchSummary s = search.Solve(q, o);
-        SCOPED_TRACE("seed " + std::to_string(seed) + " " + std::string(EnumToString(a)));
+        SCOPED_TRACE("seed " + std::to_string(seed) + " " + std::string(EnumToString(a)) + " " +
+                     std::string(EnumToString(o.tie_breaking)));
         if (std::isinf(oracle)) {
           EXPECT_EQ(s.status, SearchStatus::kNoPath);
           continue;
