@@ -80,11 +80,16 @@ class BestFirstSearch {
     internal::StopChecker stop(o.stop, watch);
     if (stop.CancelledAtStart(s)) return;
     while (!open_.Empty()) {
-      const internal::OpenEntry top = open_.Pop();
+      // The top stays in the heap until the first improved successor replaces it (ReplaceTop:
+      // one sift instead of a pop's and a push's), or is popped after the expansion.
+      const internal::OpenEntry top = open_.Top();
       ++s->heap_pops;
       SearchNode& node = const_cast<SearchNode&>(state_.Get(top.v));
       // Stale: g improved since the push (so f dropped), or already expanded without re-opening.
-      if (top.f > g_weight * node.g + node.h || (!reopen && state_.Closed(top.v))) continue;
+      if (top.f > g_weight * node.g + node.h || (!reopen && state_.Closed(top.v))) {
+        open_.Pop();
+        continue;
+      }
       if (graph_->CellIdOf(top.v) == goal) {
         Finish(top.v, o, exact, s);
         return;
@@ -94,6 +99,7 @@ class BestFirstSearch {
       ++s->expansions;
       if (o.record_expanded) s->expanded.push_back(top.v);
       const double g = node.g;
+      bool top_in_heap = true;
       graph_->ForEachSuccessor(top.v, [&](VertexId w, double c) {
         const double ng = g + c;
         bool fresh;
@@ -107,10 +113,17 @@ class BestFirstSearch {
         m.g = ng;
         m.parent = top.v;
         state_.Reopen(w);
-        open_.Push({g_weight * ng + m.h, internal::TieKey(o.tie_breaking, ng), w});
+        const internal::OpenEntry e{g_weight * ng + m.h, internal::TieKey(o.tie_breaking, ng), w};
+        if (top_in_heap) {
+          open_.ReplaceTop(e);
+          top_in_heap = false;
+        } else {
+          open_.Push(e);
+        }
         ++s->heap_pushes;
         ++s->generated;
       });
+      if (top_in_heap) open_.Pop();
     }
     s->status = SearchStatus::kNoPath;
     s->message = "the goal is not reachable from the start";

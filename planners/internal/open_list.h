@@ -53,6 +53,24 @@ class OpenList {
     heap_[i] = e;
   }
 
+  // Pop() then Push(e) in one sift-down from the root: the search expanding the top entry hands
+  // its first improved successor here. With larger-g tie-breaking that successor is usually the
+  // next minimum, so the sift stops at once.
+  void ReplaceTop(const OpenEntry& e) {
+    OpenEntry* h = heap_.data();
+    const std::size_t n = heap_.size();
+    std::size_t i = 0;
+    for (;;) {
+      std::size_t c = 2 * i + 1;
+      if (c >= n) break;
+      if (c + 1 < n && Less(h[c + 1], h[c])) ++c;
+      if (!Less(h[c], e)) break;
+      h[i] = h[c];
+      i = c;
+    }
+    h[i] = e;
+  }
+
   OpenEntry Pop() {
     const OpenEntry top = heap_.front();
     const OpenEntry last = heap_.back();

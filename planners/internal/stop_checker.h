@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "planners/search_options.h"
@@ -14,7 +15,11 @@ namespace riskplan::internal {
 class StopChecker {
  public:
   StopChecker(const StopCondition& stop, const StopWatch& watch)
-      : stop_(&stop), watch_(&watch), until_poll_(stop.poll_interval_in_expansions) {}
+      : stop_(&stop),
+        watch_(&watch),
+        budget_(stop.max_expansions > 0 ? stop.max_expansions
+                                        : std::numeric_limits<std::int64_t>::max()),
+        until_poll_(stop.poll_interval_in_expansions) {}
 
   // Before the first expansion: only a cancel already requested stops ("returns at once").
   bool CancelledAtStart(SearchSummary* s) const {
@@ -25,14 +30,20 @@ class StopChecker {
   }
 
   // Call before each expansion with the expansions done so far; true (and the status set) when
-  // the search must stop.
+  // the search must stop. Inline fast path: one decrement and one compare per expansion.
   bool ShouldStop(std::int64_t expansions, SearchSummary* s) {
+    if (--until_poll_ > 0 && expansions < budget_) return false;
+    return Poll(expansions, s);
+  }
+
+ private:
+  [[gnu::noinline]] bool Poll(std::int64_t expansions, SearchSummary* s) {
     if (stop_->max_expansions > 0 && expansions >= stop_->max_expansions) {
       s->status = SearchStatus::kBudgetExhausted;
       s->message = "expansion budget of " + std::to_string(stop_->max_expansions) + " used up";
       return true;
     }
-    if (--until_poll_ > 0) return false;
+    if (until_poll_ > 0) return false;
     until_poll_ = stop_->poll_interval_in_expansions;
     if (stop_->cancel != nullptr && stop_->cancel->load(std::memory_order_relaxed)) {
       s->status = SearchStatus::kCancelled;
@@ -50,6 +61,7 @@ class StopChecker {
  private:
   const StopCondition* stop_;
   const StopWatch* watch_;
+  std::int64_t budget_;  // max_expansions, or the largest value when unlimited
   int until_poll_;
 };
 

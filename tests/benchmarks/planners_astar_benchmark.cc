@@ -17,8 +17,9 @@
 //       lak303d scenarios (every 20th) from layer 1 to layer 2;
 //     * Simple.3dmap (all cells observed), every 10th scenario.
 // (d) Tie-breaking among equal f (SearchOptions::tie_breaking, DStarLiteOptions::tie_breaking):
-//     A* and D* Lite's first search on arena (all scenarios), lak303d and Simple (every 5th),
-//     under each rule; the counters add re-openings (0 with these consistent heuristics).
+//     A* and D* Lite's first search on arena (all scenarios) and lak303d (every 5th scenario),
+//     A* on Simple (every 5th), under each rule; the counters add re-openings (0 with these
+//     consistent heuristics).
 // Counters: expansions_per_s (expansions / CPU second, the figure the targets are for),
 // expansions and solved per iteration, and the number of queries.
 #include <benchmark/benchmark.h>
@@ -241,7 +242,16 @@ void BM_TieBreaking(benchmark::State& state, const char* map, int stride, TieBre
       ->Unit(benchmark::kMillisecond)
 RISKPLAN_TIE_BENCHMARKS(arena, "arena", 1);
 RISKPLAN_TIE_BENCHMARKS(lak303d_every5, "lak303d", 5);
-RISKPLAN_TIE_BENCHMARKS(Simple_every5, "Simple", 5);
+// 3-D: A* only (D* Lite's Initialize snapshots the whole map's risk per query, which would
+// dominate a benchmark of 2,000 first searches).
+BENCHMARK_CAPTURE(BM_TieBreaking, astar_Simple_every5_larger_g, "Simple", 5, TieBreaking::kLargerG,
+                  false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TieBreaking, astar_Simple_every5_smaller_g, "Simple", 5,
+                  TieBreaking::kSmallerG, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TieBreaking, astar_Simple_every5_none, "Simple", 5, TieBreaking::kNone, false)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(BM_AStar2D, arena, "arena", 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AStar2D, lak303d, "lak303d", 1)->Unit(benchmark::kMillisecond);
