@@ -9,7 +9,10 @@
 // bound holds with a consistent heuristic, Likhachev et al. 2003). An improvement counts only
 // above a relative 1e-12 (internal/improvement.h): with a consistent heuristic no vertex is then
 // re-opened on the rounding noise between equal sums of sqrt 2 and sqrt 3; Summary::reopened
-// counts the re-openings.
+// counts the re-openings. The heap orders by f rounded to a relative 2^-32 (OrderKey), so that f
+// values equal up to rounding noise tie exactly and the tie-breaking rule decides among them; the
+// returned cost is then within a relative 2^-32 of the optimum (expansions match warthog's on
+// the MovingAI maps, docs/PERFORMANCE.md).
 // Planner lifecycle (OMPL): construct on a graph, Solve any number of times (state is reset
 // lazily, by generation stamps), Clear to release memory.
 #pragma once
@@ -73,7 +76,7 @@ class BestFirstSearch {
       SearchNode& n = state_.Touch(v, &fresh);
       n.g = 0.0;
       n.h = h(v);
-      open_.Push({n.h, internal::TieKey(o.tie_breaking, 0.0), v});
+      open_.Push({internal::OrderKey(n.h), internal::TieKey(o.tie_breaking, 0.0), v});
       ++s->heap_pushes;
     });
 
@@ -86,7 +89,8 @@ class BestFirstSearch {
       ++s->heap_pops;
       SearchNode& node = const_cast<SearchNode&>(state_.Get(top.v));
       // Stale: g improved since the push (so f dropped), or already expanded without re-opening.
-      if (top.f > g_weight * node.g + node.h || (!reopen && state_.Closed(top.v))) {
+      if (top.f > internal::OrderKey(g_weight * node.g + node.h) ||
+          (!reopen && state_.Closed(top.v))) {
         open_.Pop();
         continue;
       }
@@ -113,7 +117,8 @@ class BestFirstSearch {
         m.g = ng;
         m.parent = top.v;
         state_.Reopen(w);
-        const internal::OpenEntry e{g_weight * ng + m.h, internal::TieKey(o.tie_breaking, ng), w};
+        const internal::OpenEntry e{internal::OrderKey(g_weight * ng + m.h),
+                                    internal::TieKey(o.tie_breaking, ng), w};
         if (top_in_heap) {
           open_.ReplaceTop(e);
           top_in_heap = false;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "planners/search_options.h"
@@ -20,6 +21,17 @@ struct OpenEntry {
   VertexId v;
 };
 static_assert(sizeof(OpenEntry) == 16);
+
+// The first key of an entry with priority f: f with its 20 lowest mantissa bits cleared (a
+// relative rounding below 2^-32), so that priorities equal up to rounding noise tie exactly and
+// the tie-breaking rule decides among them. f >= 0.
+inline double OrderKey(double f) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits &= ~((std::uint64_t{1} << 20) - 1);
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
 
 // The second key of an entry with cost-so-far g under `rule`.
 inline float TieKey(TieBreaking rule, double g) {
