@@ -75,7 +75,7 @@ class OpenList {
     for (;;) {
       std::size_t c = 2 * i + 1;
       if (c >= n) break;
-      if (c + 1 < n && Less(h[c + 1], h[c])) ++c;
+      if (c + 1 < n) c += static_cast<std::size_t>(Less(h[c + 1], h[c]));
       if (!Less(h[c], e)) break;
       h[i] = h[c];
       i = c;
@@ -93,7 +93,7 @@ class OpenList {
       for (;;) {
         std::size_t c = 2 * i + 1;
         if (c >= n) break;
-        if (c + 1 < n && Less(heap_[c + 1], heap_[c])) ++c;
+        if (c + 1 < n) c += static_cast<std::size_t>(Less(heap_[c + 1], heap_[c]));
         if (!Less(heap_[c], last)) break;
         heap_[i] = heap_[c];
         i = c;
@@ -110,7 +110,9 @@ class OpenList {
 
  private:
   static bool Less(const OpenEntry& a, const OpenEntry& b) {
-    return a.f < b.f || (a.f == b.f && a.tie < b.tie);
+    // Branch-free: the outcome is data-dependent and mispredicts as a branch.
+    return static_cast<bool>(static_cast<int>(a.f < b.f) |
+                             (static_cast<int>(a.f == b.f) & static_cast<int>(a.tie < b.tie)));
   }
   std::vector<OpenEntry> heap_;
 };
