@@ -6,7 +6,13 @@
 // f = g + h for Dijkstra (h = 0), A*, weighted A* (h = alpha * h_d + h_s); f = h for greedy.
 // Exact variants re-open a vertex whose g improves after expansion, so an admissible but
 // inconsistent heuristic still yields an optimal path; weighted A* does not re-open (its alpha
-// bound holds with a consistent heuristic, Likhachev et al. 2003).
+// bound holds with a consistent heuristic, Likhachev et al. 2003). An improvement counts only
+// above a relative 1e-12 (internal/improvement.h): with a consistent heuristic no vertex is then
+// re-opened on the rounding noise between equal sums of sqrt 2 and sqrt 3; Summary::reopened
+// counts the re-openings. The heap orders by f rounded to a relative 2^-32 (OrderKey), so that f
+// values equal up to rounding noise tie exactly and the tie-breaking rule decides among them; the
+// returned cost is then within a relative 2^-32 of the optimum (expansions match warthog's on
+// the MovingAI maps, docs/PERFORMANCE.md).
 // Planner lifecycle (OMPL): construct on a graph, Solve any number of times (state is reset
 // lazily, by generation stamps), Clear to release memory.
 #pragma once
@@ -15,6 +21,7 @@
 #include <vector>
 
 #include "planners/internal/endpoints.h"
+#include "planners/internal/improvement.h"
 #include "planners/internal/open_list.h"
 #include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
@@ -69,18 +76,24 @@ class BestFirstSearch {
       SearchNode& n = state_.Touch(v, &fresh);
       n.g = 0.0;
       n.h = h(v);
-      open_.Push({n.h, 0.0f, v});
+      open_.Push({internal::OrderKey(n.h), internal::TieKey(o.tie_breaking, 0.0), v});
       ++s->heap_pushes;
     });
 
     internal::StopChecker stop(o.stop, watch);
     if (stop.CancelledAtStart(s)) return;
     while (!open_.Empty()) {
-      const internal::OpenEntry top = open_.Pop();
+      // The top stays in the heap until the first improved successor replaces it (ReplaceTop:
+      // one sift instead of a pop's and a push's), or is popped after the expansion.
+      const internal::OpenEntry top = open_.Top();
       ++s->heap_pops;
       SearchNode& node = const_cast<SearchNode&>(state_.Get(top.v));
       // Stale: g improved since the push (so f dropped), or already expanded without re-opening.
-      if (top.f > g_weight * node.g + node.h || (!reopen && state_.Closed(top.v))) continue;
+      if (top.f > internal::OrderKey(g_weight * node.g + node.h) ||
+          (!reopen && state_.Closed(top.v))) {
+        open_.Pop();
+        continue;
+      }
       if (graph_->CellIdOf(top.v) == goal) {
         Finish(top.v, o, exact, s);
         return;
@@ -90,12 +103,13 @@ class BestFirstSearch {
       ++s->expansions;
       if (o.record_expanded) s->expanded.push_back(top.v);
       const double g = node.g;
+      bool top_in_heap = true;
       graph_->ForEachSuccessor(top.v, [&](VertexId w, double c) {
         const double ng = g + c;
         bool fresh;
         SearchNode& m = state_.Touch(w, &fresh);
         if (fresh) m.h = h(w);
-        if (!(ng < m.g)) return;
+        if (!internal::Improves(ng, m.g)) return;  // see internal/improvement.h
         if (state_.Closed(w)) {
           if (!reopen) return;
           ++s->reopened;
@@ -103,10 +117,18 @@ class BestFirstSearch {
         m.g = ng;
         m.parent = top.v;
         state_.Reopen(w);
-        open_.Push({g_weight * ng + m.h, static_cast<float>(ng), w});
+        const internal::OpenEntry e{internal::OrderKey(g_weight * ng + m.h),
+                                    internal::TieKey(o.tie_breaking, ng), w};
+        if (top_in_heap) {
+          open_.ReplaceTop(e);
+          top_in_heap = false;
+        } else {
+          open_.Push(e);
+        }
         ++s->heap_pushes;
         ++s->generated;
       });
+      if (top_in_heap) open_.Pop();
     }
     s->status = SearchStatus::kNoPath;
     s->message = "the goal is not reachable from the start";

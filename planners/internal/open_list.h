@@ -1,24 +1,50 @@
-// The open list of the best-first searches: a binary min-heap of (f, g, vertex) with lazy
+// The open list of the best-first searches: a binary min-heap of (f, tie, vertex) with lazy
 // deletion (a vertex whose g improved is pushed again; the search skips stale entries on pop by
-// comparing the entry's f with the vertex's current f). Ties on f go to the larger g, the usual
-// choice on grids (it reaches the goal sooner); g is kept as a float for that tie-break only, so
-// an entry is 16 bytes.
+// comparing the entry's f with the vertex's current f). Entries of equal f are ordered by `tie`,
+// smaller first: the search stores -g (larger g first), g (smaller g first) or 0 (no preference,
+// TieBreaking in search_options.h), as a float since it only orders ties, so an entry is 16 bytes.
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
+#include "planners/search_options.h"
 #include "planners/types.h"
 
 namespace riskplan::internal {
 
 struct OpenEntry {
   double f;
-  float g;  // tie-break only
+  float tie;  // second key among equal f, smaller first
   VertexId v;
 };
 static_assert(sizeof(OpenEntry) == 16);
+
+// The first key of an entry with priority f: f with its 20 lowest mantissa bits cleared (a
+// relative rounding below 2^-32), so that priorities equal up to rounding noise tie exactly and
+// the tie-breaking rule decides among them. f >= 0.
+inline double OrderKey(double f) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits &= ~((std::uint64_t{1} << 20) - 1);
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+
+// The second key of an entry with cost-so-far g under `rule`.
+inline float TieKey(TieBreaking rule, double g) {
+  switch (rule) {
+    case TieBreaking::kLargerG:
+      return static_cast<float>(-g);
+    case TieBreaking::kSmallerG:
+      return static_cast<float>(g);
+    case TieBreaking::kNone:
+      break;
+  }
+  return 0.0f;
+}
 
 class OpenList {
  public:
@@ -39,6 +65,24 @@ class OpenList {
     heap_[i] = e;
   }
 
+  // Pop() then Push(e) in one sift-down from the root: the search expanding the top entry hands
+  // its first improved successor here. With larger-g tie-breaking that successor is usually the
+  // next minimum, so the sift stops at once.
+  void ReplaceTop(const OpenEntry& e) {
+    OpenEntry* h = heap_.data();
+    const std::size_t n = heap_.size();
+    std::size_t i = 0;
+    for (;;) {
+      std::size_t c = 2 * i + 1;
+      if (c >= n) break;
+      if (c + 1 < n) c += static_cast<std::size_t>(Less(h[c + 1], h[c]));
+      if (!Less(h[c], e)) break;
+      h[i] = h[c];
+      i = c;
+    }
+    h[i] = e;
+  }
+
   OpenEntry Pop() {
     const OpenEntry top = heap_.front();
     const OpenEntry last = heap_.back();
@@ -49,7 +93,7 @@ class OpenList {
       for (;;) {
         std::size_t c = 2 * i + 1;
         if (c >= n) break;
-        if (c + 1 < n && Less(heap_[c + 1], heap_[c])) ++c;
+        if (c + 1 < n) c += static_cast<std::size_t>(Less(heap_[c + 1], heap_[c]));
         if (!Less(heap_[c], last)) break;
         heap_[i] = heap_[c];
         i = c;
@@ -66,7 +110,9 @@ class OpenList {
 
  private:
   static bool Less(const OpenEntry& a, const OpenEntry& b) {
-    return a.f < b.f || (a.f == b.f && a.g > b.g);
+    // Branch-free: the outcome is data-dependent and mispredicts as a branch.
+    return static_cast<bool>(static_cast<int>(a.f < b.f) |
+                             (static_cast<int>(a.f == b.f) & static_cast<int>(a.tie < b.tie)));
   }
   std::vector<OpenEntry> heap_;
 };
