@@ -3,7 +3,8 @@
 #   scripts/experiments_parallel.sh N NAME OUT [riskplan experiment options...]
 #   e.g. scripts/experiments_parallel.sh 2 strategies results/strategies --runs 40 --seed 1
 # Shard i goes to OUT/shard-<i>, the merged result to OUT/merged (experiments/README.md). Without
-# GNU parallel (Debian package `parallel`) the shards run one after another.
+# GNU parallel (Debian package `parallel`) the shards run one after another. RISKPLAN_CLI names
+# another riskplan binary (default: build/bin/riskplan of this checkout).
 set -euo pipefail
 
 if (($# < 3)); then
@@ -15,7 +16,7 @@ name="$2"
 out="$3"
 shift 3
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cli="$root/build/bin/riskplan"
+cli="${RISKPLAN_CLI:-$root/build/bin/riskplan}"
 [[ -x "$cli" ]] || { echo "$cli not built: run scripts/run.sh --version first" >&2; exit 1; }
 mkdir -p "$out"
 
