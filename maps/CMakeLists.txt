@@ -20,6 +20,7 @@ add_library(riskplan_maps
   internal/octree_blocks.cc
   map_statistics.cc
   octree_io.cc
+  planning_input.cc
   risk_octree.cc
   sensor_model.cc
   voxelise.cc

@@ -14,10 +14,10 @@
 
 #include "experiments/cli/cli_support.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/plan_octomap.h"
 #include "experiments/run_info.h"
 #include "planners/dense_risk_map.h"
 #include "planners/io/atomic_file.h"
-#include "planners/io/map_file.h"
 #include "planners/planner.h"
 
 namespace riskplan::cli {
@@ -27,8 +27,7 @@ constexpr const char* kCommand = "plan";
 
 struct PlanArgs {
   std::string map;
-  std::string start;
-  std::string goal;
+  PlanInputArgs input;  // start, goal, cell size, risk preset, waypoints (plan_octomap.h)
   std::string graph = "auto";
   int connectivity = 26;
   std::string planner = "astar";
@@ -53,6 +52,12 @@ struct PlanArgs {
   double robot_radius = 0.5;
   std::string height_prior = "zero";
   bool ground_occupied = false;
+  // Overrides of the risk preset; applied only when given.
+  CLI::Option* o_p_n = nullptr;
+  CLI::Option* o_neighbourhood = nullptr;
+  CLI::Option* o_robot_radius = nullptr;
+  CLI::Option* o_height_prior = nullptr;
+  CLI::Option* o_ground_occupied = nullptr;
   std::int64_t max_expansions = 0;
   double max_time = 0.0;
   std::string out;
@@ -94,10 +99,6 @@ void Override(const CLI::Option* given, double value, double* field) {
 
 void Run(const PlanArgs& a) {
   std::string error;
-  Cell start, goal;
-  ParseCell(a.start, &start, nullptr);  // validated by CellValidator
-  ParseCell(a.goal, &goal, nullptr);
-
   PlannerOptions po;
   po.planner = EnumOf<PlannerKind>(a.planner);
   po.cost = a.cost == "reference" ? CostModelOptions::Reference() : CostModelOptions::Distance();
@@ -120,12 +121,13 @@ void Run(const PlanArgs& a) {
   po.pipeline.risk_heuristic = a.risk_heuristic;
   po.connectivity = EnumOf<Connectivity>(std::to_string(a.connectivity));
 
-  RiskModelOptions risk;
-  risk.neighbour_risk = a.p_n;
-  risk.neighbourhood = EnumOf<Neighbourhood>(a.neighbourhood);
-  risk.robot_radius_in_meters = a.robot_radius;
-  risk.ground_is_occupied = a.ground_occupied;
-  if (!HeightPrior::FromPresetName(a.height_prior, &risk.height_prior, &error)) {
+  RiskModelOptions risk = RiskPresetOrFail(kCommand, a.input);
+  Override(a.o_p_n, a.p_n, &risk.neighbour_risk);
+  if (a.o_neighbourhood->count() > 0) risk.neighbourhood = EnumOf<Neighbourhood>(a.neighbourhood);
+  Override(a.o_robot_radius, a.robot_radius, &risk.robot_radius_in_meters);
+  if (a.o_ground_occupied->count() > 0) risk.ground_is_occupied = a.ground_occupied;
+  if (a.o_height_prior->count() > 0 &&
+      !HeightPrior::FromPresetName(a.height_prior, &risk.height_prior, &error)) {
     Fail(kCommand, kExitBadInput, "--height-prior: " + error);
   }
   if (!risk.IsValid(&error)) FailInvalid(error);
@@ -134,10 +136,10 @@ void Run(const PlanArgs& a) {
   po.graph = a.graph == "auto" ? GraphKind::kCell : EnumOf<GraphKind>(a.graph);
   if (!po.IsValid(&error)) FailInvalid(error);
 
-  VoxelGrid grid;
-  MapFormat format;
-  if (!LoadMap(a.map, &grid, &format, &error)) Fail(kCommand, kExitBadInput, error);
-  const GridGeometry geometry = grid.geometry();
+  PlanEndpoints endpoints;
+  maps::PlanningInput input = LoadPlanInput(kCommand, a.map, a.input, &endpoints);
+  const Cell start = endpoints.start, goal = endpoints.goal;
+  const GridGeometry geometry = input.grid.geometry();
   if (a.graph == "auto") po.graph = geometry.nz() == 1 ? GraphKind::k2D : GraphKind::kCell;
   if (po.graph == GraphKind::k2D) {
     if (start.z != goal.z) {
@@ -166,11 +168,11 @@ void Run(const PlanArgs& a) {
              "--graph cell or a smaller map");
   }
 
-  const DenseRiskMap map(std::move(grid), risk);
+  const DenseRiskMap map(std::move(input.grid), risk);
   Planner<DenseRiskMap> planner(map, po);
   const SearchSummary s = planner.Solve(SearchQuery{start, kAnyHeading, goal});
 
-  std::cout << "riskplan plan: " << a.map << " (" << EnumToString(format) << ", " << geometry.nx()
+  std::cout << "riskplan plan: " << a.map << " (" << input.description << ", " << geometry.nx()
             << " x " << geometry.ny() << " x " << geometry.nz() << " cells of "
             << geometry.resolution() << " m), planner " << a.planner << ", graph "
             << EnumToString(po.graph);
@@ -181,28 +183,33 @@ void Run(const PlanArgs& a) {
     Fail(kCommand, kExitNotSolved,
          std::string(EnumToString(s.status)) + (s.message.empty() ? "" : ": " + s.message));
   }
+  if (a.out.empty() && a.input.waypoints.empty()) return;
+
+  std::ostringstream header;
+  header << experiments::RunInfoComment(experiments::CurrentRunInfo("riskplan plan")) << "# map "
+         << a.map << " (" << input.description << ")\n"
+         << "# planner " << a.planner << ", graph " << EnumToString(po.graph) << ", connectivity "
+         << a.connectivity << ", alpha " << FormatNumber(a.alpha) << "\n"
+         << "# cost " << a.cost << ": c_h " << FormatNumber(po.cost.horizontal_cost_per_meter)
+         << ", c_u " << FormatNumber(po.cost.up_cost_per_meter) << ", c_d "
+         << FormatNumber(po.cost.down_cost_per_meter) << ", lambda "
+         << FormatNumber(po.cost.risk_weight) << ", max_cell_risk "
+         << FormatNumber(po.cost.max_cell_risk) << ", turns " << FormatNumber(po.cost.turn.deg45)
+         << " " << FormatNumber(po.cost.turn.deg90) << " " << FormatNumber(po.cost.turn.deg135)
+         << " " << FormatNumber(po.cost.turn.deg180) << " switch "
+         << FormatNumber(po.cost.turn.vertical_switch) << "\n"
+         << "# risk " << a.input.risk_preset << ": p_n " << FormatNumber(risk.neighbour_risk)
+         << ", neighbourhood " << EnumToString(risk.neighbourhood) << ", height_prior "
+         << (a.o_height_prior->count() > 0 ? a.height_prior : "from --risk-preset")
+         << ", ground_occupied " << (risk.ground_is_occupied ? "true" : "false") << "\n"
+         << experiments::CommentLines(s.FullReport());
+  WriteWaypoints(kCommand, a.input, header.str(), geometry, s.path);
   if (a.out.empty()) return;
 
   AtomicFileWriter writer;
   if (!writer.Open(a.out, &error)) Fail(kCommand, kExitBadInput, error);
   std::ostream& out = writer.stream();
-  out << experiments::RunInfoComment(experiments::CurrentRunInfo("riskplan plan")) << "# map "
-      << a.map << " (" << EnumToString(format) << ")\n"
-      << "# planner " << a.planner << ", graph " << EnumToString(po.graph) << ", connectivity "
-      << a.connectivity << ", alpha " << FormatNumber(a.alpha) << "\n"
-      << "# cost " << a.cost << ": c_h " << FormatNumber(po.cost.horizontal_cost_per_meter)
-      << ", c_u " << FormatNumber(po.cost.up_cost_per_meter) << ", c_d "
-      << FormatNumber(po.cost.down_cost_per_meter) << ", lambda "
-      << FormatNumber(po.cost.risk_weight) << ", max_cell_risk "
-      << FormatNumber(po.cost.max_cell_risk) << ", turns " << FormatNumber(po.cost.turn.deg45)
-      << " " << FormatNumber(po.cost.turn.deg90) << " " << FormatNumber(po.cost.turn.deg135) << " "
-      << FormatNumber(po.cost.turn.deg180) << " switch "
-      << FormatNumber(po.cost.turn.vertical_switch) << "\n"
-      << "# risk: p_n " << FormatNumber(a.p_n) << ", neighbourhood " << a.neighbourhood
-      << ", height_prior " << a.height_prior << ", ground_occupied "
-      << (a.ground_occupied ? "true" : "false") << "\n"
-      << experiments::CommentLines(s.FullReport())
-      << "step,x,y,z,center_x_m,center_y_m,center_z_m,risk\n";
+  out << header.str() << "step,x,y,z,center_x_m,center_y_m,center_z_m,risk\n";
   for (std::size_t i = 0; i < s.path.size(); ++i) {
     const Cell& c = s.path[i];
     const Point3 p = geometry.Center(c);
@@ -219,15 +226,15 @@ void RegisterPlanCommand(CLI::App& app) {
   auto a = std::make_shared<PlanArgs>();
   CLI::App* sub = app.add_subcommand(
       "plan",
-      "Plan one query on a map (MovingAI .map / .3dmap or riskplan .voxmap) and print the "
-      "search summary with the path's cost breakdown. Costs are per metre of path; lambda is "
-      "the cost of one expected failure. Exit status 1 when no path is returned.");
-  sub->add_option("--map", a->map, "Map file; its format is recognised by its first line")
+      "Plan one query on a map (MovingAI .map / .3dmap, riskplan .voxmap, OctoMap .bt / .ot, "
+      "or a world) and print the search summary with the path's cost breakdown. Costs are per "
+      "metre of path; lambda is the cost of one expected failure. Exit status 1 when no path "
+      "is returned.");
+  sub->add_option("--map", a->map,
+                  "Map file (its format is recognised by its first line), a world file (.yaml) "
+                  "or a built-in world (default, two-houses)")
       ->required();
-  sub->add_option("--start", a->start, "Start cell x,y,z (integers; x,y means z = 0)")
-      ->required()
-      ->check(CellValidator());
-  sub->add_option("--goal", a->goal, "Goal cell x,y,z")->required()->check(CellValidator());
+  AddPlanInputOptions(sub, &a->input);
   sub->add_option("--graph", a->graph,
                   "Graph: 2d (one layer, 8-connected, the start's z), cell (3-D cells), pose "
                   "(cell x 10 headings, prices turns); auto: 2d for one-layer maps, else cell")
@@ -263,19 +270,22 @@ void RegisterPlanCommand(CLI::App& app) {
                          a->o_turn90, a->o_turn135, a->o_turn180, a->o_turn_switch}) {
     o->default_str("from --cost");
   }
-  sub->add_option(
+  a->o_p_n = sub->add_option(
       "--p-n", a->p_n,
       "p_n: neighbourhood risk weight, times the summed occupancy of adjacent cells (>= 0)");
-  sub->add_option("--neighbourhood", a->neighbourhood, "Cells adjacent for p_n")
-      ->check(EnumValidator<Neighbourhood>("neighbourhood"));
-  sub->add_option("--robot-radius", a->robot_radius,
-                  "Radius in metres of the ball neighbourhood (> 0)");
-  sub->add_option("--height-prior", a->height_prior,
-                  "Risk of never-observed cells by altitude: zero, thesis (fig. 5.1: 0.5 below "
-                  "10 m, 0.2 above) or reference (PX4 global_planner's table)")
-      ->check(CLI::IsMember({"zero", "thesis", "reference"}));
-  sub->add_flag("--ground-occupied", a->ground_occupied,
-                "Cells below the map count as occupied neighbours (for p_n)");
+  a->o_neighbourhood =
+      sub->add_option("--neighbourhood", a->neighbourhood, "Cells adjacent for p_n")
+          ->check(EnumValidator<Neighbourhood>("neighbourhood"));
+  a->o_robot_radius = sub->add_option("--robot-radius", a->robot_radius,
+                                      "Radius in metres of the ball neighbourhood (> 0)");
+  a->o_height_prior =
+      sub->add_option("--height-prior", a->height_prior,
+                      "Risk of never-observed cells by altitude: zero, thesis (fig. 5.1: 0.5 below "
+                      "10 m, 0.2 above) or reference (PX4 global_planner's table)")
+          ->check(CLI::IsMember({"zero", "thesis", "reference"}));
+  a->o_ground_occupied =
+      sub->add_flag("--ground-occupied", a->ground_occupied,
+                    "Cells below the map count as occupied neighbours (for p_n)");
   sub->add_option("--max-expansions", a->max_expansions, "Expansion budget (0: no limit)");
   sub->add_option("--max-time", a->max_time, "Time budget in seconds (0: no limit)");
   sub->add_option("--out", a->out,

@@ -146,3 +146,6 @@ riskplan_cli_test(experiment_refuses_to_replace_saved_results
 riskplan_cli_test(experiment_merge_of_a_lone_shard_says_which_are_missing
   EXPECT 2 REGEX "shards 1 of 2 are missing"
   ARGS experiment merge ${_d}/experiment_shard0 --out ${_w}/experiment_merge_incomplete)
+
+# plan on OctoMap files and worlds, in metres.
+include(${CMAKE_CURRENT_LIST_DIR}/plan_octomap_tests.cmake)
