@@ -34,6 +34,9 @@ foreach(module planners maps sim calibration experiments)
   endif()
 endforeach()
 
+# The Python module `riskplan` (python/README.md); RISKPLAN_BUILD_PYTHON is decided there.
+add_subdirectory(python)
+
 if(RISKPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
