@@ -13,3 +13,12 @@ add_test(NAME scripts.experiments_parallel_three_shards_merge_to_the_unsharded_t
                  ${RISKPLAN_SCRIPTS_WORK}/parallel risk-bounds --runs 6 --seed 3)
 set_tests_properties(scripts.experiments_parallel_three_shards_merge_to_the_unsharded_tables
                      PROPERTIES LABELS scripts TIMEOUT 300)
+
+# A single-node Slurm on this machine (scripts/test_slurm.sh): a job array whose last task merges,
+# an afterok merge job, and a failed task that stops the merge. Skipped (exit 77) when not root or
+# without slurm-wlm / munge.
+add_test(NAME scripts.slurm_job_array_merges_and_a_failed_task_stops_the_merge
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_slurm.sh risk-bounds)
+set_tests_properties(scripts.slurm_job_array_merges_and_a_failed_task_stops_the_merge PROPERTIES
+  LABELS scripts TIMEOUT 600 SKIP_RETURN_CODE 77
+  ENVIRONMENT "RISKPLAN_CLI=$<TARGET_FILE:riskplan>")
