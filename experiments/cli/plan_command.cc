@@ -19,6 +19,7 @@
 #include "planners/dense_risk_map.h"
 #include "planners/io/atomic_file.h"
 #include "planners/planner.h"
+#include "planners/presets.h"
 
 namespace riskplan::cli {
 namespace {
@@ -101,7 +102,7 @@ void Run(const PlanArgs& a) {
   std::string error;
   PlannerOptions po;
   po.planner = EnumOf<PlannerKind>(a.planner);
-  po.cost = a.cost == "reference" ? CostModelOptions::Reference() : CostModelOptions::Distance();
+  CostModelFromPresetName(a.cost, &po.cost, nullptr);  // --cost is checked by IsMember
   Override(a.o_c_h, a.c_h, &po.cost.horizontal_cost_per_meter);
   Override(a.o_c_u, a.c_u, &po.cost.up_cost_per_meter);
   Override(a.o_c_d, a.c_d, &po.cost.down_cost_per_meter);

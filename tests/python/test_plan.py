@@ -125,8 +125,20 @@ def test_risk_presets_and_overrides_reach_the_search(cli, data):
                          cost={"preset": "reference", "risk_weight": 50},
                          risk={"neighbour_risk": 0.2, "height_prior": "thesis"})
     assert s.cost == pytest.approx(cli_cost(cli, *args), rel=1e-5)
-    risk = m.risk({"neighbour_risk": 0.2})
-    assert risk.shape == m.shape and np.all((risk >= 0) & (risk <= 1.2 * 7))
+
+
+def test_map_risk_is_occupancy_plus_the_neighbourhood_term():
+    # Thesis ch. 5.1.3: r = occupancy + p_n * (sum of the 6 face neighbours' occupancy); cells
+    # beyond the map contribute nothing (the ground is not occupied here).
+    rng = np.random.default_rng(1)
+    occ = rng.random((6, 5, 4)) * 0.4
+    m = riskplan.Map.from_occupancy(occ)
+    padded = np.pad(occ, 1)
+    neighbours = sum(np.roll(padded, shift, axis)[1:-1, 1:-1, 1:-1]
+                     for axis in range(3) for shift in (1, -1))
+    np.testing.assert_allclose(m.risk({"neighbour_risk": 0.2}), occ + 0.2 * neighbours,
+                               rtol=0, atol=1e-6)
+    np.testing.assert_allclose(m.risk(), occ, rtol=0, atol=1e-7)
 
 
 def test_a_risk_array_is_the_cells_risk():
