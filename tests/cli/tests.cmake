@@ -153,3 +153,6 @@ add_test(NAME cli.help_and_experiment_list_speak_of_the_product
                  -P ${CMAKE_CURRENT_LIST_DIR}/product_voice.cmake)
 set_tests_properties(cli.help_and_experiment_list_speak_of_the_product PROPERTIES LABELS cli
                      TIMEOUT 120)
+
+# plan on OctoMap files and worlds, in metres.
+include(${CMAKE_CURRENT_LIST_DIR}/plan_octomap_tests.cmake)
