@@ -27,7 +27,10 @@ CostModelOptions CostModelOptions::Reference() {
   o.down_cost_per_meter = 1.0;
   o.risk_weight = 500.0;
   o.max_cell_risk = 0.2;
-  o.turn = TurnCosts::Quadratic(20.0 / 16.0);
+  // smooth_factor k^2 for k steps of 45 degrees (20, 80, 180, 320), switch 3: the 2017 preset of
+  // sim/strategy.h.
+  o.turn = TurnCosts::Quadratic(20.0);
+  o.turn.vertical_switch = 3.0;
   return o;
 }
 

@@ -87,8 +87,8 @@ struct CostModelOptions {
 
   // Unit distance costs, no risk, no turns: the MovingAI benchmark model.
   static CostModelOptions Distance();
-  // PX4-Avoidance global_planner's effective defaults (design.md section 3): up 5, down 1,
-  // lambda 500, smooth factor 20, risk ceiling 0.2.
+  // PX4-Avoidance global_planner's effective defaults (docs/design.md section 3): up 5, down 1,
+  // lambda 500, turns 20 k^2 for k steps of 45 degrees, switch 3, risk ceiling 0.2.
   static CostModelOptions Reference();
 
   bool IsValid(std::string* error) const;

@@ -12,7 +12,8 @@
 namespace riskplan {
 
 // "distance" (unit costs, no risk or turn costs, max cell risk 0.5) or "reference" (PX4
-// global_planner: c_u 5, c_d 1, lambda 500, quadratic turns, max cell risk 0.2).
+// global_planner: c_u 5, c_d 1, lambda 500, turns 20 k^2 for k steps of 45 degrees, switch 3,
+// max cell risk 0.2).
 inline constexpr std::string_view kCostPresetNames = "distance, reference";
 inline bool CostModelFromPresetName(const std::string& name, CostModelOptions* out,
                                     std::string* error) {
@@ -29,13 +30,17 @@ inline bool CostModelFromPresetName(const std::string& name, CostModelOptions* o
 }
 
 // "occupancy": a cell's risk is its occupancy probability alone (RiskModelOptions' defaults: no
-// neighbourhood term, height prior zero for never-observed cells).
-// Further presets of RiskModelOptions are added here, and to kRiskPresetNames.
-inline constexpr std::string_view kRiskPresetNames = "occupancy";
+// neighbourhood term, height prior zero for never-observed cells); "thesis" and "reference": the
+// cell-risk formula's presets (planners/risk_model.h, docs/risk_model.md).
+inline constexpr std::string_view kRiskPresetNames = "occupancy, thesis, reference";
 inline bool RiskModelFromPresetName(const std::string& name, RiskModelOptions* out,
                                     std::string* error) {
   if (name == "occupancy") {
     *out = RiskModelOptions{};
+  } else if (name == "thesis") {
+    *out = RiskModelOptions::Thesis();
+  } else if (name == "reference") {
+    *out = RiskModelOptions::Reference();
   } else {
     if (error) {
       *error = "unknown risk preset '" + name + "' (valid: " + std::string(kRiskPresetNames) + ")";
