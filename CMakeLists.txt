@@ -13,6 +13,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(RISKPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RISKPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(RISKPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets (fuzz/, scripts/fuzz.sh): only clang has libFuzzer.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  option(RISKPLAN_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/" ON)
+else()
+  set(RISKPLAN_BUILD_FUZZERS OFF CACHE BOOL "Build the libFuzzer targets in fuzz/ (needs clang)")
+endif()
 
 # The sanitizer flags, also handed to the install test's consumer (tests/install/tests.cmake).
 set(RISKPLAN_SANITIZER_COMPILE_FLAGS
@@ -33,6 +39,13 @@ foreach(module planners maps sim calibration experiments)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+if(RISKPLAN_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RISKPLAN_BUILD_FUZZERS needs clang (libFuzzer); use scripts/fuzz.sh")
+  endif()
+  add_subdirectory(fuzz)
+endif()
 
 if(RISKPLAN_BUILD_TESTS)
   enable_testing()

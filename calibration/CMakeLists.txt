@@ -4,7 +4,6 @@
 add_library(riskplan_calibration
   flight_log_records.cc
   height_prior_stats.cc
-  internal/atomic_write.cc
   internal/logistic_fit.cc
   record_csv.cc
   records.cc

@@ -8,7 +8,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "calibration/internal/atomic_write.h"
+#include "planners/io/atomic_file.h"
 
 namespace riskplan::calibration {
 namespace {
@@ -198,7 +198,7 @@ bool WriteRecordCsv(const std::string& path, const std::vector<TraversalRecord>&
     out << r.flight << "," << r.occupancy << "," << r.neighbourhood << "," << (r.unknown ? 1 : 0)
         << "," << r.altitude_in_meters << "," << (r.crashed ? 1 : 0) << "\n";
   }
-  return internal::WriteFileAtomically(path, out.str(), error);
+  return WriteFileAtomically(path, out.str(), error);
 }
 
 }  // namespace riskplan::calibration

@@ -7,7 +7,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "calibration/internal/atomic_write.h"
+#include "planners/io/atomic_file.h"
+#include "planners/io/input_file.h"
 
 namespace riskplan::calibration {
 namespace {
@@ -43,6 +44,25 @@ std::string Quote(const std::string& s) {
 
 std::string Where(const std::string& path, const YAML::Mark& mark) {
   return path + ":" + std::to_string(mark.line + 1);
+}
+
+// A finite number at `node`; else "path:line: field: 'text' is not a number".
+bool ReadNumber(const std::string& path, const YAML::Node& node, const std::string& field,
+                double* value, std::string* error) {
+  std::string problem;
+  if (!node.IsScalar()) {
+    problem = "must be a number";
+  } else {
+    try {
+      *value = node.as<double>();
+      if (!std::isfinite(*value)) problem = "'" + node.Scalar() + "' must be finite";
+    } catch (const YAML::Exception&) {
+      problem = "'" + node.Scalar() + "' is not a number";
+    }
+  }
+  if (problem.empty()) return true;
+  if (error) *error = Where(path, node.Mark()) + ": " + field + ": " + problem;
+  return false;
 }
 
 }  // namespace
@@ -119,18 +139,15 @@ bool WriteRiskParams(const std::string& path, const FitSummary& fit,
     if (error) *error = path + ": not written: " + *error;
     return false;
   }
-  return internal::WriteFileAtomically(path, yaml, error);
+  return WriteFileAtomically(path, yaml, error);
 }
 
 bool LoadRiskParams(const std::string& path, RiskModelOptions* options, std::string* error) {
   YAML::Node root;
   try {
-    std::ifstream probe(path);
-    if (!probe) {
-      if (error) *error = path + ": cannot open";
-      return false;
-    }
-    root = YAML::LoadFile(path);
+    std::string text;
+    if (!ReadInputFile(path, &text, error)) return false;
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     if (error) *error = Where(path, e.mark) + ": " + e.msg;
     return false;
@@ -151,7 +168,7 @@ bool LoadRiskParams(const std::string& path, RiskModelOptions* options, std::str
           if (error) *error = Where(path, value.Mark()) + ": neighbour_risk must be a number";
           return false;
         }
-        out.neighbour_risk = value.as<double>();
+        if (!ReadNumber(path, value, "neighbour_risk", &out.neighbour_risk, error)) return false;
         any = true;
       } else if (key == "height_prior") {
         if (!value.IsMap()) {
@@ -189,7 +206,11 @@ bool LoadRiskParams(const std::string& path, RiskModelOptions* options, std::str
                        " must be a list of numbers";
             return false;
           }
-          for (const auto& v : field.second) target->push_back(v.as<double>());
+          for (const auto& v : field.second) {
+            double number = 0.0;
+            if (!ReadNumber(path, v, "height_prior." + name, &number, error)) return false;
+            target->push_back(number);
+          }
         }
         if (!have_altitudes || !have_probability) {
           if (error) {

@@ -11,6 +11,7 @@
 
 #include "calibration/flight_log_records.h"
 #include "experiments/experiment.h"
+#include "planners/io/temporaries.h"
 #include "sim/flight_log.h"
 
 namespace riskplan::experiments {
@@ -59,11 +60,14 @@ LoopMission FlyLoopMission(const maps::World& world, const sim::MissionOptions& 
   if (!mission)
     throw ExperimentError("mission (seed " + std::to_string(options.seed) + "): " + error);
   const std::string path = TemporaryLogPath();
+  // Removed at the end of the flight, and by the signal handler if the process is ended first.
+  RegisterTemporary(path);
   struct Remove {
     std::string path;
     ~Remove() {
       std::error_code ec;
       std::filesystem::remove(path, ec);
+      UnregisterTemporary(path);
     }
   } remove{path};
   LoopMission out;

@@ -7,11 +7,11 @@
 #include <map>
 #include <sstream>
 
-#include "calibration/internal/atomic_write.h"
 #include "calibration/risk_fit.h"
 #include "calibration/risk_params_io.h"
 #include "experiments/calibration_loop.h"
 #include "experiments/run_info.h"
+#include "planners/io/atomic_file.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -91,7 +91,7 @@ std::string ReliabilityCsv(const cal::FitSummary& fit, const cal::CalibrationTab
 
 bool WriteText(const std::string& path, const std::string& text) {
   std::string error;
-  return cal::internal::WriteFileAtomically(path, text, &error);
+  return WriteFileAtomically(path, text, &error);
 }
 
 }  // namespace
@@ -252,8 +252,9 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
       fallback.neighbour_risk = defaults.strategy_parameters.neighbour_risk;
       fallback.height_prior = defaults.strategy_parameters.height_prior;
       cal::RiskParamsProvenance provenance;
-      provenance.command_line = "riskplan experiment calibration (summary of " + in.out_dir + ")";
-      provenance.inputs = {in.out_dir + "/traversals.csv"};
+      const std::string folder = in.final_dir.empty() ? in.out_dir : in.final_dir;
+      provenance.command_line = "riskplan experiment calibration (summary of " + folder + ")";
+      provenance.inputs = {folder + "/traversals.csv"};
       provenance.git_revision = CurrentRunInfo("riskplan experiment").git_revision;
       if (cal::WriteRiskParams(in.out_dir + "/fitted.yaml", fit, fallback, provenance, &error)) {
         md << "Wrote `fitted.yaml` (model " << EnumToString(fit.options.model)

@@ -14,9 +14,13 @@
 
 #include "experiments/internal/experiment_output.h"
 #include "experiments/run_info.h"
+#include "planners/memory_budget.h"
 
 namespace riskplan::experiments {
 namespace fs = std::filesystem;
+
+// The least memory a run takes in the result tables (one row of a few numbers, as text).
+constexpr double kBytesPerRunRow = 256.0;
 
 bool ExperimentOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& message) {
@@ -129,6 +133,13 @@ ExperimentContext::ExperimentContext(const Experiment& experiment, const Experim
   runs_ = options.runs > 0 ? options.runs
                            : (options.quick ? experiment.quick_runs : experiment.default_runs);
   if (runs_ < 1) throw ExperimentError(experiment.name + ": the number of runs must be >= 1");
+  // At least a row of each table per run (a few hundred bytes) is held until the end.
+  if (const std::string over =
+          CheckMemoryBudget(static_cast<double>(runs_) / options.shard_count * kBytesPerRunRow,
+                            "--runs " + std::to_string(runs_));
+      !over.empty()) {
+    throw ExperimentError(over);
+  }
   for (const ParameterSpec& spec : experiment.parameters) {
     parameters_[spec.name] = spec.default_value;
   }
@@ -211,7 +222,9 @@ std::string ExperimentContext::HeaderComment() const {
 std::vector<std::string> RunExperiment(const Experiment& experiment,
                                        const ExperimentOptions& options) {
   ExperimentContext context(experiment, options);  // validates the options and parameters
-  PrepareOutputDir(options.out_dir, options.overwrite);
+  // Everything goes into a temporary folder that replaces --out whole at the end.
+  ResultFolder folder;
+  OpenOutputDir(&folder, options.out_dir, options.overwrite);
   SetPlotsEnabled(options.plots);
   experiment.run(context);
   if (context.tables().empty()) {
@@ -220,13 +233,14 @@ std::vector<std::string> RunExperiment(const Experiment& experiment,
   const std::string header = context.HeaderComment();
   std::vector<std::string> written;
   for (const auto& [name, table] : context.tables()) {
-    written.push_back(WriteTable(options.out_dir, *table, header));
+    written.push_back(WriteTable(folder.temp_path(), *table, header));
   }
   if (options.shard_count == 1) {
-    for (const std::string& file : WriteSummary(experiment, options.out_dir)) {
+    for (const std::string& file : WriteSummary(experiment, folder.temp_path(), folder.path())) {
       written.push_back(file);
     }
   }
+  CommitOutputDir(&folder, &written);
   return written;
 }
 

@@ -78,7 +78,8 @@ class ExperimentContext;
 
 // What the summary step gets: the output folder and the complete tables by name.
 struct SummaryInput {
-  std::string out_dir;
+  std::string out_dir;    // where to write now (a temporary folder, result_folder.h)
+  std::string final_dir;  // the folder's name once the run is complete (for provenance text)
   std::map<std::string, CsvTable> tables;
   std::map<std::string, std::string> parameters;  // as recorded in the files
   std::uint64_t seed = 0;
@@ -192,16 +193,22 @@ const Experiment* FindExperiment(const std::string& name);
 std::vector<std::string> RunExperiment(const Experiment& experiment,
                                        const ExperimentOptions& options);
 // Joins shard folders into out_dir: checks that they are shards of one experiment with the same
-// seed, runs and parameters, that together they cover every shard exactly once, concatenates
-// the rows ordered by run, and writes the summary. Throws ExperimentError naming the folder.
+// version, git revision, seed, runs and parameters, that together they cover every shard exactly
+// once, that each shard holds exactly its own runs (r % N == i, r < runs) and that a column
+// numeric in one shard is numeric in all; concatenates the rows ordered by run, and writes the
+// summary. `allow_revision_mismatch` accepts shards of different revisions and records them in
+// a "# git_revision_mismatch" line. Throws ExperimentError naming the file.
 std::vector<std::string> MergeShards(const std::vector<std::string>& shard_dirs,
-                                     const std::string& out_dir, bool overwrite);
+                                     const std::string& out_dir, bool overwrite,
+                                     bool allow_revision_mismatch = false);
 
 // Draws plots with experiments/plots/<script> (matplotlib, /usr/bin/python3 or python3 on PATH):
 // `args` are passed through. Returns false (and prints why on stderr) if Python or matplotlib is
 // missing or the script fails: plots are optional, CSVs and the summary are not.
 // Draws nothing (and returns false) while the running experiment has ExperimentOptions::plots off.
 bool RunPlotScript(const std::string& script, const std::vector<std::string>& args);
+// The absolute path of the checked-in plot script experiments/plots/<script>.
+std::string PlotScriptPath(const std::string& script);
 
 // Markdown helpers for summaries.
 std::string MarkdownTable(const std::vector<std::string>& header,

@@ -12,40 +12,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool HoldsResults(const fs::path& dir) {
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const fs::path& p = entry.path();
-    if (p.extension() == ".csv" || p.filename() == "summary.md") return true;
-  }
-  return false;
-}
-
 void WriteAtomically(const std::string& path, const std::string& text) {
-  AtomicFileWriter writer;
   std::string error;
-  if (!writer.Open(path, &error)) throw ExperimentError(error);
-  writer.stream() << text;
-  if (!writer.Commit(&error)) throw ExperimentError(error);
+  if (!WriteFileAtomically(path, text, &error)) throw ExperimentError(error);
 }
 
 }  // namespace
 
-void PrepareOutputDir(const std::string& dir, bool overwrite) {
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-    throw ExperimentError("--out " + dir + ": exists and is not a folder");
-  }
-  if (!fs::exists(dir, ec)) {
-    fs::create_directories(dir, ec);
-    if (ec) throw ExperimentError("--out " + dir + ": cannot create: " + ec.message());
-    return;
-  }
-  if (!overwrite && HoldsResults(dir)) {
-    throw ExperimentError("--out " + dir +
-                          ": already holds results (*.csv or summary.md); choose another "
-                          "folder or pass --overwrite");
-  }
+void OpenOutputDir(ResultFolder* folder, const std::string& dir, bool overwrite) {
+  std::string error;
+  if (!folder->Open(dir, overwrite, "--out", &error)) throw ExperimentError(error);
+}
+
+void CommitOutputDir(ResultFolder* folder, std::vector<std::string>* written) {
+  std::string error;
+  for (std::string& file : *written) file = folder->FinalName(file);
+  if (!folder->Commit(&error)) throw ExperimentError(error);
 }
 
 std::string WriteTable(const std::string& dir, const Table& table, const std::string& header) {
@@ -70,16 +52,6 @@ std::string WriteTable(const std::string& dir, const Table& table, const std::st
   return path;
 }
 
-std::string ShellWord(const std::string& text) {
-  if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                              "0123456789._,/:=+-") == std::string::npos) {
-    return text;
-  }
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 std::string ReproduceCommand(const std::map<std::string, std::string>& meta) {
   auto get = [&](const std::string& key) {
     const auto it = meta.find(key);
@@ -94,9 +66,11 @@ std::string ReproduceCommand(const std::map<std::string, std::string>& meta) {
   return command + " --out DIR";
 }
 
-std::vector<std::string> WriteSummary(const Experiment& experiment, const std::string& dir) {
+std::vector<std::string> WriteSummary(const Experiment& experiment, const std::string& dir,
+                                      const std::string& final_dir) {
   SummaryInput input;
   input.out_dir = dir;
+  input.final_dir = final_dir;
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() == ".csv") files.push_back(entry.path());

@@ -122,6 +122,10 @@ bool plots_enabled = true;
 
 void SetPlotsEnabled(bool enabled) { plots_enabled = enabled; }
 
+std::string PlotScriptPath(const std::string& script) {
+  return (std::filesystem::path(RISKPLAN_PLOTS_DIR) / script).string();
+}
+
 bool RunPlotScript(const std::string& script, const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
   if (!plots_enabled) return false;

@@ -8,6 +8,7 @@
 
 #include "experiments/experiment.h"
 #include "maps/world_file.h"
+#include "planners/io/temporaries.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -70,11 +71,14 @@ FlightResult FlyMission(const maps::World& world, const sim::MissionOptions& opt
     out.replans.push_back(std::move(s));
   });
   const std::string path = TemporaryLogPath();
+  // Removed at the end of the flight, and by the signal handler if the process is ended first.
+  RegisterTemporary(path);
   struct Remove {
     std::string path;
     ~Remove() {
       std::error_code ec;
       std::filesystem::remove(path, ec);
+      UnregisterTemporary(path);
     }
   } remove{path};
   {

@@ -2,7 +2,8 @@ add_library(riskplan_planners
   cost_model.cc
   dense_risk_map.cc
   heuristics.cc
-  io/atomic_file.cc io/internal/text_file.cc io/map_file.cc io/movingai.cc io/voxel_map_file.cc
+  memory_budget.cc
+  io/atomic_file.cc io/input_file.cc io/result_folder.cc io/temporaries.cc io/internal/text_file.cc io/map_file.cc io/movingai.cc io/voxel_map_file.cc
   moves.cc
   pipeline_options.cc
   planner_options.cc

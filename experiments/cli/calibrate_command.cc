@@ -10,6 +10,8 @@
 //
 // Exit status: 0 written; 1 no usable estimate (no crashes, no convergence): nothing written;
 // 2 bad input (unreadable or malformed file, mixed versions, invalid option): nothing written.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -20,7 +22,6 @@
 #include <vector>
 
 #include "calibration/flight_log_records.h"
-#include "calibration/internal/atomic_write.h"
 #include "calibration/record_csv.h"
 #include "calibration/records.h"
 #include "calibration/risk_fit.h"
@@ -28,13 +29,20 @@
 #include "calibration/synthetic.h"
 #include "experiments/cli/cli_support.h"
 #include "experiments/cli/commands.h"
+#include "experiments/experiment.h"
 #include "experiments/run_info.h"
+#include "experiments/shell_word.h"
+#include "planners/io/atomic_file.h"
+#include "planners/io/result_folder.h"
+#include "planners/io/temporaries.h"
+#include "planners/memory_budget.h"
 #include "planners/risk_model.h"
 
 namespace riskplan::cli {
 namespace {
 
 namespace cal = riskplan::calibration;
+namespace fs = std::filesystem;
 constexpr const char* kCommand = "calibrate";
 
 struct CalibrateArgs {
@@ -47,6 +55,7 @@ struct CalibrateArgs {
   std::string csv;   // default: <out without extension>.reliability.csv
   std::string plot;  // default: <out without extension>.reliability.png
   bool no_plot = false;
+  bool skip_bad_lines = false;  // leave malformed record lines out (counted) instead of failing
   // Debian's interpreter has python3-matplotlib; a pyenv/venv python3 first in PATH may not.
   std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   int threads = 1;
@@ -112,6 +121,14 @@ void WriteSynthetic(const CalibrateArgs& a) {
   cal::SyntheticOptions so;
   so.seed = a.seed;
   so.num_flights = a.flights;
+  // Up to cells_per_flight records a flight, held in memory, and about as much again as text.
+  if (const std::string over =
+          CheckMemoryBudget(static_cast<double>(a.flights) * so.cells_per_flight *
+                                (sizeof(cal::TraversalRecord) + 64.0),
+                            "--flights " + std::to_string(a.flights));
+      !over.empty()) {
+    Fail(kCommand, kExitBadInput, over + " (nothing written)");
+  }
   std::string error;
   const std::vector<cal::TraversalRecord> records = cal::GenerateSyntheticFlights(truth, so);
   if (!cal::WriteRecordCsv(a.write_synthetic, records, &error)) {
@@ -131,6 +148,40 @@ void Run(const CalibrateArgs& a) {
   }
   if (a.logs.empty() || a.out.empty()) {
     Fail(kCommand, kExitBadInput, "--logs and --out are required (or --write-synthetic)");
+  }
+  // The outputs, checked before any work: regular files (or new), none of them an input, and the
+  // same log not given twice (its flights would count double).
+  const std::string csv = a.csv.empty() ? WithoutExtension(a.out) + ".reliability.csv" : a.csv;
+  const std::string png = a.plot.empty() ? WithoutExtension(a.out) + ".reliability.png" : a.plot;
+  std::vector<NamedPath> outputs{{"--out", a.out}, {"--csv", csv}};
+  if (!a.no_plot) outputs.push_back({"--plot", png});
+  std::vector<NamedPath> inputs;
+  for (const std::string& log : a.logs) inputs.push_back({"--logs", log});
+  for (const NamedPath& o : outputs) {
+    if (const std::string problem = CheckReplaceableFile(o.path); !problem.empty()) {
+      Fail(kCommand, kExitBadInput, o.flag + " " + problem);
+    }
+  }
+  if (std::string clash = riskplan::CheckOutputsAreNotInputs(outputs, inputs); !clash.empty()) {
+    Fail(kCommand, kExitBadInput, clash + " (nothing written)");
+  }
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+      if (fs::path(outputs[i].path).lexically_normal() ==
+          fs::path(outputs[j].path).lexically_normal()) {
+        Fail(kCommand, kExitBadInput,
+             outputs[i].flag + " and " + outputs[j].flag + " both name " + outputs[i].path);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (!riskplan::CheckOutputsAreNotInputs({inputs[i]}, {inputs[j]}).empty()) {
+        Fail(kCommand, kExitBadInput,
+             "--logs " + inputs[i].path + " is the same file as " + inputs[j].path +
+                 ", given earlier; each log may be given once (nothing written)");
+      }
+    }
   }
   const experiments::RunInfo info = experiments::CurrentRunInfo("riskplan calibrate");
   cal::FitOptions options;
@@ -157,6 +208,7 @@ void Run(const CalibrateArgs& a) {
   int csv_version = 0, log_version = 0;
   std::string csv_first, log_first;
   int flight_logs = 0, csv_files = 0;
+  std::int64_t skipped_lines = 0;  // malformed record lines left out (--skip-bad-lines)
   for (std::size_t i = 0; i < a.logs.size(); ++i) {
     const std::string& path = a.logs[i];
     std::vector<cal::TraversalRecord> one;
@@ -191,9 +243,19 @@ void Run(const CalibrateArgs& a) {
         t.flight = static_cast<std::int64_t>((static_cast<std::uint64_t>(i) << 32) |
                                              (static_cast<std::uint64_t>(t.flight) & 0xffffffffu));
       }
+      if (r.dropped_lines > 0 && !a.skip_bad_lines) {
+        Fail(kCommand, kExitBadInput,
+             (r.messages.empty() ? path + ": a malformed line" : r.messages.front()) +
+                 (r.dropped_lines > 1
+                      ? " (and " + std::to_string(r.dropped_lines - 1) + " more bad line(s))"
+                      : std::string()) +
+                 "; fix the file or pass --skip-bad-lines to leave such lines out and count them "
+                 "(nothing written)");
+      }
       version = r.format_version;
       messages = r.messages;
       file_dropped = r.dropped_lines;
+      skipped_lines += r.dropped_lines;
       if (r.dropped_lines > static_cast<std::int64_t>(r.messages.size())) {
         messages.push_back("... and " + std::to_string(r.dropped_lines - r.messages.size()) +
                            " more dropped line(s)");
@@ -225,7 +287,9 @@ void Run(const CalibrateArgs& a) {
   std::cout << "records: " << stats.records << " traversals in " << stats.flights << " flights ("
             << stats.censored_flights << " without crash, kept as censored), " << stats.crashes
             << " crashes, " << stats.unknown_records << " unknown cells; " << dropped
-            << " dropped (lines or cells)\n";
+            << " dropped (lines or cells)";
+  if (a.skip_bad_lines) std::cout << "; " << skipped_lines << " malformed line(s) skipped";
+  std::cout << "\n";
   if (records.empty()) {
     Fail(kCommand, kExitBadInput, "no usable records in the logs (nothing written)");
   }
@@ -259,7 +323,10 @@ void Run(const CalibrateArgs& a) {
 
   // Outputs: YAML (atomic), reliability CSV (atomic), PNG.
   cal::RiskParamsProvenance provenance;
-  provenance.command_line = a.command_line;
+  provenance.command_line =
+      a.command_line +
+      (a.skip_bad_lines ? " (" + std::to_string(skipped_lines) + " malformed record lines skipped)"
+                        : std::string());
   provenance.inputs = a.logs;
   provenance.git_revision = info.git_revision;
   provenance.created_utc = info.started_utc;
@@ -269,28 +336,38 @@ void Run(const CalibrateArgs& a) {
     Fail(kCommand, kExitNotSolved, error + "; nothing written");
   }
   for (const std::string& n : notes) std::cout << "note: " << n << "\n";
-  if (!cal::WriteRiskParams(a.out, fit, fallback, provenance, &error)) {
+  std::string yaml;
+  if (!cal::RiskParamsToYaml(fit, fallback, provenance, &yaml, &error)) {
     Fail(kCommand, kExitBadInput, error);
+  }
+  // The YAML and the CSV replace their files together: both are written and synced first.
+  AtomicFileWriter yaml_file, csv_file;
+  if (!yaml_file.Open(a.out, &error) || !csv_file.Open(csv, &error)) {
+    Fail(kCommand, kExitBadInput, error + " (nothing written)");
+  }
+  yaml_file.stream() << yaml;
+  csv_file.stream() << ReliabilityCsv(info, fit, table, a.command_line);
+  if (!AtomicFileWriter::CommitAll({&yaml_file, &csv_file}, &error)) {
+    Fail(kCommand, kExitBadInput, error + " (nothing written)");
   }
   std::cout << "wrote " << a.out << "\n";
-  const std::string csv = a.csv.empty() ? WithoutExtension(a.out) + ".reliability.csv" : a.csv;
-  if (!cal::internal::WriteFileAtomically(csv, ReliabilityCsv(info, fit, table, a.command_line),
-                                          &error)) {
-    Fail(kCommand, kExitBadInput, error);
-  }
   std::cout << "wrote " << csv << "\n";
   if (a.no_plot) return;
-  const std::string png = a.plot.empty() ? WithoutExtension(a.out) + ".reliability.png" : a.plot;
-  const std::filesystem::path script =
-      std::filesystem::path(__FILE__).parent_path().parent_path() / "plots" / "plot_reliability.py";
-  const std::string cmd =
-      "'" + a.python + "' '" + script.string() + "' '" + csv + "' '" + png + "'";
-  if (std::system(cmd.c_str()) == 0) {
+  const std::string script = experiments::PlotScriptPath("plot_reliability.py");
+  // The script draws into a temporary next to the PNG, renamed only when it succeeded.
+  const std::string temp = png + ".tmp." + std::to_string(::getpid()) + ".png";
+  RegisterTemporary(temp);
+  const std::string cmd = experiments::ShellCommand({a.python, script, csv, temp});
+  std::error_code ec;
+  if (std::system(cmd.c_str()) == 0 && fs::exists(temp) && CheckReplaceableFile(png).empty() &&
+      (fs::rename(temp, png, ec), !ec)) {
     std::cout << "wrote " << png << "\n";
   } else {
     std::cerr << "riskplan calibrate: warning: the plot failed (" << cmd
               << "); the YAML and CSV are written\n";
   }
+  fs::remove(temp, ec);
+  UnregisterTemporary(temp);
 }
 
 }  // namespace
@@ -334,6 +411,9 @@ void RegisterCalibrateCommand(CLI::App& app) {
                   "instead of fitting, write records of synthetic flights from known parameters "
                   "(p_n 0.01, priors 0.02, 0.005, 0.0025, ... per band) to this CSV");
   sub->add_option("--seed", args->seed, "seed of --write-synthetic");
+  sub->add_flag("--skip-bad-lines", args->skip_bad_lines,
+                "leave malformed lines of record CSV files out, counting them in the report "
+                "(without it a malformed line is an error naming the file and line)");
   sub->add_option("--flights", args->flights, "flights of --write-synthetic")
       ->check(CLI::Range(1, 100000000));
   sub->callback([args]() {

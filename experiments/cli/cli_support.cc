@@ -11,6 +11,12 @@ void Fail(const std::string& command, int exit_code, const std::string& message)
   throw CLI::RuntimeError(exit_code);
 }
 
+void CheckOutputsAreNotInputs(const std::string& command, const std::vector<NamedPath>& outputs,
+                              const std::vector<NamedPath>& inputs) {
+  const std::string clash = riskplan::CheckOutputsAreNotInputs(outputs, inputs);
+  if (!clash.empty()) Fail(command, kExitBadInput, clash + " (nothing written)");
+}
+
 bool ParseCell(std::string_view text, Cell* cell, std::string* error) {
   std::vector<int> v;
   std::size_t start = 0;

@@ -5,8 +5,10 @@
 #include <CLI/CLI.hpp>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "planners/enum_names.h"
+#include "planners/io/result_folder.h"
 #include "planners/types.h"
 
 namespace riskplan::cli {
@@ -14,11 +16,19 @@ namespace riskplan::cli {
 // Exit codes of every subcommand (CLI11's own usage errors keep CLI11's codes, 100-115).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitNotSolved = 1;  // the search or the check did not succeed
-inline constexpr int kExitBadInput = 2;   // unreadable or malformed file, invalid option value
+inline constexpr int kExitBadInput = 2;   // unreadable or malformed file, invalid option value,
+                                          // an output that cannot be written
+inline constexpr int kExitOutOfMemory = 3;  // an allocation failed (std::bad_alloc)
+inline constexpr int kExitInternal = 70;    // an unexpected exception: a defect of riskplan
 
 // Prints "riskplan <command>: <message>" on stderr and ends the subcommand with `exit_code`
 // (a CLI::RuntimeError that main() turns into the process's exit status).
 [[noreturn]] void Fail(const std::string& command, int exit_code, const std::string& message);
+
+// Ends the subcommand with kExitBadInput when an output is the same file as an input (or an
+// input lies inside an output folder): riskplan never overwrites what it reads.
+void CheckOutputsAreNotInputs(const std::string& command, const std::vector<NamedPath>& outputs,
+                              const std::vector<NamedPath>& inputs);
 
 // Checks that an option's text is one of EnumNames<E>; the help text lists the valid values and
 // an unknown name gets "unknown <what> 'x' (valid: a, b, c)".

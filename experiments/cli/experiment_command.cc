@@ -99,7 +99,20 @@ void RegisterExperimentCommand(CLI::App& app) {
       "experiment",
       "Run an experiment (thesis reproductions, static vs dynamic search) into a folder of "
       "self-describing CSVs, summary.md and plots; split it into shards and merge them.");
-  cmd->require_subcommand(1);
+  // An unknown name is taken as this positional, so the message can name it and list the known
+  // experiments (CLI11 alone would say only that a subcommand is required).
+  cmd->require_subcommand(0, 1);
+  auto unknown = std::make_shared<std::string>();
+  cmd->add_option("name", *unknown, "an experiment (riskplan experiment list names them)");
+  cmd->callback([cmd, unknown] {
+    if (!cmd->get_subcommands().empty()) return;
+    std::string known = "list, merge";
+    for (const Experiment& e : experiments::AllExperiments()) known += ", " + e.name;
+    Fail("experiment", kExitBadInput,
+         (unknown->empty() ? std::string("name an experiment")
+                           : "unknown experiment '" + *unknown + "'") +
+             " (known: " + known + ")");
+  });
 
   CLI::App* list = cmd->add_subcommand("list", "name every experiment, one line each");
   list->callback([] {
@@ -116,9 +129,14 @@ void RegisterExperimentCommand(CLI::App& app) {
   merge->add_option("shards", *dirs, "the shards' output folders")->required();
   merge->add_option("--out", *out, "folder for the merged CSVs, summary.md and plots")->required();
   merge->add_flag("--overwrite", *overwrite, "replace results already in --out");
-  merge->callback([dirs, out, overwrite] {
+  auto allow_revision_mismatch = std::make_shared<bool>(false);
+  merge->add_flag("--allow-revision-mismatch", *allow_revision_mismatch,
+                  "merge shards built from different git revisions (recorded in the merged "
+                  "tables as '# git_revision_mismatch'); version and settings must still agree");
+  merge->callback([dirs, out, overwrite, allow_revision_mismatch] {
     try {
-      for (const std::string& f : experiments::MergeShards(*dirs, *out, *overwrite)) {
+      for (const std::string& f :
+           experiments::MergeShards(*dirs, *out, *overwrite, *allow_revision_mismatch)) {
         std::cout << "wrote " << f << "\n";
       }
     } catch (const ExperimentError& e) {

@@ -12,10 +12,11 @@
 // header (option.strategy.*) and summary.txt, with the file's path.
 //
 // Nothing is written for bad input (unknown preset or strategy, a goal or start inside an
-// obstacle...): everything is checked before the folder is made. The run writes into DIR.tmp and
-// renames it to DIR at the end, so DIR is either absent or complete; a killed run leaves DIR.tmp
-// with the flight log up to its last record. Exit status: 0 mission completed, 1 the vehicle
-// crashed (the output is complete), 2 bad input or an output error.
+// obstacle...): everything is checked before the folder is made. The run writes into a temporary
+// folder next to DIR and moves it into place at the end (planners/io/result_folder.h), so DIR is
+// either absent, the previous result or complete; the temporary is removed on any error and on
+// SIGINT / SIGTERM. --overwrite replaces only a folder riskplan wrote. Exit status: 0 mission
+// completed, 1 the vehicle crashed (the output is complete), 2 bad input or an output error.
 #include <unistd.h>
 
 #include <chrono>
@@ -34,9 +35,12 @@
 #include "calibration/risk_params_io.h"
 #include "experiments/cli/cli_support.h"
 #include "experiments/cli/commands.h"
+#include "experiments/experiment.h"
 #include "experiments/run_info.h"
+#include "experiments/shell_word.h"
 #include "maps/octree_io.h"
 #include "maps/world_file.h"
+#include "planners/io/result_folder.h"
 #include "sim/flight_log.h"
 #include "sim/mission.h"
 
@@ -76,8 +80,7 @@ struct FlyArgs {
   bool progress = true;
   bool no_plots = false;
   std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string script =
-      (fs::path(__FILE__).parent_path().parent_path() / "plots" / "plot_flight.py").string();
+  std::string script = experiments::PlotScriptPath("plot_flight.py");
   std::string command_line;
 };
 
@@ -101,12 +104,6 @@ CLI::Validator PointValidator() {
                                     : "'" + text + "' is not a point: expected x,y,z (metres)";
       },
       "X,Y,Z");
-}
-
-std::string Quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 std::string UtcNow() {
@@ -190,18 +187,13 @@ void Run(const FlyArgs& a) {
   if (!maps::LoadWorld(a.world, &world, &error)) Fail(kCommand, kExitBadInput, "--world: " + error);
   std::unique_ptr<sim::Mission> mission = sim::Mission::Create(world, options, &error);
   if (!mission) Fail(kCommand, kExitBadInput, error);
-  const fs::path out(a.out);
-  const fs::path tmp(a.out + ".tmp");
-  std::error_code ec;
-  if (fs::exists(out) && !a.overwrite) {
-    Fail(kCommand, kExitBadInput, "--out: '" + a.out + "' exists; remove it or pass --overwrite");
-  }
-  fs::remove_all(tmp, ec);
-  if (!fs::create_directories(tmp, ec)) {
-    Fail(kCommand, kExitBadInput, "--out: cannot create '" + tmp.string() + "': " + ec.message());
-  }
+  CheckOutputsAreNotInputs(kCommand, {{"--out", a.out}},
+                           {{"--world", a.world}, {"--risk-params", a.risk_params}});
+  ResultFolder folder;
+  if (!folder.Open(a.out, a.overwrite, "--out", &error)) Fail(kCommand, kExitBadInput, error);
+  const fs::path tmp(folder.temp_path());
   auto fail_output = [&](const std::string& message) {
-    fs::remove_all(tmp, ec);
+    folder.Abandon();
     Fail(kCommand, kExitBadInput, message);
   };
 
@@ -241,19 +233,17 @@ void Run(const FlyArgs& a) {
       << "# risk_params " << (a.risk_params.empty() ? "none (strategy defaults)" : a.risk_params)
       << "\n";
     s << summary.FullReport();
+    s.flush();
     if (!s) fail_output("cannot write '" + (tmp / "summary.txt").string() + "'");
   }
   if (!a.no_plots) {
-    const std::string cmd =
-        Quote(a.python) + " " + Quote(a.script) + " " + Quote(log_path) + " " + Quote(tmp.string());
+    const std::string cmd = experiments::ShellCommand({a.python, a.script, log_path, tmp.string()});
     if (std::system(cmd.c_str()) != 0) {
       std::cerr << "riskplan fly: warning: the plots failed (" << cmd
                 << "); the log, map and summary are written\n";
     }
   }
-  if (fs::exists(out)) fs::remove_all(out, ec);
-  fs::rename(tmp, out, ec);
-  if (ec) fail_output("cannot rename '" + tmp.string() + "' to '" + a.out + "': " + ec.message());
+  if (!folder.Commit(&error)) fail_output(error);
 
   std::cout << "world " << world.name << ", strategy " << a.strategy << ", planner " << a.planner
             << ", " << mission->goals().size() << " goals, seed " << a.seed << "\n"
@@ -295,9 +285,11 @@ void RegisterFlyCommand(CLI::App& app) {
   sub->add_option("--start", a->start, "Start x,y,z in metres (default: near the world's centre)")
       ->check(PointValidator());
   sub->add_option("--seed", a->seed, "Seed of every random stream (goals, noise, gusts)");
-  sub->add_option("--out", a->out, "Output folder (written as DIR.tmp, renamed at the end)")
+  sub->add_option("--out", a->out,
+                  "Output folder (written into a temporary folder, moved into place at the end)")
       ->required();
-  sub->add_flag("--overwrite", a->overwrite, "Replace an existing output folder");
+  sub->add_flag("--overwrite", a->overwrite,
+                "Replace an existing result folder that riskplan wrote (never any other folder)");
   sub->add_option("--max-expansions", a->max_expansions,
                   "Expansion budget per planning call (0: none)")
       ->check(CLI::NonNegativeNumber);

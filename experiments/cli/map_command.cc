@@ -18,7 +18,9 @@
 
 #include "experiments/cli/cli_support.h"
 #include "experiments/cli/commands.h"
+#include "experiments/experiment.h"
 #include "experiments/run_info.h"
+#include "experiments/shell_word.h"
 #include "maps/conversions.h"
 #include "maps/map_statistics.h"
 #include "maps/octree_io.h"
@@ -26,6 +28,7 @@
 #include "maps/world_file.h"
 #include "planners/io/atomic_file.h"
 #include "planners/io/map_file.h"
+#include "planners/io/result_folder.h"
 
 namespace riskplan::cli {
 namespace {
@@ -43,8 +46,7 @@ struct MapArgs {
   double cell = 0.0;  // render: 0 = the map's resolution, coarsened to at most 400 cells a side
   std::string csv_prefix;
   std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string script =
-      (fs::path(__FILE__).parent_path().parent_path() / "plots" / "render_map.py").string();
+  std::string script = experiments::PlotScriptPath("render_map.py");
 };
 
 bool EndsWith(const std::string& s, const char* suffix) {
@@ -105,9 +107,15 @@ void WriteTree(const std::string& command, const octomap::OcTree& tree, const st
             << " nodes\n";
 }
 
+// Refuses --out naming the same file as --map (it would be replaced by the result).
+void CheckOutIsNotInput(const std::string& command, const MapArgs& a) {
+  CheckOutputsAreNotInputs(command, {{"--out", a.out}}, {{"--map", a.input}});
+}
+
 void RunVoxelise(const MapArgs& a) {
   const std::string command = "map voxelise";
   CheckOutExtension(command, a.out);
+  CheckOutIsNotInput(command, a);
   maps::World w;
   std::string error;
   if (!maps::LoadWorld(a.input, &w, &error)) Fail(command, kExitBadInput, error);
@@ -122,6 +130,7 @@ void RunVoxelise(const MapArgs& a) {
 void RunConvert(const MapArgs& a) {
   const std::string command = "map convert";
   CheckOutExtension(command, a.out);
+  CheckOutIsNotInput(command, a);
   const auto tree = LoadInput(command, a, nullptr);
   WriteTree(command, *tree, a.out);
 }
@@ -129,6 +138,7 @@ void RunConvert(const MapArgs& a) {
 void RunStats(const MapArgs& a) {
   const std::string command = "map stats";
   if (!(a.band > 0.0)) Fail(command, kExitBadInput, "--band must be > 0 (metres)");
+  CheckOutIsNotInput(command, a);
   const auto tree = LoadInput(command, a, nullptr);
   const maps::MapStatistics s = maps::ComputeStatistics(*tree, a.band, a.threshold);
   std::cout << "riskplan map stats: " << a.input << "\n" << s.Report();
@@ -199,17 +209,23 @@ bool WriteRenderCsvs(const maps::MapProjections& p, const maps::World* world,
   return shapes.Commit(error);
 }
 
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 void RunRender(const MapArgs& a) {
   const std::string command = "map render";
   if (!EndsWith(a.out, ".png"))
     Fail(command, kExitBadInput, "--out: " + a.out + " must end in .png");
   if (!fs::exists(a.script)) Fail(command, kExitBadInput, "--script: " + a.script + " not found");
+  {
+    const fs::path parent = fs::path(a.out).parent_path();
+    std::error_code ec;
+    if (!parent.empty() && !fs::is_directory(parent, ec)) {
+      Fail(command, kExitBadInput,
+           "--out " + a.out + ": folder " + parent.string() + " does not exist");
+    }
+    if (const std::string problem = CheckReplaceableFile(a.out); !problem.empty()) {
+      Fail(command, kExitBadInput, "--out " + problem);
+    }
+    CheckOutIsNotInput(command, a);
+  }
   maps::World world;
   const auto tree = LoadInput(command, a, &world);
   const bool is_world = !world.source.empty();
@@ -247,13 +263,13 @@ void RunRender(const MapArgs& a) {
   }
   // The script writes a temporary next to --out; it is renamed only when the plot succeeded.
   const std::string temp = a.out + ".tmp." + std::to_string(::getpid()) + ".png";
-  std::string cmd = Quote(a.python) + " " + Quote(a.script) + " --top " +
-                    Quote(prefix + ".top.csv") + " --side " + Quote(prefix + ".side.csv") +
-                    " --title " +
-                    Quote((is_world ? "world " + world.name : a.input) + " (cells of " +
-                          FormatNumber(cell) + " m)") +
-                    " --out " + Quote(temp);
-  if (is_world) cmd += " --shapes " + Quote(prefix + ".shapes.csv");
+  std::string cmd = experiments::ShellWord(a.python) + " " + experiments::ShellWord(a.script) +
+                    " --top " + experiments::ShellWord(prefix + ".top.csv") + " --side " +
+                    experiments::ShellWord(prefix + ".side.csv") + " --title " +
+                    experiments::ShellWord((is_world ? "world " + world.name : a.input) +
+                                           " (cells of " + FormatNumber(cell) + " m)") +
+                    " --out " + experiments::ShellWord(temp);
+  if (is_world) cmd += " --shapes " + experiments::ShellWord(prefix + ".shapes.csv");
   const int status = std::system(cmd.c_str());
   cleanup();
   std::error_code ec;

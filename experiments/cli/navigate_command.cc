@@ -45,6 +45,9 @@ std::string Join(const std::vector<std::string>& v) {
 }
 
 void Run(const NavigateArgs& a) {
+  CheckOutputsAreNotInputs(
+      kCommand, {{"--out", a.out}},
+      {{"--map", a.map}, {"--scen", a.scen.empty() ? a.map + ".scen" : a.scen}});
   std::string error;
   VoxelGrid truth;
   MapFormat format;

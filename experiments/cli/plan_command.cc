@@ -93,6 +93,7 @@ void Override(const CLI::Option* given, double value, double* field) {
 }
 
 void Run(const PlanArgs& a) {
+  CheckOutputsAreNotInputs(kCommand, {{"--out", a.out}}, {{"--map", a.map}});
   std::string error;
   Cell start, goal;
   ParseCell(a.start, &start, nullptr);  // validated by CellValidator

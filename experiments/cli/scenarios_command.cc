@@ -42,6 +42,7 @@ std::string SizeText(const GridGeometry& g) {
 }
 
 void Run(const ScenariosArgs& a) {
+  CheckOutputsAreNotInputs(kCommand, {{"--out", a.out}}, {{"--map", a.map}, {"--scen", a.scen}});
   std::string error;
   VoxelGrid grid;
   MapFormat format;

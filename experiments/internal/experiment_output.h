@@ -6,12 +6,17 @@
 #include <vector>
 
 #include "experiments/experiment.h"
+#include "experiments/shell_word.h"
+#include "planners/io/result_folder.h"
 
 namespace riskplan::experiments {
 
-// Creates `dir` if needed. Refuses (ExperimentError) when it already holds results (*.csv or
-// summary.md) and `overwrite` is false, so that nothing already saved is lost by accident.
-void PrepareOutputDir(const std::string& dir, bool overwrite);
+// Opens the result folder `dir` (planners/io/result_folder.h: written into a temporary folder,
+// moved into place whole by Commit(); only a folder riskplan wrote is replaced, and only with
+// `overwrite`). Throws ExperimentError with the reason when `dir` may not be used.
+void OpenOutputDir(ResultFolder* folder, const std::string& dir, bool overwrite);
+// Commits `folder` and turns the paths in `written` (under its temporary) into their final names.
+void CommitOutputDir(ResultFolder* folder, std::vector<std::string>* written);
 
 // Writes dir/<table>.csv atomically: `header` (comment lines), "# timing_columns a,b", the
 // column names and the rows. Returns the path. Throws ExperimentError on I/O errors.
@@ -19,11 +24,9 @@ std::string WriteTable(const std::string& dir, const Table& table, const std::st
 
 // Reads every dir/*.csv of `experiment`, runs its summarise step and writes dir/summary.md
 // (title, description, the command that reproduces it, provenance, the body, the claims table,
-// links to the plots). Returns the files written.
-std::vector<std::string> WriteSummary(const Experiment& experiment, const std::string& dir);
-
-// `text` as one shell word: unchanged when it is plain, else single-quoted.
-std::string ShellWord(const std::string& text);
+// links to the plots). Returns the files written. `final_dir` is the folder's name once committed.
+std::vector<std::string> WriteSummary(const Experiment& experiment, const std::string& dir,
+                                      const std::string& final_dir);
 
 // Whether RunPlotScript draws (ExperimentOptions::plots of the experiment being run).
 void SetPlotsEnabled(bool enabled);

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "planners/io/internal/text_file.h"
+#include "planners/memory_budget.h"
 
 namespace riskplan {
 namespace {
@@ -48,6 +49,9 @@ bool CheckCellCount(const TextFile& file, std::int64_t cells, std::string* error
     return file.Fail(error, "the map has " + std::to_string(cells) +
                                 " cells, more than the 2^31 - 1 a graph can index");
   }
+  const std::string over = CheckMemoryBudget(static_cast<double>(cells) * kBytesPerMapCell,
+                                             "the map's " + std::to_string(cells) + " cells");
+  if (!over.empty()) return file.Fail(error, over);
   return true;
 }
 

@@ -11,6 +11,7 @@
 
 #include "planners/io/atomic_file.h"
 #include "planners/io/internal/text_file.h"
+#include "planners/memory_budget.h"
 
 namespace riskplan {
 namespace {
@@ -115,6 +116,11 @@ bool LoadVoxelMap(const std::string& path, VoxelGrid* out, std::string* error) {
   if (cells > std::numeric_limits<VertexId>::max()) {
     return file.Fail(error, "size " + std::to_string(cells) +
                                 " cells is more than the 2^31 - 1 a graph can index");
+  }
+  if (const std::string over = CheckMemoryBudget(static_cast<double>(cells) * kBytesPerMapCell,
+                                                 "size " + std::to_string(cells) + " cells");
+      !over.empty()) {
+    return file.Fail(error, over);
   }
   double resolution;
   if (!HeaderLine(&file, "resolution", 1, &f, "resolution R", error) ||

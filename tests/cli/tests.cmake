@@ -139,6 +139,8 @@ riskplan_cli_test(experiment_bad_parameter_names_it
   EXPECT 2 REGEX "--samples: 'many' is not an integer"
   ARGS experiment selftest --quick --samples many --out ${_w}/experiment_bad_parameter)
 file(MAKE_DIRECTORY ${_w}/experiment_keep)
+# A result folder riskplan wrote (it holds the marker): replaced only with --overwrite.
+file(WRITE ${_w}/experiment_keep/.riskplan-results "riskplan result folder\n")
 riskplan_cli_test(experiment_refuses_to_replace_saved_results
   EXPECT 2 REGEX "already holds results.*--overwrite"
   OUT ${_w}/experiment_keep/samples.csv OUT_STATE unchanged
@@ -146,3 +148,28 @@ riskplan_cli_test(experiment_refuses_to_replace_saved_results
 riskplan_cli_test(experiment_merge_of_a_lone_shard_says_which_are_missing
   EXPECT 2 REGEX "shards 1 of 2 are missing"
   ARGS experiment merge ${_d}/experiment_shard0 --out ${_w}/experiment_merge_incomplete)
+
+# --- never destroy, never half-write (tests/cli/reliability.sh, one case per test) --------------
+foreach(case
+    overwrite_refuses_the_working_folder
+    overwrite_refuses_root_and_home
+    overwrite_keeps_a_folder_riskplan_did_not_write
+    overwrite_refuses_a_plain_file_and_a_symlink
+    overwrite_replaces_a_result_folder_whole
+    fly_keeps_an_unrelated_tmp_folder
+    writers_never_replace_a_fifo_device_or_symlink
+    outputs_that_are_inputs_are_refused
+    a_killed_run_leaves_the_old_set_and_no_temporary
+    a_killed_flight_leaves_no_temporary_log
+    flag_errors_leave_no_output_folder
+    a_failed_write_to_standard_output_is_an_error
+    calibrate_quotes_paths_with_a_quote_for_the_plot
+    merge_refuses_shards_that_do_not_hold_their_own_runs
+    experiment_names_an_unknown_experiment
+    calibrate_malformed_lines_are_errors_unless_skipped
+    sizes_from_files_and_flags_are_checked_against_the_memory_budget)
+  add_test(NAME cli.reliability.${case}
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/reliability.sh ${case} $<TARGET_FILE:riskplan>
+                   ${RISKPLAN_CLI_WORK}/reliability/${case} ${RISKPLAN_CLI_DATA})
+  set_tests_properties(cli.reliability.${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "planners/io/input_file.h"
+
 namespace riskplan::internal {
 
 bool TextFile::Open(const std::string& path, std::string* error) {
@@ -15,25 +17,7 @@ bool TextFile::Open(const std::string& path, std::string* error) {
   pos_ = 0;
   line_number_ = 0;
   num_lines_ = 0;
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    if (error) *error = path + ": cannot open: Is a directory";
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    if (error)
-      *error = path + ": cannot open: " + (err != 0 ? std::strerror(err) : "unknown error");
-    return false;
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) {
-    if (error) *error = path + ": read error";
-    return false;
-  }
-  text_ = buffer.str();
+  if (!ReadInputFile(path, &text_, error)) return false;
   for (char c : text_) num_lines_ += c == '\n';
   if (!text_.empty() && text_.back() != '\n') ++num_lines_;
   return true;

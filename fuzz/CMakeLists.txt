@@ -1,0 +1,28 @@
+# libFuzzer targets, one per input format (fuzz/README.md). Built when RISKPLAN_BUILD_FUZZERS is
+# on, which needs clang; scripts/fuzz.sh configures build-fuzz/ with clang-14, the libraries
+# instrumented for coverage (-fsanitize=fuzzer-no-link) and ASan + UBSan.
+set(riskplan_fuzzers
+  movingai_map=planners
+  movingai_scen=planners
+  voxmap=planners
+  world_yaml=maps
+  flight_log=sim
+  record_csv=calibration
+  risk_params=calibration
+  experiment_csv=experiments)
+foreach(entry ${riskplan_fuzzers})
+  string(REPLACE "=" ";" parts ${entry})
+  list(GET parts 0 name)
+  list(GET parts 1 module)
+  set(library riskplan::${module})
+  if(NOT TARGET ${library})
+    continue()
+  endif()
+  add_executable(${name}_fuzzer ${name}_fuzzer.cc)
+  target_link_libraries(${name}_fuzzer PRIVATE ${library})
+  target_include_directories(${name}_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined
+                                                -fno-sanitize-recover=undefined)
+  target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  set_target_properties(${name}_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+endforeach()

@@ -1,0 +1,32 @@
+// Shared by the libFuzzer targets: most riskplan loaders read a path, so each input is written
+// to one scratch file per process (in /dev/shm when it exists) and the loader reads it back.
+#pragma once
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace riskplan::fuzz {
+
+// Writes the fuzzer's bytes to the process's scratch file with the given extension and returns
+// its path (the same path for every call with that extension).
+inline std::string WriteInput(const std::uint8_t* data, std::size_t size, const char* extension) {
+  const char* dir = ::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+  const std::string path =
+      std::string(dir) + "/riskplan-fuzz-" + std::to_string(::getpid()) + extension;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) __builtin_trap();
+  if (size > 0 && std::fwrite(data, 1, size, f) != size) __builtin_trap();
+  std::fclose(f);
+  return path;
+}
+
+// A loader that failed must say why: an empty message is a finding.
+inline void CheckError(bool ok, const std::string& error) {
+  if (!ok && error.empty()) __builtin_trap();
+}
+
+}  // namespace riskplan::fuzz
