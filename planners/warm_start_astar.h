@@ -187,7 +187,9 @@ class WarmStartAStar {
     }
     // Propagate lowered values to predecessors, cheapest first.
     while (!queue.empty()) {
-      const auto [ht, t] = queue.top();
+      // Plain variables, not a structured binding: clang 14 cannot capture one in the lambda.
+      const double ht = queue.top().first;
+      const VertexId t = queue.top().second;
       queue.pop();
       if (ht != H(t)) continue;  // lowered again since
       graph_->ForEachPredecessor(t, [&](VertexId p, double c) {
