@@ -19,7 +19,9 @@
 #include "experiments/cli/cli_support.h"
 #include "experiments/plot_runner.h"
 #include "experiments/cli/commands.h"
+#include "experiments/experiment.h"
 #include "experiments/run_info.h"
+#include "experiments/shell_word.h"
 #include "maps/conversions.h"
 #include "maps/map_statistics.h"
 #include "maps/octree_io.h"
@@ -27,6 +29,7 @@
 #include "maps/world_file.h"
 #include "planners/io/atomic_file.h"
 #include "planners/io/map_file.h"
+#include "planners/io/result_folder.h"
 
 namespace riskplan::cli {
 namespace {
@@ -105,9 +108,15 @@ void WriteTree(const std::string& command, const octomap::OcTree& tree, const st
             << " nodes\n";
 }
 
+// Refuses --out naming the same file as --map (it would be replaced by the result).
+void CheckOutIsNotInput(const std::string& command, const MapArgs& a) {
+  CheckOutputsAreNotInputs(command, {{"--out", a.out}}, {{"--map", a.input}});
+}
+
 void RunVoxelise(const MapArgs& a) {
   const std::string command = "map voxelise";
   CheckOutExtension(command, a.out);
+  CheckOutIsNotInput(command, a);
   maps::World w;
   std::string error;
   if (!maps::LoadWorld(a.input, &w, &error)) Fail(command, kExitBadInput, error);
@@ -122,6 +131,7 @@ void RunVoxelise(const MapArgs& a) {
 void RunConvert(const MapArgs& a) {
   const std::string command = "map convert";
   CheckOutExtension(command, a.out);
+  CheckOutIsNotInput(command, a);
   const auto tree = LoadInput(command, a, nullptr);
   WriteTree(command, *tree, a.out);
 }
@@ -129,6 +139,7 @@ void RunConvert(const MapArgs& a) {
 void RunStats(const MapArgs& a) {
   const std::string command = "map stats";
   if (!(a.band > 0.0)) Fail(command, kExitBadInput, "--band must be > 0 (metres)");
+  CheckOutIsNotInput(command, a);
   const auto tree = LoadInput(command, a, nullptr);
   const maps::MapStatistics s = maps::ComputeStatistics(*tree, a.band, a.threshold);
   std::cout << "riskplan map stats: " << a.input << "\n" << s.Report();
@@ -205,6 +216,18 @@ void RunRender(const MapArgs& a) {
     Fail(command, kExitBadInput, "--out: " + a.out + " must end in .png");
   const std::string script = a.script.empty() ? experiments::PlotScript("render_map.py") : a.script;
   if (!fs::exists(script)) Fail(command, kExitBadInput, "--script: " + script + " not found");
+  {
+    const fs::path parent = fs::path(a.out).parent_path();
+    std::error_code ec;
+    if (!parent.empty() && !fs::is_directory(parent, ec)) {
+      Fail(command, kExitBadInput,
+           "--out " + a.out + ": folder " + parent.string() + " does not exist");
+    }
+    if (const std::string problem = CheckReplaceableFile(a.out); !problem.empty()) {
+      Fail(command, kExitBadInput, "--out " + problem);
+    }
+    CheckOutIsNotInput(command, a);
+  }
   maps::World world;
   const auto tree = LoadInput(command, a, &world);
   const bool is_world = !world.source.empty();

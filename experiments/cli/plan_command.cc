@@ -99,6 +99,7 @@ void Override(const CLI::Option* given, double value, double* field) {
 }
 
 void Run(const PlanArgs& a) {
+  CheckOutputsAreNotInputs(kCommand, {{"--out", a.out}}, {{"--map", a.map}});
   std::string error;
   PlannerOptions po;
   po.planner = EnumOf<PlannerKind>(a.planner);
