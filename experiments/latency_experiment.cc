@@ -109,17 +109,27 @@ void RunLatency(ExperimentContext& ctx) {
                    Table::Cell(r.start_repaired ? 1 : 0), Table::Cell(r.latency_in_seconds)});
       }
       AddRunRow(missions, run,
-                {Table::Cell(std::to_string(c.seed)), Table::Cell(planner),
-                 Table::Cell(std::string(EnumToString(c.strategy))), Table::Cell(c.goals),
-                 Table::Cell(std::string(EnumToString(s.status))), Table::Cell(s.goals_reached),
-                 Table::Cell(GoalsAttempted(s)), Table::Cell(s.crashes),
-                 Table::Cell(s.crash_attribution), Table::Cell(s.max_cross_track_in_meters),
+                {Table::Cell(std::to_string(c.seed)),
+                 Table::Cell(planner),
+                 Table::Cell(std::string(EnumToString(c.strategy))),
+                 Table::Cell(c.goals),
+                 Table::Cell(std::string(EnumToString(s.status))),
+                 Table::Cell(s.goals_reached),
+                 Table::Cell(GoalsAttempted(s)),
+                 Table::Cell(s.crashes),
+                 Table::Cell(s.crash_attribution),
+                 Table::Cell(s.max_cross_track_in_meters),
                  Table::Cell(s.budget_stopped_plans),
-                 Table::Cell(s.simulated_time_in_seconds), Table::Cell(MeanTimePerReachedGoal(s)),
-                 Table::Cell(MeanEnergyPerReachedGoal(s)), Table::Cell(s.plans),
-                 Table::Cell(s.failed_plans), Table::Cell(s.expansions),
-                 Table::Cell(s.latency_median_in_seconds), Table::Cell(s.latency_p95_in_seconds),
-                 Table::Cell(s.latency_max_in_seconds), Table::Cell(s.cpu_time_in_seconds)});
+                 Table::Cell(s.simulated_time_in_seconds),
+                 Table::Cell(MeanTimePerReachedGoal(s)),
+                 Table::Cell(MeanEnergyPerReachedGoal(s)),
+                 Table::Cell(s.plans),
+                 Table::Cell(s.failed_plans),
+                 Table::Cell(s.expansions),
+                 Table::Cell(s.latency_median_in_seconds),
+                 Table::Cell(s.latency_p95_in_seconds),
+                 Table::Cell(s.latency_max_in_seconds),
+                 Table::Cell(s.cpu_time_in_seconds)});
       if (trajectory != nullptr) {
         AddTrajectoryRows(*trajectory, run, planner, f.log, trajectory_rate);
         if (planner == planners.front()) {
@@ -297,16 +307,15 @@ std::string PlannerLatencyMarkdown(const std::vector<PlannerLatency>& planners) 
          FormatFixed(p.time_per_goal_s, 1), FormatFixed(p.energy_per_goal_kj, 2),
          std::to_string(p.replans),
          FormatFixed(p.replans > 0 ? 100.0 * p.budget_stopped_replans / p.replans : 0.0, 1),
-         FormatFixed(p.latency_median_ms, 3),
-         FormatFixed(p.latency_p95_ms, 3), FormatFixed(p.latency_max_ms, 2),
-         FormatFixed(p.expansions_median, 0), FormatFixed(p.expansions_p95, 0),
-         FormatFixed(p.expansions_mean, 0)});
+         FormatFixed(p.latency_median_ms, 3), FormatFixed(p.latency_p95_ms, 3),
+         FormatFixed(p.latency_max_ms, 2), FormatFixed(p.expansions_median, 0),
+         FormatFixed(p.expansions_p95, 0), FormatFixed(p.expansions_mean, 0)});
   }
-  return MarkdownTable({"planner", "missions", "goals reached/attempted", "time / goal (s)",
-                        "energy / goal (kJ)", "replans", "stopped by the budget (%)",
-                        "latency median (ms)", "p95 (ms)",
-                        "max (ms)", "expansions median", "p95", "mean"},
-                       rows);
+  return MarkdownTable(
+      {"planner", "missions", "goals reached/attempted", "time / goal (s)", "energy / goal (kJ)",
+       "replans", "stopped by the budget (%)", "latency median (ms)", "p95 (ms)", "max (ms)",
+       "expansions median", "p95", "mean"},
+      rows);
 }
 
 Experiment MakeLatencyExperiment() {
@@ -319,7 +328,8 @@ Experiment MakeLatencyExperiment() {
   e.quick_runs = 1;
   e.parameters = {
       {"world", ParameterSpec::Type::kString, "default", "built-in world"},
-      {"strategy", ParameterSpec::Type::kString, "smooth", "planner strategy: " + EnumValidValues<sim::Strategy>()},
+      {"strategy", ParameterSpec::Type::kString, "smooth",
+       "planner strategy: " + EnumValidValues<sim::Strategy>()},
       {"planners", ParameterSpec::Type::kString,
        "staged,astar,dstar-lite,anytime-dstar,adaptive-astar,mpgaa",
        "comma-separated planners, of: " + PlannerNames(PlannerUse::kMission)},

@@ -15,7 +15,7 @@ namespace riskplan::experiments {
 struct PlannerLatency {
   std::string planner;
   int missions = 0, completed = 0, crashed = 0;
-  int defect_crashes = 0;  // crash classes planner and follower (sim/crash_attribution.h)
+  int defect_crashes = 0;     // crash classes planner and follower (sim/crash_attribution.h)
   std::string crash_classes;  // "class x count" of every crash
   int goals_attempted = 0, goals_reached = 0;
   double time_per_goal_s = 0, energy_per_goal_kj = 0;  // mean over the reached goals' missions

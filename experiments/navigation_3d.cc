@@ -250,7 +250,7 @@ TimeStats WallTimes(const PlannerTrack& track) { return Stats(track, false); }
 
 PlannerKind BaselineOf(PlannerKind p) {
   return p == PlannerKind::kAnytimeDStar || p == PlannerKind::kAraStar ? PlannerKind::kStaged
-                                                                     : PlannerKind::kAStar;
+                                                                       : PlannerKind::kAStar;
 }
 
 }  // namespace riskplan::experiments

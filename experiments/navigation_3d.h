@@ -60,8 +60,8 @@ struct DepthSensorOptions {
 struct Navigation3DOptions {
   // The first one drives the agent (file comment); baselines: astar for dstar-lite and the warm
   // starts, staged for anytime-dstar and ara.
-  std::vector<PlannerKind> planners{PlannerKind::kAStar, PlannerKind::kDStarLite, PlannerKind::kStaged,
-                                   PlannerKind::kAnytimeDStar};
+  std::vector<PlannerKind> planners{PlannerKind::kAStar, PlannerKind::kDStarLite,
+                                    PlannerKind::kStaged, PlannerKind::kAnytimeDStar};
   bool own_agents = false;
   double octomap_resolution_in_meters = 1.0;  // the agent's map (the mission's default)
   double truth_resolution_in_meters = 0.25;   // the voxelised ground truth the rays hit

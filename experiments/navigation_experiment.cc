@@ -28,8 +28,10 @@ bool NavigationExperimentOptions::IsValid(std::string* error) const {
   for (PlannerKind p : planners) {
     if (!Offers(p, PlannerUse::kReplanOnGraph)) {
       if (error) {
-        *error = "planners: '" + std::string(TraitsOf(p).name) + "' does not replan on 2-D maps (valid: " +
-                 PlannerNames(PlannerUse::kReplanOnGraph) + ")";
+        *error =
+            "planners: '" + std::string(TraitsOf(p).name) +
+            "' does not replan on 2-D maps (valid: " + PlannerNames(PlannerUse::kReplanOnGraph) +
+            ")";
       }
       return false;
     }
@@ -90,7 +92,9 @@ std::vector<PlannerRun> RunNavigation2D(const VoxelGrid& truth, const SearchQuer
     run.planner = kind;
     run.result = Navigate(
         truth, believed, graph, query,
-        [&](const SearchQuery& q) { return MakeReplanningPlanner(kind, graph, q, options.replanner); },
+        [&](const SearchQuery& q) {
+          return MakeReplanningPlanner(kind, graph, q, options.replanner);
+        },
         no, verify);
     run.times = SummarizeTimes(run.result.replans);
     for (const ReplanRecord& r : run.result.replans) {
@@ -104,8 +108,7 @@ std::vector<PlannerRun> RunNavigation2D(const VoxelGrid& truth, const SearchQuer
   return runs;
 }
 
-std::vector<SummaryRow> Summarize(const std::vector<PlannerTotals>& totals,
-                                  PlannerKind baseline) {
+std::vector<SummaryRow> Summarize(const std::vector<PlannerTotals>& totals, PlannerKind baseline) {
   const PlannerTotals* base = nullptr;
   for (const PlannerTotals& t : totals) {
     if (t.planner == baseline) base = &t;
@@ -122,8 +125,8 @@ std::vector<SummaryRow> Summarize(const std::vector<PlannerTotals>& totals,
       r.time_ratio = ratio(base->search_seconds, t.search_seconds);
       r.expansion_ratio =
           ratio(static_cast<double>(base->expansions), static_cast<double>(t.expansions));
-      r.heap_ratio = ratio(static_cast<double>(base->heap_operations),
-                           static_cast<double>(t.heap_operations));
+      r.heap_ratio =
+          ratio(static_cast<double>(base->heap_operations), static_cast<double>(t.heap_operations));
       r.median_replan_ratio = ratio(base_median, r.median_replan_seconds);
     }
     rows.push_back(std::move(r));
@@ -140,12 +143,12 @@ std::string SummaryTable(const std::vector<SummaryRow>& rows, PlannerKind baseli
     const PlannerTotals& t = r.totals;
     s << std::left << std::setw(16) << EnumToString(t.planner) << std::right << std::setw(9)
       << t.problems << std::setw(8) << t.reached << std::setw(9) << t.replans << std::fixed
-      << std::setprecision(4) << std::setw(10) << t.search_seconds << std::setw(14)
-      << t.expansions << std::setw(11) << t.heap_operations << std::setprecision(1)
-      << std::setw(11) << r.median_replan_seconds * 1e6 << std::setw(9)
-      << r.p95_replan_seconds * 1e6 << std::setw(10) << t.mismatches << " |" << std::setw(7)
-      << r.time_ratio << std::setw(6) << r.expansion_ratio << std::setw(8) << r.heap_ratio
-      << std::setw(9) << r.median_replan_ratio << "\n";
+      << std::setprecision(4) << std::setw(10) << t.search_seconds << std::setw(14) << t.expansions
+      << std::setw(11) << t.heap_operations << std::setprecision(1) << std::setw(11)
+      << r.median_replan_seconds * 1e6 << std::setw(9) << r.p95_replan_seconds * 1e6
+      << std::setw(10) << t.mismatches << " |" << std::setw(7) << r.time_ratio << std::setw(6)
+      << r.expansion_ratio << std::setw(8) << r.heap_ratio << std::setw(9) << r.median_replan_ratio
+      << "\n";
   }
   return s.str();
 }

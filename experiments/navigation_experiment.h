@@ -71,14 +71,13 @@ struct SummaryRow {
   PlannerTotals totals;
   double median_replan_seconds = 0.0;
   double p95_replan_seconds = 0.0;
-  double time_ratio = 0.0;        // baseline total search time / this planner's
-  double expansion_ratio = 0.0;   // baseline expansions / this planner's
-  double heap_ratio = 0.0;        // baseline heap operations / this planner's
+  double time_ratio = 0.0;       // baseline total search time / this planner's
+  double expansion_ratio = 0.0;  // baseline expansions / this planner's
+  double heap_ratio = 0.0;       // baseline heap operations / this planner's
   double median_replan_ratio = 0.0;
 };
 // `baseline` must be among the totals; rows in the order given.
-std::vector<SummaryRow> Summarize(const std::vector<PlannerTotals>& totals,
-                                  PlannerKind baseline);
+std::vector<SummaryRow> Summarize(const std::vector<PlannerTotals>& totals, PlannerKind baseline);
 std::string SummaryTable(const std::vector<SummaryRow>& rows, PlannerKind baseline);
 
 }  // namespace riskplan::experiments

@@ -145,7 +145,8 @@ Experiment MakeStrategiesExperiment() {
   e.parameters = {
       {"world", ParameterSpec::Type::kString, "default", "built-in world"},
       {"goals", ParameterSpec::Type::kInt, "25", "goals per mission (--quick: at most 2)"},
-      {"planner", ParameterSpec::Type::kString, "staged", "search algorithm: " + riskplan::PlannerNames(riskplan::PlannerUse::kMission)},
+      {"planner", ParameterSpec::Type::kString, "staged",
+       "search algorithm: " + riskplan::PlannerNames(riskplan::PlannerUse::kMission)},
       {"max-expansions", ParameterSpec::Type::kInt, "5000", "expansion budget of one plan"},
   };
   e.run = RunStrategies;

@@ -146,8 +146,8 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
   const bool has_classes = m.ColumnIndex("crash_class") >= 0;
   const std::vector<std::string> crash_class =
       has_classes ? m.Strings("crash_class") : std::vector<std::string>(m.rows.size(), "n/a");
-  const std::vector<double> cross = has_classes ? m.Numbers("max_cross_track_m")
-                                                : std::vector<double>(m.rows.size(), 0.0);
+  const std::vector<double> cross =
+      has_classes ? m.Numbers("max_cross_track_m") : std::vector<double>(m.rows.size(), 0.0);
   for (std::size_t i = 0; i < m.rows.size(); ++i) {
     Agg& a = agg[strategy[i]];
     ++a.missions;
@@ -201,12 +201,11 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
      << "time, energy, cost and expansions are per reached goal (mean, 95 % interval). Cost is "
      << "the first plan's cost in each strategy's own objective, so it compares like with like "
      << "only between strategies of the same cost model (2d/3d: distance only).\n\n"
-     << MarkdownTable(
-            {"strategy", "missions", "goals attempted", "reached", "crashes",
-             "crash classes (planner and follower are defects)", "largest distance from path (m)",
-             "failure rate",
-             "time / goal (s)", "energy / goal (kJ)", "cost / goal", "expansions / goal"},
-            rows)
+     << MarkdownTable({"strategy", "missions", "goals attempted", "reached", "crashes",
+                       "crash classes (planner and follower are defects)",
+                       "largest distance from path (m)", "failure rate", "time / goal (s)",
+                       "energy / goal (kJ)", "cost / goal", "expansions / goal"},
+                      rows)
      << StageTable(agg, has_stages, input.parameters.at("max-expansions"))
      << "\nPaired comparisons below use the goals both strategies reached (same run, same "
         "goal): `xR` is the ratio of the sums, `diff` the mean paired difference.\n";

@@ -16,17 +16,16 @@
 #include <map>
 #include <sstream>
 
-#include "experiments/plot_runner.h"
 #include "experiments/experiment_list.h"
 #include "experiments/internal/unknown_terrain_summary.h"
 #include "experiments/navigation_3d.h"
 #include "experiments/navigation_3d_report.h"
 #include "experiments/navigation_experiment.h"
+#include "experiments/plot_runner.h"
 #include "maps/world_file.h"
 #include "planners/io/map_file.h"
 #include "planners/io/movingai.h"
 #include "sim/random.h"
-
 
 namespace riskplan::experiments {
 namespace {
@@ -155,8 +154,7 @@ void RunUnknownTerrain(ExperimentContext& ctx) {
   const bool quick = ctx.quick();
   NavigationExperimentOptions o2;
   o2.planners = ParseList("planners-2d", ctx.String("planners-2d"), PlannerUse::kReplanOnGraph);
-  if (std::find(o2.planners.begin(), o2.planners.end(), PlannerKind::kAStar) ==
-      o2.planners.end()) {
+  if (std::find(o2.planners.begin(), o2.planners.end(), PlannerKind::kAStar) == o2.planners.end()) {
     o2.planners.insert(o2.planners.begin(), PlannerKind::kAStar);
   }
   o2.sensor_radius_in_cells = static_cast<int>(ctx.Int("sensor-radius"));

@@ -223,7 +223,8 @@ Experiment MakeVisualExperiment() {
   e.quick_runs = 1;
   e.parameters = {
       {"world", ParameterSpec::Type::kString, "two-houses", "built-in world"},
-      {"planner", ParameterSpec::Type::kString, "staged", "search algorithm: " + riskplan::PlannerNames(riskplan::PlannerUse::kMission)},
+      {"planner", ParameterSpec::Type::kString, "staged",
+       "search algorithm: " + riskplan::PlannerNames(riskplan::PlannerUse::kMission)},
       {"start-x", ParameterSpec::Type::kDouble, "5.5", "start x (m), y = 12.5, z = 2.5"},
       {"goal-x", ParameterSpec::Type::kDouble, "55.5", "goal x (m), y = 12.5, z = 2.5"},
   };

@@ -1,11 +1,11 @@
 #include "maps/risk_octree.h"
 
 #include <algorithm>
-#include "planners/check.h"
 #include <cmath>
 #include <sstream>
 
 #include "maps/internal/octree_blocks.h"
+#include "planners/check.h"
 
 namespace riskplan::maps {
 namespace {

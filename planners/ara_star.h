@@ -63,8 +63,8 @@ struct AraNode {
 template <class Graph>
 class AraStar {
  public:
-  using Heuristic = decltype(std::declval<const Graph&>().MakeHeuristic(
-      Cell{}, HeuristicOptions{}, false));
+  using Heuristic =
+      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, false));
 
   explicit AraStar(const Graph& graph) : graph_(&graph), heap_(Positions{&records_}) {}
   AraStar(const AraStar&) = delete;

@@ -62,9 +62,9 @@ class BestFirstSearch {
     const HeuristicOptions hopt = o.Heuristic();
     const auto h = graph_->MakeHeuristic(q.goal, hopt, /*reverse=*/false);
     const bool greedy = o.algorithm == SearchAlgorithm::kGreedy;
-    const bool exact = o.algorithm == SearchAlgorithm::kDijkstra ||
-                       o.algorithm == SearchAlgorithm::kAStar ||
-                       (o.algorithm == SearchAlgorithm::kWeightedAStar && o.heuristic_weight == 1.0);
+    const bool exact =
+        o.algorithm == SearchAlgorithm::kDijkstra || o.algorithm == SearchAlgorithm::kAStar ||
+        (o.algorithm == SearchAlgorithm::kWeightedAStar && o.heuristic_weight == 1.0);
     const bool reopen = exact;
     const double g_weight = greedy ? 0.0 : 1.0;
     const CellId goal = graph_->map().geometry().Id(q.goal);

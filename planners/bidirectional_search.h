@@ -146,7 +146,8 @@ class BidirectionalSearch {
     std::vector<VertexId> path;
     for (VertexId v = meet; v != kInvalidVertex; v = fwd_.state.Get(v).parent) path.push_back(v);
     std::reverse(path.begin(), path.end());
-    for (VertexId v = bwd_.state.Get(meet).parent; v != kInvalidVertex; v = bwd_.state.Get(v).parent) {
+    for (VertexId v = bwd_.state.Get(meet).parent; v != kInvalidVertex;
+         v = bwd_.state.Get(v).parent) {
       path.push_back(v);
     }
     internal::FillPath(*graph_, std::move(path), s);

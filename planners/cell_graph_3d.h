@@ -46,10 +46,12 @@ class CellGraph3D {
     for (const Move& m : moves) {
       MoveInfo info;
       info.move = m;
-      info.offset = static_cast<VertexId>(m.dx + static_cast<CellId>(nx_) * (m.dy + static_cast<CellId>(ny_) * m.dz));
+      info.offset = static_cast<VertexId>(m.dx + static_cast<CellId>(nx_) *
+                                                     (m.dy + static_cast<CellId>(ny_) * m.dz));
       info.cost = cost.UsesDistance() ? cost.MoveDistanceCost(m, g.resolution()) : 0.0;
-      info.reverse_cost =
-          cost.UsesDistance() ? cost.MoveDistanceCost(Move{-m.dx, -m.dy, -m.dz}, g.resolution()) : 0.0;
+      info.reverse_cost = cost.UsesDistance()
+                              ? cost.MoveDistanceCost(Move{-m.dx, -m.dy, -m.dz}, g.resolution())
+                              : 0.0;
       info.required = internal::RequiredMask(m);
       needed |= info.required;
       moves_.push_back(info);
@@ -57,7 +59,10 @@ class CellGraph3D {
     for (int b = 0; b < 27; ++b) {
       if (!(needed & (1u << b))) continue;
       const Move d{b % 3 - 1, (b / 3) % 3 - 1, b / 9 - 1};
-      probes_.push_back({b, d, static_cast<VertexId>(d.dx + static_cast<CellId>(nx_) * (d.dy + static_cast<CellId>(ny_) * d.dz))});
+      probes_.push_back(
+          {b, d,
+           static_cast<VertexId>(d.dx + static_cast<CellId>(nx_) *
+                                            (d.dy + static_cast<CellId>(ny_) * d.dz))});
     }
     distance_ = DistanceBound(cost, connectivity, g.resolution());
   }
@@ -138,7 +143,8 @@ class CellGraph3D {
       if (risk_) {
         const double cells = OctileCells(dx, dy, dz);
         if (cells > 0.0) {
-          h += graph_->cost_.risk_weight * graph_->map_->PriorRisk(c.z) * (cells - 1.0) + risk_target_;
+          h += graph_->cost_.risk_weight * graph_->map_->PriorRisk(c.z) * (cells - 1.0) +
+               risk_target_;
         }
       }
       return h;

@@ -1,6 +1,7 @@
 #include "planners/dense_risk_map.h"
 
 #include <algorithm>
+
 #include "planners/check.h"
 
 namespace riskplan {

@@ -37,8 +37,8 @@ class GridGraph2D {
     {
       std::string error;
       RISKPLAN_CHECK(Fits(g, &error), error);
-      RISKPLAN_CHECK(layer >= 0 && layer < g.nz(),
-                     "layer " + std::to_string(layer) + " outside 0.." + std::to_string(g.nz() - 1));
+      RISKPLAN_CHECK(layer >= 0 && layer < g.nz(), "layer " + std::to_string(layer) +
+                                                       " outside 0.." + std::to_string(g.nz() - 1));
     }
     nx_ = g.nx();
     ny_ = g.ny();

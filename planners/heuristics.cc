@@ -77,7 +77,8 @@ double OctileCells(int dx, int dy, int dz) {
 }
 
 SmoothnessBound::SmoothnessBound(const TurnCosts& turn)
-    : vertical_switch_(turn.vertical_switch), reverse_(std::min(turn.deg180, 2 * turn.vertical_switch)) {
+    : vertical_switch_(turn.vertical_switch),
+      reverse_(std::min(turn.deg180, 2 * turn.vertical_switch)) {
   // min_rotation_cost_[k]: cheapest multiset of turns whose steps add up to at least k.
   min_rotation_cost_[0] = 0.0;
   for (int k = 1; k <= 4; ++k) {
@@ -104,7 +105,8 @@ double SmoothnessBound::operator()(int heading, int dx, int dy, int dz) const {
   // |remainder| folds the difference into [0, pi].
   const double phi =
       std::abs(std::remainder(target - heading * (std::numbers::pi / 4.0), 2.0 * std::numbers::pi));
-  const int k = std::clamp(static_cast<int>(std::ceil(phi / (std::numbers::pi / 4.0) - 1e-9)), 0, 4);
+  const int k =
+      std::clamp(static_cast<int>(std::ceil(phi / (std::numbers::pi / 4.0) - 1e-9)), 0, 4);
   const double rot = min_rotation_cost_[static_cast<std::size_t>(k)];
   if (dz == 0) return std::min(rot, 2.0 * vertical_switch_);
   return vertical_switch_ + std::min(rot, vertical_switch_);

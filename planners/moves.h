@@ -25,15 +25,15 @@ inline constexpr int kHeadingDown = 9;
 inline constexpr int kAnyHeading = -1;
 
 inline constexpr std::array<Move, kNumHeadings> kHeadingMoves{{{1, 0, 0},
-                                                              {1, 1, 0},
-                                                              {0, 1, 0},
-                                                              {-1, 1, 0},
-                                                              {-1, 0, 0},
-                                                              {-1, -1, 0},
-                                                              {0, -1, 0},
-                                                              {1, -1, 0},
-                                                              {0, 0, 1},
-                                                              {0, 0, -1}}};
+                                                               {1, 1, 0},
+                                                               {0, 1, 0},
+                                                               {-1, 1, 0},
+                                                               {-1, 0, 0},
+                                                               {-1, -1, 0},
+                                                               {0, -1, 0},
+                                                               {1, -1, 0},
+                                                               {0, 0, 1},
+                                                               {0, 0, -1}}};
 
 inline constexpr bool IsVerticalHeading(int h) { return h >= kHeadingUp; }
 

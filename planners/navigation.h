@@ -108,17 +108,16 @@ using ReplanVerifier = std::function<bool(const SearchQuery&, const SearchSummar
 // Runs one navigation. `graph` is built on `believed`; `make_planner()` is called once after the
 // first sensing, with the start's query.
 template <class Graph>
-NavigationResult Navigate(const VoxelGrid& truth, DenseRiskMap& believed, const Graph& graph,
-                          const SearchQuery& query,
-                          const std::function<std::unique_ptr<ReplanningPlanner>(
-                              const SearchQuery&)>& make_planner,
-                          const NavigationOptions& options,
-                          const ReplanVerifier& verify = nullptr) {
+NavigationResult Navigate(
+    const VoxelGrid& truth, DenseRiskMap& believed, const Graph& graph, const SearchQuery& query,
+    const std::function<std::unique_ptr<ReplanningPlanner>(const SearchQuery&)>& make_planner,
+    const NavigationOptions& options, const ReplanVerifier& verify = nullptr) {
   NavigationResult result;
   // A graph of one altitude layer (GridGraph2D) senses a disc in it, the others a ball.
   constexpr bool layer_only = requires(const Graph& g) { g.layer(); };
-  const std::int64_t max_moves =
-      options.max_moves > 0 ? options.max_moves : 4 * static_cast<std::int64_t>(graph.NumVertices());
+  const std::int64_t max_moves = options.max_moves > 0
+                                     ? options.max_moves
+                                     : 4 * static_cast<std::int64_t>(graph.NumVertices());
   SenseBall(truth, believed, query.start, options.sensor_radius_in_cells, layer_only);
   std::unique_ptr<ReplanningPlanner> planner = make_planner(query);
   result.trajectory.push_back({query.start, query.start_heading});
@@ -137,7 +136,7 @@ NavigationResult Navigate(const VoxelGrid& truth, DenseRiskMap& believed, const 
     result.replans.push_back(r);
     if (verify && !verify(current, s)) ++result.mismatches;
     if (!s.solved()) {
-      result.outcome = s.status == SearchStatus::kNoPath       ? NavigationOutcome::kUnreachable
+      result.outcome = s.status == SearchStatus::kNoPath         ? NavigationOutcome::kUnreachable
                        : s.status == SearchStatus::kInvalidStart ? NavigationOutcome::kInvalidStart
                                                                  : NavigationOutcome::kFailed;
       result.message = s.message;

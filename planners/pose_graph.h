@@ -43,7 +43,8 @@ class PoseGraph {
     div_ny_ = internal::FastDivider(static_cast<std::uint32_t>(ny_));
     for (int h = 0; h < kNumHeadings; ++h) {
       const Move& m = kHeadingMoves[static_cast<std::size_t>(h)];
-      cell_offset_[h] = static_cast<VertexId>(m.dx + static_cast<CellId>(nx_) * (m.dy + static_cast<CellId>(ny_) * m.dz));
+      cell_offset_[h] = static_cast<VertexId>(m.dx + static_cast<CellId>(nx_) *
+                                                         (m.dy + static_cast<CellId>(ny_) * m.dz));
       move_cost_[h] = cost.UsesDistance() ? cost.MoveDistanceCost(m, g.resolution()) : 0.0;
       required_[h] = internal::RequiredMask(m);
       // The reverse of heading h, for predecessor legality checks from the target cell.
@@ -160,7 +161,6 @@ class PoseGraph {
     }
   }
 
-
   void AccumulateEdge(VertexId u, VertexId v, CostBreakdown* b) const {
     const int t = HeadingOf(v);
     b->AddEdge(cost_, kHeadingMoves[static_cast<std::size_t>(t)], map_->geometry().resolution(),
@@ -170,8 +170,11 @@ class PoseGraph {
   class Heuristic {
    public:
     Heuristic(const PoseGraph& g, const Cell& target, const HeuristicOptions& o, bool reverse)
-        : graph_(&g), target_(target), weight_(g.cost_.UsesDistance() ? o.distance_weight : 0.0),
-          smooth_(o.smoothness && !reverse && g.cost_.UsesTurns()), reverse_(reverse) {
+        : graph_(&g),
+          target_(target),
+          weight_(g.cost_.UsesDistance() ? o.distance_weight : 0.0),
+          smooth_(o.smoothness && !reverse && g.cost_.UsesTurns()),
+          reverse_(reverse) {
       if (o.risk && !reverse && g.cost_.objective == Objective::kExpectedRisk) {
         risk_ = true;
         risk_target_ = g.cost_.risk_weight * g.map_->Risk(g.map_->geometry().Id(target));
@@ -186,7 +189,8 @@ class PoseGraph {
       if (risk_) {
         const double cells = OctileCells(dx, dy, dz);
         if (cells > 0.0) {
-          h += graph_->cost_.risk_weight * graph_->map_->PriorRisk(c.z) * (cells - 1.0) + risk_target_;
+          h += graph_->cost_.risk_weight * graph_->map_->PriorRisk(c.z) * (cells - 1.0) +
+               risk_target_;
         }
       }
       return h;

@@ -53,8 +53,7 @@ bool HeightPrior::IsValid(std::string* error) const {
   } else {
     for (std::size_t i = 0; i < probability.size(); ++i) {
       if (!(probability[i] >= 0.0 && probability[i] <= 1.0)) {
-        msg << "height_prior.probability[" << i << "] = " << probability[i]
-            << " is not in [0, 1]";
+        msg << "height_prior.probability[" << i << "] = " << probability[i] << " is not in [0, 1]";
         break;
       }
       if (!std::isfinite(min_altitude_in_meters[i]) ||

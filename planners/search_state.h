@@ -44,7 +44,9 @@ class SearchState {
   bool Seen(VertexId v) const {
     return (nodes_[static_cast<std::size_t>(v)].stamp >> 1) == generation_;
   }
-  bool Closed(VertexId v) const { return nodes_[static_cast<std::size_t>(v)].stamp == 2 * generation_ + 1; }
+  bool Closed(VertexId v) const {
+    return nodes_[static_cast<std::size_t>(v)].stamp == 2 * generation_ + 1;
+  }
   void Close(VertexId v) { nodes_[static_cast<std::size_t>(v)].stamp |= 1u; }
   void Reopen(VertexId v) { nodes_[static_cast<std::size_t>(v)].stamp &= ~1u; }
   // The record of v, initialised (g = infinity, h unset) if this search has not touched it.
@@ -60,7 +62,8 @@ class SearchState {
   }
   const SearchNode& Get(VertexId v) const { return nodes_[static_cast<std::size_t>(v)]; }
   double G(VertexId v) const {
-    return Seen(v) ? nodes_[static_cast<std::size_t>(v)].g : std::numeric_limits<double>::infinity();
+    return Seen(v) ? nodes_[static_cast<std::size_t>(v)].g
+                   : std::numeric_limits<double>::infinity();
   }
   std::size_t size() const { return size_; }
 

@@ -27,7 +27,8 @@ std::string SearchSummary::FullReport() const {
   if (solved()) s << "  cost breakdown: " << breakdown.ToString() << "\n";
   s << "  expansions " << expansions << ", generated " << generated << ", heap pushes "
     << heap_pushes << ", heap pops " << heap_pops << ", reopened " << reopened << "\n";
-  if (heap_updates > 0 || key_updates > 0 || rhs_updates > 0 || changed_cells > 0 || reinitialized) {
+  if (heap_updates > 0 || key_updates > 0 || rhs_updates > 0 || changed_cells > 0 ||
+      reinitialized) {
     s << "  heap updates " << heap_updates << ", key updates " << key_updates << ", rhs updates "
       << rhs_updates << ", changed cells " << changed_cells
       << (reinitialized ? ", re-initialised" : "") << "\n";
@@ -36,8 +37,8 @@ std::string SearchSummary::FullReport() const {
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const StageSummary& st = stages[i];
     s << "  stage " << i << ": graph " << st.graph << ", alpha " << st.heuristic_weight << ", "
-      << EnumToString(st.status) << ", cost " << st.cost << ", " << st.expansions
-      << " expansions, " << st.time_in_seconds * 1e3 << " ms\n";
+      << EnumToString(st.status) << ", cost " << st.cost << ", " << st.expansions << " expansions, "
+      << st.time_in_seconds * 1e3 << " ms\n";
   }
   return s.str();
 }

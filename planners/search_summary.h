@@ -64,16 +64,16 @@ struct SearchSummary {
   ResultQuality quality = ResultQuality::kNone;
   double suboptimality_bound = 1.0;  // for kBoundedSuboptimal
 
-  std::vector<Cell> path;            // start cell ... goal cell
-  std::vector<VertexId> vertices;    // the graph's vertices along the path
-  double cost = 0.0;                 // the objective value of the path
+  std::vector<Cell> path;          // start cell ... goal cell
+  std::vector<VertexId> vertices;  // the graph's vertices along the path
+  double cost = 0.0;               // the objective value of the path
   CostBreakdown breakdown;
 
   std::int64_t expansions = 0;
-  std::int64_t generated = 0;      // successors whose g improved
+  std::int64_t generated = 0;  // successors whose g improved
   std::int64_t heap_pushes = 0;
   std::int64_t heap_pops = 0;
-  std::int64_t reopened = 0;       // expanded vertices whose g improved again
+  std::int64_t reopened = 0;  // expanded vertices whose g improved again
   // Incremental and warm-started searches (planners/dstar_lite.h and friends); 0 elsewhere.
   std::int64_t heap_updates = 0;   // in-place key changes and removals (decrease/increase-key)
   std::int64_t key_updates = 0;    // times a vertex received a new key (insert or re-key)

@@ -39,8 +39,8 @@
 #include <vector>
 
 #include "planners/internal/endpoints.h"
-#include "planners/internal/lazy_records.h"
 #include "planners/internal/improvement.h"
+#include "planners/internal/lazy_records.h"
 #include "planners/internal/open_list.h"
 #include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
@@ -89,8 +89,8 @@ struct LearnedNode {
 template <class Graph>
 class WarmStartAStar {
  public:
-  using Heuristic = decltype(std::declval<const Graph&>().MakeHeuristic(
-      Cell{}, HeuristicOptions{}, false));
+  using Heuristic =
+      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, false));
 
   explicit WarmStartAStar(const Graph& graph) : graph_(&graph) {}
 
@@ -120,8 +120,7 @@ class WarmStartAStar {
       return s;
     }
     if (!internal::ValidateQuery(*graph_, query_, &s)) return s;
-    if (forget_pending_ ||
-        learned_.size() != static_cast<std::size_t>(graph_->NumVertices())) {
+    if (forget_pending_ || learned_.size() != static_cast<std::size_t>(graph_->NumVertices())) {
       s.reinitialized = true;
       s.note = forget_reason_.empty() ? "the graph changed size: learned values dropped"
                                       : forget_reason_;
@@ -346,8 +345,7 @@ class WarmStartAStar {
     std::reverse(path.begin(), path.end());
     const std::size_t prefix = path.size();
     if (via_chain) {
-      for (VertexId v = learned_.Raw(reached).next; v != kInvalidVertex;
-           v = learned_.Raw(v).next) {
+      for (VertexId v = learned_.Raw(reached).next; v != kInvalidVertex; v = learned_.Raw(v).next) {
         path.push_back(v);
         if (graph_->CellIdOf(v) == goal_cell_) break;
       }
@@ -372,8 +370,8 @@ class WarmStartAStar {
     s->status = SearchStatus::kSolved;
     s->quality = ResultQuality::kExact;
     if (via_chain) {
-      s->note = "reused " + std::to_string(s->vertices.size() - prefix) +
-                " vertices of an earlier path";
+      s->note =
+          "reused " + std::to_string(s->vertices.size() - prefix) + " vertices of an earlier path";
     }
   }
 

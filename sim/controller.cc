@@ -105,8 +105,8 @@ std::array<double, 4> CascadedController::Update(const VehicleState& s, const Se
   velocity_integral_ += o.velocity_integral_gain_per_second2 * v_err * dt;
   const double i_max = o.max_integral_acceleration_in_meters_per_second2;
   velocity_integral_ = velocity_integral_.cwiseMax(-i_max).cwiseMin(i_max);
-  const Eigen::Vector3d a_sp =
-      sp.acceleration_in_meters_per_second2 + o.velocity_gain_per_second * v_err + velocity_integral_;
+  const Eigen::Vector3d a_sp = sp.acceleration_in_meters_per_second2 +
+                               o.velocity_gain_per_second * v_err + velocity_integral_;
 
   // Acceleration -> thrust vector, tilt-limited.
   const double m = vehicle_.mass_in_kg;
@@ -267,7 +267,7 @@ Setpoint PathFollower::Update(const VehicleState& state, double dt) {
     return sp;
   }
   return options_.mode == FollowMode::kCorridor ? UpdateCorridor(state, dt, sp)
-                                                 : UpdatePursuit(state, dt, sp);
+                                                : UpdatePursuit(state, dt, sp);
 }
 
 void PathFollower::Project(const Eigen::Vector3d& p, double* distance) {

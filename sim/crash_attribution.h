@@ -25,14 +25,16 @@ namespace riskplan::sim {
 enum class CrashClass { kNone, kPlanner, kFollower, kUnobserved, kAcceptedRisk };
 
 struct CrashFacts {
-  bool path_legal = true;         // every cell of the flown path, after the start, when planned
+  bool path_legal = true;  // every cell of the flown path, after the start, when planned
   double cross_track_in_meters = 0.0;
   double corridor_tolerance_in_meters = 0.2;
   bool obstacle_observed = false;
 };
 
 CrashClass AttributeCrash(const CrashFacts& facts);
-inline bool IsDefect(CrashClass c) { return c == CrashClass::kPlanner || c == CrashClass::kFollower; }
+inline bool IsDefect(CrashClass c) {
+  return c == CrashClass::kPlanner || c == CrashClass::kFollower;
+}
 
 }  // namespace riskplan::sim
 

@@ -135,8 +135,8 @@ bool MissionOptions::IsValid(std::string* error) const {
 
 double MissionOptions::CorridorTolerance() const {
   if (corridor_tolerance_in_meters >= 0.0) return corridor_tolerance_in_meters;
-  return std::max(0.0, 0.5 * strategy_parameters.cell_size_in_meters -
-                           vehicle.body_radius_in_meters);
+  return std::max(0.0,
+                  0.5 * strategy_parameters.cell_size_in_meters - vehicle.body_radius_in_meters);
 }
 
 maps::SensorModelOptions MapSensorForPreset(RiskPreset preset) {
@@ -653,7 +653,8 @@ MissionSummary Mission::Run(FlightLogWriter* log,
         }
       }
       if (follower.path().size() >= 2) {
-        summary.max_cross_track_in_meters = std::max(summary.max_cross_track_in_meters, cross_track);
+        summary.max_cross_track_in_meters =
+            std::max(summary.max_cross_track_in_meters, cross_track);
       }
     }
     const double power = quad.ElectricalPowerInWatts();
@@ -732,9 +733,8 @@ MissionSummary Mission::Run(FlightLogWriter* log,
         ScopedTimer timer(&split.logging);
         log->Write(CrashRecord{now.time_in_seconds, goal, summary.crash_cause,
                                now.position_in_meters.x(), now.position_in_meters.y(),
-                               now.position_in_meters.z(), hull, n.what,
-                               summary.crash_attribution, facts.obstacle_observed, path_legal,
-                               cross_track});
+                               now.position_in_meters.z(), hull, n.what, summary.crash_attribution,
+                               facts.obstacle_observed, path_legal, cross_track});
       }
       summary.message = "crashed (" + summary.crash_cause + ", " + summary.crash_attribution +
                         ") near " + n.what + " at (" + Vec(now.position_in_meters) +

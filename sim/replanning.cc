@@ -314,8 +314,7 @@ class SlicedPolicy final : public ReplanningPolicy {
 // A planner that replans on every map update: one the registry offers for a mission that has no
 // one-shot form (one-shot planners, "astar" among them, replan at the fixed rate).
 bool IncrementalKind(const std::string& name, PlannerKind* kind) {
-  return PlannerFromString(name, PlannerUse::kMission, kind, nullptr) &&
-         !TraitsOf(*kind).one_shot;
+  return PlannerFromString(name, PlannerUse::kMission, kind, nullptr) && !TraitsOf(*kind).one_shot;
 }
 
 template <PlanningMap Map>
@@ -362,9 +361,7 @@ bool PlannerChoice::IsValid(std::string* error) const {
   return false;
 }
 
-std::string ValidPlannerNames() {
-  return PlannerNames(PlannerUse::kMission);
-}
+std::string ValidPlannerNames() { return PlannerNames(PlannerUse::kMission); }
 
 bool IsPlannerName(const std::string& name) {
   PlannerKind kind;

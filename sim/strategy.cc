@@ -148,7 +148,8 @@ StrategyConfig MakeStrategy(Strategy strategy, const StrategyParameters& p) {
 
 std::string StrategyConfig::Describe() const {
   std::ostringstream s;
-  s << EnumToString(strategy) << ": risk formula " << RiskFormulaName(risk) << ", layers " << (single_layer ? 1 : num_layers);
+  s << EnumToString(strategy) << ": risk formula " << RiskFormulaName(risk) << ", layers "
+    << (single_layer ? 1 : num_layers);
   if (single_layer) s << " (layer " << layer << ")";
   s << ", c_h " << cost.horizontal_cost_per_meter << ", c_u " << cost.up_cost_per_meter << ", c_d "
     << cost.down_cost_per_meter << ", lambda " << cost.risk_weight << ", ceiling "

@@ -8,17 +8,17 @@
 #include <vector>
 
 #include "planners/enum_names.h"
-#include "planners/planner_registry.h"
 #include "planners/io/result_folder.h"
+#include "planners/planner_registry.h"
 #include "planners/types.h"
 
 namespace riskplan::cli {
 
 // Exit codes of every subcommand (CLI11's own usage errors keep CLI11's codes, 100-115).
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitNotSolved = 1;  // the search or the check did not succeed
-inline constexpr int kExitBadInput = 2;   // unreadable or malformed file, invalid option value,
-                                          // an output that cannot be written
+inline constexpr int kExitNotSolved = 1;    // the search or the check did not succeed
+inline constexpr int kExitBadInput = 2;     // unreadable or malformed file, invalid option value,
+                                            // an output that cannot be written
 inline constexpr int kExitOutOfMemory = 3;  // an allocation failed (std::bad_alloc)
 inline constexpr int kExitInternal = 70;    // an unexpected exception: a defect of riskplan
 

@@ -83,7 +83,8 @@ void RegisterDemoCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder (replaced)");
   cmd->add_option("--goals", args->goals, "goals of the mission")->check(CLI::Range(1, 100));
   cmd->add_option("--seed", args->seed, "master seed (the mission's seed is derived from it)");
-  cmd->add_option("--planners", args->planners, "comma-separated planners, of: " + PlannerNames(PlannerUse::kMission));
+  cmd->add_option("--planners", args->planners,
+                  "comma-separated planners, of: " + PlannerNames(PlannerUse::kMission));
   cmd->add_option("--strategy", args->strategy, "planner strategy (2d, 3d, risk, prior, smooth)");
   cmd->callback([args] { RunDemo(*args); });
 }

@@ -34,9 +34,9 @@
 
 #include "calibration/risk_params_io.h"
 #include "experiments/cli/cli_support.h"
-#include "experiments/plot_runner.h"
 #include "experiments/cli/commands.h"
 #include "experiments/experiment.h"
+#include "experiments/plot_runner.h"
 #include "experiments/run_info.h"
 #include "experiments/shell_word.h"
 #include "maps/octree_io.h"

@@ -17,9 +17,9 @@
 #include <sstream>
 
 #include "experiments/cli/cli_support.h"
-#include "experiments/plot_runner.h"
 #include "experiments/cli/commands.h"
 #include "experiments/experiment.h"
+#include "experiments/plot_runner.h"
 #include "experiments/run_info.h"
 #include "experiments/shell_word.h"
 #include "maps/conversions.h"
@@ -267,8 +267,9 @@ void RunRender(const MapArgs& a) {
   const std::string temp = a.out + ".tmp." + std::to_string(::getpid()) + ".png";
   const std::string title =
       (is_world ? "world " + world.name : a.input) + " (cells of " + FormatNumber(cell) + " m)";
-  std::vector<std::string> args{"--top",   prefix + ".top.csv", "--side", prefix + ".side.csv",
-                                "--title", title,               "--out",  temp};
+  std::vector<std::string> args{
+      "--top", prefix + ".top.csv", "--side", prefix + ".side.csv", "--title", title, "--out",
+      temp};
   if (is_world) {
     args.push_back("--shapes");
     args.push_back(prefix + ".shapes.csv");

@@ -77,8 +77,7 @@ void Run(const NavigateArgs& a) {
     }
     o.planners.push_back(k);
   }
-  if (std::find(o.planners.begin(), o.planners.end(), PlannerKind::kAStar) ==
-      o.planners.end()) {
+  if (std::find(o.planners.begin(), o.planners.end(), PlannerKind::kAStar) == o.planners.end()) {
     o.planners.insert(o.planners.begin(), PlannerKind::kAStar);  // the baseline
   }
   o.sensor_radius_in_cells = a.sensor_radius;

@@ -236,7 +236,8 @@ void RegisterPlanCommand(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "2d", "cell", "pose"}));
   sub->add_option("--connectivity", a->connectivity, "Cell graph moves per cell")
       ->check(EnumValidator<Connectivity>("connectivity"));
-  sub->add_option("--planner", a->planner, "Planner")->check(PlannerValidator(PlannerUse::kOneShot));
+  sub->add_option("--planner", a->planner, "Planner")
+      ->check(PlannerValidator(PlannerUse::kOneShot));
   sub->add_option("--alpha", a->alpha,
                   "Heuristic weight alpha (eq. 5.9) for weighted-astar / bidirectional; >= 1");
   sub->add_flag("--risk-heuristic", a->risk_heuristic,

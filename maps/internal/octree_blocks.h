@@ -8,10 +8,10 @@
 
 #include <octomap/OcTree.h>
 
-#include "planners/check.h"
 #include <cmath>
 #include <type_traits>
 
+#include "planners/check.h"
 #include "planners/types.h"
 
 namespace riskplan::maps::internal {

@@ -5,10 +5,11 @@
 // separate vertex-sized array is touched.
 //
 // Keys compare lexicographically: [k1; k2] < [k1'; k2'] iff k1 < k1' or (k1 == k1' and k2 < k2').
-// d = 4 by default: shallower than a binary heap. tests/benchmarks/planners_incremental_benchmark.cc
-// compares d = 2 for D* Lite: no difference beyond noise (2-D repair 19.2-19.7 vs 18.4-21.0 us,
-// pose 221-230 vs 219-225 us CPU), since a repair makes only ~100 (2-D) to ~1,800 (pose) heap
-// operations and its time goes to expansions and lookaheads.
+// d = 4 by default: shallower than a binary heap.
+// tests/benchmarks/planners_incremental_benchmark.cc compares d = 2 for D* Lite: no difference
+// beyond noise (2-D repair 19.2-19.7 vs 18.4-21.0 us, pose 221-230 vs 219-225 us CPU), since a
+// repair makes only ~100 (2-D) to ~1,800 (pose) heap operations and its time goes to expansions and
+// lookaheads.
 #pragma once
 
 #include <cstdint>

@@ -90,12 +90,14 @@ const Track& TrackPose() {
     t.truth.FillKnown(0.0f);
     std::mt19937_64 rng(2026);
     for (int b = 0; b < 40; ++b) {  // box buildings
-      const int x0 = static_cast<int>(rng() % (nx - 6)) + 3, y0 = static_cast<int>(rng() % (ny - 6)) + 3;
+      const int x0 = static_cast<int>(rng() % (nx - 6)) + 3,
+                y0 = static_cast<int>(rng() % (ny - 6)) + 3;
       const int w = 2 + static_cast<int>(rng() % 5), d = 2 + static_cast<int>(rng() % 5);
       const int h = 3 + static_cast<int>(rng() % (nz - 2));
       for (int z = 0; z < h; ++z)
         for (int y = y0; y < std::min(ny, y0 + d); ++y)
-          for (int x = x0; x < std::min(nx, x0 + w); ++x) t.truth.SetKnown(t.truth.geometry().Id(x, y, z), 1.0f);
+          for (int x = x0; x < std::min(nx, x0 + w); ++x)
+            t.truth.SetKnown(t.truth.geometry().Id(x, y, z), 1.0f);
     }
     const Cell start{1, 1, 1}, goal{nx - 2, ny - 2, 2};
     t.truth.SetKnown(t.truth.geometry().Id(start), 0.0f);
@@ -160,7 +162,8 @@ void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), PlannerKind 
     state.PauseTiming();
     if (next >= t.poses.size()) restart();
     const auto& [cell, heading] = t.poses[next++];
-    const std::vector<CellId> cells = SenseBall(t.truth, *believed, cell, t.sensor_radius, t.layer_only);
+    const std::vector<CellId> cells =
+        SenseBall(t.truth, *believed, cell, t.sensor_radius, t.layer_only);
     state.ResumeTiming();
     const double cpu0 = ThreadCpuSeconds();
     planner->MoveStart(cell, heading);
@@ -202,22 +205,19 @@ void BM_RepairPose(benchmark::State& state, PlannerKind kind, bool restart = tru
   BM_Repair<PoseGraph<DenseRiskMap>>(state, TrackPose, kind, restart, binary);
 }
 
-#define RISKPLAN_REPAIR_BENCHMARKS(FN)                                                          \
-  BENCHMARK_CAPTURE(FN, astar_from_scratch, PlannerKind::kAStar)                      \
-      ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, backward_astar_from_scratch, PlannerKind::kBackwardAStar)     \
-      ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, dstar_lite, PlannerKind::kDStarLite)->Unit(benchmark::kMicrosecond);  \
-  BENCHMARK_CAPTURE(FN, dstar_lite_binary_heap, PlannerKind::kDStarLite, true, true)          \
-      ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, adaptive_astar, PlannerKind::kAdaptiveAStar)                          \
-      ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, mpgaa, PlannerKind::kMultipathAStar)->Unit(benchmark::kMicrosecond);  \
-  BENCHMARK_CAPTURE(FN, ara_from_scratch, PlannerKind::kAraStar)                              \
-      ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, anytime_dstar, PlannerKind::kAnytimeDStar)                            \
-      ->Unit(benchmark::kMicrosecond);                                                          \
-  BENCHMARK_CAPTURE(FN, anytime_dstar_keep_weight, PlannerKind::kAnytimeDStar, false)         \
+#define RISKPLAN_REPAIR_BENCHMARKS(FN)                                                             \
+  BENCHMARK_CAPTURE(FN, astar_from_scratch, PlannerKind::kAStar)->Unit(benchmark::kMicrosecond);   \
+  BENCHMARK_CAPTURE(FN, backward_astar_from_scratch, PlannerKind::kBackwardAStar)                  \
+      ->Unit(benchmark::kMicrosecond);                                                             \
+  BENCHMARK_CAPTURE(FN, dstar_lite, PlannerKind::kDStarLite)->Unit(benchmark::kMicrosecond);       \
+  BENCHMARK_CAPTURE(FN, dstar_lite_binary_heap, PlannerKind::kDStarLite, true, true)               \
+      ->Unit(benchmark::kMicrosecond);                                                             \
+  BENCHMARK_CAPTURE(FN, adaptive_astar, PlannerKind::kAdaptiveAStar)                               \
+      ->Unit(benchmark::kMicrosecond);                                                             \
+  BENCHMARK_CAPTURE(FN, mpgaa, PlannerKind::kMultipathAStar)->Unit(benchmark::kMicrosecond);       \
+  BENCHMARK_CAPTURE(FN, ara_from_scratch, PlannerKind::kAraStar)->Unit(benchmark::kMicrosecond);   \
+  BENCHMARK_CAPTURE(FN, anytime_dstar, PlannerKind::kAnytimeDStar)->Unit(benchmark::kMicrosecond); \
+  BENCHMARK_CAPTURE(FN, anytime_dstar_keep_weight, PlannerKind::kAnytimeDStar, false)              \
       ->Unit(benchmark::kMicrosecond)
 
 RISKPLAN_REPAIR_BENCHMARKS(BM_Repair2D);

@@ -31,9 +31,10 @@ maps::World SmallWorld(double wall_length_in_meters) {
 
 Navigation3DOptions SmallOptions() {
   Navigation3DOptions o;
-  o.planners = {PlannerKind::kAStar,         PlannerKind::kDStarLite,      PlannerKind::kBackwardAStar,
-                PlannerKind::kAdaptiveAStar, PlannerKind::kMultipathAStar, PlannerKind::kStaged,
-                PlannerKind::kAraStar,       PlannerKind::kAnytimeDStar};
+  o.planners = {PlannerKind::kAStar,          PlannerKind::kDStarLite,
+                PlannerKind::kBackwardAStar,  PlannerKind::kAdaptiveAStar,
+                PlannerKind::kMultipathAStar, PlannerKind::kStaged,
+                PlannerKind::kAraStar,        PlannerKind::kAnytimeDStar};
   o.strategy.max_altitude_in_meters = 5.0;  // layers 0-4
   o.sensor.horizontal_rays = 12;
   o.sensor.vertical_rays = 8;
@@ -43,7 +44,9 @@ Navigation3DOptions SmallOptions() {
   return o;
 }
 
-bool IsExact(PlannerKind p) { return p != PlannerKind::kAraStar && p != PlannerKind::kAnytimeDStar; }
+bool IsExact(PlannerKind p) {
+  return p != PlannerKind::kAraStar && p != PlannerKind::kAnytimeDStar;
+}
 
 TEST(Navigation3D, EveryReplanOfEveryPlannerMatchesAFreshSearchAndTheAgentReachesTheGoal) {
   const Navigation3DOptions o = SmallOptions();

@@ -25,10 +25,10 @@ std::vector<std::pair<VertexId, double>> Successors(const Graph& g, VertexId u) 
 
 template <class Case>
 class AffectedSources : public ::testing::Test {};
-using Cases = ::testing::Types<testing::Case2D, testing::Case3D<Connectivity::k6>,
-                               testing::Case3D<Connectivity::k10>,
-                               testing::Case3D<Connectivity::k18>,
-                               testing::Case3D<Connectivity::k26>, testing::CasePose>;
+using Cases =
+    ::testing::Types<testing::Case2D, testing::Case3D<Connectivity::k6>,
+                     testing::Case3D<Connectivity::k10>, testing::Case3D<Connectivity::k18>,
+                     testing::Case3D<Connectivity::k26>, testing::CasePose>;
 TYPED_TEST_SUITE(AffectedSources, Cases);
 
 TYPED_TEST(AffectedSources, EveryVertexWhoseEdgesChangedIsNamed) {
@@ -52,9 +52,9 @@ TYPED_TEST(AffectedSources, EveryVertexWhoseEdgesChangedIsNamed) {
       }
       for (VertexId u = 0; u < graph->NumVertices(); ++u) {
         if (Successors(*graph, u) != before[static_cast<std::size_t>(u)]) {
-          ASSERT_TRUE(named.count(u)) << "vertex " << u << " at " << ToString(graph->CellOf(u))
-                                      << " changed its edges but was not named (seed " << seed
-                                      << ")";
+          ASSERT_TRUE(named.count(u))
+              << "vertex " << u << " at " << ToString(graph->CellOf(u))
+              << " changed its edges but was not named (seed " << seed << ")";
         }
       }
     }
@@ -69,8 +69,9 @@ TEST(PoseGraphLookahead, EqualsTheSuccessorScanOfEveryHeading) {
     auto graph = testing::CasePose::Make(map);
     std::mt19937_64 rng(seed);
     std::vector<double> value(static_cast<std::size_t>(graph->NumVertices()));
-    for (double& v : value) v = rng() % 5 == 0 ? std::numeric_limits<double>::infinity()
-                                               : static_cast<double>(rng() % 1000) / 7.0;
+    for (double& v : value)
+      v = rng() % 5 == 0 ? std::numeric_limits<double>::infinity()
+                         : static_cast<double>(rng() % 1000) / 7.0;
     auto g = [&](VertexId w) { return value[static_cast<std::size_t>(w)]; };
     for (CellId c = 0; c < map.geometry().NumCells(); ++c) {
       int calls = 0;

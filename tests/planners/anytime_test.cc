@@ -1,12 +1,11 @@
 // ARA* and Anytime D*: after random change sequences every answer lies within its reported bound
 // of a fresh optimum (and equals it when the bound is 1), paths are valid; the stages reuse the
 // search; an interrupted schedule returns the last completed stage's answer.
-#include "planners/anytime_dstar.h"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "planners/anytime_dstar.h"
 #include "planners/ara_star.h"
 #include "planners/best_first_search.h"
 #include "tests/support/change_sequences.h"
@@ -52,8 +51,8 @@ class AnytimeProperty : public ::testing::Test {
       return p;
     };
     testing::SequenceStats stats;
-    for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(sequences) && !this->HasFailure();
-         ++seed) {
+    for (std::uint64_t seed = 0;
+         seed < static_cast<std::uint64_t>(sequences) && !this->HasFailure(); ++seed) {
       testing::RunReplanningSequence<Case>(seed, 8, make, testing::NoCheck(), &stats);
     }
     stats.Record(*this);
@@ -61,8 +60,8 @@ class AnytimeProperty : public ::testing::Test {
   }
 };
 
-using Cases = ::testing::Types<testing::Small2D, testing::Small3D10, testing::Small3D26,
-                               testing::SmallPose>;
+using Cases =
+    ::testing::Types<testing::Small2D, testing::Small3D10, testing::Small3D26, testing::SmallPose>;
 TYPED_TEST_SUITE(AnytimeProperty, Cases);
 
 TYPED_TEST(AnytimeProperty, AraStarStaysWithinItsBoundAfterChanges) {

@@ -9,8 +9,8 @@ namespace {
 
 TEST(FastDivider, EqualsIntegerDivisionOnEdgeAndRandomValues) {
   std::mt19937_64 rng(31);
-  for (std::uint32_t d : {1u, 2u, 3u, 7u, 10u, 49u, 194u, 389u, 512u, 1000u, 65537u, 123457u,
-                          (1u << 31) - 1}) {
+  for (std::uint32_t d :
+       {1u, 2u, 3u, 7u, 10u, 49u, 194u, 389u, 512u, 1000u, 65537u, 123457u, (1u << 31) - 1}) {
     const FastDivider f(d);
     for (std::int32_t n : {0, 1, static_cast<std::int32_t>(d) - 1, static_cast<std::int32_t>(d),
                            0x7fffffff, 0x7ffffffe}) {

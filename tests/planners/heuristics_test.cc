@@ -2,11 +2,12 @@
 // (never above the true cost to the goal, from an independent Dijkstra) and consistent
 // (h(u) <= c(u, v) + h(v) on every edge), on sampled pairs for every graph and several cost
 // models; the risk heuristic of eq. 5.8 is not admissible, shown by a counter-example.
+#include "planners/heuristics.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "planners/heuristics.h"
 #include "tests/support/graph_cases.h"
 #include "tests/support/reference_dijkstra.h"
 
@@ -58,10 +59,14 @@ int CheckHeuristic(const Graph& graph, const Cell& goal, const HeuristicOptions&
     if (!std::isfinite(tu)) continue;
     ++checked;
     const double hu = h(u);
-    EXPECT_LE(hu, tu + 1e-9) << "not admissible at " << ToString(graph.CellOf(u)) << " vertex " << u;
+    EXPECT_LE(hu, tu + 1e-9) << "not admissible at " << ToString(graph.CellOf(u)) << " vertex "
+                             << u;
     if (graph.CellIdOf(u) == goal_id) continue;
     graph.ForEachSuccessor(u, [&](VertexId v, double c) {
-      EXPECT_LE(hu, c + h(v) + 1e-9) << "not consistent on edge " << u << " -> " << v << " h(u) " << hu << " c " << c << " h(v) " << h(v) << " u " << ToString(graph.CellOf(u)) << " v " << ToString(graph.CellOf(v)) << " goal " << ToString(goal);
+      EXPECT_LE(hu, c + h(v) + 1e-9)
+          << "not consistent on edge " << u << " -> " << v << " h(u) " << hu << " c " << c
+          << " h(v) " << h(v) << " u " << ToString(graph.CellOf(u)) << " v "
+          << ToString(graph.CellOf(v)) << " goal " << ToString(goal);
     });
   }
   return checked;
@@ -69,10 +74,10 @@ int CheckHeuristic(const Graph& graph, const Cell& goal, const HeuristicOptions&
 
 template <class Case>
 class HeuristicProperties : public ::testing::Test {};
-using Cases = ::testing::Types<testing::Case2D, testing::Case3D<Connectivity::k6>,
-                               testing::Case3D<Connectivity::k10>,
-                               testing::Case3D<Connectivity::k18>,
-                               testing::Case3D<Connectivity::k26>, testing::CasePose>;
+using Cases =
+    ::testing::Types<testing::Case2D, testing::Case3D<Connectivity::k6>,
+                     testing::Case3D<Connectivity::k10>, testing::Case3D<Connectivity::k18>,
+                     testing::Case3D<Connectivity::k26>, testing::CasePose>;
 TYPED_TEST_SUITE(HeuristicProperties, Cases);
 
 TYPED_TEST(HeuristicProperties, DistanceAndSmoothnessAreAdmissibleAndConsistent) {

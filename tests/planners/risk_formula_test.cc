@@ -47,10 +47,10 @@ TEST(ReferenceRisk, ObservedObstacleTermIsThePosteriorWithThePrior) {
     return prior * p / (prior * p + (1 - prior) * (1 - p) + 1e-4);
   };
   EXPECT_NEAR(f.OwnTerm(Seen(0.9f, true), 2), post(kTable[3], 0.9f), 1e-6);
-  EXPECT_NEAR(f.OwnTerm(Seen(0.9f, true), 2), 0.50, 0.005);   // "0.50 at 2 m"
-  EXPECT_NEAR(f.OwnTerm(Seen(0.9f, true), 5), 0.23, 0.005);   // "0.23 at 5 m"
-  EXPECT_NEAR(f.OwnTerm(Seen(0.9f, true), 8), 0.10, 0.005);   // "0.10 at 8 m"
-  EXPECT_NEAR(f.OwnTerm(Seen(0.9f, true), 9), 0.009, 0.0005); // "0.009 from 9 m up"
+  EXPECT_NEAR(f.OwnTerm(Seen(0.9f, true), 2), 0.50, 0.005);    // "0.50 at 2 m"
+  EXPECT_NEAR(f.OwnTerm(Seen(0.9f, true), 5), 0.23, 0.005);    // "0.23 at 5 m"
+  EXPECT_NEAR(f.OwnTerm(Seen(0.9f, true), 8), 0.10, 0.005);    // "0.10 at 8 m"
+  EXPECT_NEAR(f.OwnTerm(Seen(0.9f, true), 9), 0.009, 0.0005);  // "0.009 from 9 m up"
   // Seen free (p = 0.12): the explore penalty applies.
   EXPECT_NEAR(f.OwnTerm(Seen(0.12f), 2), 0.005 * post(kTable[3], 0.12f), 1e-8);
   // Ever hit counts as an obstacle even after misses brought p below 0.5.
@@ -114,9 +114,7 @@ TEST(ReferenceRisk, DenseMapCachesTheFormula) {
   grid.SetKnown(g.Id(2, 1, 2), 0.12f);
   DenseRiskMap map(grid, RiskModelOptions::Reference());
   const CellRiskFormula f(RiskModelOptions::Reference(), g);
-  auto at = [&](CellId id) {
-    return grid.IsKnown(id) ? Seen(grid.Occupancy(id)) : Unknown();
-  };
+  auto at = [&](CellId id) { return grid.IsKnown(id) ? Seen(grid.Occupancy(id)) : Unknown(); };
   for (CellId id = 0; id < g.NumCells(); ++id) {
     EXPECT_EQ(map.Risk(id), f.Risk(g.CellOf(id), at)) << "cell " << id;
   }

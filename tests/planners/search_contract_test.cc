@@ -54,10 +54,10 @@ class SearchContract : public ::testing::Test {
   std::unique_ptr<Graph> graph_;
 };
 
-using Cases = ::testing::Types<testing::Case2D, testing::Case3D<Connectivity::k6>,
-                               testing::Case3D<Connectivity::k10>,
-                               testing::Case3D<Connectivity::k18>,
-                               testing::Case3D<Connectivity::k26>, testing::CasePose>;
+using Cases =
+    ::testing::Types<testing::Case2D, testing::Case3D<Connectivity::k6>,
+                     testing::Case3D<Connectivity::k10>, testing::Case3D<Connectivity::k18>,
+                     testing::Case3D<Connectivity::k26>, testing::CasePose>;
 TYPED_TEST_SUITE(SearchContract, Cases);
 
 TYPED_TEST(SearchContract, OptimalPlannersMatchReferenceDijkstra) {

@@ -1,13 +1,12 @@
 // The warm-started A* variants (Adaptive / GAA*, MPGAA*) and the repeated-search baselines
 // (forward and backward, lazily reset) after random change sequences must equal a fresh search,
 // with valid paths; plus checks that reuse actually happens and that cost decreases are repaired.
-#include "planners/warm_start_astar.h"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "planners/repeated_search.h"
+#include "planners/warm_start_astar.h"
 #include "tests/support/change_sequences.h"
 #include "tests/support/graph_cases.h"
 #include "tests/support/replanning_sequence.h"
@@ -25,8 +24,8 @@ class WarmStartProperty : public ::testing::Test {
   template <class Make>
   void Run(Make make, int sequences, int min_nontrivial_percent = 25) {
     testing::SequenceStats stats;
-    for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(sequences) && !this->HasFailure();
-         ++seed) {
+    for (std::uint64_t seed = 0;
+         seed < static_cast<std::uint64_t>(sequences) && !this->HasFailure(); ++seed) {
       testing::RunReplanningSequence<Case>(seed, 8, make, testing::NoCheck(), &stats);
     }
     stats.Record(*this);
@@ -55,8 +54,8 @@ class WarmStartProperty : public ::testing::Test {
   }
 };
 
-using Cases = ::testing::Types<testing::Small2D, testing::Small3D10, testing::Small3D26,
-                               testing::SmallPose>;
+using Cases =
+    ::testing::Types<testing::Small2D, testing::Small3D10, testing::Small3D26, testing::SmallPose>;
 TYPED_TEST_SUITE(WarmStartProperty, Cases);
 
 TYPED_TEST(WarmStartProperty, AdaptiveAStarMatchesFreshSearchAfterChanges) {
@@ -132,8 +131,8 @@ TEST(WarmStartAStar, MultipathStopsOnTheStillValidOldPath) {
   ASSERT_TRUE(next.solved());
   EXPECT_LE(next.expansions, 1);
   EXPECT_NE(next.note.find("reused"), std::string::npos) << next.note;
-  EXPECT_TRUE(RelativelyEqual(next.cost, testing::FreshCost(w.graph, first.path[3], kAnyHeading,
-                                                            w.query.goal)));
+  EXPECT_TRUE(RelativelyEqual(
+      next.cost, testing::FreshCost(w.graph, first.path[3], kAnyHeading, w.query.goal)));
 }
 
 TEST(WarmStartAStar, CostDecreaseIsRepairedAndTheNewShortcutFound) {
@@ -149,8 +148,8 @@ TEST(WarmStartAStar, CostDecreaseIsRepairedAndTheNewShortcutFound) {
   const SearchSummary s = mp.Solve();
   ASSERT_TRUE(s.solved());
   EXPECT_GT(s.rhs_updates, 0);
-  EXPECT_TRUE(RelativelyEqual(s.cost, testing::FreshCost(w.graph, w.query.start, kAnyHeading,
-                                                         w.query.goal)));
+  EXPECT_TRUE(RelativelyEqual(
+      s.cost, testing::FreshCost(w.graph, w.query.start, kAnyHeading, w.query.goal)));
   EXPECT_DOUBLE_EQ(s.cost, 20.0);  // straight across
 }
 

@@ -261,8 +261,9 @@ TEST(Strategy, NamedConfigurationsFollowTheThesis) {
   EXPECT_NEAR(sm.cost.turn.vertical_switch, 3.0, 1e-12);
   EXPECT_EQ(sm.graph, GraphKind::kPose);
   // The thesis-era cost preset: c_u 3, factor 10, switch 1.
-  const StrategyConfig era = MakeStrategy(
-      Strategy::kSmooth, StrategyParameters::ForPresets(RiskPreset::kThesis, CostPreset::kThesisEra));
+  const StrategyConfig era =
+      MakeStrategy(Strategy::kSmooth,
+                   StrategyParameters::ForPresets(RiskPreset::kThesis, CostPreset::kThesisEra));
   EXPECT_EQ(era.cost.up_cost_per_meter, 3.0);
   EXPECT_NEAR(era.cost.turn.deg45, 10.0, 1e-12);
   EXPECT_NEAR(era.cost.turn.deg180, 160.0, 1e-12);

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -259,12 +259,12 @@ Tracking Track(const std::vector<Eigen::Vector3d>& path, const PathFollowerOptio
 TEST(PathFollower, CorridorModeStaysWithinTheCellClearance) {
   using V = Eigen::Vector3d;
   const std::vector<std::vector<V>> paths = {
-      {V(0.5, 0.5, 2.5), V(10.5, 0.5, 2.5), V(17.5, 7.5, 2.5)},                      // 45
-      {V(0.5, 0.5, 2.5), V(10.5, 0.5, 2.5), V(10.5, 10.5, 2.5)},                     // 90
-      {V(0.5, 0.5, 2.5), V(10.5, 0.5, 2.5), V(3.5, 7.5, 2.5)},                       // 135
-      {V(0.5, 0.5, 2.5), V(4.5, 0.5, 2.5), V(5.5, 1.5, 2.5), V(6.5, 1.5, 2.5),
-       V(7.5, 2.5, 2.5), V(8.5, 2.5, 2.5), V(12.5, 2.5, 2.5)},                        // steps
-      {V(0.5, 0.5, 2.5), V(5.5, 0.5, 2.5), V(5.5, 0.5, 6.5), V(12.5, 0.5, 6.5)},     // climb
+      {V(0.5, 0.5, 2.5), V(10.5, 0.5, 2.5), V(17.5, 7.5, 2.5)},   // 45
+      {V(0.5, 0.5, 2.5), V(10.5, 0.5, 2.5), V(10.5, 10.5, 2.5)},  // 90
+      {V(0.5, 0.5, 2.5), V(10.5, 0.5, 2.5), V(3.5, 7.5, 2.5)},    // 135
+      {V(0.5, 0.5, 2.5), V(4.5, 0.5, 2.5), V(5.5, 1.5, 2.5), V(6.5, 1.5, 2.5), V(7.5, 2.5, 2.5),
+       V(8.5, 2.5, 2.5), V(12.5, 2.5, 2.5)},                                      // steps
+      {V(0.5, 0.5, 2.5), V(5.5, 0.5, 2.5), V(5.5, 0.5, 6.5), V(12.5, 0.5, 6.5)},  // climb
   };
   for (std::size_t i = 0; i < paths.size(); ++i) {
     SCOPED_TRACE("path " + std::to_string(i));
