@@ -13,16 +13,21 @@
 #include "planners/dense_risk_map.h"
 #include "planners/grid_graph_2d.h"
 #include "planners/navigation.h"
+#include "planners/planner_factory.h"
+#include "planners/planner_registry.h"
 #include "planners/pose_graph.h"
 
 namespace riskplan::python {
 namespace {
 
-// The one place where Python's names of the replanning searches are looked up.
-ReplannerKind ReplannerFromName(const std::string& name) {
-  ReplannerKind kind;
+// The one place where Python's names of the replanning searches are looked up: the registry's
+// planners with D* Lite's interface on the caller's graph.
+PlannerKind ReplannerFromName(const std::string& name) {
+  PlannerKind kind;
   std::string error;
-  if (!EnumFromString(name, &kind, &error, "incremental planner")) Raise(error);
+  if (!PlannerFromString(name, PlannerUse::kReplanOnGraph, &kind, &error, "incremental planner")) {
+    Raise(error);
+  }
   return kind;
 }
 
@@ -33,7 +38,7 @@ class IncrementalPlanner {
                      int connectivity, const py::object& cost_spec, const py::object& risk_spec,
                      std::int64_t max_expansions, double max_time)
       : pymap_(pymap) {
-    const ReplannerKind kind = ReplannerFromName(planner);
+    const PlannerKind kind = ReplannerFromName(planner);
     cost_ = CostFromPython(cost_spec);
     std::string error;
     if (!cost_.IsValid(&error)) Raise(error);
@@ -170,7 +175,9 @@ void BindIncremental(py::module_& m) {
       .def_property_readonly("map", &IncrementalPlanner::Map);
   m.def("_incremental_planner_names", [] {
     std::vector<std::string> names;
-    for (const auto& [kind, name] : EnumNames<ReplannerKind>::kNames) names.emplace_back(name);
+    for (const PlannerTraits& t : kPlanners) {
+      if (Offers(t, PlannerUse::kReplanOnGraph)) names.emplace_back(t.name);
+    }
     return names;
   });
 }

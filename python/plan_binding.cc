@@ -53,7 +53,7 @@ void Raise(const std::string& message) { throw py::value_error(message); }
 PlannerKind PlannerFromName(const std::string& name) {
   PlannerKind kind;
   std::string error;
-  if (!EnumFromString(name, &kind, &error, "planner")) Raise(error);
+  if (!PlannerFromString(name, PlannerUse::kOneShot, &kind, &error)) Raise(error);
   return kind;
 }
 
@@ -299,7 +299,9 @@ void BindPlan(py::module_& m) {
       py::arg("risk_heuristic"), py::arg("max_expansions"), py::arg("max_time"));
   m.def("_planner_names", [] {
     std::vector<std::string> names;
-    for (const auto& [kind, name] : EnumNames<PlannerKind>::kNames) names.emplace_back(name);
+    for (const PlannerTraits& t : kPlanners) {
+      if (Offers(t, PlannerUse::kOneShot)) names.emplace_back(t.name);
+    }
     return names;
   });
 }

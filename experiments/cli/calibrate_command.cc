@@ -353,7 +353,6 @@ void Run(const CalibrateArgs& a) {
   std::cout << "wrote " << a.out << "\n";
   std::cout << "wrote " << csv << "\n";
   if (a.no_plot) return;
-  const std::string png = a.plot.empty() ? WithoutExtension(a.out) + ".reliability.png" : a.plot;
   // The script draws into a temporary next to the PNG, renamed only when it succeeded.
   const std::string temp = png + ".tmp." + std::to_string(::getpid()) + ".png";
   RegisterTemporary(temp);

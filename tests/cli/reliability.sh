@@ -142,7 +142,7 @@ case $case_name in
     cp r/samples.csv before.csv
     set -m  # job control: a background job would otherwise start with SIGINT ignored
     for sig in TERM INT; do
-      "$R" experiment selftest --runs 400 --samples 200000 --seed 9 --no-progress --out r --overwrite >/dev/null 2>&1 &
+      "$R" experiment selftest --runs 4000 --samples 200000 --seed 9 --no-progress --out r --overwrite >/dev/null 2>&1 &
       pid=$!
       sleep 1.5
       kill -$sig $pid

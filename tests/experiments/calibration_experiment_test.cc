@@ -70,7 +70,7 @@ TEST(CalibrationExperiment, EvaluateRunFliesTheSameMissionWithDefaultsAndFittedP
   EXPECT_EQ(m.rows()[0][column("params")], "default");
   EXPECT_EQ(m.rows()[1][column("params")], "fitted");
   EXPECT_EQ(m.rows()[0][column("mission_seed")], m.rows()[1][column("mission_seed")]);
-  EXPECT_EQ(m.rows()[0][column("neighbour_risk")], "0.1");  // the prior strategy's default
+  EXPECT_EQ(m.rows()[0][column("neighbour_risk")], "1");  // the reference preset's p_n
   EXPECT_EQ(m.rows()[1][column("neighbour_risk")], "0.03");
   EXPECT_EQ(m.rows()[1][column("height_prior")], "0:0.15 5:0.01");
   // The same goals on both sides: straight distances per goal agree.
