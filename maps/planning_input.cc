@@ -36,11 +36,14 @@ std::string Number(double v) {
   return s.str();
 }
 
-// The first line of `path`, or false when it cannot be opened.
+// The first line of `path` (at most 4 KiB of it, so a device or a huge file is not read whole),
+// or false when it cannot be opened.
 bool FirstLine(const std::string& path, std::string* line) {
   std::ifstream in(path);
   if (!in) return false;
-  std::getline(in, *line);
+  line->clear();
+  char c;
+  while (line->size() < 4096 && in.get(c) && c != '\n') line->push_back(c);
   return true;
 }
 
