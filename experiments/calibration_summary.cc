@@ -11,6 +11,7 @@
 #include "calibration/risk_params_io.h"
 #include "experiments/calibration_loop.h"
 #include "experiments/run_info.h"
+#include "experiments/verdict.h"
 #include "planners/io/atomic_file.h"
 
 namespace riskplan::experiments {
@@ -55,18 +56,6 @@ std::string Rate(std::int64_t y, std::int64_t n) {
   if (n == 0) return "-";
   return std::to_string(y) + "/" + std::to_string(n) + " = " +
          FormatInterval(ProportionInterval(y, n), 3);
-}
-
-// Newcombe's hybrid score interval of p1 - p2 from the two Wilson intervals.
-Interval DifferenceInterval(std::int64_t y1, std::int64_t n1, std::int64_t y2, std::int64_t n2) {
-  const Interval a = ProportionInterval(y1, n1), b = ProportionInterval(y2, n2);
-  Interval d;
-  d.estimate = a.estimate - b.estimate;
-  d.low =
-      d.estimate - std::sqrt(std::pow(a.estimate - a.low, 2) + std::pow(b.high - b.estimate, 2));
-  d.high =
-      d.estimate + std::sqrt(std::pow(a.high - a.estimate, 2) + std::pow(b.estimate - b.low, 2));
-  return d;
 }
 
 std::string ReliabilityCsv(const cal::FitSummary& fit, const cal::CalibrationTable& table,
@@ -273,7 +262,7 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
   }
   if (have_after) {
     const Interval diff =
-        DifferenceInterval(after.crashed, after.missions, before.crashed, before.missions);
+        ProportionDifferenceInterval(after.crashed, after.missions, before.crashed, before.missions);
     int both = 0, only_default = 0, only_fitted = 0;
     {
       std::map<std::string, std::map<std::string, bool>> by_seed;

@@ -1,0 +1,100 @@
+#include "experiments/verdict.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace riskplan::experiments {
+
+const char* VerdictName(Verdict v) {
+  switch (v) {
+    case Verdict::kHolds:
+      return "holds";
+    case Verdict::kDoesNotHold:
+      return "does not hold";
+    case Verdict::kInconclusive:
+      return "inconclusive";
+  }
+  return "inconclusive";
+}
+
+std::string ClaimRange::Text(int digits) const {
+  const bool low_open = !std::isfinite(from), high_open = !std::isfinite(to);
+  if (low_open && high_open) return "any";
+  if (low_open) return "< " + FormatFixed(to, digits);
+  if (high_open) return "> " + FormatFixed(from, digits);
+  return "[" + FormatFixed(from, digits) + ", " + FormatFixed(to, digits) + "]";
+}
+
+std::string ClaimCheck::Sample() const {
+  std::string s = std::to_string(sample) + " " + sample_unit;
+  if (verdict == Verdict::kInconclusive && decisive_sample > 0)
+    s += " (about " + std::to_string(decisive_sample) + " would decide it)";
+  return s;
+}
+
+Verdict JudgeInterval(const Interval& effect, const ClaimRange& range) {
+  if (!std::isfinite(effect.low) || !std::isfinite(effect.high) || effect.low > effect.high)
+    return Verdict::kInconclusive;
+  if (effect.low >= range.from && effect.high <= range.to) return Verdict::kHolds;
+  if (effect.high < range.from || effect.low > range.to) return Verdict::kDoesNotHold;
+  return Verdict::kInconclusive;
+}
+
+std::int64_t DecisiveSample(const Interval& effect, const ClaimRange& range, std::int64_t sample) {
+  if (sample <= 0 || JudgeInterval(effect, range) != Verdict::kInconclusive) return 0;
+  if (!std::isfinite(effect.estimate) || !std::isfinite(effect.low) || !std::isfinite(effect.high))
+    return 0;
+  // The half width on the side of each edge the interval straddles, and the room the estimate
+  // leaves to that edge: inside the range the interval must shrink inside it, outside the range
+  // it must shrink off the edge it crosses.
+  double need = 1.0;  // factor by which the half width must shrink
+  bool any = false;
+  for (double edge : {range.from, range.to}) {
+    if (!std::isfinite(edge) || !(effect.low < edge && edge < effect.high)) continue;
+    const double half =
+        edge > effect.estimate ? effect.high - effect.estimate : effect.estimate - effect.low;
+    const double room = std::abs(edge - effect.estimate);
+    if (room <= 0.0 || half <= 0.0) return 0;  // the estimate sits on the edge: no estimate
+    need = std::max(need, half / room);
+    any = true;
+  }
+  if (!any) return 0;
+  const double n = std::ceil(static_cast<double>(sample) * need * need);
+  return n > 1e12 ? 0 : static_cast<std::int64_t>(n);
+}
+
+ClaimCheck CheckClaim(const std::string& claim, const Interval& effect, const ClaimRange& range,
+                      std::int64_t sample, const std::string& sample_unit, const std::string& test,
+                      int digits) {
+  ClaimCheck c;
+  c.claim = claim;
+  c.measured = FormatInterval(effect, digits);
+  c.test = test + "; holds when the 95 % interval lies in " + range.Text(digits);
+  c.verdict = JudgeInterval(effect, range);
+  c.sample = sample;
+  c.sample_unit = sample_unit;
+  c.decisive_sample = DecisiveSample(effect, range, sample);
+  return c;
+}
+
+Interval ProportionDifferenceInterval(std::int64_t y1, std::int64_t n1, std::int64_t y2,
+                                      std::int64_t n2) {
+  const Interval a = ProportionInterval(y1, n1), b = ProportionInterval(y2, n2);
+  Interval d;
+  d.estimate = a.estimate - b.estimate;
+  d.low =
+      d.estimate - std::sqrt(std::pow(a.estimate - a.low, 2) + std::pow(b.high - b.estimate, 2));
+  d.high =
+      d.estimate + std::sqrt(std::pow(a.high - a.estimate, 2) + std::pow(b.estimate - b.low, 2));
+  return d;
+}
+
+std::string ClaimTable(const std::vector<ClaimCheck>& checks) {
+  std::vector<std::vector<std::string>> rows;
+  rows.reserve(checks.size());
+  for (const ClaimCheck& c : checks)
+    rows.push_back({c.claim, c.measured, VerdictName(c.verdict), c.Sample(), c.test});
+  return MarkdownTable({"claim", "measured (95 %)", "verdict", "sample", "test"}, rows);
+}
+
+}  // namespace riskplan::experiments

@@ -1,0 +1,68 @@
+// A verdict on one thesis claim, as a value: holds, does not hold, or inconclusive at this
+// sample size, with the measured figure, the test behind it and, when inconclusive, the sample
+// that would decide it. Every experiment summary states its claims through these, so that
+// "holds" always means the same thing: the 95 % interval of the measured effect lies inside the
+// range that the thesis's wording names.
+//
+// The rule, for an interval [low, high] of the effect and the claimed range [from, to]:
+//   holds          when [low, high] lies inside [from, to];
+//   does not hold  when [low, high] lies outside [from, to] (the two do not overlap);
+//   inconclusive   otherwise: the interval straddles an edge of the range.
+// An interval that is not finite (no data) is inconclusive.
+//
+// The sample that would decide an inconclusive claim is estimated from the interval's half
+// width, which shrinks as 1/sqrt(n): the n at which the half width would fit between the
+// estimate and the nearest edge of the range it straddles. It is an estimate (the effect may
+// move as n grows), stated as such.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "experiments/experiment.h"
+
+namespace riskplan::experiments {
+
+enum class Verdict { kHolds, kDoesNotHold, kInconclusive };
+const char* VerdictName(Verdict v);  // "holds", "does not hold", "inconclusive"
+
+// The range a claim names, in the units of the effect's interval. Open ends are infinite.
+struct ClaimRange {
+  double from = -std::numeric_limits<double>::infinity();
+  double to = std::numeric_limits<double>::infinity();
+  std::string Text(int digits) const;  // "[0.1, 0.45]", "< 1.15", "> 1.5"
+};
+
+struct ClaimCheck {
+  std::string claim;     // the thesis's words, or what they test
+  std::string measured;  // the figure with its interval, e.g. "0.31 [0.22, 0.40]"
+  std::string test;      // how the interval was made and the range checked against
+  Verdict verdict = Verdict::kInconclusive;
+  std::int64_t sample = 0;  // the sample size behind the interval
+  std::int64_t decisive_sample =
+      0;                       // when inconclusive: estimated n that would decide it (0: unknown)
+  std::string sample_unit;     // "missions", "goals", "grids", ...
+  std::string Sample() const;  // "40 goals" / "40 goals (about 160 would decide it)"
+};
+
+// Applies the rule above.
+Verdict JudgeInterval(const Interval& effect, const ClaimRange& range);
+// The estimated sample that would decide `effect` against `range` (0 when already decided or
+// when it cannot be estimated).
+std::int64_t DecisiveSample(const Interval& effect, const ClaimRange& range, std::int64_t sample);
+// JudgeInterval and DecisiveSample together, filling a ClaimCheck.
+ClaimCheck CheckClaim(const std::string& claim, const Interval& effect, const ClaimRange& range,
+                      std::int64_t sample, const std::string& sample_unit, const std::string& test,
+                      int digits);
+
+// Newcombe's hybrid score interval (95 %) of p1 - p2 for two independent proportions, from their
+// Wilson intervals (Newcombe 1998, method 10).
+Interval ProportionDifferenceInterval(std::int64_t y1, std::int64_t n1, std::int64_t y2,
+                                      std::int64_t n2);
+
+// Markdown table of claim checks: claim | measured | verdict | sample | test.
+std::string ClaimTable(const std::vector<ClaimCheck>& checks);
+
+}  // namespace riskplan::experiments
