@@ -10,6 +10,7 @@
 #include <random>
 #include <set>
 
+#include "experiments/internal/experiment_output.h"
 #include "experiments/risk_paths.h"
 #include "tests/experiments/thesis_experiment_support.h"
 
@@ -149,36 +150,100 @@ TEST(RiskPaths, ExhaustiveMinimaMatchDijkstraOnTheTransformedWeights) {
 
 TEST(RiskBoundsExperiment, QuickRunWritesEveryRowAndRepeatsItsNonTimingColumns) {
   const std::map<std::string, std::string> p{
-      {"levels", "0.01,0.1"}, {"grids", "4"}, {"paths", "7"}};
+      {"grid-sizes", "2,3"}, {"grids", "4,3"}, {"paths", "7"}};
   const auto a = testing::RunInMemory("risk-bounds", 3, 2, p);
   const auto b = testing::RunInMemory("risk-bounds", 3, 2, p);
   ASSERT_TRUE(a.count("paths") && a.count("grids") && a.count("timing"));
-  // 2 runs x 7 paths; 2 runs x 2 levels x 4 grids x 2 objectives; one timing row per run.
+  // 2 runs x 7 paths; 2 runs x (4 + 3) grids x 2 objectives; one timing row per run.
   EXPECT_EQ(a.at("paths").rows().size(), 14u);
-  EXPECT_EQ(a.at("grids").rows().size(), 32u);
+  EXPECT_EQ(a.at("grids").rows().size(), 28u);
   EXPECT_EQ(a.at("timing").rows().size(), 2u);
   for (const auto& [name, table] : a) testing::ExpectSameNonTimingColumns(table, b.at(name));
   for (double w : testing::Numbers(a.at("paths"), "within_bounds")) EXPECT_EQ(w, 1.0);
-  for (double n : testing::Numbers(a.at("grids"), "simple_paths")) EXPECT_EQ(n, 12.0);
+  const std::vector<double> sizes = testing::Numbers(a.at("grids"), "grid_size");
+  const std::vector<double> counts = testing::Numbers(a.at("grids"), "simple_paths");
+  const std::vector<double> levels = testing::Numbers(a.at("grids"), "level");
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    EXPECT_EQ(counts[i], sizes[i] == 2 ? 2.0 : 12.0);  // simple corner paths of 2x2 and 3x3
+    EXPECT_GE(levels[i], 0.01);                        // the default level range [0.01, 0.5]
+    EXPECT_LE(levels[i], 0.5);
+  }
   const auto c = testing::RunInMemory("risk-bounds", 4, 2, p);
   EXPECT_NE(testing::Numbers(a.at("paths"), "expected_failures"),
             testing::Numbers(c.at("paths"), "expected_failures"));
 }
 
-TEST(RiskBoundsExperiment, SummaryOfAWrittenRunHasBothClaims) {
+// Tables made by hand, so the binned means and the verdicts are known.
+CsvTable Constructed(const std::string& name, std::vector<std::string> header,
+                     std::vector<std::vector<std::string>> rows) {
+  CsvTable t;
+  t.path = name + ".csv";
+  t.header = std::move(header);
+  t.rows = std::move(rows);
+  return t;
+}
+
+TEST(RiskBoundsExperiment, SummaryBinsConstructedGridsByTheirExpectedFailures) {
+  SummaryInput input;
+  input.parameters = {
+      {"bins-per-decade", "10"}, {"bootstrap-seed", "3"}, {"bootstrap-resamples", "200"}};
+  input.tables.emplace("paths",
+                       Constructed("paths", {"run", "expected_failures", "gap", "within_bounds"},
+                                   {{"0", "0.05", "0.001", "1"}, {"0", "0.5", "0.1", "1"}}));
+  // 3x3: R_E 0.01 with difference 0 (twice); R_E 0.095, 0.1, 0.105 (the bin centred on 0.1)
+  // with 2e-6 each. 2x2: the 0.1 bin with difference 0. Distance rows are ignored.
+  std::vector<std::vector<std::string>> rows;
+  auto add = [&](const std::string& objective, int size, double re, double d) {
+    rows.push_back({"0", objective, std::to_string(size), Table::Cell(re), Table::Cell(d),
+                    d == 0.0 ? "1" : "0"});
+  };
+  add("risk", 3, 0.01, 0.0);
+  add("risk", 3, 0.0101, 0.0);
+  for (double re : {0.095, 0.1, 0.105}) add("risk", 3, re, 2e-6);
+  for (double re : {0.095, 0.1}) add("risk", 2, re, 0.0);
+  add("distance+risk", 2, 0.1, 0.5);
+  input.tables.emplace("grids", Constructed("grids",
+                                            {"run", "objective", "grid_size", "expected_path_re",
+                                             "probability_difference", "same_path"},
+                                            std::move(rows)));
+  SetPlotsEnabled(false);
+  const SummaryOutput out = FindExperiment("risk-bounds")->summarise(input);
+  SetPlotsEnabled(true);
+  ASSERT_EQ(out.claims.size(), 3u);
+  EXPECT_EQ(out.claims[0].verdict, "holds");  // 0.00484 < 0.005, both paths inside the bounds
+  // Mean 2e-6 over 3 grids, every one equal: the interval is [2e-6, 2e-6], above 1e-6.
+  EXPECT_EQ(out.claims[1].verdict, "does not hold") << out.claims[1].measured;
+  EXPECT_NE(out.claims[1].measured.find("2e-06 [2e-06, 2e-06]; 3 grids"), std::string::npos)
+      << out.claims[1].measured;
+  // 3x3 (2e-6) minus 2x2 (0): every resample gives 2e-6 > 0.
+  EXPECT_EQ(out.claims[2].verdict, "holds") << out.claims[2].measured;
+  // The 3x3 curve: 0 at the bin of 0.01, 2e-6 at 0.1: 1e-6 is half way, at 10^-1.5 = 0.0316.
+  EXPECT_NE(out.markdown.find("| 0.0316 |"), std::string::npos) << out.markdown;
+}
+
+TEST(RiskBoundsExperiment, SummaryOfAWrittenRunHasEveryClaim) {
   std::string dir;
-  const auto tables = testing::RunQuick("risk-bounds", 3, 1, {{"levels", "0.001,0.01"}}, &dir);
+  const auto tables = testing::RunQuick("risk-bounds", 3, 1,
+                                        {{"grid-sizes", "2,3,4"}, {"grids", "50,50,20"}}, &dir);
   ASSERT_EQ(tables.count("grids"), 1u);
   std::ifstream in(dir + "/summary.md");
   const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(summary.find("< 0.005 when R_E < 0.1"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("below 1e-6"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("below 1e-6 at R_E = 0.1"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("3x3 grids show the greatest average difference"), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("seed 1"), std::string::npos) << summary;  // the bootstrap's
   std::filesystem::remove_all(dir);
 }
 
-TEST(RiskBoundsExperiment, RejectsABadLevelList) {
-  EXPECT_THROW(testing::RunInMemory("risk-bounds", 1, 1, {{"levels", "0.1,abc"}}), ExperimentError);
-  EXPECT_THROW(testing::RunInMemory("risk-bounds", 1, 1, {{"levels", "0,0.1"}}), ExperimentError);
+TEST(RiskBoundsExperiment, RejectsBadGridListsAndLevels) {
+  EXPECT_THROW(testing::RunInMemory("risk-bounds", 1, 1, {{"grid-sizes", "3,abc"}}),
+               ExperimentError);
+  EXPECT_THROW(testing::RunInMemory("risk-bounds", 1, 1, {{"grid-sizes", "6"}, {"grids", "1"}}),
+               ExperimentError);
+  EXPECT_THROW(testing::RunInMemory("risk-bounds", 1, 1, {{"grid-sizes", "2,3"}, {"grids", "1"}}),
+               ExperimentError);
+  EXPECT_THROW(testing::RunInMemory("risk-bounds", 1, 1, {{"level-min", "0"}}), ExperimentError);
 }
 
 }  // namespace
