@@ -10,10 +10,23 @@
 //
 // Altitudes are cell centres (the 1-2 m layer is 1.5 m). `cruise_altitude_m` is the highest layer
 // of the path, `mean_altitude_m` the mean altitude of its horizontal moves.
+//
+// The default prior is `decay` (planning_setup.h): the exponential fit of the reference table,
+// continued above 10 m without its 0.001 floor. With the reference table itself, the floor makes
+// every layer from 10 m up nearly free, so the optimum jumps once from 1.5 m to 10.5 m and a
+// "rise" would rest on that one step. Fig. 5.1's two bands (0.5 below 10 m, 0.2 above) would give
+// the same single jump. Under a prior that keeps decreasing, the optimal cruise layer grows like
+// 2.9 m * ln(distance), so a rise shows as many distinct layers.
+//
+// Verdict of "the chosen altitude rises with the distance" (decided before any run): it needs
+// at least 3 distinct cruise altitudes over the solved distances ("several"), and Spearman's rho
+// of (distance, cruise altitude) with a 95 % interval (Fisher z, Bonett-Wright standard error)
+// that lies above 0.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "experiments/claim_statistics.h"
 #include "experiments/experiment_list.h"
 #include "experiments/planning_setup.h"
 #include "planners/dense_risk_map.h"
@@ -140,8 +153,14 @@ SummaryOutput SummariseAltitude(const SummaryInput& input) {
     ys.push_back(cruise[i]);
     ms.push_back(mean[i]);
   }
-  const double rho = SpearmanCorrelation(xs, ys);
-  const double rho_mean = SpearmanCorrelation(xs, ms);
+  const Interval rho = SpearmanInterval(xs, ys);
+  const Interval rho_mean = SpearmanInterval(xs, ms);
+  std::vector<double> distinct = ys;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  const auto levels = static_cast<double>(distinct.size());
+  std::string levels_text;
+  for (double z : distinct) levels_text += (levels_text.empty() ? "" : ", ") + Short(z);
   out.markdown =
       "Start and goal in the layer containing " + RecordedParameter(input, "altitude", "1") +
       " m, nothing known (height prior '" + RecordedParameter(input, "prior", "reference") +
@@ -150,30 +169,37 @@ SummaryOutput SummariseAltitude(const SummaryInput& input) {
       RecordedParameter(input, "lambda", "500") + ", c_u " +
       RecordedParameter(input, "up-cost", "5") + ", c_d " +
       RecordedParameter(input, "down-cost", "1") + ". Altitudes are cell centres.\n\n" +
-      MarkdownTable({"distance (m)", "status", "cruise altitude (m)", "mean altitude (m)"}, rows);
-  std::string measured;
-  std::string verdict = "not testable here (fewer than 2 solved distances)";
-  if (xs.size() >= 2) {
-    measured = "Spearman rho(distance, cruise altitude) = " + Short(rho) +
-               ", rho(distance, mean altitude) = " + Short(rho_mean) + " over " +
-               std::to_string(xs.size()) + " distances " + Short(xs.front()) + "-" +
-               Short(xs.back()) + " m; cruise altitude " + Short(ys.front()) + " -> " +
-               Short(ys.back()) + " m, " + std::to_string(decreases) +
-               " decreases between neighbouring distances";
-    if (unsolved > 0) measured += "; " + std::to_string(unsolved) + " distances unsolved";
-    // Layers are discrete, so the altitude is a step function of the distance: "rises" means
-    // it never falls from one distance to the next and ends higher than it starts.
-    if (ys.back() > ys.front() && decreases == 0) {
-      verdict = "holds";
-    } else if (rho > 0.0 && ys.back() > ys.front()) {
-      verdict = "partly (rises overall, not monotonically)";
-    } else {
-      verdict = "does not hold";
-    }
-  }
-  out.claims.push_back(
-      {"the chosen altitude rises with the distance to the goal (ch. 6.2.3, fig. 6.3)", measured,
-       verdict});
+      MarkdownTable({"distance (m)", "status", "cruise altitude (m)", "mean altitude (m)"}, rows) +
+      "\nDistinct cruise altitudes: " + std::to_string(distinct.size()) + " (" + levels_text +
+      " m); " + std::to_string(decreases) +
+      " decreases between neighbouring distances; Spearman rho(distance, mean altitude) = " +
+      FormatInterval(rho_mean, 3) + "." +
+      (unsolved > 0 ? " Unsolved distances: " + std::to_string(unsolved) + "." : std::string()) +
+      "\n";
+  const auto n = static_cast<std::int64_t>(xs.size());
+  std::vector<ClaimCheck> checks;
+  ClaimCheck several = CheckClaim(
+      "the chosen altitude rises with the distance to the goal (ch. 6.2.3, fig. 6.3): several "
+      "distinct cruise altitudes",
+      {levels, levels, levels}, {3.0, std::numeric_limits<double>::infinity()}, n, "distances",
+      "count of distinct cruise altitudes over the solved distances (exact; " + levels_text +
+          " m); 'several' means at least 3",
+      0);
+  several.test =
+      "count of distinct cruise altitudes over the solved distances (exact: " + levels_text +
+      " m); holds when it is at least 3 ('several')";
+  checks.push_back(several);
+  ClaimCheck rises = CheckClaim(
+      "the chosen altitude rises with the distance to the goal (ch. 6.2.3, fig. 6.3): "
+      "Spearman's rho of distance and cruise altitude",
+      rho, {0.0, 1.0}, n, "distances",
+      "Spearman's rho, 95 % interval by Fisher's z with the Bonett-Wright standard error", 3);
+  rises.test =
+      "Spearman's rho, 95 % interval by Fisher's z with the Bonett-Wright standard "
+      "error (the distances taken as a sample); holds when it lies above 0";
+  checks.push_back(rises);
+  out.markdown += "\n## Verdicts\n\n" + ClaimTable(checks);
+  for (const ClaimCheck& c : checks) out.claims.push_back(AsClaim(c));
   const std::string plot = "altitude.png";
   if (RunPlotScript("altitude.py",
                     {"--altitude", t.path, "--profile", input.tables.at("profile").path, "--out",
@@ -200,11 +226,12 @@ Experiment MakeAltitudeExperiment() {
   // of at most 0.2 except the 0-1 m layer (1.0), so any ceiling in [0.2, 1) gives the same paths.
   for (ParameterSpec& p : e.parameters) {
     if (p.name == "max-cell-risk") p.default_value = "0.25";
+    if (p.name == "prior") p.default_value = "decay";
   }
   e.parameters.push_back({"min-distance", T::kDouble, "2", "distance of run 0, metres"});
   e.parameters.push_back({"max-distance", T::kDouble, "80", "distance of the last run, metres"});
   e.parameters.push_back({"altitude", T::kDouble, "1", "start and goal: the layer containing it"});
-  e.parameters.push_back({"max-altitude", T::kDouble, "15", "top of the planning grid, metres"});
+  e.parameters.push_back({"max-altitude", T::kDouble, "30", "top of the planning grid, metres"});
   e.run = RunAltitude;
   e.summarise = SummariseAltitude;
   return e;

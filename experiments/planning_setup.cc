@@ -21,9 +21,23 @@ std::vector<ParameterSpec> ModelParameterSpecs() {
       {"p-n", T::kDouble, "0.1",
        "neighbourhood risk factor p_n (6-neighbourhood, ground occupied)"},
       {"max-cell-risk", T::kDouble, "0.2", "risk ceiling: cells above it are never entered"},
-      {"prior", T::kString, "reference", "height prior of unknown space: zero, thesis, reference"},
+      {"prior", T::kString, "reference",
+       "height prior of unknown space: zero, thesis, reference, decay (planning_setup.h)"},
       {"cell-size", T::kDouble, "1", "planning cell edge in metres"},
   };
+}
+
+HeightPrior DecayingHeightPrior() {
+  HeightPrior p;
+  p.min_altitude_in_meters = {0.0};
+  p.probability = {1.0};
+  constexpr double kBand = 0.1, kTop = 100.0;
+  for (int i = 0; 1.0 + i * kBand < kTop - 1e-9; ++i) {
+    const double low = 1.0 + i * kBand;
+    p.min_altitude_in_meters.push_back(low);
+    p.probability.push_back(0.2 * std::exp(-(low + kBand / 2.0 - 1.0) / 2.9));
+  }
+  return p;
 }
 
 std::string PlanningModel::Describe() const {
@@ -47,8 +61,10 @@ PlanningModel ModelFromContext(const ExperimentContext& ctx) {
   m.risk.ground_is_occupied = true;
   m.cell_size_in_meters = ctx.Double("cell-size");
   std::string error;
-  if (!HeightPrior::FromPresetName(ctx.String("prior"), &m.risk.height_prior, &error)) {
-    throw ExperimentError("--prior: " + error);
+  if (ctx.String("prior") == "decay") {
+    m.risk.height_prior = DecayingHeightPrior();
+  } else if (!HeightPrior::FromPresetName(ctx.String("prior"), &m.risk.height_prior, &error)) {
+    throw ExperimentError("--prior: " + error + " (or decay)");
   }
   if (!m.cost.IsValid(&error))
     throw ExperimentError("cost model (--lambda, --up-cost, ...): " + error);

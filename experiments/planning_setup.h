@@ -23,6 +23,14 @@ namespace riskplan::experiments {
 // lambda, up-cost, down-cost, p-n, max-cell-risk, prior, cell-size.
 std::vector<ParameterSpec> ModelParameterSpecs();
 
+// The `decay` height prior: 1 below 1 m (the ground metre, as in the reference table), then
+//   p(z) = 0.2 exp(-(z - 1 m) / 2.9 m),
+// the exponential that fits the reference table (design.md section 3) from 1 to 9 m within
+// 15 % (0.2, 0.14 / 0.133, 0.100 / 0.1, 0.071 / 0.083, 0.050 / 0.05, ... 0.0127 / 0.0125 at 9 m),
+// continued upwards without the table's 0.001 floor at 10 m, so the prior keeps decreasing with
+// height. Bands of 0.1 m up to 100 m, each with the value at its middle; above, the last band.
+HeightPrior DecayingHeightPrior();
+
 struct PlanningModel {
   CostModelOptions cost;
   RiskModelOptions risk;

@@ -9,6 +9,8 @@
 #include <limits>
 #include <set>
 
+#include "experiments/internal/experiment_output.h"
+#include "experiments/planning_setup.h"
 #include "planners/risk_model.h"
 #include "tests/experiments/thesis_experiment_support.h"
 
@@ -21,10 +23,10 @@ struct Optimum {
   double runner_up = std::numeric_limits<double>::infinity();
 };
 
-// Layers 1..top-1 (the grid is `top` layers of 1 m), reference prior at the cell centres, stored
-// as float as the risk map does.
-Optimum ClosedForm(int d, int top, double lambda, double up, double down) {
-  const HeightPrior prior = HeightPrior::Reference();
+// Layers 1..top-1 (the grid is `top` layers of 1 m), the prior at the cell centres, stored as
+// float as the risk map does.
+Optimum ClosedForm(const HeightPrior& prior, int d, int top, double lambda, double up,
+                   double down) {
   auto p = [&](int k) { return static_cast<double>(static_cast<float>(prior.At(k + 0.5))); };
   Optimum best;
   best.cost = std::numeric_limits<double>::infinity();
@@ -43,8 +45,9 @@ Optimum ClosedForm(int d, int top, double lambda, double up, double down) {
   return best;
 }
 
-TEST(AltitudeExperiment, CruiseAltitudeAndCostEqualTheClosedFormOptimum) {
-  const auto tables = testing::RunInMemory("altitude", 1, 9, {{"max-distance", "100"}});
+TEST(AltitudeExperiment, CruiseAltitudeAndCostEqualTheClosedFormOptimumUnderTheReferencePrior) {
+  const auto tables = testing::RunInMemory(
+      "altitude", 1, 9, {{"max-distance", "100"}, {"prior", "reference"}, {"max-altitude", "15"}});
   ASSERT_EQ(tables.count("altitude"), 1u);
   const Table& t = tables.at("altitude");
   ASSERT_EQ(t.rows().size(), 9u);
@@ -53,7 +56,8 @@ TEST(AltitudeExperiment, CruiseAltitudeAndCostEqualTheClosedFormOptimum) {
   const auto cost = testing::Numbers(t, "cost");
   std::set<int> layers;
   for (std::size_t i = 0; i < d.size(); ++i) {
-    const Optimum o = ClosedForm(static_cast<int>(d[i]), 15, 500.0, 5.0, 1.0);
+    const Optimum o =
+        ClosedForm(HeightPrior::Reference(), static_cast<int>(d[i]), 15, 500.0, 5.0, 1.0);
     EXPECT_NEAR(cost[i], o.cost, 1e-6 * o.cost) << "distance " << d[i];
     if (o.runner_up - o.cost > 1e-6 * o.cost) {
       EXPECT_EQ(cruise[i], o.layer + 0.5) << "distance " << d[i];
@@ -62,6 +66,61 @@ TEST(AltitudeExperiment, CruiseAltitudeAndCostEqualTheClosedFormOptimum) {
   }
   // The sweep is not degenerate: the oracle itself changes layer over these distances.
   EXPECT_GE(layers.size(), 2u);
+}
+
+TEST(AltitudeExperiment, TheDecayingDefaultPriorClimbsThroughManyLayersAsTheOracleDoes) {
+  // The default prior (`decay`, 30 m grid), 2..80 m in 14 distances.
+  const auto tables = testing::RunInMemory("altitude", 1, 14);
+  const Table& t = tables.at("altitude");
+  const auto d = testing::Numbers(t, "distance_m");
+  const auto cruise = testing::Numbers(t, "cruise_altitude_m");
+  const auto cost = testing::Numbers(t, "cost");
+  std::set<double> seen;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Optimum o =
+        ClosedForm(DecayingHeightPrior(), static_cast<int>(d[i]), 30, 500.0, 5.0, 1.0);
+    EXPECT_NEAR(cost[i], o.cost, 1e-6 * o.cost) << "distance " << d[i];
+    if (o.runner_up - o.cost > 1e-6 * o.cost) {
+      EXPECT_EQ(cruise[i], o.layer + 0.5) << "distance " << d[i];
+    }
+    if (i > 0) EXPECT_GE(cruise[i], cruise[i - 1]) << "distance " << d[i];
+    seen.insert(cruise[i]);
+  }
+  // The optimum's layer grows like 2.9 m * ln(distance): many distinct altitudes, no single jump.
+  EXPECT_GE(seen.size(), 5u);
+  // The prior keeps decreasing above the reference table's 10 m floor.
+  const HeightPrior p = DecayingHeightPrior();
+  // Within half a 0.1 m band of the formula: 0.05 m / 2.9 m = 1.7 %.
+  EXPECT_NEAR(p.At(9.5), 0.2 * std::exp(-8.5 / 2.9), 0.018 * p.At(9.5));
+  EXPECT_LT(p.At(20.5), p.At(10.5));
+  EXPECT_LT(p.At(10.5), p.At(9.5));
+}
+
+TEST(AltitudeExperiment, OneJumpIsNotSeveralAltitudes) {
+  // A constructed sweep with a single jump (1.5 m up to 9 m, 10.5 m from there): rho is high,
+  // but two distinct altitudes are not "several", so the rise does not hold.
+  CsvTable t;
+  t.path = "altitude.csv";
+  t.header = {"run", "distance_m", "status", "cruise_altitude_m", "mean_altitude_m"};
+  for (int i = 0; i < 12; ++i) {
+    const double z = i < 4 ? 1.5 : 10.5;
+    t.rows.push_back(
+        {std::to_string(i), std::to_string(2 + 2 * i), "solved", Table::Cell(z), Table::Cell(z)});
+  }
+  SummaryInput input;
+  input.tables.emplace("altitude", t);
+  CsvTable profile;
+  profile.path = "profile.csv";
+  input.tables.emplace("profile", profile);
+  SetPlotsEnabled(false);
+  const SummaryOutput out = FindExperiment("altitude")->summarise(input);
+  SetPlotsEnabled(true);
+  ASSERT_EQ(out.claims.size(), 2u);
+  EXPECT_EQ(out.claims[0].verdict, "does not hold") << out.claims[0].measured;
+  // Ranks: distances 1..12; altitudes tie 4 times at rank 2.5 and 8 times at rank 8.5:
+  // rho = 0.819 (Pearson on those ranks, by hand), Fisher interval [0.38, 0.96]: holds alone.
+  EXPECT_NE(out.claims[1].measured.find("0.819"), std::string::npos) << out.claims[1].measured;
+  EXPECT_EQ(out.claims[1].verdict, "holds") << out.claims[1].measured;
 }
 
 TEST(AltitudeExperiment, SameSeedRepeatsEveryNonTimingColumn) {
