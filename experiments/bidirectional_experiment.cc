@@ -2,21 +2,29 @@
 // (planners/bidirectional_search.h) against one-way A* with a wall between start and goal.
 //
 // Run r: a world of `size-x` x `size-y` m with ground, up to `max-altitude`, and one wall 1 m
-// thick across the x axis, drawn from the run's seed: its x in the middle third, its length
-// uniform in [wall-min-length, wall-max-length] m, centred near the middle, its height uniform in
-// [wall-min-height, max-altitude] m (a full-height wall must be flown around, a lower one may be
-// crossed above). Start and goal are in the `altitude` layer, 3-12 m in front of and behind the
-// wall, within 4 m of its centre line, both free and enterable. Everything is known (the ground
+// thick across the x axis, drawn from the run's seed: its x in the middle third, centred near the
+// middle, its height uniform in [wall-min-height, max-altitude] m (a full-height wall must be
+// flown around, a lower one may be crossed above). Start and goal are in the `altitude` layer,
+// 3-12 m in front of and behind the wall, within 4 m of its centre line, both free and
+// enterable. The same placement is planned once per length of `wall-lengths`; length 0 is the
+// no-wall control (the same start and goal in the empty world). Everything is known (the ground
 // truth). For each alpha of `alphas`, one-way (weighted) A* and bidirectional (weighted) A* on the
-// 10-connected cell graph with the `prior` strategy's cost model; the ratio of their expansions is
-// the measure. The first `picture-runs` runs record both searches' expanded vertices at
-// `picture-alpha`.
+// 10-connected cell graph with the `prior` strategy's cost model; the ratios bidirectional /
+// one-way of expansions and of search time are the measures. The first `picture-runs` runs record
+// both searches' expanded vertices at `picture-alpha` and the longest wall.
 //
-// "About twice" (decided before any run): the geometric mean of the ratio lies in [1.5, 2.5].
+// Decided before any run, per alpha, with the longest wall of `wall-lengths`:
+//   "about twice the expansions" / "about double the time": the geometric mean of the per-
+//     placement ratio (95 % interval, normal on the logarithms) lies in [1.5, 2.5];
+//   "because of the wall": the per-placement expansion ratio with the wall divided by the same
+//     placement's ratio without it, geometric mean, lies in [1.5, 2.5].
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <random>
 
+#include "experiments/claim_statistics.h"
 #include "experiments/experiment_list.h"
 #include "experiments/planning_setup.h"
 #include "planners/dense_risk_map.h"
@@ -25,15 +33,16 @@
 namespace riskplan::experiments {
 namespace {
 
-constexpr double kTwiceLow = 1.5, kTwiceHigh = 2.5;
+constexpr double kTwiceLow = 1.5, kTwiceHigh = 2.5;  // "about twice", "about double"
 
 struct Placement {
   maps::World world;
   Point3 start, goal;
 };
 
+// The placement with the wall at its longest length; WithWallLength() rebuilds it per length.
 Placement DrawPlacement(std::mt19937_64& rng, double sx, double sy, double top, double altitude,
-                        double min_length, double max_length, double min_height) {
+                        double length, double min_height) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Placement p;
   p.world.name = "wall";
@@ -41,7 +50,6 @@ Placement DrawPlacement(std::mt19937_64& rng, double sx, double sy, double top, 
   p.world.ground.present = true;
   // Whole metres, so the wall occupies whole cells.
   const double wx = std::floor(sx / 3.0 + unit(rng) * sx / 3.0);
-  const double length = std::round(min_length + unit(rng) * (max_length - min_length));
   const double cy = std::round(sy / 2.0 + (unit(rng) - 0.5) * 6.0);
   const double height = std::round(min_height + unit(rng) * (top - min_height));
   maps::Box wall;
@@ -55,6 +63,17 @@ Placement DrawPlacement(std::mt19937_64& rng, double sx, double sy, double top, 
   return p;
 }
 
+// The same placement with the wall `length` m long (0: no wall), the centre kept.
+maps::World WithWallLength(const Placement& p, double length, double sy) {
+  maps::World w = p.world;
+  if (length <= 0.0) {
+    w.boxes.clear();
+  } else {
+    w.boxes.front().size.y = std::min(length, sy - 2.0);
+  }
+  return w;
+}
+
 void RunBidirectional(ExperimentContext& ctx) {
   const PlanningModel model = ModelFromContext(ctx);
   const std::vector<double> alphas = ParseDoubleList("alphas", ctx.String("alphas"));
@@ -63,8 +82,8 @@ void RunBidirectional(ExperimentContext& ctx) {
   }
   const double sx = ctx.Double("size-x"), sy = ctx.Double("size-y");
   const double top = ctx.Double("max-altitude"), altitude = ctx.Double("altitude");
-  const double min_length = ctx.Double("wall-min-length");
-  const double max_length = ctx.Double("wall-max-length");
+  std::vector<double> lengths = ParseDoubleList("wall-lengths", ctx.String("wall-lengths"));
+  std::sort(lengths.begin(), lengths.end());
   const double min_height = ctx.Double("wall-min-height");
   const double picture_alpha = ctx.Double("picture-alpha");
   const int picture_runs = static_cast<int>(ctx.Int("picture-runs"));
@@ -74,9 +93,12 @@ void RunBidirectional(ExperimentContext& ctx) {
   if (!(top > altitude + 1.0) || !(altitude >= 1.0) || !(top <= 100.0)) {
     throw ExperimentError("--altitude must be >= 1 m and --max-altitude above it, <= 100 m");
   }
-  if (!(min_length >= 1.0 && max_length >= min_length) || !std::isfinite(max_length)) {
-    throw ExperimentError("--wall-min-length must be >= 1 and <= --wall-max-length");
+  for (double l : lengths) {
+    if (!(l == 0.0 || (l >= 1.0 && l <= 500.0)) || l != std::floor(l)) {
+      throw ExperimentError("--wall-lengths: each must be 0 (no wall) or whole metres in [1, 500]");
+    }
   }
+  if (!(lengths.back() >= 1.0)) throw ExperimentError("--wall-lengths needs one wall (>= 1 m)");
   if (!(min_height >= 1.0 && min_height <= top)) {
     throw ExperimentError("--wall-min-height must be in [1, --max-altitude]");
   }
@@ -95,128 +117,191 @@ void RunBidirectional(ExperimentContext& ctx) {
   for (int run : ctx.MyRuns()) {
     std::mt19937_64 rng(ctx.RunSeed(run));
     Placement p;
-    VoxelGrid grid;
+    std::vector<VoxelGrid> grids(lengths.size());
     SearchQuery q;
     bool ok = false;
     for (int attempt = 0; attempt < 100 && !ok; ++attempt) {
-      p = DrawPlacement(rng, sx, sy, top, altitude, min_length, max_length, min_height);
-      grid = GroundTruthGrid(p.world, model.cell_size_in_meters, top);
-      const DenseRiskMap probe(grid, model.risk);
-      const GridGeometry& g = grid.geometry();
-      ok = g.CellAt(p.start, &q.start) && g.CellAt(p.goal, &q.goal) &&
-           model.cost.AllowsCellRisk(probe.Risk(g.Id(q.start))) &&
-           model.cost.AllowsCellRisk(probe.Risk(g.Id(q.goal)));
-    }
-    if (!ok) throw ExperimentError("no enterable start and goal found around the wall");
-    const DenseRiskMap map(grid, model.risk);
-    const GridGeometry& g = map.geometry();
-    const maps::Box& wall = p.world.boxes.front();
-    const bool pictured = run < picture_runs;
-    for (double alpha : alphas) {
-      for (const bool bidirectional : {false, true}) {
-        PlannerOptions po;
-        po.planner = bidirectional
-                         ? PlannerKind::kBidirectional
-                         : (alpha == 1.0 ? PlannerKind::kAStar : PlannerKind::kWeightedAStar);
-        po.graph = GraphKind::kCell;
-        po.connectivity = Connectivity::k10;
-        po.cost = model.cost;
-        po.search.heuristic_weight = alpha;
-        const bool draw = pictured && alpha == picture_alpha;
-        po.search.record_expanded = draw;
-        Planner<DenseRiskMap> planner(map, po);
-        const SearchSummary r = planner.Solve(q);
-        const std::string name = bidirectional ? "bidirectional" : "one-way";
-        AddRunRow(results, run,
-                  {Table::Cell(alpha), Table::Cell(name),
-                   Table::Cell(std::string(EnumToString(r.status))),
-                   Table::Cell(r.solved() ? r.cost : std::nan("")), Table::Cell(r.expansions),
-                   Table::Cell(wall.center.x - 0.5), Table::Cell(wall.size.y),
-                   Table::Cell(wall.size.z), Table::Cell(ToString(q.start)),
-                   Table::Cell(ToString(q.goal)), Table::Cell(r.time_in_seconds)});
-        if (draw) {
-          AddPictureExpanded(picture, run, name, GraphKind::kCell, g, r.expanded);
-          AddPicturePath(picture, run, name, g, r.path);
-        }
+      p = DrawPlacement(rng, sx, sy, top, altitude, lengths.back(), min_height);
+      ok = true;
+      for (std::size_t k = 0; k < lengths.size() && ok; ++k) {
+        grids[k] =
+            GroundTruthGrid(WithWallLength(p, lengths[k], sy), model.cell_size_in_meters, top);
+        const DenseRiskMap probe(grids[k], model.risk);
+        const GridGeometry& g = grids[k].geometry();
+        ok = g.CellAt(p.start, &q.start) && g.CellAt(p.goal, &q.goal) &&
+             model.cost.AllowsCellRisk(probe.Risk(g.Id(q.start))) &&
+             model.cost.AllowsCellRisk(probe.Risk(g.Id(q.goal)));
       }
     }
-    if (pictured) AddPictureObstacles(picture, run, grid);
+    if (!ok) throw ExperimentError("no enterable start and goal found around the wall");
+    const maps::Box& wall = p.world.boxes.front();
+    const bool pictured = run < picture_runs;
+    for (std::size_t k = 0; k < lengths.size(); ++k) {
+      const DenseRiskMap map(grids[k], model.risk);
+      const GridGeometry& g = map.geometry();
+      const double length = lengths[k] > 0.0 ? std::min(lengths[k], sy - 2.0) : 0.0;
+      for (double alpha : alphas) {
+        for (const bool bidirectional : {false, true}) {
+          PlannerOptions po;
+          po.planner = bidirectional
+                           ? PlannerKind::kBidirectional
+                           : (alpha == 1.0 ? PlannerKind::kAStar : PlannerKind::kWeightedAStar);
+          po.graph = GraphKind::kCell;
+          po.connectivity = Connectivity::k10;
+          po.cost = model.cost;
+          po.search.heuristic_weight = alpha;
+          const bool draw = pictured && alpha == picture_alpha && k + 1 == lengths.size();
+          po.search.record_expanded = draw;
+          Planner<DenseRiskMap> planner(map, po);
+          const SearchSummary r = planner.Solve(q);
+          const std::string name = bidirectional ? "bidirectional" : "one-way";
+          AddRunRow(results, run,
+                    {Table::Cell(alpha), Table::Cell(name),
+                     Table::Cell(std::string(EnumToString(r.status))),
+                     Table::Cell(r.solved() ? r.cost : std::nan("")), Table::Cell(r.expansions),
+                     Table::Cell(wall.center.x - 0.5), Table::Cell(length),
+                     Table::Cell(wall.size.z), Table::Cell(ToString(q.start)),
+                     Table::Cell(ToString(q.goal)), Table::Cell(r.time_in_seconds)});
+          if (draw) {
+            AddPictureExpanded(picture, run, name, GraphKind::kCell, g, r.expanded);
+            AddPicturePath(picture, run, name, g, r.path);
+          }
+        }
+      }
+      if (pictured && k + 1 == lengths.size()) AddPictureObstacles(picture, run, grids[k]);
+    }
     ctx.UnitDone();
   }
 }
+
+// Per placement (run), alpha and wall length: the two searches' expansions and times.
+struct Pair {
+  double one_way_expansions = 0.0, bidirectional_expansions = 0.0;
+  double one_way_seconds = 0.0, bidirectional_seconds = 0.0;
+  int found = 0;  // 2 when both searches solved
+};
 
 SummaryOutput SummariseBidirectional(const SummaryInput& input) {
   SummaryOutput out;
   const CsvTable& t = input.tables.at("searches");
   const std::vector<double> run = t.Numbers("run");
   const std::vector<double> alpha = t.Numbers("alpha");
+  const std::vector<double> length = t.Numbers("wall_length_m");
   const std::vector<std::string> search = t.Strings("search");
   const std::vector<std::string> status = t.Strings("status");
   const std::vector<double> expansions = t.Numbers("expansions");
-  const std::vector<double> cost = t.Numbers("cost");
-  std::vector<double> alphas;
-  for (double a : alpha) {
-    if (std::find(alphas.begin(), alphas.end(), a) == alphas.end()) alphas.push_back(a);
+  const std::vector<double> seconds = t.Numbers("seconds");
+  // (alpha, length) -> run -> pair.
+  std::map<std::pair<double, double>, std::map<int, Pair>> pairs;
+  std::map<std::pair<double, double>, int> unsolved;
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    Pair& p = pairs[{alpha[i], length[i]}][static_cast<int>(run[i])];
+    const double e = std::max(expansions[i], 1.0);
+    const double sec = std::max(seconds[i], 1e-7);  // below the clock's resolution
+    if (search[i] == "bidirectional") {
+      p.bidirectional_expansions = e;
+      p.bidirectional_seconds = sec;
+    } else {
+      p.one_way_expansions = e;
+      p.one_way_seconds = sec;
+    }
+    if (status[i] == "solved") {
+      ++p.found;
+    } else {
+      ++unsolved[{alpha[i], length[i]}];
+    }
+  }
+  std::vector<double> alphas, lengths;
+  for (const auto& [key, unused] : pairs) {
+    if (std::find(alphas.begin(), alphas.end(), key.first) == alphas.end())
+      alphas.push_back(key.first);
+    if (std::find(lengths.begin(), lengths.end(), key.second) == lengths.end())
+      lengths.push_back(key.second);
   }
   std::sort(alphas.begin(), alphas.end());
+  std::sort(lengths.begin(), lengths.end());
+  const double longest = lengths.empty() ? 0.0 : lengths.back();
+  const bool control = !lengths.empty() && lengths.front() == 0.0;
+  auto ratios = [&](double a, double l, bool time) {
+    std::map<int, double> r;
+    for (const auto& [run_index, p] : pairs[{a, l}]) {
+      if (p.found < 2) continue;
+      r[run_index] = time ? p.bidirectional_seconds / p.one_way_seconds
+                          : p.bidirectional_expansions / p.one_way_expansions;
+    }
+    return r;
+  };
+  auto values = [](const std::map<int, double>& m) {
+    std::vector<double> v;
+    for (const auto& [k, x] : m) v.push_back(x);
+    return v;
+  };
   std::vector<std::vector<std::string>> rows;
+  std::vector<ClaimCheck> checks;
+  const Interval none{std::nan(""), std::nan(""), std::nan("")};
   for (double a : alphas) {
-    // Pair the two searches of each run.
-    std::map<double, std::pair<int, int>> by_run;
-    for (std::size_t i = 0; i < run.size(); ++i) {
-      if (alpha[i] != a) continue;
-      auto& pair = by_run.try_emplace(run[i], -1, -1).first->second;
-      (search[i] == "bidirectional" ? pair.second : pair.first) = static_cast<int>(i);
-    }
-    std::vector<double> ratio, cost_ratio;
-    std::int64_t more = 0;
-    int unsolved = 0;
-    for (const auto& [r, pair] : by_run) {
-      if (pair.first < 0 || pair.second < 0) continue;
-      const auto u = static_cast<std::size_t>(pair.first),
-                 b = static_cast<std::size_t>(pair.second);
-      if (status[u] != "solved" || status[b] != "solved") {
-        ++unsolved;
-        continue;
+    const std::map<int, double> base = control ? ratios(a, 0.0, false) : std::map<int, double>{};
+    for (double l : lengths) {
+      const std::map<int, double> e = ratios(a, l, false), tm = ratios(a, l, true);
+      std::vector<double> effect;
+      for (const auto& [r, x] : e) {
+        const auto it = base.find(r);
+        if (it != base.end()) effect.push_back(x / it->second);
       }
-      ratio.push_back(std::max(expansions[b], 1.0) / std::max(expansions[u], 1.0));
-      cost_ratio.push_back(cost[b] / cost[u]);
-      more += expansions[b] > expansions[u] ? 1 : 0;
+      const Interval ge = e.empty() ? none : GeometricMeanInterval(values(e));
+      const Interval gt = tm.empty() ? none : GeometricMeanInterval(values(tm));
+      const Interval gw = effect.empty() || l == 0.0 ? none : GeometricMeanInterval(effect);
+      rows.push_back({Short(a), l == 0.0 ? std::string("none") : Short(l) + " m",
+                      std::to_string(e.size()), FormatInterval(ge, 3), FormatInterval(gt, 3),
+                      l == 0.0 ? std::string("(control)") : FormatInterval(gw, 3),
+                      std::to_string(unsolved[{a, l}])});
+      if (l != longest) continue;
+      const auto n = static_cast<std::int64_t>(e.size());
+      const std::string at = "alpha " + Short(a) + ", wall " + Short(l) + " m";
+      ClaimCheck ce = CheckClaim(
+          "bidirectional search expands about twice as many vertices as one-way search with a "
+          "wall between start and goal (ch. 6.5, fig. 6.10, 6.11); " +
+              at,
+          ge, {kTwiceLow, kTwiceHigh}, n, "placements", "", 3);
+      ce.test =
+          "expansions bidirectional / one-way per placement, geometric mean, 95 % interval "
+          "(normal on the logarithms); holds when it lies in [1.5, 2.5]";
+      checks.push_back(ce);
+      ClaimCheck ct = CheckClaim(
+          "bidirectional search takes about double the time of one-way search with a wall "
+          "(ch. 6.5); " +
+              at,
+          gt, {kTwiceLow, kTwiceHigh}, static_cast<std::int64_t>(tm.size()), "placements", "", 3);
+      ct.test =
+          "search time bidirectional / one-way per placement (wall clock, this machine), "
+          "geometric mean, 95 % interval; holds when it lies in [1.5, 2.5]";
+      checks.push_back(ct);
+      ClaimCheck cw = CheckClaim(
+          "the doubling is caused by the wall (ch. 6.5: 'the search will expand a lot of "
+          "vertices in front of the wall'); " +
+              at + " against no wall",
+          gw, {kTwiceLow, kTwiceHigh}, static_cast<std::int64_t>(effect.size()), "placements", "",
+          3);
+      cw.test = control ? "per placement: expansion ratio with the wall / the same placement's "
+                          "ratio without it, geometric mean, 95 % interval; holds when it lies in "
+                          "[1.5, 2.5]"
+                        : "no no-wall control in --wall-lengths (add 0)";
+      checks.push_back(cw);
     }
-    if (ratio.empty()) continue;
-    const Interval gm = GeometricMeanInterval(ratio);
-    const Interval share = ProportionInterval(more, static_cast<std::int64_t>(ratio.size()));
-    rows.push_back({Short(a), std::to_string(ratio.size()), FormatInterval(gm, 3),
-                    Short(Median(ratio)), FormatInterval(share, 3),
-                    FormatInterval(MeanInterval(cost_ratio), 4), std::to_string(unsolved)});
-    std::string verdict;
-    if (gm.estimate >= kTwiceLow && gm.estimate <= kTwiceHigh) {
-      verdict = "holds";
-    } else if (gm.estimate > 1.0) {
-      verdict = "partly: bidirectional expands more, but not about twice";
-    } else {
-      verdict = "does not hold: bidirectional expands fewer here";
-      if (a == 1.0) verdict += " (exact A*: the thesis's effect needs overestimation)";
-    }
-    out.claims.push_back(
-        {"bidirectional search expands about twice as many vertices as one-way "
-         "search with a wall between start and goal (ch. 6.5, fig. 6.10, 6.11); "
-         "alpha " +
-             Short(a),
-         "expansion ratio bidirectional / one-way: geometric mean " + FormatInterval(gm, 3) +
-             ", median " + Short(Median(ratio)) + ", more in " + FormatInterval(share, 3) + " of " +
-             std::to_string(ratio.size()) + " placements",
-         verdict});
   }
   out.markdown =
-      "Random walls (1 m thick) between start and goal, everything known, "
-      "10-connected cell graph, lambda " +
+      "Walls (1 m thick) between start and goal, everything known, 10-connected cell graph, "
+      "lambda " +
       RecordedParameter(input, "lambda", "500") +
-      ". Ratios per placement, bidirectional / one-way; 'about twice' means a "
-      "geometric mean in [1.5, 2.5].\n\n" +
-      MarkdownTable({"alpha", "placements", "expansion ratio (geo. mean, 95 %)", "median",
-                     "share where bidirectional expands more", "cost ratio (mean)", "unsolved"},
-                    rows);
+      ". Each placement is planned with every wall length; 'none' is the no-wall control with the "
+      "same start and goal. Ratios per placement, bidirectional / one-way, geometric means with "
+      "95 % intervals; 'wall effect' divides each placement's expansion ratio by its no-wall "
+      "ratio. Times are wall-clock search times on this machine.\n\n" +
+      MarkdownTable({"alpha", "wall", "placements", "expansion ratio", "time ratio",
+                     "wall effect (expansion ratio / no wall)", "unsolved searches"},
+                    rows) +
+      "\n## Verdicts\n\n" + ClaimTable(checks);
+  for (const ClaimCheck& c : checks) out.claims.push_back(AsClaim(c));
   const std::string plot = "bidirectional.png", view = "bidirectional_expanded.png";
   if (RunPlotScript("bidirectional.py",
                     {"--searches", t.path, "--picture", input.tables.at("picture").path, "--out",
@@ -244,8 +329,8 @@ Experiment MakeBidirectionalExperiment() {
   e.parameters.push_back({"size-y", T::kDouble, "40", "world width, m"});
   e.parameters.push_back({"max-altitude", T::kDouble, "10", "top of the planning grid, m"});
   e.parameters.push_back({"altitude", T::kDouble, "2", "start and goal layer (contains it), m"});
-  e.parameters.push_back({"wall-min-length", T::kDouble, "10", "m"});
-  e.parameters.push_back({"wall-max-length", T::kDouble, "30", "m"});
+  e.parameters.push_back({"wall-lengths", T::kString, "0,10,20,30",
+                          "wall lengths planned per placement, m; 0: the no-wall control"});
   e.parameters.push_back({"wall-min-height", T::kDouble, "5", "m (the maximum: max-altitude)"});
   e.parameters.push_back({"picture-runs", T::kInt, "1", "runs that record expanded vertices"});
   e.parameters.push_back({"picture-alpha", T::kDouble, "2", "alpha of the pictured searches"});

@@ -4,22 +4,32 @@
 // `prior` strategy's cost model (planning_setup.h).
 //
 // Run r: one query in the world drawn from the run's seed — start and goal in ground-truth free
-// cells of the `altitude` layer, at least `min-distance` apart horizontally. The map is what a
-// drone at the start would know: cells within `known-radius` of the start hold the ground truth,
-// the rest are unknown and carry the height prior (a negative radius: everything known). Each
-// configuration's solution cost (the true path cost F) and expansions are divided by those of
-// exact A* (alpha = 1) on the same query. The first `picture-runs` runs also record a top view of
-// the expanded vertices for alpha = 1, the `picture-alpha` and the risk heuristic (fig. 6.7).
+// cells of the `altitude` layer, at least `min-distance` apart horizontally — planned once per
+// map variant of `known-radii`: cells within that radius of the start hold the ground truth, the
+// rest are unknown and carry the height prior (a negative radius: everything known). The default
+// 10 m is what a drone at the start would know; 40 m (most of the 80 m default world) is the
+// mostly-known map of fig. 6.7, where the search "only expands vertices close to obstacles".
+// Each configuration's solution cost (the true path cost F) and expansions are divided by those
+// of exact A* (alpha = 1) on the same query and map. The first `picture-runs` runs also record a
+// top view of the expanded vertices for alpha = 1, the `picture-alpha` and the risk heuristic.
 //
-// The knee of the alpha curve (geometric mean expansion ratio vs mean cost ratio, in alpha
-// order): both axes normalised to [0, 1] over the alpha points, the point farthest from the chord
-// between alpha = 1 and the largest alpha. "Near the knee" (decided before any run): the risk
-// heuristic's normalised point lies within 0.15 of the knee's, or at least as close to the origin
-// (the thesis's criterion: few expansions and low cost at once).
+// Decided before any run, per map variant:
+//   the knee: the alpha point closest to the origin with both axes (geometric mean expansion
+//     ratio, mean cost ratio) normalised to [0, 1] over the sweep (the thesis: "choose alpha such
+//     that we are closest to the origin"). It counts only when interior: not the first or last
+//     alpha, and the sweep has flattened at its end (the last two alphas' expansions and costs
+//     within 5 %), so that more alphas would not move the normalisation (OriginKnee).
+//   "the risk heuristic finds the knee", as dominance over the knee's alpha, paired per query:
+//     the geometric mean of expansions(risk) / expansions(knee alpha) and the mean of
+//     cost(risk) / cost(knee alpha), each with its 95 % interval, must both lie below 1.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <random>
 
+#include "experiments/claim_statistics.h"
 #include "experiments/experiment_list.h"
 #include "experiments/planning_setup.h"
 #include "planners/dense_risk_map.h"
@@ -28,7 +38,7 @@
 namespace riskplan::experiments {
 namespace {
 
-constexpr double kNearKnee = 0.15;
+constexpr double kFlatTolerance = 0.05;
 
 struct Config {
   std::string name;  // "alpha=2" or "risk"
@@ -50,7 +60,7 @@ void RunHeuristics(ExperimentContext& ctx) {
     if (!(a >= 1.0)) throw ExperimentError("--alphas: each alpha must be >= 1");
   }
   if (alphas.front() != 1.0) throw ExperimentError("--alphas must start with 1 (the reference)");
-  const double known_radius = ctx.Double("known-radius");
+  const std::vector<double> known_radii = ParseDoubleList("known-radii", ctx.String("known-radii"));
   const double min_distance = ctx.Double("min-distance");
   const double picture_alpha = ctx.Double("picture-alpha");
   const int picture_runs = static_cast<int>(ctx.Int("picture-runs"));
@@ -76,7 +86,8 @@ void RunHeuristics(ExperimentContext& ctx) {
   }
   if (candidates.size() < 2) throw ExperimentError("--altitude: no free cells in that layer");
   const std::vector<Config> configs = Configs(alphas);
-  Table& results = ctx.table("searches", {{"config"},
+  Table& results = ctx.table("searches", {{"known_radius_m"},
+                                          {"config"},
                                           {"alpha"},
                                           {"risk_heuristic"},
                                           {"status"},
@@ -100,159 +111,198 @@ void RunHeuristics(ExperimentContext& ctx) {
       found = std::hypot(q.goal.x - q.start.x, q.goal.y - q.start.y) >= min_cells;
     }
     if (!found) throw ExperimentError("--min-distance: no pair of free cells that far apart");
-    VoxelGrid known = truth;
-    ForgetBeyond(&known, q.start, known_radius);
-    const DenseRiskMap map(std::move(known), model.risk);
-    const bool pictured = run < picture_runs;
-    double base_cost = 0.0, base_expansions = 0.0;
-    for (const Config& c : configs) {
-      PlannerOptions po;
-      po.planner = c.alpha == 1.0 ? PlannerKind::kAStar : PlannerKind::kWeightedAStar;
-      po.graph = GraphKind::kCell;
-      po.connectivity = Connectivity::k10;
-      po.cost = model.cost;
-      po.search.heuristic_weight = c.alpha;
-      po.search.risk_heuristic = c.risk;
-      po.search.stop.max_expansions = max_expansions;
-      const bool draw = pictured && (c.risk || c.alpha == 1.0 || c.alpha == picture_alpha);
-      po.search.record_expanded = draw;
-      Planner<DenseRiskMap> planner(map, po);
-      const SearchSummary r = planner.Solve(q);
-      if (&c == &configs.front()) {
-        base_cost = r.solved() ? r.cost : std::nan("");
-        base_expansions = static_cast<double>(std::max<std::int64_t>(r.expansions, 1));
+    for (double known_radius : known_radii) {
+      VoxelGrid known = truth;
+      ForgetBeyond(&known, q.start, known_radius);
+      const DenseRiskMap map(std::move(known), model.risk);
+      const bool pictured = run < picture_runs;
+      const std::string prefix = "r" + Short(known_radius) + " ";
+      double base_cost = 0.0, base_expansions = 0.0;
+      for (const Config& c : configs) {
+        PlannerOptions po;
+        po.planner = c.alpha == 1.0 ? PlannerKind::kAStar : PlannerKind::kWeightedAStar;
+        po.graph = GraphKind::kCell;
+        po.connectivity = Connectivity::k10;
+        po.cost = model.cost;
+        po.search.heuristic_weight = c.alpha;
+        po.search.risk_heuristic = c.risk;
+        po.search.stop.max_expansions = max_expansions;
+        const bool draw = pictured && (c.risk || c.alpha == 1.0 || c.alpha == picture_alpha);
+        po.search.record_expanded = draw;
+        Planner<DenseRiskMap> planner(map, po);
+        const SearchSummary r = planner.Solve(q);
+        if (&c == &configs.front()) {
+          base_cost = r.solved() ? r.cost : std::nan("");
+          base_expansions = static_cast<double>(std::max<std::int64_t>(r.expansions, 1));
+        }
+        const double cost = r.solved() ? r.cost : std::nan("");
+        AddRunRow(results, run,
+                  {Table::Cell(known_radius), Table::Cell(c.name), Table::Cell(c.alpha),
+                   Table::Cell(c.risk ? 1 : 0), Table::Cell(std::string(EnumToString(r.status))),
+                   Table::Cell(cost), Table::Cell(r.expansions), Table::Cell(cost / base_cost),
+                   Table::Cell(static_cast<double>(r.expansions) / base_expansions),
+                   Table::Cell(ToString(q.start)), Table::Cell(ToString(q.goal)),
+                   Table::Cell(r.time_in_seconds)});
+        if (draw) {
+          AddPictureExpanded(picture, run, prefix + c.name, GraphKind::kCell, g, r.expanded);
+          AddPicturePath(picture, run, prefix + c.name, g, r.path);
+        }
       }
-      const double cost = r.solved() ? r.cost : std::nan("");
-      AddRunRow(results, run,
-                {Table::Cell(c.name), Table::Cell(c.alpha), Table::Cell(c.risk ? 1 : 0),
-                 Table::Cell(std::string(EnumToString(r.status))), Table::Cell(cost),
-                 Table::Cell(r.expansions), Table::Cell(cost / base_cost),
-                 Table::Cell(static_cast<double>(r.expansions) / base_expansions),
-                 Table::Cell(ToString(q.start)), Table::Cell(ToString(q.goal)),
-                 Table::Cell(r.time_in_seconds)});
-      if (draw) {
-        AddPictureExpanded(picture, run, c.name, GraphKind::kCell, g, r.expanded);
-        AddPicturePath(picture, run, c.name, g, r.path);
-      }
+      if (pictured) AddPictureObstacles(picture, run, map.grid());
     }
-    if (pictured) AddPictureObstacles(picture, run, map.grid());
     ctx.UnitDone();
   }
 }
 
+// One map variant's sweep: per configuration the per-query ratios, by run.
+struct Sweep {
+  double known_radius = 0.0;
+  std::vector<std::string> names;  // alphas ascending as given, then risk
+  std::map<std::string, std::map<int, std::pair<double, double>>> by_config;  // run -> (e, c)
+  std::map<std::string, int> total;
+};
+
 SummaryOutput SummariseHeuristics(const SummaryInput& input) {
   SummaryOutput out;
   const CsvTable& t = input.tables.at("searches");
+  const std::vector<double> run = t.Numbers("run");
+  const std::vector<double> radius = t.Numbers("known_radius_m");
   const std::vector<std::string> config = t.Strings("config");
   const std::vector<std::string> status = t.Strings("status");
-  const std::vector<double> alpha = t.Numbers("alpha");
-  const std::vector<double> risk = t.Numbers("risk_heuristic");
-  const std::vector<double> cost_ratio = t.Numbers("cost_ratio");
-  const std::vector<double> exp_ratio = t.Numbers("expansion_ratio");
-  // Configurations in order of first appearance (alphas ascending as given, then risk).
-  std::vector<std::string> names;
-  for (const auto& c : config) {
-    if (std::find(names.begin(), names.end(), c) == names.end()) names.push_back(c);
-  }
-  struct Point {
-    std::string name;
-    double alpha = 1.0;
-    bool risk = false;
-    Interval expansions, cost;
-    int solved = 0, total = 0;
-  };
-  std::vector<Point> points;
-  for (const auto& n : names) {
-    Point p;
-    p.name = n;
-    std::vector<double> e, c;
-    for (std::size_t i = 0; i < config.size(); ++i) {
-      if (config[i] != n) continue;
-      p.alpha = alpha[i];
-      p.risk = risk[i] > 0.5;
-      ++p.total;
-      if (status[i] != "solved" || !std::isfinite(cost_ratio[i]) || !(exp_ratio[i] > 0.0)) continue;
-      ++p.solved;
-      e.push_back(exp_ratio[i]);
-      c.push_back(cost_ratio[i]);
+  const std::vector<double> cost = t.Numbers("cost");
+  const std::vector<double> expansions = t.Numbers("expansions");
+  std::vector<Sweep> sweeps;
+  for (std::size_t i = 0; i < config.size(); ++i) {
+    auto it = std::find_if(sweeps.begin(), sweeps.end(),
+                           [&](const Sweep& s) { return s.known_radius == radius[i]; });
+    if (it == sweeps.end()) {
+      sweeps.push_back({});
+      sweeps.back().known_radius = radius[i];
+      it = sweeps.end() - 1;
     }
-    if (!e.empty()) {
-      p.expansions = GeometricMeanInterval(e);
-      p.cost = MeanInterval(c);
-    }
-    points.push_back(p);
-  }
-  std::vector<std::vector<std::string>> rows;
-  std::vector<double> xs, ys;
-  const Point* risk_point = nullptr;
-  std::vector<const Point*> curve;
-  for (const Point& p : points) {
-    rows.push_back({p.name, std::to_string(p.solved) + "/" + std::to_string(p.total),
-                    FormatInterval(p.expansions, 3), FormatInterval(p.cost, 4)});
-    if (p.solved == 0) continue;
-    if (p.risk) {
-      risk_point = &p;
-    } else {
-      curve.push_back(&p);
-      xs.push_back(p.expansions.estimate);
-      ys.push_back(p.cost.estimate);
+    if (std::find(it->names.begin(), it->names.end(), config[i]) == it->names.end())
+      it->names.push_back(config[i]);
+    ++it->total[config[i]];
+    if (status[i] == "solved" && std::isfinite(cost[i]) && cost[i] > 0.0) {
+      it->by_config[config[i]][static_cast<int>(run[i])] = {std::max(expansions[i], 1.0), cost[i]};
     }
   }
   out.markdown =
-      "World '" + RecordedParameter(input, "world", "default") + "', known radius " +
-      RecordedParameter(input, "known-radius", "?") +
-      " m around the start, 10-connected cell graph, lambda " +
-      RecordedParameter(input, "lambda", "500") +
-      ". Ratios are per query against exact A* (alpha = 1): expansions as a geometric "
-      "mean, cost as a mean, with 95 % intervals.\n\n" +
-      MarkdownTable({"configuration", "solved", "expansions / A*", "cost / optimal"}, rows);
-  std::string measured = "too few alpha points", verdict = "not testable here";
-  const Knee knee = ChordKnee(xs, ys);
-  if (knee.index >= 0 && risk_point != nullptr) {
-    const auto [xmin, xmax] = std::minmax_element(xs.begin(), xs.end());
-    const auto [ymin, ymax] = std::minmax_element(ys.begin(), ys.end());
-    const double xr = *xmax - *xmin > 0 ? *xmax - *xmin : 1.0;
-    const double yr = *ymax - *ymin > 0 ? *ymax - *ymin : 1.0;
-    auto nx = [&](double x) { return (x - *xmin) / xr; };
-    auto ny = [&](double y) { return (y - *ymin) / yr; };
-    const double kx = nx(xs[static_cast<std::size_t>(knee.index)]);
-    const double ky = ny(ys[static_cast<std::size_t>(knee.index)]);
-    const double rx = nx(risk_point->expansions.estimate), ry = ny(risk_point->cost.estimate);
-    const double to_knee = std::hypot(rx - kx, ry - ky);
-    const double origin_risk = std::hypot(rx, ry), origin_knee = std::hypot(kx, ky);
-    double best = 1e300;
-    std::string best_name;
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-      const double d = std::hypot(nx(xs[i]), ny(ys[i]));
-      if (d < best) best = d, best_name = curve[i]->name;
+      "World '" + RecordedParameter(input, "world", "default") +
+      "', 10-connected cell graph, lambda " + RecordedParameter(input, "lambda", "500") +
+      ". Ratios are per query against exact A* (alpha = 1) on the same map: expansions as a "
+      "geometric mean, cost as a mean, with 95 % intervals. The knee is the alpha point closest "
+      "to the origin on axes normalised over the sweep; it counts when interior (not an end "
+      "point, and the sweep's last two points within 5 %: flattened).\n\n";
+  std::vector<ClaimCheck> checks;
+  std::string knee_arg;
+  for (const Sweep& sw : sweeps) {
+    const std::string variant = sw.known_radius < 0
+                                    ? std::string("everything known")
+                                    : "known within " + Short(sw.known_radius) + " m of the start";
+    const std::string& base = sw.names.front();  // alpha = 1
+    auto ratios = [&](const std::string& name, const std::string& against, bool use_cost) {
+      std::vector<double> v;
+      if (!sw.by_config.count(name) || !sw.by_config.count(against)) return v;
+      const auto& ref = sw.by_config.at(against);
+      for (const auto& [r, ec] : sw.by_config.at(name)) {
+        const auto it = ref.find(r);
+        if (it == ref.end()) continue;
+        v.push_back(use_cost ? ec.second / it->second.second : ec.first / it->second.first);
+      }
+      return v;
+    };
+    std::vector<std::vector<std::string>> rows;
+    std::vector<double> xs, ys;
+    std::vector<std::string> curve;
+    std::string risk_name;
+    for (const std::string& n : sw.names) {
+      const std::vector<double> e = ratios(n, base, false), c = ratios(n, base, true);
+      const int solved = sw.by_config.count(n) ? static_cast<int>(sw.by_config.at(n).size()) : 0;
+      const Interval ge =
+          e.empty() ? Interval{std::nan(""), std::nan(""), std::nan("")} : GeometricMeanInterval(e);
+      const Interval mc = MeanInterval(c);
+      rows.push_back({n, std::to_string(solved) + "/" + std::to_string(sw.total.at(n)),
+                      FormatInterval(ge, 3), FormatInterval(mc, 4)});
+      if (n == "risk") {
+        risk_name = n;
+      } else if (!e.empty()) {
+        curve.push_back(n);
+        xs.push_back(ge.estimate);
+        ys.push_back(mc.estimate);
+      }
     }
-    measured = "knee at " + curve[static_cast<std::size_t>(knee.index)]->name + " (normalised " +
-               Short(kx) + ", " + Short(ky) + "); risk heuristic: expansions " +
-               FormatInterval(risk_point->expansions, 3) + " x A*, cost " +
-               FormatInterval(risk_point->cost, 4) + " x optimal, normalised (" + Short(rx) + ", " +
-               Short(ry) + "), " + Short(to_knee) +
-               " from the knee; distance to the "
-               "origin " +
-               Short(origin_risk) + " vs knee " + Short(origin_knee) + " and best alpha (" +
-               best_name + ") " + Short(best);
-    if (to_knee <= kNearKnee || origin_risk <= origin_knee) {
-      verdict = "holds";
-    } else {
-      verdict = rx < kx ? "does not hold: the risk heuristic expands fewer vertices than the knee "
-                          "but pays more cost (it overestimates more than the knee's alpha)"
-                        : "does not hold: the risk heuristic expands more than the knee's alpha";
+    const SweepKnee knee = OriginKnee(xs, ys, kFlatTolerance);
+    const std::string knee_name =
+        knee.index >= 0 ? curve[static_cast<std::size_t>(knee.index)] : std::string("none");
+    out.markdown +=
+        "### " + variant + "\n\n" +
+        MarkdownTable({"configuration", "solved", "expansions / A*", "cost / optimal"}, rows) +
+        "\nKnee: " + knee_name + " (normalised distance to the origin " + Short(knee.distance) +
+        "); " +
+        (knee.interior ? "interior"
+                       : std::string("not interior: ") +
+                             (knee.flattened ? "it is an end point of the sweep"
+                                             : "the sweep has not flattened at its "
+                                               "end; extend --alphas")) +
+        ".\n\n";
+    if (knee.index >= 0) {
+      knee_arg += (knee_arg.empty() ? "" : ",") + Table::Cell(sw.known_radius) + ":" + knee_name;
     }
+    const auto sweep_n =
+        static_cast<std::int64_t>(sw.by_config.count(base) ? sw.by_config.at(base).size() : 0);
+    ClaimCheck inside = CheckClaim(
+        "the alpha sweep contains its knee (fig. 6.8, 6.9), " + variant,
+        {knee.interior ? 1.0 : 0.0, knee.interior ? 1.0 : 0.0, knee.interior ? 1.0 : 0.0},
+        {1.0, 1.0}, sweep_n, "queries", "", 0);
+    inside.measured =
+        "knee " + knee_name + " of " + std::to_string(curve.size()) + " alphas" +
+        (curve.empty() ? std::string() : " (" + curve.front() + " .. " + curve.back() + ")") +
+        (knee.flattened ? ", sweep flattened" : ", sweep not flattened");
+    inside.test =
+        "exact: the point closest to the origin on normalised axes is neither end of the sweep, "
+        "and the last two alphas' expansion and cost ratios are within 5 %";
+    checks.push_back(inside);
+    // Dominance over the knee's alpha, paired per query.
+    Interval de{std::nan(""), std::nan(""), std::nan("")}, dc = de;
+    std::int64_t n = 0;
+    if (!risk_name.empty() && knee.interior) {
+      const std::vector<double> e = ratios(risk_name, knee_name, false);
+      const std::vector<double> c = ratios(risk_name, knee_name, true);
+      if (!e.empty()) de = GeometricMeanInterval(e);
+      dc = MeanInterval(c);
+      n = static_cast<std::int64_t>(e.size());
+    }
+    const std::string against = knee.interior ? knee_name : std::string("no interior knee");
+    ClaimCheck fewer = CheckClaim(
+        "the risk heuristic without overestimation finds the knee (ch. 6.4.2, fig. 6.9): fewer "
+        "expansions than the knee's alpha, " +
+            variant,
+        de, {-std::numeric_limits<double>::infinity(), 1.0}, n, "queries", "", 3);
+    fewer.test = "expansions(risk) / expansions(" + against +
+                 ") per query, geometric mean, 95 % interval (normal on the logarithms); holds "
+                 "when it lies below 1";
+    checks.push_back(fewer);
+    ClaimCheck cheaper = CheckClaim(
+        "the risk heuristic without overestimation finds the knee (ch. 6.4.2, fig. 6.9): lower "
+        "cost than the knee's alpha, " +
+            variant,
+        dc, {-std::numeric_limits<double>::infinity(), 1.0}, n, "queries", "", 4);
+    cheaper.test = "cost(risk) / cost(" + against +
+                   ") per query (true path cost F), mean, 95 % interval (normal); holds when it "
+                   "lies below 1";
+    checks.push_back(cheaper);
   }
-  out.claims.push_back(
-      {"the risk heuristic without overestimation lands near the knee of the "
-       "alpha curve (ch. 6.4.2, fig. 6.9)",
-       measured, verdict});
+  out.markdown +=
+      "## Verdicts\n\nDominance holds when both the expansion and the cost rows "
+      "hold.\n\n" +
+      ClaimTable(checks);
+  for (const ClaimCheck& c : checks) out.claims.push_back(AsClaim(c));
   const std::string plot = "heuristics.png", view = "heuristics_expanded.png";
   if (RunPlotScript(
           "heuristics.py",
-          {"--searches", t.path, "--picture", input.tables.at("picture").path, "--knee",
-           knee.index >= 0 ? curve[static_cast<std::size_t>(knee.index)]->name : "", "--out",
-           input.out_dir + "/" + plot, "--view-out", input.out_dir + "/" + view})) {
+          {"--searches", t.path, "--picture", input.tables.at("picture").path, "--knees", knee_arg,
+           "--out", input.out_dir + "/" + plot, "--view-out", input.out_dir + "/" + view})) {
     out.plots.push_back(plot);
     out.plots.push_back(view);
   }
@@ -275,10 +325,13 @@ Experiment MakeHeuristicsExperiment() {
   e.parameters.push_back({"max-altitude", T::kDouble, "10", "top of the planning grid, metres"});
   e.parameters.push_back({"altitude", T::kDouble, "2", "start and goal layer (contains it), m"});
   e.parameters.push_back({"min-distance", T::kDouble, "30", "horizontal start-goal distance, m"});
-  e.parameters.push_back({"known-radius", T::kDouble, "10",
-                          "ground truth within this radius of the start, m; < 0: all"});
-  e.parameters.push_back({"alphas", T::kString, "1,1.25,1.5,2,3,4,6,8,12,16,24,32",
-                          "overestimation factors, ascending, starting with 1"});
+  e.parameters.push_back({"known-radii", T::kString, "10,40",
+                          "map variants: ground truth within this radius of the start, m; "
+                          "< 0: all (40 m: the mostly-known map of fig. 6.7)"});
+  e.parameters.push_back({"alphas", T::kString,
+                          "1,1.25,1.5,2,3,4,6,8,12,16,24,32,48,64,96,128,192,256",
+                          "overestimation factors, ascending, starting with 1; the sweep must "
+                          "flatten at its end for the knee to count"});
   e.parameters.push_back({"max-expansions", T::kInt, "0", "budget per search (0: none)"});
   e.parameters.push_back({"picture-runs", T::kInt, "1", "runs that record expanded vertices"});
   e.parameters.push_back({"picture-alpha", T::kDouble, "4", "alpha drawn besides 1 and risk"});

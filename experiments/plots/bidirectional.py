@@ -4,14 +4,17 @@
     python3 experiments/plots/bidirectional.py --searches searches.csv --picture picture.csv \
         --out ratio.png --view-out expanded.png
 
-ratio.png: per alpha, the distribution of the expansion ratio bidirectional / one-way over the
-random wall placements (log scale), with the thesis's factor 2 marked.
-expanded.png: top view of the first pictured run, one-way (fig. 6.10) and bidirectional
-(fig. 6.11): expanded columns shaded by count, the wall in grey, the path in magenta.
+ratio.png: per alpha, the geometric mean over the placements of the ratios bidirectional /
+one-way of expansions (left) and of search time (right) against the wall length (0: the no-wall
+control), with the thesis's factor 2 marked.
+expanded.png: top view of the first pictured run with the longest wall, one-way (fig. 6.10) and
+bidirectional (fig. 6.11): expanded columns shaded by count, the wall in grey, the path in
+magenta.
 Lines starting with '#' describe the run and are skipped.
 """
 import argparse
 import importlib.util
+import math
 import os
 
 import matplotlib
@@ -33,23 +36,31 @@ def main():
     for r in rows:
         if r["status"] != "solved":
             continue
-        key = (float(r["alpha"]), r["run"])
-        pairs.setdefault(key, {})[r["search"]] = max(1.0, float(r["expansions"]))
-    by_alpha = {}
-    for (alpha, _), p in pairs.items():
+        key = (float(r["alpha"]), float(r["wall_length_m"]), r["run"])
+        pairs.setdefault(key, {})[r["search"]] = (max(1.0, float(r["expansions"])),
+                                                  max(1e-7, float(r["seconds"])))
+    ratios = {}
+    for (alpha, length, _), p in pairs.items():
         if "one-way" in p and "bidirectional" in p:
-            by_alpha.setdefault(alpha, []).append(p["bidirectional"] / p["one-way"])
-    alphas = sorted(by_alpha)
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    if alphas:
-        ax.boxplot([by_alpha[a] for a in alphas], labels=[f"{a:g}" for a in alphas])
-    ax.axhline(2.0, color="red", ls="--", lw=0.8, label="thesis: about 2x")
-    ax.axhline(1.0, color="black", lw=0.6)
-    ax.set_yscale("log")
-    ax.set_xlabel("overestimation factor alpha")
-    ax.set_ylabel("expansions bidirectional / one-way")
-    ax.set_title("wall between start and goal: random placements")
-    ax.legend(fontsize=8)
+            e = p["bidirectional"][0] / p["one-way"][0]
+            t = p["bidirectional"][1] / p["one-way"][1]
+            ratios.setdefault(alpha, {}).setdefault(length, []).append((e, t))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for alpha in sorted(ratios):
+        lengths = sorted(ratios[alpha])
+        for k, ax in enumerate(axes):
+            means = [math.exp(sum(math.log(v[k]) for v in ratios[alpha][length]) /
+                              len(ratios[alpha][length])) for length in lengths]
+            ax.plot(lengths, means, marker="o", label=f"alpha {alpha:g}")
+    for ax, what in zip(axes, ("expansions", "search time")):
+        ax.axhline(2.0, color="red", ls="--", lw=0.8, label="thesis: about 2x")
+        ax.axhline(1.0, color="black", lw=0.6)
+        ax.set_yscale("log")
+        ax.set_xlabel("wall length (m; 0: no wall)")
+        ax.set_ylabel(f"{what} bidirectional / one-way (geometric mean)")
+        ax.legend(fontsize=8)
+    axes[0].set_title("fig. 6.10/6.11: expansions")
+    axes[1].set_title("fig. 6.10/6.11: time")
     fig.tight_layout()
     fig.savefig(args.out, dpi=120)
 
@@ -60,7 +71,8 @@ def main():
     heuristics = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(heuristics)
     heuristics.draw_view(read_rows(args.picture), args.view_out,
-                         title="fig. 6.10 / 6.11: one-way vs bidirectional, expanded vertices")
+                         title="fig. 6.10 / 6.11: one-way vs bidirectional, expanded vertices",
+                         by_variant=False)
 
 
 if __name__ == "__main__":

@@ -2,13 +2,14 @@
 """Thesis fig. 6.7-6.9 from `riskplan experiment heuristics` tables.
 
     python3 experiments/plots/heuristics.py --searches searches.csv --picture picture.csv \
-        [--knee alpha=4] --out curve.png --view-out expanded.png
+        [--knees 10:alpha=4,40:alpha=8] --out curve.png --view-out expanded.png
 
-curve.png: (a) expansions / A* against alpha, (b) cost / optimal against alpha, (c) the two merged
-(fig. 6.9): one point per alpha, the risk heuristic as the red point, the knee circled.
-expanded.png: top view of the vertices expanded on the first pictured run (fig. 6.7), one panel
-per recorded configuration: expanded columns shaded by count, obstacles (top altitude) in grey,
-the path in magenta. Lines starting with '#' describe the run and are skipped.
+curve.png, one row per map variant (known radius): (a) expansions / A* against alpha, (b) cost /
+optimal against alpha, (c) the two merged (fig. 6.9): one point per alpha, the risk heuristic as
+the red point, the summary's knee circled. expanded.png: top view of the vertices expanded on the
+first pictured run (fig. 6.7), one row per map variant and one panel per recorded configuration:
+expanded columns shaded by count, obstacles (top altitude) in grey, the path in magenta.
+Lines starting with '#' describe the run and are skipped.
 """
 import argparse
 import math
@@ -41,22 +42,36 @@ def curve(rows):
     return out
 
 
-def draw_curve(rows, knee, path):
+def draw_curve(rows, knees, path):
+    radii = []
+    for r in rows:
+        if r["known_radius_m"] not in radii:
+            radii.append(r["known_radius_m"])
+    fig, grid = plt.subplots(max(1, len(radii)), 3, figsize=(14, 4.2 * max(1, len(radii))),
+                             squeeze=False)
+    for axes, radius in zip(grid, radii):
+        draw_variant(axes, [r for r in rows if r["known_radius_m"] == radius],
+                     knees.get(float(radius), ""), float(radius))
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def draw_variant(axes, rows, knee, radius):
     pts = curve(rows)
     alpha = [p for p in pts if not p[2]]
     risk = [p for p in pts if p[2]]
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    variant = "everything known" if radius < 0 else f"known within {radius:g} m"
     a = [p[1] for p in alpha]
     axes[0].plot(a, [p[3] for p in alpha], marker="o")
     axes[0].set_xscale("log", base=2)
     axes[0].set_xlabel("overestimation factor alpha")
     axes[0].set_ylabel("expansions / exact A* (geometric mean)")
-    axes[0].set_title("fig. 6.8a")
+    axes[0].set_title(f"fig. 6.8a ({variant})")
     axes[1].plot(a, [p[4] for p in alpha], marker="o", color="tab:orange")
     axes[1].set_xscale("log", base=2)
     axes[1].set_xlabel("overestimation factor alpha")
     axes[1].set_ylabel("solution cost / optimal (mean)")
-    axes[1].set_title("fig. 6.8b")
+    axes[1].set_title(f"fig. 6.8b ({variant})")
     ax = axes[2]
     ax.plot([p[3] for p in alpha], [p[4] for p in alpha], marker="o", color="tab:blue",
             label="alpha sweep")
@@ -71,13 +86,11 @@ def draw_curve(rows, knee, path):
     ax.set_xscale("log")
     ax.set_xlabel("expansions / exact A*")
     ax.set_ylabel("cost / optimal")
-    ax.set_title("fig. 6.9: both merged")
+    ax.set_title(f"fig. 6.9: both merged ({variant})")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
 
 
-def draw_view(rows, path, title="fig. 6.7: expanded vertices, top view"):
+def draw_view(rows, path, title="fig. 6.7: expanded vertices, top view", by_variant=True):
     if not rows:
         fig, ax = plt.subplots(figsize=(5, 4))
         ax.text(0.5, 0.5, "no pictured run", ha="center")
@@ -90,9 +103,23 @@ def draw_view(rows, path, title="fig. 6.7: expanded vertices, top view"):
     for r in rows:
         if r["kind"] == "expanded" and r["config"] not in configs:
             configs.append(r["config"])
-    n = max(1, len(configs))
-    fig, axes = plt.subplots(1, n, figsize=(5.2 * n, 5), squeeze=False)
-    for ax, config in zip(axes[0], configs):
+    # Configurations are "<variant> <name>", e.g. "r10 alpha=4": one row per variant.
+    def variant_of(c):
+        return c.split(" ")[0] if by_variant else ""
+
+    variants = []
+    for c in configs:
+        if variant_of(c) not in variants:
+            variants.append(variant_of(c))
+    cols = max(1, max((sum(1 for c in configs if variant_of(c) == v) for v in variants),
+                      default=1))
+    fig, axes = plt.subplots(max(1, len(variants)), cols,
+                             figsize=(5.2 * cols, 5 * max(1, len(variants))), squeeze=False)
+    placed = []
+    for row, v in enumerate(variants):
+        for col, c in enumerate([c for c in configs if variant_of(c) == v]):
+            placed.append((axes[row][col], c))
+    for ax, config in placed:
         if obstacles:
             ax.scatter([float(r["x_m"]) for r in obstacles], [float(r["y_m"]) for r in obstacles],
                        c=[float(r["z_m"]) for r in obstacles], cmap="Greys", vmin=0, marker="s",
@@ -122,11 +149,15 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--searches", required=True)
     parser.add_argument("--picture", required=True)
-    parser.add_argument("--knee", default="")
+    parser.add_argument("--knees", default="")
     parser.add_argument("--out", required=True)
     parser.add_argument("--view-out", required=True)
     args = parser.parse_args()
-    draw_curve(read_rows(args.searches), args.knee, args.out)
+    knees = {}
+    for item in filter(None, args.knees.split(",")):
+        radius, name = item.split(":", 1)
+        knees[float(radius)] = name
+    draw_curve(read_rows(args.searches), knees, args.out)
     draw_view(read_rows(args.picture), args.view_out)
 
 

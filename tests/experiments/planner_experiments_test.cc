@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
+#include <tuple>
 
+#include "experiments/internal/experiment_output.h"
 #include "experiments/planning_setup.h"
 #include "tests/experiments/thesis_experiment_support.h"
 
@@ -47,7 +50,9 @@ TEST(HeuristicsExperiment, RatiosRespectTheWeightedAStarBoundAndRepeatForTheSame
   const auto a = testing::RunInMemory("heuristics", 2, 2, p);
   const auto b = testing::RunInMemory("heuristics", 2, 2, p);
   const Table& t = a.at("searches");
-  ASSERT_EQ(t.rows().size(), 8u);  // 2 runs x (3 alphas + risk)
+  ASSERT_EQ(t.rows().size(), 16u);  // 2 runs x 2 map variants (10 m, 40 m) x (3 alphas + risk)
+  const auto radius = testing::Numbers(t, "known_radius_m");
+  EXPECT_EQ(std::set<double>(radius.begin(), radius.end()), (std::set<double>{10.0, 40.0}));
   for (const auto& [name, table] : a) testing::ExpectSameNonTimingColumns(table, b.at(name));
   const auto alpha = testing::Numbers(t, "alpha");
   const auto risk = testing::Numbers(t, "risk_heuristic");
@@ -73,6 +78,58 @@ TEST(HeuristicsExperiment, RatiosRespectTheWeightedAStarBoundAndRepeatForTheSame
   EXPECT_EQ(kinds, (std::set<std::string>{"expanded", "obstacle", "path"}));
 }
 
+// A searches table made by hand: per run, (expansions, cost) of each configuration.
+CsvTable ConstructedSearches(
+    const std::vector<std::pair<double, std::vector<std::tuple<std::string, double, double>>>>&
+        variants,
+    int runs) {
+  CsvTable t;
+  t.path = "searches.csv";
+  t.header = {"run", "known_radius_m", "config", "status", "cost", "expansions"};
+  for (int r = 0; r < runs; ++r) {
+    for (const auto& [radius, configs] : variants) {
+      for (const auto& [name, e, c] : configs) {
+        // The risk heuristic varies a little between runs, so its intervals are not degenerate.
+        const double jitter = name == "risk" ? r : 0.0;
+        t.rows.push_back({std::to_string(r), Table::Cell(radius), name, "solved",
+                          Table::Cell(c + 0.1 * jitter), Table::Cell(e + jitter)});
+      }
+    }
+  }
+  return t;
+}
+
+TEST(HeuristicsExperiment, KneeRuleAndDominanceOnAConstructedSweep) {
+  // Radius 10: normalised (x = (e - 80) / 920, y = (c - 100) / 30) the alphas lie at (1, 0),
+  // (0.348, 0.033), (0.022, 0.1), (0, 1), (0, 1): the knee is alpha=4, interior, as the last two
+  // points are equal. The risk heuristic (90-93 expansions, cost 102-102.3) beats it on both.
+  // Radius 40: the sweep still falls at its end (90 -> 80 expansions): no interior knee.
+  const std::vector<std::tuple<std::string, double, double>> flat{
+      {"alpha=1", 1000, 100}, {"alpha=2", 400, 101}, {"alpha=4", 100, 103},
+      {"alpha=8", 80, 130},   {"alpha=16", 80, 130}, {"risk", 90, 102}};
+  const std::vector<std::tuple<std::string, double, double>> falling{
+      {"alpha=1", 1000, 100}, {"alpha=2", 400, 101}, {"alpha=4", 100, 103},
+      {"alpha=8", 90, 120},   {"alpha=16", 80, 130}, {"risk", 90, 102}};
+  SummaryInput input;
+  input.tables.emplace("searches", ConstructedSearches({{10.0, flat}, {40.0, falling}}, 4));
+  CsvTable picture;
+  picture.path = "picture.csv";
+  input.tables.emplace("picture", picture);
+  SetPlotsEnabled(false);
+  const SummaryOutput out = FindExperiment("heuristics")->summarise(input);
+  SetPlotsEnabled(true);
+  ASSERT_EQ(out.claims.size(), 6u);  // per variant: knee inside, fewer expansions, lower cost
+  EXPECT_EQ(out.claims[0].verdict, "holds") << out.claims[0].measured;
+  EXPECT_NE(out.claims[0].measured.find("knee alpha=4"), std::string::npos)
+      << out.claims[0].measured;
+  EXPECT_EQ(out.claims[1].verdict, "holds") << out.claims[1].measured;  // 0.90-0.93 of 100
+  EXPECT_EQ(out.claims[2].verdict, "holds") << out.claims[2].measured;  // 102-102.3 of 103
+  EXPECT_EQ(out.claims[3].verdict, "does not hold") << out.claims[3].measured;
+  EXPECT_NE(out.claims[3].measured.find("not flattened"), std::string::npos);
+  EXPECT_EQ(out.claims[4].verdict, "inconclusive");  // no knee to compare against
+  EXPECT_EQ(out.claims[5].verdict, "inconclusive");
+}
+
 TEST(HeuristicsExperiment, BadAlphasAreRejected) {
   EXPECT_THROW(testing::RunInMemory("heuristics", 1, 1, {{"alphas", "2,4"}}), ExperimentError);
   EXPECT_THROW(testing::RunInMemory("heuristics", 1, 1, {{"alphas", "1,0.5"}}), ExperimentError);
@@ -80,11 +137,11 @@ TEST(HeuristicsExperiment, BadAlphasAreRejected) {
 }
 
 TEST(BidirectionalExperiment, ExactSearchesAgreeOnTheCostAndRunsRepeat) {
-  const std::map<std::string, std::string> p{{"alphas", "1,2"}};
+  const std::map<std::string, std::string> p{{"alphas", "1,2"}, {"wall-lengths", "0,20"}};
   const auto a = testing::RunInMemory("bidirectional", 9, 2, p);
   const auto b = testing::RunInMemory("bidirectional", 9, 2, p);
   const Table& t = a.at("searches");
-  ASSERT_EQ(t.rows().size(), 8u);  // 2 runs x 2 alphas x 2 searches
+  ASSERT_EQ(t.rows().size(), 16u);  // 2 runs x 2 wall lengths x 2 alphas x 2 searches
   for (const auto& [name, table] : a) testing::ExpectSameNonTimingColumns(table, b.at(name));
   const auto alpha = testing::Numbers(t, "alpha");
   const auto cost = testing::Numbers(t, "cost");
@@ -96,6 +153,53 @@ TEST(BidirectionalExperiment, ExactSearchesAgreeOnTheCostAndRunsRepeat) {
     }
   }
   EXPECT_FALSE(a.at("picture").rows().empty());
+  // The control and the wall share start and goal; without the wall the exact path is no longer
+  // (and over open ground it is the straight line's cost at most).
+  const auto length = testing::Numbers(t, "wall_length_m");
+  std::map<std::pair<std::string, double>, double> exact;  // (run, length) -> alpha-1 cost
+  for (std::size_t i = 0; i < alpha.size(); ++i) {
+    if (alpha[i] == 1.0) exact[{t.rows()[i][0], length[i]}] = cost[i];
+  }
+  for (const std::string r : {"0", "1"}) {
+    ASSERT_TRUE(exact.count({r, 0.0}) && exact.count({r, 20.0}));
+    EXPECT_LE(exact.at({r, 0.0}), exact.at({r, 20.0}) + 1e-9) << "run " << r;
+  }
+}
+
+TEST(BidirectionalExperiment, WallEffectDividesByTheSamePlacementsControl) {
+  // Two placements; without a wall bidirectional expands 1.0x and 1.2x of one-way, with the wall
+  // 2.0x and 2.4x: the wall effect is exactly 2 for both, the expansion ratio 2.0 and 2.4.
+  CsvTable t;
+  t.path = "searches.csv";
+  t.header = {"run", "alpha", "search", "status", "expansions", "wall_length_m", "seconds"};
+  auto add = [&](int run, double length, double one, double bi) {
+    t.rows.push_back({std::to_string(run), "2", "one-way", "solved", Table::Cell(one),
+                      Table::Cell(length), "0.01"});
+    t.rows.push_back({std::to_string(run), "2", "bidirectional", "solved", Table::Cell(bi),
+                      Table::Cell(length), "0.02"});
+  };
+  add(0, 0.0, 100, 100);
+  add(0, 20.0, 100, 200);
+  add(1, 0.0, 100, 120);
+  add(1, 20.0, 50, 120);
+  SummaryInput input;
+  input.tables.emplace("searches", t);
+  CsvTable picture;
+  picture.path = "picture.csv";
+  input.tables.emplace("picture", picture);
+  SetPlotsEnabled(false);
+  const SummaryOutput out = FindExperiment("bidirectional")->summarise(input);
+  SetPlotsEnabled(true);
+  ASSERT_EQ(out.claims.size(), 3u);  // expansions, time, wall effect at the longest wall
+  // Geometric mean of 2.0 and 2.4 = 2.191; with two points the interval is wide (and stays in
+  // [1.5, 2.5] only if narrow): check the estimate.
+  EXPECT_NE(out.claims[0].measured.find("2.191"), std::string::npos) << out.claims[0].measured;
+  EXPECT_NE(out.claims[1].measured.find("2.000 [2.000, 2.000]"), std::string::npos)
+      << out.claims[1].measured;  // time ratio 0.02 / 0.01 in every search
+  EXPECT_EQ(out.claims[1].verdict, "holds");
+  EXPECT_NE(out.claims[2].measured.find("2.000 [2.000, 2.000]"), std::string::npos)
+      << out.claims[2].measured;
+  EXPECT_EQ(out.claims[2].verdict, "holds");
 }
 
 }  // namespace
