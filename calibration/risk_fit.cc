@@ -25,23 +25,67 @@ struct Layout {
   int neighbour = kNoParam;
   std::vector<int> band;  // per band
   std::vector<std::string> names;
+  std::vector<double> lower;
   std::vector<double> upper;
+  // The hand-set value a log-normal prior is centred on (model "planner"); NaN: no prior.
+  std::vector<double> center;
 };
 
+// Model "planner": what one fine band (a planning layer, AggregationEdges) contributes.
+struct PlannerLayer {
+  int fit_band = 0;     // band of the prior's altitude
+  double prior0 = 0.0;  // hand-set prior read for the layer
+  bool ground = false;  // the layer's centre is below the preset's ground clearance
+};
+
+PlannerLayer PlannerLayerOf(const FitOptions& o, const std::vector<double>& fine, int k) {
+  const double cell = o.planner_cell_size_in_meters;
+  const double lo = fine[static_cast<std::size_t>(k)];
+  const double width = static_cast<std::size_t>(k) + 1 < fine.size()
+                           ? fine[static_cast<std::size_t>(k) + 1] - lo
+                           : cell;
+  const double centre = lo + 0.5 * std::min(cell, width);
+  const double prior_altitude = centre + o.planner_form.prior_layer_shift * cell;
+  PlannerLayer p;
+  p.fit_band = BandOf(o.band_min_altitude_in_meters, prior_altitude);
+  p.prior0 = o.planner_form.height_prior.At(prior_altitude);
+  p.ground = centre < o.planner_form.ground_clearance_in_meters;
+  return p;
+}
+
 Layout MakeLayout(const FitOptions& o) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const bool planner = o.model == RiskFitModel::kPlanner;
+  const bool regularised = planner && o.prior_log_sd > 0.0;
   Layout l;
-  if (o.model == RiskFitModel::kScaled) {
-    l.scale = static_cast<int>(l.names.size());
-    l.names.push_back("occupancy_scale");
-    l.upper.push_back(o.max_occupancy_scale);
+  auto add = [&](std::string name, double upper, double center) {
+    l.names.push_back(std::move(name));
+    l.upper.push_back(upper);
+    const bool has_prior = regularised && center > 0.0;
+    l.center.push_back(has_prior ? center : kNaN);
+    // The log-normal prior is 0 at 0: its bound sits just above.
+    l.lower.push_back(has_prior ? center * 1e-6 : 0.0);
+    return static_cast<int>(l.names.size()) - 1;
+  };
+  if (o.model == RiskFitModel::kScaled) l.scale = add("occupancy_scale", o.max_occupancy_scale, 1);
+  l.neighbour = add("neighbour_risk", o.max_hazard, planner ? o.planner_form.neighbour_risk : 0.0);
+  const std::size_t bands = o.band_min_altitude_in_meters.size();
+  if (!planner) {
+    for (std::size_t b = 0; b < bands; ++b) {
+      l.band.push_back(add("height_prior[" + std::to_string(b) + "]", o.max_hazard, 0.0));
+    }
+    return l;
   }
-  l.neighbour = static_cast<int>(l.names.size());
-  l.names.push_back("neighbour_risk");
-  l.upper.push_back(o.max_hazard);
-  for (std::size_t b = 0; b < o.band_min_altitude_in_meters.size(); ++b) {
-    l.band.push_back(static_cast<int>(l.names.size()));
-    l.names.push_back("height_prior[" + std::to_string(b) + "]");
-    l.upper.push_back(o.max_hazard);
+  // The factor of a band is bounded so that no metre's prior exceeds 1.
+  std::vector<double> max_prior(bands, 0.0);
+  const std::vector<double> fine = AggregationEdges(o);
+  for (std::size_t k = 0; k < fine.size(); ++k) {
+    const PlannerLayer p = PlannerLayerOf(o, fine, static_cast<int>(k));
+    if (!p.ground) max_prior[p.fit_band] = std::max(max_prior[p.fit_band], p.prior0);
+  }
+  for (std::size_t b = 0; b < bands; ++b) {
+    const double upper = max_prior[b] > 0.0 ? 1.0 / max_prior[b] : o.max_hazard;
+    l.band.push_back(add("prior_scale[" + std::to_string(b) + "]", upper, 1.0));
   }
   return l;
 }
@@ -82,6 +126,47 @@ RowHazard MakeRowHazard(const Layout& l, const AggregatedRow& row) {
   }
   if (row.neighbourhood > 0.0) h.Add(l.neighbour, row.neighbourhood);
   return h;
+}
+
+// Model "planner" (risk_fit.h file comment); `fine` are the aggregation edges.
+RowHazard MakePlannerRowHazard(const FitOptions& o, const Layout& l,
+                               const std::vector<double>& fine, const AggregatedRow& row) {
+  RowHazard h;
+  h.survived = static_cast<double>(row.survived);
+  h.crashed = static_cast<double>(row.crashed);
+  const RiskModelOptions& f = o.planner_form;
+  const PlannerLayer layer = PlannerLayerOf(o, fine, row.band);
+  if (!row.unknown && row.occupancy > 0.5) {
+    h.offset = 1.0;  // the obstacle floor: never fitted
+    return h;
+  }
+  if (layer.ground) {
+    h.offset = 1.0;
+  } else {
+    double own = 0.0;
+    if (row.unknown) {
+      own = f.explore_penalty * layer.prior0;
+    } else {
+      const double p = row.occupancy, q = layer.prior0;
+      const double v = f.prior_as_evidence ? q * p / (q * p + (1.0 - q) * (1.0 - p) + 1e-4) : p;
+      own = f.explore_penalty * v;
+    }
+    if (own > 0.0) {
+      if (row.unknown || f.prior_as_evidence) {
+        h.Add(l.band[layer.fit_band], own);
+      } else {
+        h.offset = own;  // the prior does not enter a seen cell's risk
+      }
+    }
+  }
+  if (row.neighbourhood > 0.0) h.Add(l.neighbour, row.neighbourhood);
+  return h;
+}
+
+RowHazard MakeAnyRowHazard(const FitOptions& o, const Layout& l, const std::vector<double>& fine,
+                           const AggregatedRow& row) {
+  return o.model == RiskFitModel::kPlanner ? MakePlannerRowHazard(o, l, fine, row)
+                                           : MakeRowHazard(l, row);
 }
 
 // log(1 - exp(-r)) without cancellation for small r.
@@ -168,6 +253,20 @@ struct PearsonResidual {
   }
 };
 
+// The log-normal prior of one parameter: (log theta - log center) / sd; its square is twice the
+// negative log density (up to a constant), so it adds to the deviances as the likelihood does.
+struct LogNormalPriorResidual {
+  double log_center;
+  double inverse_sd;
+  template <typename T>
+  bool operator()(const T* a, T* out) const {
+    using std::log;
+    if (!(a[0] > T(0.0))) return false;
+    out[0] = (log(a[0]) - log_center) * inverse_sd;
+    return true;
+  }
+};
+
 template <class Functor>
 ceres::CostFunction* MakeCost(Functor f, int num_terms) {
   if (num_terms == 1) return new ceres::AutoDiffCostFunction<Functor, 1, 1>(new Functor(f));
@@ -189,12 +288,39 @@ struct FitData {
   std::vector<RowHazard> free_rows;
   double constant_nll = 0.0;
   std::vector<bool> identifiable;  // by parameter: some row's hazard depends on it
+  double prior_log_sd = 0.0;
 };
 
+bool HasPrior(const FitData& d, std::size_t p) {
+  return d.identifiable[p] && std::isfinite(d.layout.center[p]);
+}
+
+// Minus the log density of the log-normal priors (up to a constant).
+double PriorPenalty(const FitData& d, const std::vector<double>& theta) {
+  double penalty = 0.0;
+  for (std::size_t p = 0; p < theta.size(); ++p) {
+    if (!HasPrior(d, p)) continue;
+    const double z = (std::log(theta[p]) - std::log(d.layout.center[p])) / d.prior_log_sd;
+    penalty += 0.5 * z * z;
+  }
+  return penalty;
+}
+
+void AddPriorBlocks(const FitData& d, ceres::Problem* problem, std::vector<double>* theta) {
+  for (std::size_t p = 0; p < theta->size(); ++p) {
+    if (!HasPrior(d, p)) continue;
+    problem->AddResidualBlock(
+        new ceres::AutoDiffCostFunction<LogNormalPriorResidual, 1, 1>(
+            new LogNormalPriorResidual{std::log(d.layout.center[p]), 1.0 / d.prior_log_sd}),
+        nullptr, &(*theta)[p]);
+  }
+}
+
+// The objective: data NLL plus the prior's penalty.
 double TotalNll(const FitData& d, const std::vector<double>& theta) {
   double nll = d.constant_nll;
   for (const RowHazard& row : d.free_rows) nll += RowNll(row, row.Hazard(theta));
-  return nll;
+  return nll + PriorPenalty(d, theta);
 }
 
 void ConfigureSolver(const FitOptions& o, ceres::Solver::Options* s) {
@@ -219,10 +345,11 @@ ceres::Solver::Summary Minimise(const FitData& d, const FitOptions& o,
     DevianceResidual f{row, SaturatedNll(row.survived, row.crashed)};
     AddBlocks(&problem, MakeCost(f, row.num_terms), row, theta);
   }
+  AddPriorBlocks(d, &problem, theta);
   for (std::size_t p = 0; p < theta->size(); ++p) {
     if (!d.identifiable[p]) continue;
     double* block = &(*theta)[p];
-    problem.SetParameterLowerBound(block, 0, 0.0);
+    problem.SetParameterLowerBound(block, 0, d.layout.lower[p]);
     problem.SetParameterUpperBound(block, 0, d.layout.upper[p]);
     if (fixed[p]) problem.SetParameterBlockConstant(block);
   }
@@ -254,6 +381,10 @@ std::vector<double> InitialValues(const FitData& d) {
     if (!d.identifiable[p]) continue;
     if (static_cast<int>(p) == l.scale) {
       theta[p] = 1.0;
+      continue;
+    }
+    if (HasPrior(d, p)) {  // start at the hand-set value
+      theta[p] = std::clamp(l.center[p], l.lower[p] * 10.0, 0.5 * l.upper[p]);
       continue;
     }
     // Rate per unit of exposure (coefficient), with half a pseudo-crash so it is never 0.
@@ -312,6 +443,13 @@ bool FitOptions::IsValid(std::string* error) const {
     msg << "at_bound_tolerance = " << at_bound_tolerance << " must be >= 0";
   } else if (num_threads < 1) {
     msg << "num_threads = " << num_threads << " must be >= 1";
+  } else if (!(prior_log_sd >= 0.0 && std::isfinite(prior_log_sd))) {
+    msg << "prior_log_sd = " << prior_log_sd << " must be finite and >= 0";
+  } else if (min_crashes < 1) {
+    msg << "min_crashes = " << min_crashes << " must be >= 1";
+  } else if (!(planner_cell_size_in_meters > 0.0 && std::isfinite(planner_cell_size_in_meters))) {
+    msg << "planner_cell_size_in_meters = " << planner_cell_size_in_meters
+        << " must be finite and > 0";
   } else {
     for (std::size_t i = 0; i < band_min_altitude_in_meters.size(); ++i) {
       const double e = band_min_altitude_in_meters[i];
@@ -322,9 +460,39 @@ bool FitOptions::IsValid(std::string* error) const {
       }
     }
   }
+  std::string form_error;
+  if (msg.str().empty() && model == RiskFitModel::kPlanner && !planner_form.IsValid(&form_error)) {
+    msg << "planner_form: " << form_error;
+  }
   if (msg.str().empty()) return true;
   if (error) *error = msg.str();
   return false;
+}
+
+std::vector<double> AggregationEdges(const FitOptions& o) {
+  if (o.model != RiskFitModel::kPlanner) return o.band_min_altitude_in_meters;
+  // Every layer from the ground up to two cells above the last edge of the fit's bands and of the
+  // prior's table (above it the prior is constant), plus the fit's own edges.
+  const double cell = o.planner_cell_size_in_meters;
+  double top = o.band_min_altitude_in_meters.back();
+  if (!o.planner_form.height_prior.min_altitude_in_meters.empty()) {
+    top = std::max(top, o.planner_form.height_prior.min_altitude_in_meters.back());
+  }
+  std::vector<double> edges = o.band_min_altitude_in_meters;
+  const double bottom = std::min(0.0, edges.front());
+  const int layers = static_cast<int>(std::ceil((top - bottom) / cell)) + 2;
+  for (int k = 0; k <= layers && k < 100000; ++k) edges.push_back(bottom + k * cell);
+  std::sort(edges.begin(), edges.end());
+  std::vector<double> unique;
+  for (double e : edges) {
+    if (unique.empty() || e - unique.back() > 1e-9) unique.push_back(e);
+  }
+  return unique;
+}
+
+int FitBandOfRow(const FitOptions& o, const AggregatedRow& row) {
+  if (o.model != RiskFitModel::kPlanner) return row.band;
+  return PlannerLayerOf(o, AggregationEdges(o), row.band).fit_band;
 }
 
 FitSummary FitRiskModel(const std::vector<TraversalRecord>& records, const FitOptions& options) {
@@ -335,7 +503,7 @@ FitSummary FitRiskModel(const std::vector<TraversalRecord>& records, const FitOp
     s.options = options;
     return Fail(s, FitStatus::kInvalidOptions, "invalid fit options: " + error);
   }
-  if (!AggregateRecords(records, options.band_min_altitude_in_meters, &rows, &error)) {
+  if (!AggregateRecords(records, AggregationEdges(options), &rows, &error)) {
     FitSummary s;
     s.options = options;
     return Fail(s, FitStatus::kInvalidRecords, "invalid records: " + error);
@@ -361,7 +529,9 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
   s.parameters.resize(num_params);
   for (std::size_t p = 0; p < num_params; ++p) s.parameters[p].name = l.names[p];
 
-  const int num_bands = static_cast<int>(options.band_min_altitude_in_meters.size());
+  d.prior_log_sd = options.prior_log_sd;
+  const std::vector<double> fine = AggregationEdges(options);
+  const int num_bands = static_cast<int>(fine.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const AggregatedRow& row = rows[i];
     std::ostringstream msg;
@@ -379,7 +549,7 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
     ++s.rows;
     s.traversals += row.traversals();
     s.crashes += row.crashed;
-    RowHazard h = MakeRowHazard(l, row);
+    RowHazard h = MakeAnyRowHazard(options, l, fine, row);
     if (h.num_terms == 0) {
       // Hazard independent of the parameters: a constant of the likelihood, or (r = 0 and a
       // crash) an observation the model cannot explain.
@@ -400,6 +570,15 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
     return Fail(s, FitStatus::kNoCrashes,
                 "no crash in " + std::to_string(s.traversals) +
                     " traversals: the hazards are not identifiable (only upper limits are)");
+  }
+  double informative_crashes = 0.0;  // in rows whose hazard depends on a parameter
+  for (const RowHazard& row : d.free_rows) informative_crashes += row.crashed;
+  if (informative_crashes < options.min_crashes) {
+    return Fail(s, FitStatus::kTooFewCrashes,
+                std::to_string(static_cast<std::int64_t>(informative_crashes)) +
+                    " crash(es) in cells whose risk depends on a parameter, fewer than "
+                    "min_crashes = " +
+                    std::to_string(options.min_crashes) + ": too few crashes to estimate");
   }
   if (s.unexplainable_crashes > 0) {
     s.message = std::to_string(s.unexplainable_crashes) +
@@ -430,7 +609,8 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
   }
 
   s.status = FitStatus::kConverged;
-  s.log_likelihood = -nll_min;
+  s.log_prior = -PriorPenalty(d, theta);
+  s.log_likelihood = -(nll_min + s.log_prior);
   for (std::size_t p = 0; p < num_params; ++p) {
     ParameterEstimate& e = s.parameters[p];
     if (!d.identifiable[p]) {
@@ -446,14 +626,25 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
     }
     ++s.num_fitted_parameters;
     e.estimate = theta[p];
-    e.status = theta[p] <= options.at_bound_tolerance ? ParameterStatus::kAtBound
-                                                      : ParameterStatus::kEstimated;
-    if (e.status == ParameterStatus::kAtBound) e.estimate = 0.0;
+    const bool at_upper = theta[p] >= l.upper[p] * (1.0 - 1e-9) - options.at_bound_tolerance;
+    if (at_upper) {
+      // The likelihood still rises at the bound: the crashes do not bound this parameter.
+      return Fail(s, FitStatus::kTooFewCrashes,
+                  l.names[p] + " ends at its upper bound " + Fmt(l.upper[p]) + ": the " +
+                      std::to_string(static_cast<std::int64_t>(informative_crashes)) +
+                      " crash(es) do not bound it, too few crashes to estimate it");
+    }
+    e.status = theta[p] <= l.lower[p] + options.at_bound_tolerance ? ParameterStatus::kAtBound
+                                                                   : ParameterStatus::kEstimated;
+    if (e.status == ParameterStatus::kAtBound) {
+      e.estimate = l.lower[p];
+      e.note = "at the lower bound " + Fmt(l.lower[p]);
+    }
   }
   for (std::size_t p = 0; p < num_params; ++p) {
-    if (s.parameters[p].status == ParameterStatus::kAtBound) theta[p] = 0.0;
+    if (s.parameters[p].status == ParameterStatus::kAtBound) theta[p] = l.lower[p];
   }
-  s.aic = 2.0 * s.num_fitted_parameters + 2.0 * nll_min;
+  s.aic = 2.0 * s.num_fitted_parameters - 2.0 * s.log_likelihood;
   if (!options.compute_uncertainty) return s;
 
   // Standard errors: Pearson-residual problem at the optimum, at-bound parameters held constant.
@@ -469,6 +660,11 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
       PearsonResidual f{row, 1.0 / std::sqrt(n * h0 * (1.0 - h0))};
       AddBlocks(&problem, MakeCost(f, row.num_terms), row, &at);
       for (int k = 0; k < row.num_terms; ++k) in_problem[row.param[k]] = true;
+    }
+    // The prior's curvature adds to the information (a Laplace approximation of the posterior).
+    AddPriorBlocks(d, &problem, &at);
+    for (std::size_t p = 0; p < num_params; ++p) {
+      if (HasPrior(d, p)) in_problem[p] = true;
     }
     std::vector<const double*> estimated;
     std::vector<int> estimated_index;
@@ -494,7 +690,8 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
           covariance.GetCovarianceBlock(estimated[i], estimated[i], &var);
           ParameterEstimate& e = s.parameters[estimated_index[i]];
           e.standard_error = std::sqrt(std::max(var, 0.0));
-          e.lower_95 = std::max(0.0, e.estimate - kNormalQuantile975 * e.standard_error);
+          e.lower_95 = std::max(l.lower[estimated_index[i]],
+                                e.estimate - kNormalQuantile975 * e.standard_error);
           e.upper_95 = std::min(l.upper[estimated_index[i]],
                                 e.estimate + kNormalQuantile975 * e.standard_error);
           e.interval_method = "wald-pearson";
@@ -534,7 +731,7 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
       if (!Converged(ps)) failed = true;
       return TotalNll(d, t);
     };
-    double lo = at_bound ? 0.0 : e.estimate;
+    double lo = at_bound ? l.lower[p] : e.estimate;
     double hi = std::max(lo, 1e-4);
     while (hi < l.upper[p] && profile(hi) < target) {
       lo = hi;
@@ -550,9 +747,9 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
       }
       e.upper_95 = hi;
     }
-    e.lower_95 = 0.0;
-    if (near_bound && profile(0.0) >= target) {
-      double a = 0.0, b = e.estimate;  // profile(a) >= target > profile(b)
+    e.lower_95 = l.lower[p];
+    if (near_bound && profile(l.lower[p]) >= target) {
+      double a = l.lower[p], b = e.estimate;  // profile(a) >= target > profile(b)
       for (int it = 0; it < 40 && b - a > 1e-9 * b; ++it) {
         const double mid = 0.5 * (a + b);
         (profile(mid) >= target ? a : b) = mid;
@@ -588,14 +785,18 @@ double PredictedHazard(const FitSummary& fit, const AggregatedRow& row) {
   if (fit.options.model == RiskFitModel::kLogistic) {
     return -std::log1p(-internal::LogisticCrashProbability(fit, row));
   }
-  const double pn = fit.Value("neighbour_risk", 0.0);
-  double r = pn * row.neighbourhood;
-  if (row.unknown) {
-    r += fit.Value("height_prior[" + std::to_string(row.band) + "]", 0.0);
-  } else {
-    r += fit.Value("occupancy_scale", 1.0) * row.occupancy;
+  const Layout l = MakeLayout(fit.options);
+  const bool planner = fit.options.model == RiskFitModel::kPlanner;
+  std::vector<double> theta(l.names.size(), 0.0);
+  for (std::size_t p = 0; p < theta.size(); ++p) {
+    double hand_set = 0.0;
+    if (planner)
+      hand_set = static_cast<int>(p) == l.neighbour ? fit.options.planner_form.neighbour_risk : 1.0;
+    if (static_cast<int>(p) == l.scale) hand_set = 1.0;
+    theta[p] = fit.Value(l.names[p], hand_set);
   }
-  return r;
+  const RowHazard h = MakeAnyRowHazard(fit.options, l, AggregationEdges(fit.options), row);
+  return h.Hazard(theta);
 }
 
 double PredictedCrashProbability(const FitSummary& fit, const AggregatedRow& row) {
@@ -632,24 +833,44 @@ bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,
   } else {
     out->neighbour_risk = pn->estimate;
   }
+  // The prior's table: every edge of the fallback's and of the fit's bands, so that a band the data
+  // cannot identify keeps the fallback's value at each of its altitudes.
+  const bool planner = fit.options.model == RiskFitModel::kPlanner;
   const std::vector<double>& edges = fit.options.band_min_altitude_in_meters;
-  out->height_prior.min_altitude_in_meters = edges;
-  out->height_prior.probability.assign(edges.size(), 0.0);
+  std::vector<double> all = edges;
+  for (double e : fallback.height_prior.min_altitude_in_meters) all.push_back(e);
+  std::sort(all.begin(), all.end());
+  std::vector<double> merged;
+  for (double e : all) {
+    if (merged.empty() || e - merged.back() > 1e-9) merged.push_back(e);
+  }
+  const std::string name = planner ? "prior_scale[" : "height_prior[";
   for (std::size_t b = 0; b < edges.size(); ++b) {
-    const ParameterEstimate* p = fit.Find("height_prior[" + std::to_string(b) + "]");
-    if (p->status == ParameterStatus::kNotIdentifiable) {
-      const double v = fallback.height_prior.At(edges[b]);
-      out->height_prior.probability[b] = v;
-      if (notes) {
-        notes->push_back(p->name + " not identifiable (" + p->note + "): kept " + Fmt(v));
-      }
-    } else {
-      // The planner's prior is a per-cell risk in [0, 1]; a fitted hazard above 1 is clipped.
-      out->height_prior.probability[b] = std::min(1.0, p->estimate);
-      if (p->estimate > 1.0 && notes) {
-        notes->push_back(p->name + " = " + Fmt(p->estimate) + " clipped to 1 (planner range)");
-      }
+    const ParameterEstimate* p = fit.Find(name + std::to_string(b) + "]");
+    if (p->status == ParameterStatus::kNotIdentifiable && notes) {
+      notes->push_back(p->name + " not identifiable (" + p->note +
+                       "): the band keeps the fallback's prior at each of its altitudes");
+    } else if (!planner && p->estimate > 1.0 && notes) {
+      notes->push_back(p->name + " = " + Fmt(p->estimate) + " clipped to 1 (planner range)");
     }
+  }
+  out->height_prior.min_altitude_in_meters.clear();
+  out->height_prior.probability.clear();
+  for (double a : merged) {
+    const int b = BandOf(edges, a);
+    const ParameterEstimate* p = fit.Find(name + std::to_string(b) + "]");
+    const double hand_set = fallback.height_prior.At(a);
+    double v = hand_set;
+    if (p->status != ParameterStatus::kNotIdentifiable) {
+      v = planner ? p->estimate * hand_set : p->estimate;
+    }
+    // The planner's prior is a probability in [0, 1].
+    v = std::clamp(v, 0.0, 1.0);
+    if (!out->height_prior.probability.empty() && out->height_prior.probability.back() == v) {
+      continue;  // same value as the segment below
+    }
+    out->height_prior.min_altitude_in_meters.push_back(a);
+    out->height_prior.probability.push_back(v);
   }
   if (fit.options.model == RiskFitModel::kScaled && notes) {
     notes->push_back(
@@ -673,8 +894,9 @@ CalibrationTable ComputeCalibrationTable(const FitSummary& fit,
   std::int64_t total = 0;
   for (const AggregatedRow& row : rows) {
     const double h = PredictedCrashProbability(fit, row);
-    CalibrationBin& bin = row.unknown && static_cast<std::size_t>(row.band) < bands
-                              ? t.by_band[row.band]
+    const int fit_band = FitBandOfRow(fit.options, row);
+    CalibrationBin& bin = row.unknown && static_cast<std::size_t>(fit_band) < bands
+                              ? t.by_band[fit_band]
                               : t.by_band[bands];
     bin.traversals += row.traversals();
     bin.observed_crashes += row.crashed;

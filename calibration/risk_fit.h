@@ -35,6 +35,27 @@
 // - a parameter with no exposure in the data (a band with no unknown-cell traversals, no
 //   neighbourhood exposure, no occupancy exposure for s) is reported not identifiable, not set.
 // No crash at all makes every hazard unidentifiable: status kNoCrashes, no estimate.
+//
+// Model "planner" is the planner's own risk form, the preset it flies (FitOptions::planner_form,
+// reference by default, planners/risk_model.h): for a record in layer z, with e the preset's
+// explore penalty, prior0(z') the hand-set per-metre prior at the altitude the preset reads
+// (z' = z + prior_layer_shift) and S the neighbourhood sum the map logged (sum of own(n) over
+// N(c)):
+//   unknown cell      r = m_b * e * prior0(z') + p_n * S
+//   seen-free cell    r = m_b * e * post(p; prior0(z')) + p_n * S   (post: the preset's posterior)
+//   the ground layer  r = 1 + p_n * S
+//   obstacle (p > 0.5) r = 1: the obstacle floor, a hard rule the fit never changes
+// The parameters are p_n and one factor m_b per band (bands on the prior's altitude z'), which
+// multiplies the hand-set value of every metre in the band; the planner uses them as they are
+// (ToRiskModelOptions: p_n, and prior(z') = m_b * prior0(z')). The explore penalty multiplies the
+// prior in every term, so only their product is identifiable; the fit carries it in m_b and keeps
+// the preset's penalty. Approximations (README.md): the neighbours' terms S are held at their
+// logged values, and post() is linearised in m_b around the hand-set prior.
+// FitOptions::prior_log_sd > 0 adds a log-normal prior (in the likelihood: a MAP fit) around the
+// hand-set values, p_n around planner_form.neighbour_risk and every m_b around 1, so that a band
+// flown blind a few times without a crash stays near its hand-set value instead of going to 0.
+// A parameter that ends at its upper bound is not bounded by the data: the fit reports
+// kTooFewCrashes and no estimate (as it does with fewer than min_crashes crashes).
 #pragma once
 
 #include <array>
@@ -50,7 +71,7 @@
 
 namespace riskplan::calibration {
 
-enum class RiskFitModel { kDefault, kScaled, kLogistic };
+enum class RiskFitModel { kDefault, kScaled, kLogistic, kPlanner };
 
 enum class FitStatus {
   kConverged,  // an estimate exists (parameters may still be at-bound / not identifiable)
@@ -58,6 +79,8 @@ enum class FitStatus {
   kInvalidRecords,  // NaN or out-of-range features
   kNoRecords,
   kNoCrashes,      // nothing to learn a hazard from
+  kTooFewCrashes,  // fewer than min_crashes, or a parameter the crashes do not bound (at its upper
+                   // bound)
   kNoConvergence,  // iteration limit reached before a convergence criterion
   kSolverFailure,
 };
@@ -69,15 +92,17 @@ enum class ParameterStatus { kEstimated, kAtBound, kNotIdentifiable };
 namespace riskplan {
 template <>
 struct EnumNames<calibration::RiskFitModel> {
-  static constexpr std::array<std::pair<calibration::RiskFitModel, std::string_view>, 3> kNames{
+  static constexpr std::array<std::pair<calibration::RiskFitModel, std::string_view>, 4> kNames{
       {{calibration::RiskFitModel::kDefault, "default"},
        {calibration::RiskFitModel::kScaled, "scaled"},
-       {calibration::RiskFitModel::kLogistic, "logistic"}}};
+       {calibration::RiskFitModel::kLogistic, "logistic"},
+       {calibration::RiskFitModel::kPlanner, "planner"}}};
 };
 template <>
 struct EnumNames<calibration::FitStatus> {
-  static constexpr std::array<std::pair<calibration::FitStatus, std::string_view>, 7> kNames{
+  static constexpr std::array<std::pair<calibration::FitStatus, std::string_view>, 8> kNames{
       {{calibration::FitStatus::kConverged, "converged"},
+       {calibration::FitStatus::kTooFewCrashes, "too-few-crashes"},
        {calibration::FitStatus::kInvalidOptions, "invalid-options"},
        {calibration::FitStatus::kInvalidRecords, "invalid-records"},
        {calibration::FitStatus::kNoRecords, "no-records"},
@@ -113,6 +138,15 @@ struct FitOptions {
   // slopes on occupancy and neighbourhood in [-max, max] (per unit of the feature).
   double max_logistic_intercept = 40.0;
   double max_logistic_slope = 1000.0;
+  // Model "planner": the risk preset the planner flies, whose p_n and per-metre height prior are
+  // the hand-set values (file comment); its planning cells are planner_cell_size_in_meters high.
+  RiskModelOptions planner_form = RiskModelOptions::Reference();
+  double planner_cell_size_in_meters = 1.0;
+  // Model "planner": standard deviation of the log-normal prior on every parameter around its
+  // hand-set value (log units; 1 puts 95% of the prior within a factor 7 of it); 0: none (MLE).
+  double prior_log_sd = 0.0;
+  // Fewer explainable crashes than this: kTooFewCrashes, no estimate.
+  int min_crashes = 1;
   // Ceres trust-region limits and tolerances (Solver::Options of the same names).
   int max_num_iterations = 200;
   double function_tolerance = 1e-12;
@@ -149,6 +183,9 @@ struct FitSummary {
   // neighbour_slope, band_intercept[0 .. bands - 1].
   std::vector<ParameterEstimate> parameters;
   double log_likelihood = std::numeric_limits<double>::quiet_NaN();  // sum of binomial log-lik.
+  // With a prior (prior_log_sd > 0): its log density at the estimate (up to a constant); the fit
+  // maximises log_likelihood + log_prior.
+  double log_prior = 0.0;
   int num_fitted_parameters = 0;  // identifiable ones (estimated or at-bound)
   double aic = std::numeric_limits<double>::quiet_NaN();  // 2 k - 2 log L
 
@@ -182,15 +219,24 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
 // Validates and aggregates records, then fits.
 FitSummary FitRiskModel(const std::vector<TraversalRecord>& records, const FitOptions& options);
 
-// The model's hazard r and crash probability 1 - exp(-r) of a row under a fit with an estimate.
-// Unidentifiable parameters count as 0.
+// The band edges the model's rows must be aggregated with: the fit's bands, and for model
+// "planner" also every planning layer (the hand-set prior and the posterior vary by metre).
+std::vector<double> AggregationEdges(const FitOptions& options);
+// The fit's band of a row aggregated with AggregationEdges(options) (model "planner": the band of
+// the altitude its prior is read at).
+int FitBandOfRow(const FitOptions& options, const AggregatedRow& row);
+
+// The model's hazard r and crash probability 1 - exp(-r) of a row (aggregated with
+// AggregationEdges) under a fit with an estimate. Unidentifiable parameters count as 0, for model
+// "planner" as their hand-set values (what the planner keeps).
 double PredictedHazard(const FitSummary& fit, const AggregatedRow& row);
 double PredictedCrashProbability(const FitSummary& fit, const AggregatedRow& row);
 
-// The planner's options with the fitted p_n and height prior (models default and scaled; false for
-// logistic, which has no planner form); parameters that are not identifiable
-// keep the value `fallback` gives them (its p_n; its prior at the band's lower edge), and
-// `notes` (optional) gets one line per such substitution. False without an estimate.
+// The planner's options with the fitted p_n and height prior (models default, scaled and planner;
+// false for logistic, which has no planner form); parameters that are not identifiable keep the
+// value `fallback` gives them (its p_n; its prior at every altitude of the band, metre by metre),
+// and `notes` (optional) gets one line per such substitution. Model "planner" multiplies
+// `fallback`'s prior by each band's factor. False without an estimate.
 bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,
                         RiskModelOptions* out, std::vector<std::string>* notes, std::string* error);
 

@@ -90,6 +90,7 @@ bool RiskParamsToYaml(const FitSummary& fit, const RiskModelOptions& fallback,
   if (!fit.message.empty()) out << "  message: " << Quote(fit.message) << "\n";
   out << "  log_likelihood: " << Num(fit.log_likelihood) << "\n";
   out << "  aic: " << Num(fit.aic) << "\n";
+  out << "  log_prior: " << Num(fit.log_prior) << "\n";
   out << "  fitted_parameters: " << fit.num_fitted_parameters << "\n";
   out << "  rows: " << fit.rows << "\n";
   out << "  traversals: " << fit.traversals << "\n";
@@ -111,6 +112,13 @@ bool RiskParamsToYaml(const FitSummary& fit, const RiskModelOptions& fallback,
   out << "  options:\n";
   out << "    band_min_altitude_in_meters: " << List(o.band_min_altitude_in_meters) << "\n";
   out << "    max_hazard: " << Num(o.max_hazard) << "\n";
+  out << "    prior_log_sd: " << Num(o.prior_log_sd) << "\n";
+  out << "    min_crashes: " << o.min_crashes << "\n";
+  if (o.model == RiskFitModel::kPlanner) {
+    out << "    planner_neighbour_risk: " << Num(o.planner_form.neighbour_risk) << "\n";
+    out << "    planner_explore_penalty: " << Num(o.planner_form.explore_penalty) << "\n";
+    out << "    planner_height_prior: " << List(o.planner_form.height_prior.probability) << "\n";
+  }
   out << "    max_occupancy_scale: " << Num(o.max_occupancy_scale) << "\n";
   out << "    max_num_iterations: " << o.max_num_iterations << "\n";
   out << "    function_tolerance: " << Num(o.function_tolerance) << "\n";

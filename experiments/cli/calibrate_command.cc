@@ -8,7 +8,8 @@
 // file, converted by calibration/flight_log_records.h when the build has the reader) and record
 // CSV files (format 1, calibration/record_csv.h).
 //
-// Exit status: 0 written; 1 no usable estimate (no crashes, no convergence): nothing written;
+// Exit status: 0 written; 1 no usable estimate (no crashes, too few crashes, a parameter at its
+// upper bound, no convergence): nothing written;
 // 2 bad input (unreadable or malformed file, mixed versions, invalid option): nothing written.
 #include <unistd.h>
 
@@ -51,8 +52,11 @@ struct CalibrateArgs {
   std::string out;
   std::string model = "default";
   std::vector<double> bands{0.0, 10.0};
-  std::string fallback_prior = "thesis";
-  double fallback_neighbour_risk = 0.0;
+  std::string risk_preset = "reference";
+  std::string fallback_prior;                     // default: the preset's
+  double fallback_neighbour_risk = std::nan("");  // default: the preset's
+  double prior_log_sd = 1.0;
+  int min_crashes = 5;
   std::string csv;   // default: <out without extension>.reliability.csv
   std::string plot;  // default: <out without extension>.reliability.png
   bool no_plot = false;
@@ -188,18 +192,27 @@ void Run(const CalibrateArgs& a) {
   options.band_min_altitude_in_meters = a.bands;
   options.num_threads = a.threads;
   options.model = EnumOf<cal::RiskFitModel>(a.model);
+  options.prior_log_sd = a.prior_log_sd;
+  options.min_crashes = a.min_crashes;
   std::string error;
-  if (!options.IsValid(&error)) Fail(kCommand, kExitBadInput, "--bands / --threads: " + error);
+  // The hand-set values: the preset's p_n and prior, unless --fallback-* replace them.
+  RiskModelOptions fallback = RiskModelOptions::ForPreset(EnumOf<RiskPreset>(a.risk_preset));
+  if (!std::isnan(a.fallback_neighbour_risk)) fallback.neighbour_risk = a.fallback_neighbour_risk;
+  if (!a.fallback_prior.empty() &&
+      !HeightPrior::FromPresetName(a.fallback_prior, &fallback.height_prior, &error)) {
+    Fail(kCommand, kExitBadInput, "--fallback-prior: " + error);
+  }
+  if (!fallback.IsValid(&error)) {
+    Fail(kCommand, kExitBadInput, "--fallback-prior / --fallback-neighbour-risk: " + error);
+  }
+  options.planner_form = fallback;
+  if (!options.IsValid(&error)) {
+    Fail(kCommand, kExitBadInput, "--bands / --threads / --prior-log-sd / --min-crashes: " + error);
+  }
   if (options.model == cal::RiskFitModel::kLogistic) {
     Fail(kCommand, kExitBadInput,
          "--model logistic: the planner has no logistic form, so it cannot be written; it is "
-         "always fitted for the model comparison (write default or scaled)");
-  }
-  RiskModelOptions fallback;
-  fallback.neighbour_risk = a.fallback_neighbour_risk;
-  if (!HeightPrior::FromPresetName(a.fallback_prior, &fallback.height_prior, &error) ||
-      !fallback.IsValid(&error)) {
-    Fail(kCommand, kExitBadInput, "--fallback-prior / --fallback-neighbour-risk: " + error);
+         "always fitted for the model comparison (write planner, default or scaled)");
   }
 
   // Records: simulator flight logs (one flight each) and record CSV files, by their first line.
@@ -294,17 +307,28 @@ void Run(const CalibrateArgs& a) {
     Fail(kCommand, kExitBadInput, "no usable records in the logs (nothing written)");
   }
   std::vector<cal::AggregatedRow> rows;
-  if (!cal::AggregateRecords(records, options.band_min_altitude_in_meters, &rows, &error)) {
+  if (!cal::AggregateRecords(records, cal::AggregationEdges(options), &rows, &error)) {
     Fail(kCommand, kExitBadInput, error);
   }
 
-  // Every model, for the comparison; the chosen one is written.
+  // Every model, for the comparison; the chosen one is written. Model planner is also fitted
+  // without its prior, to show the prior's effect on the same records.
   std::vector<cal::FitSummary> fits;
   const cal::FitSummary* chosen = nullptr;
   for (const auto& [model, name] : EnumNames<cal::RiskFitModel>::kNames) {
     cal::FitOptions o = options;
     o.model = model;
-    fits.push_back(cal::FitRiskModel(rows, o));
+    std::vector<cal::AggregatedRow> model_rows;
+    if (!cal::AggregateRecords(records, cal::AggregationEdges(o), &model_rows, &error)) {
+      Fail(kCommand, kExitBadInput, error);
+    }
+    fits.push_back(cal::FitRiskModel(model_rows, o));
+  }
+  cal::FitSummary unregularised;
+  if (options.model == cal::RiskFitModel::kPlanner && options.prior_log_sd > 0.0) {
+    cal::FitOptions o = options;
+    o.prior_log_sd = 0.0;
+    unregularised = cal::FitRiskModel(rows, o);
   }
   for (const cal::FitSummary& f : fits) {
     if (f.options.model == options.model) chosen = &f;
@@ -313,6 +337,14 @@ void Run(const CalibrateArgs& a) {
   std::cout << "\nsolver (model " << a.model << "): " << fit.solver_brief_report << "\n\n";
   std::cout << fit.FullReport() << "\n";
   std::cout << "model comparison (same records):\n" << cal::ModelComparisonReport(fits) << "\n";
+  if (options.model == cal::RiskFitModel::kPlanner && options.prior_log_sd > 0.0) {
+    std::cout << "the prior's effect: log-normal around the hand-set values, sd " << a.prior_log_sd
+              << " (log units; 95% of the prior within a factor "
+              << FormatNumber(std::exp(cal::kNormalQuantile975 * a.prior_log_sd))
+              << "); log-prior at the estimate " << FormatNumber(fit.log_prior)
+              << "\nthe same records without the prior (maximum likelihood):\n"
+              << unregularised.FullReport() << "\n";
+  }
   if (!fit.HasEstimate()) {
     Fail(kCommand, kExitNotSolved,
          "no usable estimate (" + std::string(EnumToString(fit.status)) + "): " + fit.message +
@@ -389,16 +421,29 @@ void RegisterCalibrateCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--out", args->out, "fitted parameters, YAML (written atomically); required");
   sub->add_option("--model", args->model,
-                  "model to write (default, scaled); every model, logistic too, is fitted for "
-                  "the comparison by log-likelihood and AIC")
+                  "model to write: default, scaled, planner (the risk preset's own form: p_n and a "
+                  "factor on the hand-set prior per band; what the experiment flies); every "
+                  "model, logistic too, is fitted for the comparison by log-likelihood and AIC")
       ->check(EnumValidator<cal::RiskFitModel>("model"));
+  sub->add_option("--risk-preset", args->risk_preset,
+                  "the risk preset the planner flies (reference, thesis): model planner's form "
+                  "and the hand-set values")
+      ->check(EnumValidator<RiskPreset>("risk preset"));
+  sub->add_option("--prior-log-sd", args->prior_log_sd,
+                  "model planner: sd (log units) of the log-normal prior around the hand-set "
+                  "values; 0 fits by maximum likelihood alone")
+      ->check(CLI::Range(0.0, 100.0));
+  sub->add_option("--min-crashes", args->min_crashes,
+                  "fewer crashes than this give no estimate (exit 1)")
+      ->check(CLI::Range(1, 1000000000));
   sub->add_option("--bands", args->bands,
                   "lower edges of the height-prior bands, metres, increasing")
       ->delimiter(',');
   sub->add_option("--fallback-prior", args->fallback_prior,
-                  "height prior kept for bands the data cannot identify: zero, thesis, reference");
+                  "hand-set height prior, kept metre by metre in bands the data cannot identify: "
+                  "zero, thesis, reference (default: the preset's)");
   sub->add_option("--fallback-neighbour-risk", args->fallback_neighbour_risk,
-                  "p_n kept if the data cannot identify it");
+                  "hand-set p_n, kept if the data cannot identify it (default: the preset's)");
   sub->add_option("--csv", args->csv,
                   "reliability table CSV (default: <out stem>.reliability.csv)");
   sub->add_option("--plot", args->plot,

@@ -160,7 +160,8 @@ TEST(RiskFit, CrashInZeroRiskCellIsReportedNotFitted) {
 }
 
 TEST(RiskFit, ModelNamesRoundTrip) {
-  for (RiskFitModel m : {RiskFitModel::kDefault, RiskFitModel::kScaled, RiskFitModel::kLogistic}) {
+  for (RiskFitModel m : {RiskFitModel::kDefault, RiskFitModel::kScaled, RiskFitModel::kLogistic,
+                         RiskFitModel::kPlanner}) {
     RiskFitModel back;
     ASSERT_TRUE(EnumFromString(EnumToString(m), &back, nullptr));
     EXPECT_EQ(back, m);
@@ -168,7 +169,7 @@ TEST(RiskFit, ModelNamesRoundTrip) {
   RiskFitModel m;
   std::string error;
   EXPECT_FALSE(EnumFromString("logit", &m, &error, "model"));
-  EXPECT_EQ(error, "unknown model 'logit' (valid: default, scaled, logistic)");
+  EXPECT_EQ(error, "unknown model 'logit' (valid: default, scaled, logistic, planner)");
 }
 
 // Data drawn from the scaled model with s = 2: "scaled" recovers s and wins on AIC by far;
@@ -265,6 +266,149 @@ TEST(RiskFit, SyntheticRecoveryCoversTruthAtNominalRate) {
     // The Pearson standard error matches the spread of the estimates (within 25%).
     EXPECT_NEAR(mean_se / sd, 1.0, 0.25);
   }
+}
+
+// --- Model "planner": the reference preset's own form -------------------------------------------
+
+// Unknown cells at 4.5 m: the reference reads its prior one metre up (0.05 at 5-6 m) and charges
+// the explore penalty 0.005, so their hazard is m * 2.5e-4.
+std::vector<TraversalRecord> BlindRecords(double altitude, int survived, int crashed) {
+  std::vector<TraversalRecord> out;
+  for (int i = 0; i < survived + crashed; ++i) {
+    TraversalRecord r;
+    r.unknown = true;
+    r.altitude_in_meters = altitude;
+    r.crashed = i < crashed;
+    r.flight = i;
+    out.push_back(r);
+  }
+  return out;
+}
+
+FitOptions PlannerBands() {
+  FitOptions o;
+  o.model = RiskFitModel::kPlanner;
+  o.band_min_altitude_in_meters = {0.0, 3.0, 7.0};
+  return o;
+}
+
+// Root of a decreasing function on [lo, hi] by bisection.
+template <class F>
+double Bisect(F f, double lo, double hi) {
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(PlannerFit, BlindBandFactorHasTheClosedFormAndKeepsHandSetMetresElsewhere) {
+  const FitSummary fit = FitRiskModel(BlindRecords(4.5, 39980, 20), PlannerBands());
+  ASSERT_EQ(fit.status, FitStatus::kConverged) << fit.FullReport();
+  const double c = 0.005 * 0.05;
+  const double m = -std::log1p(-20.0 / 40000.0) / c;  // h = y / n
+  const ParameterEstimate* p = fit.Find("prior_scale[1]");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->status, ParameterStatus::kEstimated);
+  EXPECT_NEAR(p->estimate, m, 1e-5 * m);
+  EXPECT_EQ(fit.Find("prior_scale[0]")->status, ParameterStatus::kNotIdentifiable);
+  EXPECT_EQ(fit.Find("neighbour_risk")->status, ParameterStatus::kNotIdentifiable);
+  // The planner's table: band 1 (prior altitudes 3-7 m) scaled, every other metre hand-set.
+  const RiskModelOptions reference = RiskModelOptions::Reference();
+  RiskModelOptions out;
+  std::vector<std::string> notes;
+  std::string error;
+  ASSERT_TRUE(ToRiskModelOptions(fit, reference, &out, &notes, &error)) << error;
+  for (double a : {0.5, 1.5, 2.5, 7.5, 8.5, 9.5, 12.0}) {
+    EXPECT_EQ(out.height_prior.At(a), reference.height_prior.At(a)) << a;
+  }
+  for (double a : {3.5, 4.5, 5.5, 6.5}) {
+    EXPECT_NEAR(out.height_prior.At(a), p->estimate * reference.height_prior.At(a), 1e-15) << a;
+  }
+  EXPECT_EQ(out.neighbour_risk, reference.neighbour_risk);
+  EXPECT_EQ(out.explore_penalty, reference.explore_penalty);
+  EXPECT_TRUE(out.obstacle_floor);
+}
+
+TEST(PlannerFit, LogNormalPriorKeepsARarelyFlownBandNearItsHandSetValue) {
+  std::vector<TraversalRecord> records = BlindRecords(4.5, 39980, 20);
+  // Four blind traversals at 8.5 m (prior read at 9-10 m: 0.0125), none crashing.
+  for (TraversalRecord r : BlindRecords(8.5, 4, 0)) {
+    r.flight += 100000;
+    records.push_back(r);
+  }
+  FitOptions mle = PlannerBands();
+  const FitSummary without = FitRiskModel(records, mle);
+  ASSERT_EQ(without.status, FitStatus::kConverged) << without.FullReport();
+  EXPECT_EQ(without.Find("prior_scale[2]")->status, ParameterStatus::kAtBound);
+  EXPECT_EQ(without.Find("prior_scale[2]")->estimate, 0.0);
+
+  FitOptions map = PlannerBands();
+  map.prior_log_sd = 1.0;
+  const FitSummary with = FitRiskModel(records, map);
+  ASSERT_EQ(with.status, FitStatus::kConverged) << with.FullReport();
+  // Stationarity of NLL + (log m)^2 / (2 sd^2): n c + log(m) / (sd^2 m) = 0 for the crash-free
+  // band, and n_s c - n_c c e^{-cm} / (1 - e^{-cm}) + log(m) / m = 0 for the other.
+  const double c2 = 4 * 0.005 * 0.0125;
+  const double m2 = Bisect([&](double m) { return -(c2 + std::log(m) / m); }, 0.5, 2.0);
+  EXPECT_NEAR(with.Find("prior_scale[2]")->estimate, m2, 1e-6);
+  EXPECT_GT(m2, 0.99);
+  const double c1 = 0.005 * 0.05;
+  const double m1 = Bisect(
+      [&](double m) {
+        return -(39980 * c1 - 20 * c1 * std::exp(-c1 * m) / -std::expm1(-c1 * m) + std::log(m) / m);
+      },
+      0.5, 4.0);
+  EXPECT_NEAR(with.Find("prior_scale[1]")->estimate, m1, 1e-5 * m1);
+  // The prior pulls towards 1: the regularised factor lies between 1 and the MLE.
+  EXPECT_LT(m1, without.Find("prior_scale[1]")->estimate);
+  EXPECT_GT(m1, 1.0);
+  EXPECT_LT(with.log_prior, 0.0);
+}
+
+TEST(PlannerFit, ObstacleCellsKeepTheFloorAndDoNotMoveTheFit) {
+  std::vector<TraversalRecord> records = BlindRecords(4.5, 39980, 20);
+  const FitSummary base = FitRiskModel(records, PlannerBands());
+  for (int i = 0; i < 50; ++i) {
+    TraversalRecord r;
+    r.occupancy = 0.9;  // an observed obstacle: risk 1 whatever the parameters
+    r.neighbourhood = 2.0;
+    r.altitude_in_meters = 4.5;
+    r.crashed = i < 30;
+    r.flight = 200000 + i;
+    records.push_back(r);
+  }
+  const FitSummary with = FitRiskModel(records, PlannerBands());
+  ASSERT_EQ(with.status, FitStatus::kConverged) << with.FullReport();
+  EXPECT_NEAR(with.Find("prior_scale[1]")->estimate, base.Find("prior_scale[1]")->estimate, 1e-9);
+  EXPECT_EQ(with.Find("neighbour_risk")->status, ParameterStatus::kNotIdentifiable);
+}
+
+// One crash in one cell with a neighbourhood: the likelihood grows with p_n up to its bound, so
+// the fit must not call that an estimate.
+TEST(PlannerFit, ASingleCrashRowGivesTooFewCrashesNotAnEstimateAtTheBound) {
+  TraversalRecord r;
+  r.occupancy = 0.2;
+  r.neighbourhood = 0.5;
+  r.altitude_in_meters = 4.5;
+  r.crashed = true;
+  for (RiskFitModel model : {RiskFitModel::kDefault, RiskFitModel::kPlanner}) {
+    FitOptions o = PlannerBands();
+    o.model = model;
+    const FitSummary fit = FitRiskModel(std::vector<TraversalRecord>{r}, o);
+    EXPECT_EQ(fit.status, FitStatus::kTooFewCrashes) << fit.FullReport();
+    EXPECT_FALSE(fit.HasEstimate());
+    EXPECT_NE(fit.message.find("neighbour_risk ends at its upper bound"), std::string::npos)
+        << fit.message;
+    RiskModelOptions out;
+    std::string error;
+    EXPECT_FALSE(ToRiskModelOptions(fit, RiskModelOptions::Reference(), &out, nullptr, &error));
+  }
+  FitOptions o = PlannerBands();
+  o.min_crashes = 5;
+  const FitSummary fit = FitRiskModel(BlindRecords(4.5, 1000, 3), o);
+  EXPECT_EQ(fit.status, FitStatus::kTooFewCrashes);
+  EXPECT_NE(fit.message.find("fewer than min_crashes = 5"), std::string::npos) << fit.message;
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ if(TARGET riskplan AND TARGET riskplan::calibration AND
     FIXTURES_SETUP calibrate_records PASS_REGULAR_EXPRESSION "wrote .*synthetic.csv")
   add_test(NAME calibrate.FitsAndWritesYaml
     COMMAND riskplan calibrate --logs ${_dir}/synthetic.csv --out ${_dir}/fitted.yaml
-            --bands 0,10,20 --no-plot)
+            --bands 0,10,20 --no-plot --model default)
   set_tests_properties(calibrate.FitsAndWritesYaml PROPERTIES
     FIXTURES_REQUIRED calibrate_records
     PASS_REGULAR_EXPRESSION "neighbour_risk +estimated.*wrote .*fitted.yaml")
@@ -22,7 +22,7 @@ if(TARGET riskplan AND TARGET riskplan::calibration AND
   if(NOT _matplotlib_missing)
     add_test(NAME calibrate.DrawsTheReliabilityPlot
       COMMAND ${CMAKE_COMMAND} -E env sh -c
-        "rm -f '${_dir}/plotted.reliability.png' && $<TARGET_FILE:riskplan> calibrate --logs '${_dir}/synthetic.csv' --out '${_dir}/plotted.yaml' --bands 0,10,20 && test -s '${_dir}/plotted.reliability.png'")
+        "rm -f '${_dir}/plotted.reliability.png' && $<TARGET_FILE:riskplan> calibrate --logs '${_dir}/synthetic.csv' --out '${_dir}/plotted.yaml' --bands 0,10,20 --model default && test -s '${_dir}/plotted.reliability.png'")
     set_tests_properties(calibrate.DrawsTheReliabilityPlot PROPERTIES
       FIXTURES_REQUIRED calibrate_records LABELS calibration)
   endif()
@@ -52,6 +52,19 @@ if(TARGET riskplan AND TARGET riskplan::calibration AND
   add_test(NAME calibrate.FlyRiskParamsNeedARiskStrategy
     COMMAND ${CMAKE_COMMAND} -E env sh -c
       "$<TARGET_FILE:riskplan> fly --strategy 3d --goals 1 --risk-params '${_data}/fitted_ok.yaml' --out '${_dir}/fly_3d' 2>&1 | grep -q 'uses no risk model'; $<TARGET_FILE:riskplan> fly --strategy 3d --goals 1 --risk-params '${_data}/fitted_ok.yaml' --out '${_dir}/fly_3d'; test $? -eq 2 && test ! -e '${_dir}/fly_3d'")
+  # A single crash row: no estimate (too few crashes), exit 1, nothing written; without the prior
+  # and with --min-crashes 1 the likelihood rises up to p_n's bound, which is not an estimate
+  # either.
+  add_test(NAME calibrate.SingleCrashRowExitsOneAndWritesNothing
+    COMMAND ${CMAKE_COMMAND} -E env sh -c
+      "rm -f '${_dir}/one.yaml'; printf 'riskplan-records,1\\nflight,occupancy,neighbourhood,unknown,altitude_in_meters,crashed\\n1,0.2,0.5,0,4.5,1\\n' > '${_dir}/one.csv'; $<TARGET_FILE:riskplan> calibrate --logs '${_dir}/one.csv' --out '${_dir}/one.yaml' --no-plot > '${_dir}/one.out' 2>&1; rc=$?; cat '${_dir}/one.out'; test $rc -eq 1 && grep -q 'too-few-crashes' '${_dir}/one.out' && test ! -e '${_dir}/one.yaml' || exit 1; for m in default planner; do $<TARGET_FILE:riskplan> calibrate --logs '${_dir}/one.csv' --out '${_dir}/one.yaml' --no-plot --min-crashes 1 --prior-log-sd 0 --model $m > '${_dir}/one.out' 2>&1; rc=$?; cat '${_dir}/one.out'; test $rc -eq 1 && grep -q 'neighbour_risk ends at its upper bound' '${_dir}/one.out' && test ! -e '${_dir}/one.yaml' || exit 1; done")
+  # Model planner: 5 crashes in 8000 blind traversals at 4.5 m give a factor on the
+  # 3-7 m band, the other bands keep the reference's metres, and fly accepts the file as it is.
+  add_test(NAME calibrate.PlannerFitIsFlownAsWritten
+    COMMAND ${CMAKE_COMMAND} -E env sh -c
+      "rm -rf '${_dir}/fly_planner' '${_dir}/planner.yaml'; awk 'BEGIN{print \"riskplan-records,1\"; print \"flight,occupancy,neighbourhood,unknown,altitude_in_meters,crashed\"; for(i=0;i<7995;i++) print i \",0,0,1,4.5,0\"; for(i=0;i<5;i++) print 9000+i \",0,0,1,4.5,1\"}' > '${_dir}/blind.csv' && $<TARGET_FILE:riskplan> calibrate --logs '${_dir}/blind.csv' --out '${_dir}/planner.yaml' --bands 0,3,7 --no-plot --model planner > '${_dir}/planner.out' && grep -q 'prior_scale.1. *estimated' '${_dir}/planner.out' && grep -q 'without the prior' '${_dir}/planner.out' && grep -q 'probability: .1, 0.20000000000000001, 0.1333, 0.2' '${_dir}/planner.yaml' && $<TARGET_FILE:riskplan> fly --world two-houses --strategy prior --goals 1 --seed 1 --camera-width 32 --camera-height 24 --no-plots --no-progress --risk-params '${_dir}/planner.yaml' --out '${_dir}/fly_planner' > /dev/null && grep -q 'risk_params .*planner.yaml' '${_dir}/fly_planner/summary.txt' && grep -q 'p_n 1, explore penalty 0.005, prior .1 0.2 0.1333 0.212' '${_dir}/fly_planner/summary.txt'")
+  set_tests_properties(calibrate.SingleCrashRowExitsOneAndWritesNothing
+    calibrate.PlannerFitIsFlownAsWritten PROPERTIES LABELS calibration)
   set_tests_properties(calibrate.WritesSyntheticRecords calibrate.FitsAndWritesYaml
     calibrate.NoCrashesExitsOneAndWritesNothing calibrate.UnknownVersionExitsTwo
     calibrate.EmptyFileExitsTwo calibrate.LogisticCannotBeWritten calibrate.FlyUsesRiskParams
