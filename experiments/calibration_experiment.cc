@@ -83,8 +83,9 @@ struct Setup {
   LoopSettings settings;
   std::vector<double> bands;
   bool upper_limits = false;
-  cal::RiskFitModel model = cal::RiskFitModel::kDefault;  // whose p_n and prior the planner gets
-  RiskModelOptions defaults;                              // the strategy's p_n and prior
+  cal::RiskFitModel model = cal::RiskFitModel::kPlanner;  // whose p_n and prior the planner gets
+  double prior_log_sd = 1.0;
+  RiskModelOptions defaults;  // the strategy's risk options: its hand-set p_n and prior
   maps::World world;
 };
 
@@ -133,14 +134,15 @@ Setup ReadSetup(ExperimentContext& ctx) {
   if (!EnumFromString(ctx.String("model"), &s.model, nullptr) ||
       s.model == cal::RiskFitModel::kLogistic) {
     throw ExperimentError("--model: '" + ctx.String("model") +
-                          "' is not one of default, scaled (logistic has no planner form)");
+                          "' is not one of planner, default, scaled (logistic has no planner "
+                          "form)");
   }
-  const sim::MissionOptions defaults = LoopMissionOptions(s.settings, 1, nullptr);
-  s.defaults.neighbour_risk = defaults.strategy_parameters.neighbour_risk;
-  s.defaults.height_prior = defaults.strategy_parameters.height_prior;
-  // The prior the strategy flies (risk: the table averaged over altitude).
-  s.defaults.height_prior =
-      sim::MakeStrategy(s.settings.strategy, defaults.strategy_parameters).risk.height_prior;
+  s.prior_log_sd = ctx.Double("prior-log-sd");
+  if (!(s.prior_log_sd >= 0.0 && std::isfinite(s.prior_log_sd))) {
+    throw ExperimentError("--prior-log-sd must be finite and >= 0");
+  }
+  // The risk options the strategy flies (risk: the prior averaged over altitude).
+  s.defaults = StrategyRiskOptions(s.settings);
   std::string error;
   if (!maps::LoadWorld(ctx.String("world"), &s.world, &error)) {
     throw ExperimentError("--world: " + error);
@@ -231,6 +233,9 @@ std::optional<RiskModelOptions> FitTraining(ExperimentContext& ctx, const Setup&
   cal::FitOptions options;
   options.band_min_altitude_in_meters = s.bands;
   options.model = s.model;
+  options.planner_form = s.defaults;
+  options.prior_log_sd = s.prior_log_sd;
+  options.min_crashes = 5;
   const cal::FitSummary fit = cal::FitRiskModel(records, options);
   RiskModelOptions fitted;
   std::vector<std::string> notes;
@@ -242,7 +247,10 @@ std::optional<RiskModelOptions> FitTraining(ExperimentContext& ctx, const Setup&
     if (usable && p.name == "neighbour_risk") used = fitted.neighbour_risk;
     for (std::size_t b = 0; usable && b < s.bands.size(); ++b) {
       if (p.name == "height_prior[" + std::to_string(b) + "]") {
-        used = fitted.height_prior.probability[b];
+        used = fitted.height_prior.At(s.bands[b]);
+      }
+      if (p.name == "prior_scale[" + std::to_string(b) + "]") {
+        used = p.status == cal::ParameterStatus::kNotIdentifiable ? 1.0 : p.estimate;
       }
     }
     AddRunRow(
@@ -320,9 +328,12 @@ Experiment MakeCalibrationExperiment() {
       {"gusts", T::kDouble, "3", "gust standard deviation per axis, m/s"},
       {"goal-timeout", T::kDouble, "120", "seconds before a goal is given up"},
       {"bands", T::kString, "0,3,6", "lower edges of the fitted height-prior bands, metres"},
-      {"model", T::kString, "default",
-       "fit whose p_n and prior the planner gets: default (the planner's form) or scaled (its "
-       "occupancy factor s is dropped: the planner has none)"},
+      {"model", T::kString, "planner",
+       "fit whose p_n and prior the planner gets: planner (the strategy's risk preset's own "
+       "form), default or scaled (its occupancy factor s is dropped: the planner has none)"},
+      {"prior-log-sd", T::kDouble, "1",
+       "model planner: sd (log units) of the log-normal prior around the hand-set values; 0: "
+       "maximum likelihood"},
   };
   e.run = RunCalibration;
   e.summarise = SummariseCalibration;

@@ -118,25 +118,24 @@ std::vector<double> ParseBands(const std::string& text, const std::string& field
   return bands;
 }
 
+RiskModelOptions StrategyRiskOptions(const LoopSettings& settings) {
+  const sim::MissionOptions o = LoopMissionOptions(settings, 1, nullptr);
+  return sim::MakeStrategy(settings.strategy, o.strategy_parameters).risk;
+}
+
 bool FittedRiskOptions(const calibration::FitSummary& fit, const RiskModelOptions& fallback,
                        bool upper_limits, RiskModelOptions* out, std::vector<std::string>* notes,
                        std::string* error) {
-  if (!calibration::ToRiskModelOptions(fit, fallback, out, notes, error)) return false;
-  if (!upper_limits) return true;
-  const calibration::ParameterEstimate* pn = fit.Find("neighbour_risk");
-  if (pn != nullptr && pn->status != calibration::ParameterStatus::kNotIdentifiable &&
-      std::isfinite(pn->upper_95)) {
-    out->neighbour_risk = pn->upper_95;
-  }
-  for (std::size_t b = 0; b < out->height_prior.probability.size(); ++b) {
-    const calibration::ParameterEstimate* p = fit.Find("height_prior[" + std::to_string(b) + "]");
-    if (p != nullptr && p->status != calibration::ParameterStatus::kNotIdentifiable &&
-        std::isfinite(p->upper_95)) {
-      out->height_prior.probability[b] = std::min(1.0, p->upper_95);
+  if (!upper_limits) return calibration::ToRiskModelOptions(fit, fallback, out, notes, error);
+  calibration::FitSummary cautious = fit;
+  for (calibration::ParameterEstimate& p : cautious.parameters) {
+    if (p.status != calibration::ParameterStatus::kNotIdentifiable && std::isfinite(p.upper_95)) {
+      p.estimate = p.upper_95;
     }
   }
+  if (!calibration::ToRiskModelOptions(cautious, fallback, out, notes, error)) return false;
   if (notes) notes->push_back("every identifiable parameter at its 95% upper limit");
-  return out->IsValid(error);
+  return true;
 }
 
 std::string DescribePrior(const HeightPrior& prior) {

@@ -50,11 +50,15 @@ struct LoopMission {
 LoopMission FlyLoopMission(const maps::World& world, const sim::MissionOptions& options,
                            std::int64_t flight);
 
+// The risk options the strategy of `settings` flies with its defaults (its preset, p_n and prior;
+// strategy risk: the prior averaged over altitude): the hand-set values calibration starts from.
+RiskModelOptions StrategyRiskOptions(const LoopSettings& settings);
+
 // "0,3,6" -> {0, 3, 6}; throws ExperimentError naming `field` when not increasing numbers.
 std::vector<double> ParseBands(const std::string& text, const std::string& field);
 
-// The planner's parameters from a fit (model default): fitted p_n and prior per band; parameters
-// the data cannot identify keep `fallback`'s values (one note each). With `upper_limits`, every
+// The planner's parameters from a fit (calibration::ToRiskModelOptions); parameters the data
+// cannot identify keep `fallback`'s values (one note each). With `upper_limits`, every
 // identifiable parameter takes its 95% upper limit instead of the estimate (a cautious reading).
 // False without a usable estimate (*error says why).
 bool FittedRiskOptions(const calibration::FitSummary& fit, const RiskModelOptions& fallback,

@@ -168,6 +168,17 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
   const std::vector<cal::TraversalRecord> train = Records(traversals, "train", "default");
   cal::FitOptions fo;
   fo.band_min_altitude_in_meters = ParseBands(Param(in, "bands"), "bands");
+  fo.min_crashes = 5;
+  {
+    // Model planner's form and hand-set values: the strategy's defaults.
+    LoopSettings settings;
+    if (EnumFromString(Param(in, "strategy"), &settings.strategy, nullptr) &&
+        settings.strategy != sim::Strategy::k2D && settings.strategy != sim::Strategy::k3D) {
+      fo.planner_form = StrategyRiskOptions(settings);
+    }
+    const std::string sd = Param(in, "prior-log-sd");
+    fo.prior_log_sd = sd.empty() ? 0.0 : std::stod(sd);
+  }
   std::vector<cal::FitSummary> fits;
   for (const auto& [model, name] : EnumNames<cal::RiskFitModel>::kNames) {
     cal::FitOptions o = fo;
@@ -175,8 +186,8 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     fits.push_back(cal::FitRiskModel(train, o));
   }
   // The fit whose p_n and prior the planner got (--model; default: the planner's own form).
-  cal::RiskFitModel chosen = cal::RiskFitModel::kDefault;
-  EnumFromString(Param(in, "model").empty() ? std::string("default") : Param(in, "model"), &chosen,
+  cal::RiskFitModel chosen = cal::RiskFitModel::kPlanner;
+  EnumFromString(Param(in, "model").empty() ? std::string("planner") : Param(in, "model"), &chosen,
                  nullptr);
   const cal::FitSummary* chosen_fit = &fits.front();
   for (const cal::FitSummary& f : fits) {
@@ -184,16 +195,18 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
   }
   const cal::FitSummary& fit = *chosen_fit;
   if (!train.empty()) {
-    md << "## Fit of the training traversals\n\nThe planner's form is model `default` (the "
-       << "others are fitted for comparison: `scaled` puts a free factor on the occupancy term, "
-       << "`logistic` is a logistic regression on the same features; the planner can use "
-       << "neither).\n\n```\n";
+    md << "## Fit of the training traversals\n\nThe planner's form is model `planner` (the "
+       << "flown preset's own risk: p_n and a factor on the hand-set prior per band, with a "
+       << "log-normal prior of sd " << fo.prior_log_sd << " around the hand-set values; the "
+       << "others are fitted for comparison: `default` reads the occupancy as the hazard, "
+       << "`scaled` puts a free factor on it, `logistic` is a logistic regression on the same "
+       << "features).\n\n```\n";
     for (const cal::FitSummary& f : fits) md << f.FullReport() << "\n";
     md << "model comparison:\n" << cal::ModelComparisonReport(fits) << "```\n\n";
   }
   std::vector<cal::AggregatedRow> train_rows, held_rows;
   std::string error;
-  cal::AggregateRecords(train, fo.band_min_altitude_in_meters, &train_rows, &error);
+  cal::AggregateRecords(train, cal::AggregationEdges(fit.options), &train_rows, &error);
   const std::vector<cal::TraversalRecord> held = Records(traversals, "evaluate", "default");
   cal::AggregateRecords(held, fo.band_min_altitude_in_meters, &held_rows, &error);
   // Where the crashes happened: per side, by altitude band and known / unknown cell.
@@ -332,7 +345,9 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
       if (!f.HasEstimate()) continue;
       double expected = 0.0, variance = 0.0;
       std::int64_t observed = 0;
-      for (const cal::AggregatedRow& r : held_rows) {
+      std::vector<cal::AggregatedRow> model_rows;
+      cal::AggregateRecords(held, cal::AggregationEdges(f.options), &model_rows, &error);
+      for (const cal::AggregatedRow& r : model_rows) {
         const double h = cal::PredictedCrashProbability(f, r);
         expected += h * r.traversals();
         variance += h * (1.0 - h) * r.traversals();
