@@ -17,20 +17,20 @@
 // lazily, by generation stamps), Clear to release memory.
 #pragma once
 
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "planners/internal/best_first_loop.h"
 #include "planners/internal/endpoints.h"
-#include "planners/internal/improvement.h"
-#include "planners/internal/open_list.h"
-#include "planners/internal/stop_checker.h"
 #include "planners/search_options.h"
 #include "planners/search_state.h"
 #include "planners/search_summary.h"
 
 namespace riskplan {
 
-template <class Graph>
+// kRoundedKeys: see internal/best_first_loop.h (false only for the backward baseline).
+template <class Graph, bool kRoundedKeys = true>
 class BestFirstSearch {
  public:
   explicit BestFirstSearch(const Graph& graph) : graph_(&graph) {}
@@ -45,7 +45,30 @@ class BestFirstSearch {
       return s;
     }
     if (!internal::ValidateQuery(*graph_, query, &s)) return s;
-    Run(query, options, &s, watch);
+    const CellId goal = graph_->map().geometry().Id(query.goal);
+    Run(query.start, query.start_heading, query.goal, options, &s, watch,
+        [&](VertexId v) { return graph_->CellIdOf(v) == goal; });
+    s.time_in_seconds = watch.Seconds();
+    return s;
+  }
+
+  // From every vertex at `from` to the first vertex popped among those at (to, to_heading), with
+  // valid options and endpoints (the caller checked them). The backward baseline runs this on a
+  // ReversedGraph: from the goal cell to the start.
+  SearchSummary SolveToVertices(const Cell& from, const Cell& to, int to_heading,
+                                const SearchOptions& options) {
+    StopWatch watch;
+    SearchSummary s;
+    const CellId to_cell = graph_->map().geometry().Id(to);
+    targets_.clear();
+    graph_->ForEachVertexAt(to, to_heading, [&](VertexId v) { targets_.push_back(v); });
+    Run(from, kAnyHeading, to, options, &s, watch, [&](VertexId v) {
+      if (graph_->CellIdOf(v) != to_cell) return false;
+      for (VertexId w : targets_) {
+        if (w == v) return true;
+      }
+      return false;
+    });
     s.time_in_seconds = watch.Seconds();
     return s;
   }
@@ -58,80 +81,38 @@ class BestFirstSearch {
   const SearchState& state() const { return state_; }
 
  private:
-  void Run(const SearchQuery& q, const SearchOptions& o, SearchSummary* s, const StopWatch& watch) {
+  template <class IsTarget>
+  void Run(const Cell& from, int from_heading, const Cell& to, const SearchOptions& o,
+           SearchSummary* s, const StopWatch& watch, IsTarget is_target) {
     const HeuristicOptions hopt = o.Heuristic();
-    const auto h = graph_->MakeHeuristic(q.goal, hopt, /*reverse=*/false);
+    const auto h = graph_->MakeHeuristic(to, hopt, /*reverse=*/false);
     const bool greedy = o.algorithm == SearchAlgorithm::kGreedy;
     const bool exact =
         o.algorithm == SearchAlgorithm::kDijkstra || o.algorithm == SearchAlgorithm::kAStar ||
         (o.algorithm == SearchAlgorithm::kWeightedAStar && o.heuristic_weight == 1.0);
-    const bool reopen = exact;
-    const double g_weight = greedy ? 0.0 : 1.0;
-    const CellId goal = graph_->map().geometry().Id(q.goal);
+    internal::BestFirstRules rules;
+    rules.g_weight = greedy ? 0.0 : 1.0;
+    rules.reopen = exact;
+    rules.tie_breaking = o.tie_breaking;
 
     state_.Begin(static_cast<std::size_t>(graph_->NumVertices()));
     open_.Clear();
-    graph_->ForEachVertexAt(q.start, q.start_heading, [&](VertexId v) {
-      bool fresh;
-      SearchNode& n = state_.Touch(v, &fresh);
-      n.g = 0.0;
-      n.h = h(v);
-      open_.Push({internal::OrderKey(n.h), internal::TieKey(o.tie_breaking, 0.0), v});
-      ++s->heap_pushes;
+    graph_->ForEachVertexAt(from, from_heading, [&](VertexId v) {
+      internal::SeedBestFirst<kRoundedKeys>(rules, h, v, &state_, &open_, s);
     });
-
     internal::StopChecker stop(o.stop, watch);
     if (stop.CancelledAtStart(s)) return;
-    while (!open_.Empty()) {
-      // The top stays in the heap until the first improved successor replaces it (ReplaceTop:
-      // one sift instead of a pop's and a push's), or is popped after the expansion.
-      const internal::OpenEntry top = open_.Top();
-      ++s->heap_pops;
-      SearchNode& node = const_cast<SearchNode&>(state_.Get(top.v));
-      // Stale: g improved since the push (so f dropped), or already expanded without re-opening.
-      if (top.f > internal::OrderKey(g_weight * node.g + node.h) ||
-          (!reopen && state_.Closed(top.v))) {
-        open_.Pop();
-        continue;
-      }
-      if (graph_->CellIdOf(top.v) == goal) {
-        Finish(top.v, o, exact, s);
-        return;
-      }
-      if (stop.ShouldStop(s->expansions, s)) return;
-      state_.Close(top.v);
-      ++s->expansions;
-      if (o.record_expanded) s->expanded.push_back(top.v);
-      const double g = node.g;
-      bool top_in_heap = true;
-      graph_->ForEachSuccessor(top.v, [&](VertexId w, double c) {
-        const double ng = g + c;
-        bool fresh;
-        SearchNode& m = state_.Touch(w, &fresh);
-        if (fresh) m.h = h(w);
-        if (!internal::Improves(ng, m.g)) return;  // see internal/improvement.h
-        if (state_.Closed(w)) {
-          if (!reopen) return;
-          ++s->reopened;
-        }
-        m.g = ng;
-        m.parent = top.v;
-        state_.Reopen(w);
-        const internal::OpenEntry e{internal::OrderKey(g_weight * ng + m.h),
-                                    internal::TieKey(o.tie_breaking, ng), w};
-        if (top_in_heap) {
-          open_.ReplaceTop(e);
-          top_in_heap = false;
-        } else {
-          open_.Push(e);
-        }
-        ++s->heap_pushes;
-        ++s->generated;
-      });
-      if (top_in_heap) open_.Pop();
-    }
-    s->status = SearchStatus::kNoPath;
-    s->message = "the goal is not reachable from the start";
+    internal::RunBestFirst<kRoundedKeys>(
+        *graph_, rules, h, &state_, &open_, &stop,
+        [&](VertexId v, const SearchNode&) {
+          if (!is_target(v)) return false;
+          Finish(v, o, exact, s);
+          return true;
+        },
+        [&](VertexId v) {
+          if (o.record_expanded) s->expanded.push_back(v);
+        },
+        s);
   }
 
   void Finish(VertexId goal_vertex, const SearchOptions& o, bool exact, SearchSummary* s) {
@@ -153,6 +134,7 @@ class BestFirstSearch {
   const Graph* graph_;
   SearchState state_;
   internal::OpenList open_;
+  std::vector<VertexId> targets_;
 };
 
 }  // namespace riskplan

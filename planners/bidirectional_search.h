@@ -104,7 +104,7 @@ class BidirectionalSearch {
       Side& other = forward ? bwd_ : fwd_;
       const internal::OpenEntry top = me.open.Pop();
       ++s->heap_pops;
-      SearchNode& node = const_cast<SearchNode&>(me.state.Get(top.v));
+      SearchNode& node = me.state.Get(top.v);
       if (top.f > node.g + node.h) continue;  // stale
       me.state.Close(top.v);
       ++s->expansions;

@@ -61,6 +61,7 @@ class SearchState {
     return n;
   }
   const SearchNode& Get(VertexId v) const { return nodes_[static_cast<std::size_t>(v)]; }
+  SearchNode& Get(VertexId v) { return nodes_[static_cast<std::size_t>(v)]; }
   double G(VertexId v) const {
     return Seen(v) ? nodes_[static_cast<std::size_t>(v)].g
                    : std::numeric_limits<double>::infinity();

@@ -38,6 +38,7 @@
 #include <utility>
 #include <vector>
 
+#include "planners/internal/best_first_loop.h"
 #include "planners/internal/endpoints.h"
 #include "planners/internal/improvement.h"
 #include "planners/internal/lazy_records.h"
@@ -290,51 +291,27 @@ class WarmStartAStar {
     state_.Begin(static_cast<std::size_t>(graph_->NumVertices()));
     open_.Clear();
     expanded_.clear();
+    internal::BestFirstRules rules;  // always re-opens: the learned h need not be consistent
+    auto h = [this](VertexId v) { return H(v); };
     graph_->ForEachVertexAt(query_.start, query_.start_heading, [&](VertexId v) {
-      bool fresh;
-      SearchNode& n = state_.Touch(v, &fresh);
-      n.g = 0.0;
-      n.h = H(v);
-      open_.Push({n.h, 0.0f, v});
-      ++s->heap_pushes;
+      internal::SeedBestFirst</*kRoundedKeys=*/false>(rules, h, v, &state_, &open_, s);
     });
     if (stop_checker.CancelledAtStart(s)) return;
     const bool reuse_paths = options_.mode == WarmStart::kMultipath;
-    while (!open_.Empty()) {
-      const internal::OpenEntry top = open_.Pop();
-      ++s->heap_pops;
-      SearchNode& node = const_cast<SearchNode&>(state_.Get(top.v));
-      if (top.f > node.g + node.h) continue;  // stale: g improved since this push
-      if (graph_->CellIdOf(top.v) == goal_cell_) {
-        Finish(top.v, node.g, /*via_chain=*/false, s);
-        return;
-      }
-      if (reuse_paths && learned_.Touched(top.v) && ChainReachesGoal(top.v)) {
-        Finish(top.v, node.g + node.h, /*via_chain=*/true, s);
-        return;
-      }
-      if (stop_checker.ShouldStop(s->expansions, s)) return;
-      state_.Close(top.v);
-      ++s->expansions;
-      expanded_.push_back(top.v);
-      const double g = node.g;
-      graph_->ForEachSuccessor(top.v, [&](VertexId w, double c) {
-        const double ng = g + c;
-        bool fresh;
-        SearchNode& m = state_.Touch(w, &fresh);
-        if (fresh) m.h = H(w);
-        if (!internal::Improves(ng, m.g)) return;  // see internal/improvement.h
-        if (state_.Closed(w)) ++s->reopened;
-        m.g = ng;
-        m.parent = top.v;
-        state_.Reopen(w);
-        open_.Push({ng + m.h, internal::TieKey(TieBreaking::kLargerG, ng), w});
-        ++s->heap_pushes;
-        ++s->generated;
-      });
-    }
-    s->status = SearchStatus::kNoPath;
-    s->message = "the goal is not reachable from the start";
+    internal::RunBestFirst</*kRoundedKeys=*/false>(
+        *graph_, rules, h, &state_, &open_, &stop_checker,
+        [&](VertexId v, const SearchNode& node) {
+          if (graph_->CellIdOf(v) == goal_cell_) {
+            Finish(v, node.g, /*via_chain=*/false, s);
+            return true;
+          }
+          if (reuse_paths && learned_.Touched(v) && ChainReachesGoal(v)) {
+            Finish(v, node.g + node.h, /*via_chain=*/true, s);
+            return true;
+          }
+          return false;
+        },
+        [&](VertexId v) { expanded_.push_back(v); }, s);
   }
 
   // Builds the path (A* prefix, then the reused chain), learns h on the expanded vertices and
