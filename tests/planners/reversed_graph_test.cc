@@ -28,9 +28,11 @@ TYPED_TEST(ReversedGraphTest, SuccessorsAreTheBaseEdgesTurnedRound) {
     const auto graph = TypeParam::Make(map);
     const ReversedGraph<std::remove_cvref_t<decltype(*graph)>> reversed(*graph);
     ASSERT_EQ(reversed.NumVertices(), graph->NumVertices());
-    // Every base edge u -> v (cost c), collected per target v: the reversed successors of v.
+    // Every base edge u -> v (cost c) out of an enterable u, collected per target v: the reversed
+    // successors of v (a search never stands on a blocked vertex, so predecessors leave those out).
     std::vector<Edges> into(static_cast<std::size_t>(graph->NumVertices()));
     for (VertexId u = 0; u < graph->NumVertices(); ++u) {
+      if (!graph->IsEnterable(graph->CellIdOf(u))) continue;
       graph->ForEachSuccessor(u, [&](VertexId v, double c) {
         into[static_cast<std::size_t>(v)].push_back({u, c});
       });
@@ -41,7 +43,12 @@ TYPED_TEST(ReversedGraphTest, SuccessorsAreTheBaseEdgesTurnedRound) {
       std::sort(got.begin(), got.end());
       Edges want = into[static_cast<std::size_t>(v)];
       std::sort(want.begin(), want.end());
-      ASSERT_EQ(got, want) << "vertex " << v << " (seed " << seed << ")";
+      // Same edges; costs up to the rounding of the graph's own differently ordered sums.
+      ASSERT_EQ(got.size(), want.size()) << "vertex " << v << " (seed " << seed << ")";
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        ASSERT_EQ(got[i].first, want[i].first) << "vertex " << v << " (seed " << seed << ")";
+        EXPECT_NEAR(got[i].second, want[i].second, 1e-12 * want[i].second);
+      }
       for (const auto& [u, c] : got) {
         CostBreakdown turned, base;
         reversed.AccumulateEdge(v, u, &turned);
