@@ -13,6 +13,24 @@
 namespace riskplan::calibration {
 namespace {
 
+// A line quoted for a message: at most 40 bytes, bytes outside printable ASCII as \xNN, so a
+// binary file given as records never sends control codes to the terminal.
+std::string QuoteForMessage(const std::string& line) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out = "'";
+  for (std::size_t i = 0; i < line.size() && i < 40; ++i) {
+    const unsigned char c = static_cast<unsigned char>(line[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return out + (line.size() > 40 ? "'..." : "'");
+}
+
 constexpr const char* kFormatName = "riskplan-records";
 constexpr const char* kHeader = "flight,occupancy,neighbourhood,unknown,altitude_in_meters,crashed";
 constexpr std::size_t kMaxMessages = 5;
@@ -95,8 +113,8 @@ bool ReadRecordCsv(const std::string& path, std::vector<TraversalRecord>* record
       if (f.size() != 2 || f[0] != kFormatName || !ParseInt(f[1], &version)) {
         if (error) {
           *error = path + ":" + std::to_string(line_number) + ": expected the format line '" +
-                   kFormatName + "," + std::to_string(kRecordCsvFormatVersion) + "', got '" + line +
-                   "'";
+                   kFormatName + "," + std::to_string(kRecordCsvFormatVersion) + "', got " +
+                   QuoteForMessage(line);
         }
         return false;
       }
@@ -116,7 +134,7 @@ bool ReadRecordCsv(const std::string& path, std::vector<TraversalRecord>* record
       if (line != kHeader) {
         if (error) {
           *error = path + ":" + std::to_string(line_number) + ": expected the header '" + kHeader +
-                   "', got '" + line + "'";
+                   "', got " + QuoteForMessage(line);
         }
         return false;
       }
@@ -138,7 +156,7 @@ bool ReadRecordCsv(const std::string& path, std::vector<TraversalRecord>* record
     if (!ParseInt(f[0], &flight) || !ParseDouble(f[1], &r.occupancy) ||
         !ParseDouble(f[2], &r.neighbourhood) || !ParseFlag(f[3], &r.unknown) ||
         !ParseDouble(f[4], &r.altitude_in_meters) || !ParseFlag(f[5], &r.crashed)) {
-      drop(line_number, "unparsable field in '" + line + "'");
+      drop(line_number, "unparsable field in " + QuoteForMessage(line));
       continue;
     }
     r.flight = flight;

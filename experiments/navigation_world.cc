@@ -9,6 +9,7 @@
 #include "planners/best_first_search.h"
 #include "planners/cell_graph_3d.h"
 #include "sim/random.h"
+#include "sim/sensors.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -27,10 +28,14 @@ bool DepthSensorOptions::IsValid(std::string* error) const {
       << " must be in (0, 180)";
   } else if (bad_fov(vertical_fov_in_degrees)) {
     m << "sensor vertical_fov_in_degrees = " << vertical_fov_in_degrees << " must be in (0, 180)";
-  } else if (horizontal_rays < 1 || vertical_rays < 1) {
-    m << "sensor rays = " << horizontal_rays << " x " << vertical_rays << " must be >= 1 x 1";
-  } else if (!std::isfinite(max_range_in_meters) || max_range_in_meters <= 0.0) {
-    m << "sensor max_range_in_meters = " << max_range_in_meters << " must be finite and > 0";
+  } else if (horizontal_rays < 1 || vertical_rays < 1 || horizontal_rays > 4096 ||
+             vertical_rays > 4096) {
+    m << "sensor rays = " << horizontal_rays << " x " << vertical_rays
+      << " must be within 1 x 1 .. 4096 x 4096";
+  } else if (!std::isfinite(max_range_in_meters) || max_range_in_meters <= 0.0 ||
+             max_range_in_meters > sim::kMaxCameraRangeInMeters) {
+    m << "sensor max_range_in_meters = " << max_range_in_meters << " must be in (0, "
+      << sim::kMaxCameraRangeInMeters << "]";
   }
   if (m.str().empty()) return true;
   if (error) *error = m.str();
@@ -51,12 +56,15 @@ bool Navigation3DOptions::IsValid(std::string* error) const {
   }
   auto bad_res = [](double r) { return !std::isfinite(r) || r <= 0.0; };
   if (bad_res(octomap_resolution_in_meters)) {
-    return fail("octomap_resolution_in_meters = " + std::to_string(octomap_resolution_in_meters) +
-                " must be finite and > 0");
+    std::ostringstream m;
+    m << "octomap_resolution_in_meters = " << octomap_resolution_in_meters
+      << " must be finite and > 0";
+    return fail(m.str());
   }
   if (bad_res(truth_resolution_in_meters)) {
-    return fail("truth_resolution_in_meters = " + std::to_string(truth_resolution_in_meters) +
-                " must be finite and > 0");
+    std::ostringstream m;
+    m << "truth_resolution_in_meters = " << truth_resolution_in_meters << " must be finite and > 0";
+    return fail(m.str());
   }
   if (max_moves < 1) return fail("max_moves = " + std::to_string(max_moves) + " must be >= 1");
   if (!sensor.IsValid(error) || !map_sensor.IsValid(error) || !strategy.IsValid(error)) {

@@ -1,9 +1,11 @@
 #include "maps/voxelise.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "maps/internal/octree_blocks.h"
+#include "planners/memory_budget.h"
 
 namespace riskplan::maps {
 namespace {
@@ -63,12 +65,44 @@ std::unique_ptr<octomap::OcTree> VoxeliseWorld(const World& world, const Voxelis
   const double hi[3] = {world.bounds.max.x, world.bounds.max.y, world.bounds.max.z};
   for (int a = 0; a < 3; ++a) {
     CentreRange(lo[a], hi[a], r, &first[a], &last[a]);
+    if (last[a] < first[a]) {
+      if (error) {
+        std::ostringstream m;
+        m << world.source << ": resolution_in_meters = " << r << " leaves no voxel centre inside "
+          << "the bounds' "
+          << "xyz"[a] << " extent of " << hi[a] - lo[a] << " m";
+        *error = m.str();
+      }
+      return nullptr;
+    }
     if (first[a] + internal::kKeyOffset < 0 ||
         last[a] + internal::kKeyOffset >= internal::kNumKeys) {
       if (error)
         *error = world.source + ": the bounds reach beyond the octree's extent at this resolution";
       return nullptr;
     }
+  }
+  // The tree's size is set by the bounds' faces: blocks cut by a face are split down to the
+  // face's alignment (the lowest set bit of its key), so a face of A voxels^2 aligned to g voxels
+  // holds about A / g^2 nodes. Checked against the memory budget before anything is allocated
+  // (an 8 km x 8 km world of 0.25 m voxels would need several GiB).
+  double nodes = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double other = static_cast<double>(last[(a + 1) % 3] - first[(a + 1) % 3] + 1) *
+                         static_cast<double>(last[(a + 2) % 3] - first[(a + 2) % 3] + 1);
+    for (const long long key :
+         {first[a] + internal::kKeyOffset, last[a] + 1 + internal::kKeyOffset}) {
+      const double g = key == 0 ? internal::kNumKeys : static_cast<double>(key & -key);
+      nodes += std::max(1.0, other / (g * g));
+    }
+  }
+  std::ostringstream what;
+  what << world.source << ": bounds " << hi[0] - lo[0] << " x " << hi[1] - lo[1] << " x "
+       << hi[2] - lo[2] << " m at " << r << " m voxels (about " << nodes << " octree nodes)";
+  // An OctoMap node: 16 bytes, plus its share of its parent's 8-pointer child array (64 bytes).
+  if (const std::string over = CheckMemoryBudget(nodes * 80.0, what.str()); !over.empty()) {
+    if (error) *error = over;
+    return nullptr;
   }
   auto tree = std::make_unique<octomap::OcTree>(r);
   options.sensor.ApplyTo(tree.get());

@@ -84,6 +84,13 @@ class Parser {
   bool Yaw(const YAML::Node& parent, const YAML::Node& n, const std::string& field, double* out) {
     double degrees = 0.0;
     if (n.IsDefined() && !Number(parent, n, field, &degrees)) return false;
+    // A yaw beyond a full turn is a typo (1e308 would lose every digit of the angle in
+    // sin/cos and drop the solid); one turn either way covers every orientation.
+    if (!(std::abs(degrees) <= 360.0)) {
+      std::ostringstream m;
+      m << "= " << degrees << ": must be within [-360, 360] degrees";
+      return Fail(n, field, m.str());
+    }
     *out = degrees * std::numbers::pi / 180.0;
     return true;
   }

@@ -112,8 +112,9 @@ bool RiskModelOptions::IsValid(std::string* error) const {
   } else if (prior_layer_shift < -1000 || prior_layer_shift > 1000) {
     msg << "prior_layer_shift = " << prior_layer_shift << " must be within +-1000 layers";
   } else if (neighbourhood == Neighbourhood::kBall &&
-             !(robot_radius_in_meters > 0.0 && std::isfinite(robot_radius_in_meters))) {
-    msg << "robot_radius_in_meters = " << robot_radius_in_meters << " must be finite and > 0";
+             !(robot_radius_in_meters > 0.0 && robot_radius_in_meters <= kMaxRobotRadiusInMeters)) {
+    msg << "robot_radius_in_meters = " << robot_radius_in_meters << " must be in (0, "
+        << kMaxRobotRadiusInMeters << "] m";
   } else if (!height_prior.IsValid(error)) {
     return false;
   }

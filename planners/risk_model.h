@@ -82,6 +82,10 @@ struct EnumNames<RiskPreset> {
       {{RiskPreset::kThesis, "thesis"}, {RiskPreset::kReference, "reference"}}};
 };
 
+// The largest ball neighbourhood, m: a ball of radius r holds about 4.2 (r / cell)^3 cells, and
+// every cell's risk sums over them, so the radius is bounded (a large drone's 1 m, with margin).
+inline constexpr double kMaxRobotRadiusInMeters = 10.0;
+
 struct RiskModelOptions {
   // p_n: probability mass of being in an adjacent cell (thesis ch. 5.1.3). Dimensionless, >= 0.
   double neighbour_risk = 0.0;

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "planners/memory_budget.h"
 #include "planners/statistics.h"
 #include "riskplan/revision.h"  // generated: cmake/RiskplanRevision.cmake
 #include "sim/random.h"
@@ -170,6 +171,18 @@ std::unique_ptr<Mission> Mission::Create(const maps::World& world, const Mission
   const int nx = static_cast<int>(std::ceil((hi.x() - origin.x) / res - 1e-9));
   const int ny = static_cast<int>(std::ceil((hi.y() - origin.y) / res - 1e-9));
   const int nz = m->strategy_.num_layers;
+  // The world's extent sets the planning grid's size: check it against the memory budget before
+  // the grid and the live map's dense layers are allocated.
+  const double cells = std::ceil((hi.x() - origin.x) / res) * std::ceil((hi.y() - origin.y) / res) *
+                       static_cast<double>(nz);
+  if (const std::string over = CheckMemoryBudget(
+          cells * kBytesPerMapCell,
+          "world '" + world.name + "': bounds " + Num(hi.x() - lo.x()) + " x " +
+              Num(hi.y() - lo.y()) + " m give a planning grid of " + Num(cells) + " cells, which");
+      !over.empty()) {
+    if (error) *error = over;
+    return nullptr;
+  }
   maps::RiskOcTreeOptions tree_options;
   tree_options.planning_grid = GridGeometry(nx, ny, nz, res, origin);
   tree_options.risk = m->strategy_.risk;
@@ -450,6 +463,11 @@ MissionSummary Mission::Run(FlightLogWriter* log,
   setpoint.position_in_meters = start_;
   Cell last_cell{-1, -1, -1};
   bool crashed = false;
+  bool left_world = false;
+  const Eigen::Vector3d world_lo =
+      obstacles_.bounds_min_in_meters - Eigen::Vector3d::Constant(kLeftWorldMarginInMeters);
+  const Eigen::Vector3d world_hi =
+      obstacles_.bounds_max_in_meters + Eigen::Vector3d::Constant(kLeftWorldMarginInMeters);
 
   // What the map believes about a cell now (as of the last Finalize).
   struct Belief {
@@ -742,6 +760,18 @@ MissionSummary Mission::Run(FlightLogWriter* log,
       end_goal(GoalOutcome::kCrashed);
       break;
     }
+    // Out of the world (NaN included): the flight ends here with its own status.
+    const Eigen::Vector3d& p = now.position_in_meters;
+    if (!((p.array() >= world_lo.array()).all() && (p.array() <= world_hi.array()).all())) {
+      left_world = true;
+      std::ostringstream m;
+      m << "left the world at (" << Vec(p) << "), more than " << kLeftWorldMarginInMeters
+        << " m beyond its bounds (" << Vec(obstacles_.bounds_min_in_meters) << ") .. ("
+        << Vec(obstacles_.bounds_max_in_meters) << "), on the way to goal " << goal;
+      summary.message = m.str();
+      end_goal(GoalOutcome::kLeftWorld);
+      break;
+    }
 
     // Goals.
     const bool reached = (now.position_in_meters - goals_[static_cast<std::size_t>(goal)]).norm() <
@@ -769,7 +799,9 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     }
   }
 
-  summary.status = crashed ? MissionStatus::kCrashed : MissionStatus::kCompleted;
+  summary.status = crashed      ? MissionStatus::kCrashed
+                   : left_world ? MissionStatus::kLeftWorld
+                                : MissionStatus::kCompleted;
   summary.simulated_time_in_seconds = static_cast<double>(step) * dt;
   summary.energy_in_joules = energy;
   summary.distance_flown_in_meters = distance;

@@ -103,27 +103,35 @@ maps::SensorModelOptions MapSensorForPreset(RiskPreset preset);
 enum class MissionStatus {
   kCompleted,  // every goal reached or timed out, no crash
   kCrashed,
-  kInvalid,  // bad input (Create failed)
+  kInvalid,    // bad input (Create failed)
+  kLeftWorld,  // the vehicle went more than kLeftWorldMarginInMeters beyond the world's bounds
 };
-enum class GoalOutcome { kReached, kTimedOut, kCrashed, kNotAttempted };
+enum class GoalOutcome { kReached, kTimedOut, kCrashed, kNotAttempted, kLeftWorld };
+
+// How far beyond the world's bounds (any axis, m) the vehicle may go before the flight ends as
+// left-world: nothing is modelled out there (no obstacles, no planning grid), so flying on would
+// only run to the goal time-out.
+inline constexpr double kLeftWorldMarginInMeters = 5.0;
 
 }  // namespace riskplan::sim
 
 namespace riskplan {
 template <>
 struct EnumNames<sim::MissionStatus> {
-  static constexpr std::array<std::pair<sim::MissionStatus, std::string_view>, 3> kNames{
+  static constexpr std::array<std::pair<sim::MissionStatus, std::string_view>, 4> kNames{
       {{sim::MissionStatus::kCompleted, "completed"},
        {sim::MissionStatus::kCrashed, "crashed"},
-       {sim::MissionStatus::kInvalid, "invalid"}}};
+       {sim::MissionStatus::kInvalid, "invalid"},
+       {sim::MissionStatus::kLeftWorld, "left-world"}}};
 };
 template <>
 struct EnumNames<sim::GoalOutcome> {
-  static constexpr std::array<std::pair<sim::GoalOutcome, std::string_view>, 4> kNames{
+  static constexpr std::array<std::pair<sim::GoalOutcome, std::string_view>, 5> kNames{
       {{sim::GoalOutcome::kReached, "reached"},
        {sim::GoalOutcome::kTimedOut, "timed-out"},
        {sim::GoalOutcome::kCrashed, "crashed"},
-       {sim::GoalOutcome::kNotAttempted, "not-attempted"}}};
+       {sim::GoalOutcome::kNotAttempted, "not-attempted"},
+       {sim::GoalOutcome::kLeftWorld, "left-world"}}};
 };
 }  // namespace riskplan
 

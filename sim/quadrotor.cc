@@ -132,10 +132,15 @@ bool WindOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
   if (!mean_in_meters_per_second.allFinite()) {
     msg << "mean_in_meters_per_second must be finite";
+  } else if (!(mean_in_meters_per_second.norm() <= kMaxWindInMetersPerSecond)) {
+    msg << "mean_in_meters_per_second = (" << mean_in_meters_per_second.x() << ", "
+        << mean_in_meters_per_second.y() << ", " << mean_in_meters_per_second.z() << "): speed "
+        << mean_in_meters_per_second.norm() << " m/s exceeds the bound of "
+        << kMaxWindInMetersPerSecond << " m/s";
   } else if (!(gust_sigma_in_meters_per_second >= 0.0) ||
-             !std::isfinite(gust_sigma_in_meters_per_second)) {
+             !(gust_sigma_in_meters_per_second <= kMaxWindInMetersPerSecond)) {
     msg << "gust_sigma_in_meters_per_second = " << gust_sigma_in_meters_per_second
-        << " must be finite and >= 0";
+        << " must be in [0, " << kMaxWindInMetersPerSecond << "]";
   } else if (!(gust_correlation_time_in_seconds > 0.0) ||
              !std::isfinite(gust_correlation_time_in_seconds)) {
     msg << "gust_correlation_time_in_seconds = " << gust_correlation_time_in_seconds

@@ -90,6 +90,11 @@ struct QuadrotorOptions {
   bool IsValid(std::string* error) const;
 };
 
+// The strongest mean wind (and gust standard deviation) a flight accepts, m/s: a hurricane's
+// 33 m/s with a margin. Beyond it no multirotor holds a position, and the vehicle only drifts out
+// of the world.
+inline constexpr double kMaxWindInMetersPerSecond = 50.0;
+
 struct WindOptions {
   Eigen::Vector3d mean_in_meters_per_second = Eigen::Vector3d::Zero();  // world ENU
   // Standard deviation of the gust per axis; 0 disables gusts.

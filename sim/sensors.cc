@@ -20,6 +20,9 @@ bool DepthCameraOptions::IsValid(std::string* error) const {
   } else if (!(max_range_in_meters > min_range_in_meters) || !std::isfinite(max_range_in_meters)) {
     m << "max_range_in_meters = " << max_range_in_meters
       << " must be finite and above min_range_in_meters = " << min_range_in_meters;
+  } else if (max_range_in_meters > kMaxCameraRangeInMeters) {
+    m << "max_range_in_meters = " << max_range_in_meters << " exceeds the bound of "
+      << kMaxCameraRangeInMeters << " m";
   } else if (!(rate_in_hertz > 0.0) || !std::isfinite(rate_in_hertz)) {
     m << "rate_in_hertz = " << rate_in_hertz << " must be finite and > 0";
   } else if (!mount_position_in_meters.allFinite() || !std::isfinite(mount_pitch_in_radians)) {

@@ -36,6 +36,10 @@
 
 namespace riskplan::sim {
 
+// The longest depth ray, m: a long-range lidar's. Each ray marks O(range / resolution) map cells,
+// so an unbounded range would stall every map update.
+inline constexpr double kMaxCameraRangeInMeters = 200.0;
+
 struct DepthCameraOptions {
   double horizontal_fov_in_radians = 1.5707963267948966;  // 90 degrees
   int width_in_pixels = 64;

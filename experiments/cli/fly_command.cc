@@ -261,7 +261,10 @@ void Run(const FlyArgs& a) {
             << ", " << mission->goals().size() << " goals, seed " << a.seed << "\n"
             << summary.FullReport() << "wrote " << a.out << "/ (flight.log, map.bt, summary.txt"
             << (a.no_plots ? "" : ", trajectory.png, altitude.png") << ")\n";
-  if (summary.status == sim::MissionStatus::kCrashed) throw CLI::RuntimeError(kExitNotSolved);
+  if (summary.status == sim::MissionStatus::kCrashed ||
+      summary.status == sim::MissionStatus::kLeftWorld) {
+    throw CLI::RuntimeError(kExitNotSolved);
+  }
 }
 
 }  // namespace
@@ -273,7 +276,8 @@ void RegisterFlyCommand(CLI::App& app) {
       "Fly a simulated mission (thesis ch. 6.1): N random goals reachable from the start, each "
       "planned for when the previous one is reached, with depth-camera mapping into an OctoMap, "
       "Bullet physics and a cascaded controller. Writes DIR/flight.log, map.bt, summary.txt and "
-      "PNG plots. Exit 0: completed, 1: crashed, 2: bad input.");
+      "PNG plots. Exit 0: completed, 1: crashed or left the world (status left-world: more than "
+      "5 m beyond its bounds), 2: bad input.");
   sub->add_option("--world", a->world, "A built-in world (default, two-houses) or a world YAML");
   sub->add_option("--strategy", a->strategy, "Planner strategy (thesis fig. 6.2)")
       ->check(EnumValidator<sim::Strategy>("strategy"));
@@ -307,14 +311,16 @@ void RegisterFlyCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--replan-rate", a->replan_rate, "Plans per simulated second (Hz)");
   sub->add_option("--cruise-speed", a->cruise_speed, "Path-following speed, m/s");
-  sub->add_option("--camera-width", a->camera_width, "Depth camera width, pixels");
-  sub->add_option("--camera-height", a->camera_height, "Depth camera height, pixels");
+  sub->add_option("--camera-width", a->camera_width, "Depth camera width, pixels (1..4096)");
+  sub->add_option("--camera-height", a->camera_height, "Depth camera height, pixels (1..4096)");
   sub->add_option("--camera-rate", a->camera_rate, "Depth frames per second (Hz)");
-  sub->add_option("--camera-range", a->camera_range, "Depth camera range, m");
+  sub->add_option("--camera-range", a->camera_range, "Depth camera range, m (at most 200)");
   sub->add_option("--camera-fov", a->camera_fov_degrees, "Horizontal field of view, degrees");
-  sub->add_option("--wind", a->wind, "Mean wind x,y,z in m/s (world frame)")
+  sub->add_option("--wind", a->wind,
+                  "Mean wind x,y,z in m/s (world frame; speed at most 50 m/s). A flight blown more "
+                  "than 5 m out of the world's bounds ends as left-world")
       ->check(PointValidator());
-  sub->add_option("--gusts", a->gusts, "Gust standard deviation per axis, m/s");
+  sub->add_option("--gusts", a->gusts, "Gust standard deviation per axis, m/s (0..50)");
   sub->add_option("--log-rate", a->log_rate, "State records per simulated second (0: every step)");
   sub->add_option("--goal-timeout", a->goal_timeout, "Seconds before a goal is given up");
   sub->add_option("--risk-preset", a->risk_preset,

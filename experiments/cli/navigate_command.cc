@@ -188,8 +188,9 @@ void RegisterNavigateCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--stride", args->stride, "Take every stride-th scenario from the end")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--sensor-radius", args->sensor_radius, "Sensing radius in cells (>= 1)")
-      ->check(CLI::PositiveNumber);
+  sub->add_option("--sensor-radius", args->sensor_radius,
+                  "Sensing radius in cells (1..1000; sensing costs O(radius^2) per move)")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--max-moves", args->max_moves, "Give up after this many moves (0: 4 x cells)")
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--verify", args->verify,
@@ -218,11 +219,12 @@ void RegisterNavigateCommand(CLI::App& app) {
                       "3-D: the agent's OctoMap resolution, m (divides the 1 m cells)"),
       sub->add_option("--truth-resolution", a3->truth_resolution,
                       "3-D: resolution of the voxelised ground truth the rays hit, m"),
-      sub->add_option("--sensor-range", a3->sensor_range, "3-D: depth rays' range, m"),
-      sub->add_option("--sensor-rays", a3->sensor_width, "3-D: rays per image row")
-          ->check(CLI::PositiveNumber),
-      sub->add_option("--sensor-rows", a3->sensor_height, "3-D: rows of rays")
-          ->check(CLI::PositiveNumber),
+      sub->add_option("--sensor-range", a3->sensor_range,
+                      "3-D: depth rays' range, m (at most 200)"),
+      sub->add_option("--sensor-rays", a3->sensor_width, "3-D: rays per image row (1..4096)")
+          ->check(CLI::Range(1, 4096)),
+      sub->add_option("--sensor-rows", a3->sensor_height, "3-D: rows of rays (1..4096)")
+          ->check(CLI::Range(1, 4096)),
       sub->add_option("--fov", a3->fov_h, "3-D: horizontal field of view, degrees"),
       sub->add_option("--vertical-fov", a3->fov_v, "3-D: vertical field of view, degrees"),
   };

@@ -272,8 +272,9 @@ void RegisterPlanCommand(CLI::App& app) {
   a->o_neighbourhood =
       sub->add_option("--neighbourhood", a->neighbourhood, "Cells adjacent for p_n")
           ->check(EnumValidator<Neighbourhood>("neighbourhood"));
-  a->o_robot_radius = sub->add_option("--robot-radius", a->robot_radius,
-                                      "Radius in metres of the ball neighbourhood (> 0)");
+  a->o_robot_radius =
+      sub->add_option("--robot-radius", a->robot_radius,
+                      "Radius in metres of the ball neighbourhood (> 0, at most 10)");
   a->o_height_prior =
       sub->add_option("--height-prior", a->height_prior,
                       "Risk of never-observed cells by altitude: zero, thesis (fig. 5.1: 0.5 below "

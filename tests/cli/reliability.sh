@@ -239,6 +239,86 @@ case $case_name in
     [[ ! -e big ]] || fail "--out big left behind"
     run 2 "/dev/zero: is a character device, not a file to read" plan --map /dev/zero --start 0,0 --goal 1,1
     ;;
+  unbounded_values_are_refused_with_their_bound)
+    # A world of 8 km: the planning grid alone would need tens of GiB.
+    printf 'name: big\nbounds: {min: [0, 0, 0], max: [8000, 8000, 25]}\nground: {height: 0}\n' >big.yaml
+    run 2 "world 'big': bounds 8000 x 8000 m give a planning grid of .* cells, which needs .*, more than the memory budget" \
+      fly --world big.yaml --goals 1 --no-plots --out f1
+    [[ ! -e f1 ]] || fail "a refused flight left --out f1"
+    printf 'name: cyl\nbounds: {min: [-4000, -4000, 0], max: [4000, 4000, 25]}\nground: {height: 0}\nobstacles:\n  - {shape: cylinder, center: [0, 0, 1.5], radius: 4000, height: 3}\n' >cyl.yaml
+    run 2 "cyl.yaml: .*needs .*, more than the memory budget" map voxelise --world cyl.yaml --out c.bt
+    [[ ! -e c.bt ]] || fail "a refused voxelisation wrote c.bt"
+    run 2 "robot_radius_in_meters = 1e\+09 must be in \(0, 10\] m" \
+      "${plan_args[@]}" --neighbourhood ball --robot-radius 1e9
+    run fail "--sensor-radius.*1000" navigate --map "$M/arena.map" --sensor-radius 2000000000
+    run fail "--sensor-rays.*4096" navigate --world default --sensor-rays 100000 --sensor-rows 100000
+    run 2 "wind: mean_in_meters_per_second = \(1e\+09, 0, 0\): speed 1e\+09 m/s exceeds the bound of 50 m/s" \
+      fly --goals 1 --no-plots --out f2 --wind 1e9,0,0
+    run 2 "camera: max_range_in_meters = 1e\+308 exceeds the bound of 200 m" \
+      fly --goals 1 --no-plots --out f3 --camera-range 1e308
+    [[ ! -e f2 && ! -e f3 ]] || fail "a refused flight left its --out folder"
+    # Each bound is in the help.
+    run 0 "speed at most 50 m/s" fly --help
+    run 0 "Depth camera range, m \(at most 200\)" fly --help
+    run 0 "at most 10\)" plan --help
+    run 0 "Sensing radius in cells \(1\.\.1000" navigate --help
+    run 0 "rays per image row \(1\.\.4096\)" navigate --help
+    ;;
+  a_flight_blown_out_of_the_world_ends_as_left_world)
+    # 45 m/s of wind, within the bound, is more than the vehicle holds against; an open world so
+    # that nothing is hit on the way out.
+    printf 'name: open\nbounds: {min: [0, 0, 0], max: [40, 40, 25]}\nground: {height: 0}\n' >open.yaml
+    timeout 120 "$R" fly --world open.yaml --goals 1 --no-plots --no-progress --out f --wind 45,0,0 \
+      >out.txt 2>err.txt
+    code=$?
+    sed 's/^/  | /' out.txt | head -4
+    [[ $code -eq 1 ]] || fail "expected exit status 1, got $code"
+    grep -q "^left-world: 0/1 goals reached" out.txt || fail "the summary does not say left-world"
+    grep -q "left the world at .*more than 5 m beyond its bounds (0 0 0) .. (40 40 25)" out.txt ||
+      fail "no message naming the bounds"
+    grep -q "^left-world" f/summary.txt || fail "summary.txt does not say left-world"
+    grep -Pq "^goal_event\t.*\tleft-world\t" f/flight.log || fail "flight.log has no left-world goal"
+    grep -Pq "^end\t[^\t]*\tleft-world\t" f/flight.log || fail "flight.log does not end as left-world"
+    size=$(stat -c %s err.txt)
+    [[ $size -lt 100000 ]] || fail "$size bytes of warnings on stderr"
+    ;;
+  numeric_input_errors_name_the_field_and_never_print_309_digits)
+    printf 'name: y\nbounds: {min: [0, 0, 0], max: [80, 80, 25]}\nobstacles:\n  - {shape: box, center: [20, 60, 5], size: [20, 12, 10],\n     yaw_degrees: 1e308}\n' >yaw.yaml
+    run 2 "yaw.yaml:5: obstacles\[0\]\.yaw_degrees: = 1e\+308: must be within \[-360, 360\]" \
+      map voxelise --world yaw.yaml --out y.bt
+    [[ ! -e y.bt ]] || fail "a refused world wrote y.bt"
+    printf 'name: t\nbounds: {min: [0, 0, 0], max: [80, abc, 25]}\n' >type.yaml
+    run 2 "type.yaml:2: bounds\.max\[1\]: 'abc' is not a number" map voxelise --world type.yaml --out t.bt
+    printf 'neighbour_risk: [1]\nheight_prior:\n  min_altitude_in_meters: [0, x]\n  probability: [0.3, 0.1]\n' >rp.yaml
+    run 2 "rp.yaml:1: neighbour_risk" fly --goals 1 --no-plots --out f --risk-params rp.yaml
+    grep -q "bad conversion" out.txt && fail "a YAML type error says only 'bad conversion'"
+    run 2 "resolution_in_meters = 1e\+308 leaves no voxel centre" \
+      map voxelise --world default --resolution 1e308 --out r.bt
+    [[ ! -e r.bt ]] || fail "an empty voxelisation was written"
+    for args in "navigate --world default --truth-resolution -1e308" \
+                "navigate --world default --octomap-resolution -1e308" \
+                "fly --goals 1 --no-plots --out f --cruise-speed -1e308" \
+                "fly --goals 1 --no-plots --out f --lambda -1e308" \
+                "map voxelise --world default --resolution -1e308 --out r.bt"; do
+      run fail "" $args
+      grep -Eq '[0-9]{20}' out.txt && fail "a number of 20 or more digits: riskplan $args"
+    done
+    ;;
+  binary_input_is_not_echoed_to_the_terminal)
+    printf 'type octile\x01\x1b[31m\xff\xfe\n' >b1.map
+    head -c 2000 /dev/urandom >>b1.map
+    printf 'riskplan-records,1\n\x1b]0;title\x07\x00\x9b\n' >b2.csv
+    printf 'version 1\n\x1b[2J\x00\xff\xfe garbage\n' >b3.scen
+    for args in "plan --map b1.map --start 0,0 --goal 1,1" \
+                "calibrate --logs b2.csv --out p.yaml --no-plot" \
+                "scenarios --map $M/arena.map --scen b3.scen"; do
+      run 2 "" $args
+      LC_ALL=C grep -q $'[\x01-\x08\x0b-\x1f\x7f-\xff]' out.txt &&
+        fail "control or non-ASCII bytes echoed: riskplan $args"
+    done
+    run 2 "no such folder|does not exist" map render --map "$D/../../maps/worlds/default.yaml" --out nosuch/dir/x.png
+    grep -q Traceback out.txt && fail "a Python traceback"
+    ;;
   *)
     echo "unknown case $case_name"
     exit 2

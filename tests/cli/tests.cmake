@@ -176,7 +176,11 @@ foreach(case
     merge_refuses_shards_that_do_not_hold_their_own_runs
     experiment_names_an_unknown_experiment
     calibrate_malformed_lines_are_errors_unless_skipped
-    sizes_from_files_and_flags_are_checked_against_the_memory_budget)
+    sizes_from_files_and_flags_are_checked_against_the_memory_budget
+    unbounded_values_are_refused_with_their_bound
+    a_flight_blown_out_of_the_world_ends_as_left_world
+    numeric_input_errors_name_the_field_and_never_print_309_digits
+    binary_input_is_not_echoed_to_the_terminal)
   add_test(NAME cli.reliability.${case}
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/reliability.sh ${case} $<TARGET_FILE:riskplan>
                    ${RISKPLAN_CLI_WORK}/reliability/${case} ${RISKPLAN_CLI_DATA})
