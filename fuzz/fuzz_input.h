@@ -9,7 +9,15 @@
 #include <cstdio>
 #include <string>
 
+#include "planners/memory_budget.h"
+
 namespace riskplan::fuzz {
+
+// The fuzzers run with a memory budget of 64 MiB instead of the default 4 GiB: an input that
+// declares a map of a few GiB within the default budget is legitimate for riskplan but would
+// only spend the fuzzer's time filling memory (found as a 10 s time-out on "voxel 11000002 1 8").
+// Larger declared sizes still reach the budget check, which is what the fuzzers exercise.
+inline const bool kFuzzMemoryBudgetSet = (SetMemoryBudgetInBytes(64.0 * 1024 * 1024), true);
 
 // Writes the fuzzer's bytes to the process's scratch file with the given extension and returns
 // its path (the same path for every call with that extension).
