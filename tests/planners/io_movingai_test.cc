@@ -14,6 +14,7 @@
 
 #include "planners/io/map_file.h"
 #include "planners/io/movingai.h"
+#include "planners/memory_budget.h"
 
 namespace riskplan {
 namespace {
@@ -73,6 +74,18 @@ class MovingAiFiles : public ::testing::Test {
 
   std::filesystem::path dir_;
 };
+
+// Found by the movingai_map fuzzer (fuzz/corpus/movingai_map/timeout-voxel-88M-cells): an 18-byte
+// header that declares 11000002 x 1 x 8 = 88000016 cells. The check must come before the grid is
+// allocated; 88000016 cells x kBytesPerMapCell (24 B) = 2.0 GiB against a 64 MiB budget.
+TEST_F(MovingAiFiles, A3DMapBeyondTheMemoryBudgetIsRefusedBeforeAllocation) {
+  const double saved = MemoryBudgetInBytes();
+  SetMemoryBudgetInBytes(64.0 * 1024 * 1024);
+  const std::string error = Map3DError("voxel 11000002 1 8");
+  SetMemoryBudgetInBytes(saved);
+  EXPECT_THAT(error, AllOf(HasSubstr(Line(1)), HasSubstr("88000016 cells needs 2.0 GiB"),
+                           HasSubstr("more than the memory budget of 64 MiB")));
+}
 
 // --- 2-D maps ---------------------------------------------------------------------------------
 
