@@ -31,6 +31,10 @@ sim::MissionOptions MakeFlightOptions(const FlightConfig& c) {
   o.map_sensor = sim::MapSensorForPreset(c.risk_preset);
   o.planner.planner = c.planner;
   o.planner.max_expansions = c.max_expansions;
+  if (c.replan_rate_in_hertz > 0) {
+    o.planner.rate_in_hertz = c.replan_rate_in_hertz;
+    o.planner.incremental_rate_in_hertz = c.replan_rate_in_hertz;
+  }
   o.num_goals = c.goals;
   o.seed = c.seed;
   o.goal_timeout_in_seconds = c.goal_timeout_in_seconds;
@@ -145,6 +149,37 @@ int GoalsAttempted(const sim::MissionSummary& s) {
   int n = 0;
   for (const sim::GoalSummary& g : s.goals) n += g.outcome != sim::GoalOutcome::kNotAttempted;
   return n;
+}
+
+std::vector<ParameterSpec> PresetParameters() {
+  const FlightConfig defaults;
+  return {
+      {"risk-preset", ParameterSpec::Type::kString, std::string(EnumToString(defaults.risk_preset)),
+       "cell-risk formula and map sensor model: " + EnumValidValues<RiskPreset>() +
+           " (sim/strategy.h)"},
+      {"cost-preset", ParameterSpec::Type::kString, std::string(EnumToString(defaults.cost_preset)),
+       "distance and turn costs: " + EnumValidValues<sim::CostPreset>() + " (sim/strategy.h)"},
+  };
+}
+
+void ApplyPresetParameters(const ExperimentContext& ctx, FlightConfig* config) {
+  std::string error;
+  if (!EnumFromString(ctx.String("risk-preset"), &config->risk_preset, &error, "risk preset")) {
+    throw ExperimentError("--risk-preset: " + error);
+  }
+  if (!EnumFromString(ctx.String("cost-preset"), &config->cost_preset, &error, "cost preset")) {
+    throw ExperimentError("--cost-preset: " + error);
+  }
+}
+
+std::string PresetText(const std::map<std::string, std::string>& parameters) {
+  const FlightConfig defaults;
+  auto value = [&](const std::string& name, std::string_view fallback) {
+    const auto it = parameters.find(name);
+    return it == parameters.end() ? std::string(fallback) : it->second;
+  };
+  return "risk preset `" + value("risk-preset", EnumToString(defaults.risk_preset)) +
+         "`, cost preset `" + value("cost-preset", EnumToString(defaults.cost_preset)) + "`";
 }
 
 }  // namespace riskplan::experiments

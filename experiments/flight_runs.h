@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,9 @@ struct FlightConfig {
   bool small_camera = false;
   std::int64_t max_expansions = sim::PlannerChoice{}.max_expansions;
   double goal_timeout_in_seconds = sim::MissionOptions{}.goal_timeout_in_seconds;
+  // Replans per simulated second for every planner, static and incremental (0: each policy's
+  // default, sim/replanning.h: static at 1 Hz, incremental on every map update).
+  double replan_rate_in_hertz = 0.0;
   std::optional<Eigen::Vector3d> start;
   std::vector<Eigen::Vector3d> explicit_goals;
 };
@@ -82,5 +86,21 @@ double MeanTimePerReachedGoal(const sim::MissionSummary& summary);
 double MeanEnergyPerReachedGoal(const sim::MissionSummary& summary);
 // Goals the mission attempted: reached, timed out or crashed on.
 int GoalsAttempted(const sim::MissionSummary& summary);
+
+// The `--risk-preset` (reference | thesis) and `--cost-preset` (2017 | thesis-era) parameters
+// every flight experiment declares, defaulting to FlightConfig's (reference, 2017).
+std::vector<ParameterSpec> PresetParameters();
+// Reads them into `config`; throws ExperimentError naming the parameter on an unknown value.
+void ApplyPresetParameters(const ExperimentContext& ctx, FlightConfig* config);
+// The presets a result folder was flown with, from its recorded parameters (folders written
+// before the parameters existed were flown with the defaults): "risk preset `reference`, cost
+// preset `2017`".
+std::string PresetText(const std::map<std::string, std::string>& parameters);
+// Why the flight experiments default to these presets, for the summaries.
+inline constexpr const char* kPresetReason =
+    "The defaults are the reference implementation's (PX4-Avoidance global_planner's cell risk "
+    "and its effective 2017 costs), the model the simulator is validated on (sim/README.md); "
+    "`--cost-preset thesis-era` flies the thesis's own cost numbers, `--risk-preset thesis` its "
+    "ch. 5.1.3 formula.";
 
 }  // namespace riskplan::experiments

@@ -17,7 +17,9 @@
 
 #include "experiments/experiment_list.h"
 #include "experiments/flight_runs.h"
+#include "experiments/internal/strategies_measures.h"
 #include "experiments/latency_report.h"
+#include "experiments/verdict.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -52,8 +54,13 @@ void RunLatency(ExperimentContext& ctx) {
                                             : ctx.Int("goals"));
   if (base.goals < 1) throw ExperimentError("--goals must be >= 1");
   base.max_expansions = ctx.Int("max-expansions");
+  ApplyPresetParameters(ctx, &base);
   base.small_camera = ctx.quick();
   if (ctx.quick()) base.goal_timeout_in_seconds = 60.0;
+  base.replan_rate_in_hertz = ctx.Double("replan-rate");
+  if (!(base.replan_rate_in_hertz >= 0.0) || base.replan_rate_in_hertz > 100.0) {
+    throw ExperimentError("--replan-rate must be in [0, 100] Hz (0: each planner's default)");
+  }
   const double trajectory_rate = ctx.Double("trajectory-rate");
   if (!(trajectory_rate >= 0.0) || trajectory_rate > 100.0) {
     throw ExperimentError("--trajectory-rate must be in [0, 100] Hz");
@@ -88,7 +95,8 @@ void RunLatency(ExperimentContext& ctx) {
                                            {"latency_median_s", true},
                                            {"latency_p95_s", true},
                                            {"latency_max_s", true},
-                                           {"cpu_time_s", true}});
+                                           {"cpu_time_s", true},
+                                           {"planning_cpu_s", true}});
   Table* trajectory = nullptr;
   if (trajectory_rate > 0.0) {
     trajectory = &ctx.table("trajectory", {{"planner"}, {"time_s"}, {"x_m"}, {"y_m"}, {"z_m"}});
@@ -129,7 +137,8 @@ void RunLatency(ExperimentContext& ctx) {
                  Table::Cell(s.latency_median_in_seconds),
                  Table::Cell(s.latency_p95_in_seconds),
                  Table::Cell(s.latency_max_in_seconds),
-                 Table::Cell(s.cpu_time_in_seconds)});
+                 Table::Cell(s.cpu_time_in_seconds),
+                 Table::Cell(s.time_split.planning)});
       if (trajectory != nullptr) {
         AddTrajectoryRows(*trajectory, run, planner, f.log, trajectory_rate);
         if (planner == planners.front()) {
@@ -177,6 +186,130 @@ std::string BudgetNote(const std::vector<PlannerLatency>& planners, const CsvTab
          "search instead. A larger --max-expansions lets the forward searches finish.";
 }
 
+// Planning CPU per mission and per goal reached, per planner: the mission thread's CPU time in
+// the replanning policy (planning_cpu_s), or, in folders written before that column existed, the
+// summed wall-clock latency of the mission's replans. Expansions are the machine-independent
+// twin. Then D* Lite against staged: the paired ratio over the runs both flew, and when the
+// repair is worth it, from these figures and the per-replan latency.
+struct PlanningCpu {
+  std::map<int, double> cpu_by_run, expansions_by_run;
+  double cpu = 0, expansions = 0, reached = 0, replans = 0;
+  int missions = 0;
+};
+
+std::string CpuSection(const CsvTable& missions, const CsvTable& replans,
+                       const std::vector<PlannerLatency>& latency, const std::string& rate_text,
+                       std::vector<ClaimCheck>* checks) {
+  const bool has_cpu = missions.ColumnIndex("planning_cpu_s") >= 0;
+  const std::vector<std::string> planner = missions.Strings("planner");
+  const std::vector<double> run = missions.Numbers("run"),
+                            reached = missions.Numbers("goals_reached"),
+                            expansions = missions.Numbers("expansions"),
+                            plans = missions.Numbers("plans");
+  std::map<std::pair<std::string, int>, double> replan_wall;
+  if (!has_cpu) {
+    const std::vector<std::string> rp = replans.Strings("planner");
+    const std::vector<double> rr = replans.Numbers("run"), l = replans.Numbers("latency_s");
+    for (std::size_t i = 0; i < rp.size(); ++i)
+      replan_wall[{rp[i], static_cast<int>(rr[i])}] += l[i];
+  }
+  const std::vector<double> cpu_column =
+      has_cpu ? missions.Numbers("planning_cpu_s") : std::vector<double>(missions.rows.size(), 0.0);
+  std::map<std::string, PlanningCpu> by;
+  std::vector<std::string> order;
+  for (std::size_t i = 0; i < missions.rows.size(); ++i) {
+    if (!by.count(planner[i])) order.push_back(planner[i]);
+    PlanningCpu& p = by[planner[i]];
+    const int r = static_cast<int>(run[i]);
+    const double cpu = has_cpu ? cpu_column[i] : replan_wall[{planner[i], r}];
+    p.cpu_by_run[r] = cpu;
+    p.expansions_by_run[r] = expansions[i];
+    p.cpu += cpu;
+    p.expansions += expansions[i];
+    p.reached += reached[i];
+    p.replans += plans[i];
+    ++p.missions;
+  }
+  std::vector<std::vector<std::string>> rows;
+  auto per = [](double v, double n, int d) {
+    return n > 0 ? FormatFixed(v / n, d) : std::string("n/a");
+  };
+  for (const std::string& name : order) {
+    const PlanningCpu& p = by.at(name);
+    rows.push_back({name, std::to_string(p.missions), FormatFixed(p.reached, 0),
+                    per(p.replans, p.missions, 1), per(p.cpu, p.missions, 3),
+                    per(p.cpu, p.reached, 3), per(p.expansions, p.missions, 0),
+                    per(p.expansions, p.reached, 0)});
+  }
+  std::ostringstream s;
+  s << "\n### Planning CPU per mission and per goal reached\n\n"
+    << (has_cpu ? "CPU time of the mission's thread in the replanning policy"
+                : "Summed wall-clock latency of the mission's replans (this folder predates the "
+                  "planning CPU column)")
+    << "; " << rate_text << ".\n\n"
+    << MarkdownTable({"planner", "missions", "goals reached", "replans / mission",
+                      "planning CPU / mission (s)", "planning CPU / goal reached (s)",
+                      "expansions / mission", "expansions / goal reached"},
+                     rows);
+  if (!by.count("staged") || !by.count("dstar-lite")) return s.str();
+  const PlanningCpu& st = by.at("staged");
+  const PlanningCpu& ds = by.at("dstar-lite");
+  std::vector<double> a, b, ea, eb;
+  for (const auto& [r, v] : st.cpu_by_run) {
+    if (!ds.cpu_by_run.count(r)) continue;
+    a.push_back(v);
+    b.push_back(ds.cpu_by_run.at(r));
+    ea.push_back(st.expansions_by_run.at(r));
+    eb.push_back(ds.expansions_by_run.at(r));
+  }
+  const Interval cpu_ratio = PairedRatioInterval(a, b), exp_ratio = PairedRatioInterval(ea, eb);
+  checks->push_back(CheckClaim(
+      "D* Lite spends less planning CPU per mission than staged at the same rate (ch. 3.6: is "
+      "dynamic search on the pose graph practical?)",
+      cpu_ratio, kLowerRatio, static_cast<std::int64_t>(a.size()), "paired missions",
+      "dstar-lite / staged planning CPU, mean ratio over the runs both flew, delta method", 3));
+  checks->push_back(CheckClaim("D* Lite expands fewer vertices per mission than staged", exp_ratio,
+                               kLowerRatio, static_cast<std::int64_t>(ea.size()), "paired missions",
+                               "dstar-lite / staged expansions, mean ratio, delta method", 3));
+  const PlannerLatency* ls = nullptr;
+  const PlannerLatency* ld = nullptr;
+  for (const PlannerLatency& p : latency) {
+    if (p.planner == "staged") ls = &p;
+    if (p.planner == "dstar-lite") ld = &p;
+  }
+  if (ls == nullptr || ld == nullptr || ls->latency_median_ms <= 0 || ls->latency_p95_ms <= 0 ||
+      st.reached <= 0 || ds.reached <= 0 || st.cpu <= 0) {
+    return s.str();
+  }
+  const double med = ld->latency_median_ms / ls->latency_median_ms,
+               p95 = ld->latency_p95_ms / ls->latency_p95_ms,
+               per_goal = (ds.cpu / ds.reached) / (st.cpu / st.reached);
+  s << "\n**When is D* Lite worth it** (" << rate_text << "). D* Lite's median replan took x"
+    << FormatFixed(med, 2) << " staged's and its p95 x" << FormatFixed(p95, 2)
+    << "; over a mission it spent x" << FormatFixed(cpu_ratio.estimate, 2) << " "
+    << FormatInterval(cpu_ratio, 2) << " staged's planning CPU (x" << FormatFixed(per_goal, 2)
+    << " per goal reached, x" << FormatFixed(exp_ratio.estimate, 2) << " the expansions), reaching "
+    << FormatFixed(ds.reached, 0) << " goals against " << FormatFixed(st.reached, 0) << ". ";
+  const bool faster_replan = p95 < 1.0, cheaper = per_goal < 1.0;
+  if (faster_replan && cheaper) {
+    s << "Here it is worth it on both counts: a repair is quicker than a fresh staged plan, and "
+         "the repairs together cost less CPU per goal.";
+  } else if (faster_replan) {
+    s << "It is worth it where the latency of one replan bounds the reaction to a newly seen "
+         "obstacle (its p95 is shorter), not where total CPU is the budget (an onboard computer "
+         "shared with perception): its repairs together cost more per goal than staged's plans "
+         "from scratch.";
+  } else if (cheaper) {
+    s << "It is worth it where total CPU is the budget (it costs less per goal), not where the "
+         "latency of one replan matters (its p95 is longer).";
+  } else {
+    s << "At this rate it is not worth it: staged is quicker per replan (p95) and cheaper per "
+         "goal reached.";
+  }
+  s << "\n";
+  return s.str();
+}
+
 SummaryOutput SummariseLatency(const SummaryInput& input) {
   const CsvTable& missions = input.tables.at("missions");
   const CsvTable& replans = input.tables.at("replans");
@@ -185,12 +318,24 @@ SummaryOutput SummariseLatency(const SummaryInput& input) {
   std::ostringstream md;
   md << "Strategy `" << input.parameters.at("strategy") << "`, world `"
      << input.parameters.at("world") << "`, " << input.runs << " mission(s) of "
-     << input.parameters.at("goals")
-     << " goals (fewer with --quick) flown by every planner. Static planners replan from scratch "
-        "at 1 Hz (and at once for a new goal or a blocked path); incremental ones repair on "
-        "every map update (10 Hz). Latency is wall clock over every replan (median / p95 / "
+     << input.parameters.at("goals") << " goals (fewer with --quick) flown by every planner, "
+     << PresetText(input.parameters) << ". " << kPresetReason
+     << " Static planners replan from scratch "
+        "at a fixed rate, incremental ones repair (both at once for a new goal or a blocked "
+        "path); the rate is given below. Latency is wall clock over every replan (median / p95 / "
         "max); on a shared machine it includes the load.\n\n"
      << PlannerLatencyMarkdown(planners) << BudgetNote(planners, replans, input.parameters);
+  const auto rate = input.parameters.find("replan-rate");
+  const bool same_rate = rate != input.parameters.end() && std::stod(rate->second) > 0;
+  const std::string rate_text =
+      same_rate ? "every planner replanning at " + rate->second + " Hz"
+                : "each planner at its own rate (static 1 Hz, incremental on every map update)";
+  std::vector<ClaimCheck> checks;
+  md << CpuSection(missions, replans, planners, rate_text, &checks);
+  if (!checks.empty()) md << "\n" << ClaimTable(checks);
+  for (const ClaimCheck& c : checks) {
+    out.claims.push_back({c.claim, c.measured + " (" + c.Sample() + ")", VerdictName(c.verdict)});
+  }
   out.markdown = md.str();
   // The question of the benchmark: does incremental repair cut the latency of a replan?
   const PlannerLatency* staged = nullptr;
@@ -335,9 +480,13 @@ Experiment MakeLatencyExperiment() {
        "comma-separated planners, of: " + PlannerNames(PlannerUse::kMission)},
       {"goals", ParameterSpec::Type::kInt, "10", "goals per mission (--quick: at most 2)"},
       {"max-expansions", ParameterSpec::Type::kInt, "5000", "expansion budget of one replan"},
+      {"replan-rate", ParameterSpec::Type::kDouble, "0",
+       "replans per simulated second for every planner, static and incremental (0: static ones "
+       "at 1 Hz, incremental ones on every map update, 10 Hz)"},
       {"trajectory-rate", ParameterSpec::Type::kDouble, "0",
        "positions per simulated second into trajectory.csv (0: none)"},
   };
+  for (ParameterSpec& p : PresetParameters()) e.parameters.push_back(std::move(p));
   e.run = RunLatency;
   e.summarise = SummariseLatency;
   return e;

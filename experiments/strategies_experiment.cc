@@ -27,6 +27,7 @@ void RunStrategies(ExperimentContext& ctx) {
   base.goals = static_cast<int>(ctx.quick() ? std::min<std::int64_t>(ctx.Int("goals"), 2)
                                             : ctx.Int("goals"));
   base.max_expansions = ctx.Int("max-expansions");
+  ApplyPresetParameters(ctx, &base);
   base.small_camera = ctx.quick();
   if (ctx.quick()) base.goal_timeout_in_seconds = 60.0;
   if (base.goals < 1) throw ExperimentError("--goals must be >= 1");
@@ -149,6 +150,7 @@ Experiment MakeStrategiesExperiment() {
        "search algorithm: " + riskplan::PlannerNames(riskplan::PlannerUse::kMission)},
       {"max-expansions", ParameterSpec::Type::kInt, "5000", "expansion budget of one plan"},
   };
+  for (ParameterSpec& p : PresetParameters()) e.parameters.push_back(std::move(p));
   e.run = RunStrategies;
   e.summarise = SummariseStrategies;
   return e;

@@ -1,86 +1,30 @@
 // The summary of `riskplan experiment strategies` (strategies_experiment.cc), from its CSVs alone:
-// per strategy the failure rate and per-goal means, where the flown paths came from (the staged
-// pipeline's stages), and the claims of thesis fig. 6.2 as paired comparisons over the goals two
-// strategies both reached.
+// per strategy the failure rates (per attempted goal, per mission, per km flown), the crash
+// classes, per-goal means and one realised cost shared by all strategies; where the flown paths
+// came from (the staged pipeline's stages); and the claims of thesis fig. 6.2 as verdicts
+// (experiments/verdict.h) on paired comparisons over every goal two strategies both attempted
+// (experiments/internal/strategies_measures.h says how unreached goals count).
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
+#include "experiments/flight_runs.h"
 #include "experiments/internal/strategies.h"
+#include "experiments/internal/strategies_measures.h"
+#include "experiments/verdict.h"
+#include "sim/mission.h"
 
 namespace riskplan::experiments {
 namespace {
 
-// Per strategy, the goals table's rows keyed by (run, goal).
-struct GoalRow {
-  std::string outcome;
-  double time = 0, energy = 0, cost = 0, expansions = 0;
-};
-using GoalsByStrategy = std::map<std::string, std::map<std::pair<int, int>, GoalRow>>;
-
-GoalsByStrategy ReadGoals(const CsvTable& t) {
-  GoalsByStrategy out;
-  const std::vector<double> run = t.Numbers("run"), goal = t.Numbers("goal"),
-                            time = t.Numbers("time_s"), energy = t.Numbers("energy_j"),
-                            cost = t.Numbers("first_plan_cost"),
-                            expansions = t.Numbers("expansions");
-  const std::vector<std::string> strategy = t.Strings("strategy"), outcome = t.Strings("outcome");
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    out[strategy[i]][{static_cast<int>(run[i]), static_cast<int>(goal[i])}] =
-        GoalRow{outcome[i], time[i], energy[i], cost[i], expansions[i]};
-  }
-  return out;
-}
-
-enum class Direction { kLower, kHigher };
-
-// B's measure against A's over the goals both reached: ratio of sums and the interval of the
-// mean paired difference; the verdict for "B is <direction> than A".
-struct Paired {
-  int n = 0;
-  double ratio = 0;
-  Interval difference;
-  std::string Text(int digits) const {
-    std::ostringstream s;
-    s << "x" << FormatFixed(ratio, 2) << " (diff " << FormatInterval(difference, digits)
-      << ", n=" << n << ")";
-    return s.str();
-  }
-  std::string Verdict(Direction d) const {
-    if (n < 2) return "not testable here";
-    const bool point = d == Direction::kLower ? difference.estimate < 0 : difference.estimate > 0;
-    const bool sure = d == Direction::kLower ? difference.high < 0 : difference.low > 0;
-    return sure ? "holds" : point ? "partly" : "does not hold";
-  }
-};
-
-Paired Compare(const GoalsByStrategy& g, const std::string& a, const std::string& b,
-               double GoalRow::*field) {
-  Paired p;
-  if (!g.count(a) || !g.count(b)) return p;
-  std::vector<double> diffs;
-  double sa = 0, sb = 0;
-  for (const auto& [key, ra] : g.at(a)) {
-    const auto it = g.at(b).find(key);
-    if (it == g.at(b).end() || ra.outcome != "reached" || it->second.outcome != "reached") continue;
-    diffs.push_back(it->second.*field - ra.*field);
-    sa += ra.*field;
-    sb += it->second.*field;
-  }
-  p.n = static_cast<int>(diffs.size());
-  p.ratio = sa > 0 ? sb / sa : 0.0;
-  if (p.n >= 2) p.difference = MeanInterval(diffs);
-  return p;
-}
-
-// Per strategy: crashes per attempted goal, per-reached-goal means, and where the plans came from.
+// Per strategy, from missions.csv.
 struct Agg {
-  std::int64_t missions = 0, attempted = 0, reached = 0, crashes = 0, defect_crashes = 0;
-  double max_cross_track = 0.0;
+  std::int64_t missions = 0, crashed_missions = 0, attempted = 0, reached = 0, crashes = 0,
+               defect_crashes = 0;
+  double km = 0.0, max_cross_track = 0.0;
   std::map<std::string, int> crash_classes;
   std::int64_t plans = 0, staged_solved = 0, pose_paths = 0, budget_stopped = 0;
-  std::vector<double> time, energy, cost, expansions;
 };
 
 // Which stage of the staged pipeline produced the flown paths. The pipeline takes the path of the
@@ -128,11 +72,12 @@ std::string StageTable(const std::map<std::string, Agg>& agg, bool has_stages,
 SummaryOutput SummariseStrategies(const SummaryInput& input) {
   const CsvTable& m = input.tables.at("missions");
   const CsvTable& goal_table = input.tables.at("goals");
-  const GoalsByStrategy goals = ReadGoals(goal_table);
+  const AttemptsByStrategy attempts = ReadAttempts(goal_table);
   std::map<std::string, Agg> agg;
   const std::vector<std::string> strategy = m.Strings("strategy");
   const std::vector<double> attempted = m.Numbers("goals_attempted"),
-                            reached = m.Numbers("goals_reached"), crashes = m.Numbers("crashes");
+                            reached = m.Numbers("goals_reached"), crashes = m.Numbers("crashes"),
+                            distance = m.Numbers("distance_m");
   // Older result folders have no stage columns: the stage table is then left out.
   const bool has_stages = m.ColumnIndex("pose_path_plans") >= 0;
   const std::vector<double> plans = m.Numbers("plans"),
@@ -152,6 +97,7 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
     Agg& a = agg[strategy[i]];
     ++a.missions;
     if (crashes[i] > 0) {
+      ++a.crashed_missions;
       ++a.crash_classes[crash_class[i]];
       a.defect_crashes += crash_class[i] == "planner" || crash_class[i] == "follower";
     }
@@ -159,129 +105,231 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
     a.attempted += static_cast<std::int64_t>(attempted[i]);
     a.reached += static_cast<std::int64_t>(reached[i]);
     a.crashes += static_cast<std::int64_t>(crashes[i]);
+    a.km += distance[i] / 1000.0;
     a.plans += static_cast<std::int64_t>(plans[i]);
     a.staged_solved += static_cast<std::int64_t>(staged_solved[i]);
     a.pose_paths += static_cast<std::int64_t>(pose_paths[i]);
     a.budget_stopped += static_cast<std::int64_t>(budget_stopped[i]);
   }
-  for (const auto& [name, rows] : goals) {
-    for (const auto& [key, r] : rows) {
-      if (r.outcome != "reached") continue;
-      agg[name].time.push_back(r.time);
-      agg[name].energy.push_back(r.energy / 1000.0);
-      agg[name].cost.push_back(r.cost);
-      agg[name].expansions.push_back(r.expansions);
-    }
-  }
+  // The goal timeout of the runs: the simulator's default, 60 s with --quick.
+  const auto quick = m.meta.find("quick");
+  const double timeout = quick != m.meta.end() && quick->second == "1"
+                             ? 60.0
+                             : sim::MissionOptions{}.goal_timeout_in_seconds;
+  const RealisedCostWeights base_weights;
+
+  auto mean = [](std::vector<double> v, int d) {
+    return v.size() >= 2 ? FormatInterval(MeanInterval(v), d) : std::string("n/a");
+  };
   std::vector<std::vector<std::string>> rows;
-  std::map<std::string, Interval> failure;
+  std::int64_t all_defects = 0, all_crashes = 0;
   for (sim::Strategy s : kStrategies) {
     const std::string name(EnumToString(s));
     if (!agg.count(name)) continue;
     const Agg& a = agg.at(name);
-    failure[name] = ProportionInterval(a.crashes, a.attempted);
-    auto mean = [](const std::vector<double>& v, int d) {
-      return v.size() >= 2 ? FormatInterval(MeanInterval(v), d) : std::string("n/a");
-    };
+    all_defects += a.defect_crashes;
+    all_crashes += a.crashes;
+    std::vector<double> time, energy, cost, expansions;
+    if (attempts.count(name)) {
+      for (const auto& [key, g] : attempts.at(name)) {
+        cost.push_back(RealisedCost(g, base_weights));
+        if (!g.reached()) continue;
+        time.push_back(g.time_s);
+        energy.push_back(g.energy_j / 1000.0);
+        expansions.push_back(g.expansions);
+      }
+    }
     std::string classes;
     for (const auto& [k, n] : a.crash_classes) {
       classes += (classes.empty() ? "" : ", ") + k + " " + std::to_string(n);
     }
-    rows.push_back({name, std::to_string(a.missions), std::to_string(a.attempted),
-                    std::to_string(a.reached), std::to_string(a.crashes),
-                    classes.empty() ? std::string("-") : classes, FormatFixed(a.max_cross_track, 2),
-                    FormatInterval(failure[name], 3), mean(a.time, 1), mean(a.energy, 2),
-                    mean(a.cost, 0), mean(a.expansions, 0)});
+    rows.push_back(
+        {name, std::to_string(a.missions), std::to_string(a.attempted), std::to_string(a.reached),
+         std::to_string(a.crashes), classes.empty() ? std::string("-") : classes,
+         std::to_string(a.defect_crashes), FormatFixed(a.max_cross_track, 2),
+         FormatInterval(ProportionInterval(a.crashes, a.attempted), 3),
+         FormatInterval(ProportionInterval(a.crashed_missions, a.missions), 2),
+         FormatFixed(a.km, 2), a.km > 0 ? FormatFixed(a.crashes / a.km, 2) : std::string("n/a"),
+         mean(time, 1), mean(energy, 2), mean(cost, 1), mean(expansions, 0)});
   }
   SummaryOutput out;
   std::ostringstream md;
   md << "Missions of " << input.parameters.at("goals") << " goals (fewer with --quick) in world `"
-     << input.parameters.at("world") << "`, planner `" << input.parameters.at("planner") << "`; "
-     << input.runs << " runs. Failure rate = crashes per attempted goal (Wilson 95 %); "
-     << "time, energy, cost and expansions are per reached goal (mean, 95 % interval). Cost is "
-     << "the first plan's cost in each strategy's own objective, so it compares like with like "
-     << "only between strategies of the same cost model (2d/3d: distance only).\n\n"
-     << MarkdownTable({"strategy", "missions", "goals attempted", "reached", "crashes",
-                       "crash classes (planner and follower are defects)",
-                       "largest distance from path (m)", "failure rate", "time / goal (s)",
-                       "energy / goal (kJ)", "cost / goal", "expansions / goal"},
-                      rows)
+     << input.parameters.at("world") << "`, planner `" << input.parameters.at("planner") << "`, "
+     << PresetText(input.parameters) << "; " << input.runs << " runs. " << kPresetReason
+     << "\n\nFailure rates: crashes per attempted goal and crashed missions per mission (Wilson "
+        "95 %), crashes per km flown. Time, energy and expansions are per reached goal; the "
+        "realised cost is per attempted goal (mean, 95 % interval). Crash classes follow "
+        "sim/crash_attribution.h; `planner` and `follower` crashes are defects of the "
+        "simulator's planning or following, not risks the planner took.\n\n"
+     << MarkdownTable(
+            {"strategy", "missions", "goals attempted", "reached", "crashes", "crash classes",
+             "defect crashes (planner, follower)", "largest distance from path (m)",
+             "crashes / attempted goal", "crashed missions / mission", "km flown", "crashes / km",
+             "time / reached goal (s)", "energy / reached goal (kJ)",
+             "realised cost / attempted goal", "expansions / reached goal"},
+            rows)
      << StageTable(agg, has_stages, input.parameters.at("max-expansions"))
-     << "\nPaired comparisons below use the goals both strategies reached (same run, same "
-        "goal): `xR` is the ratio of the sums, `diff` the mean paired difference.\n";
-  out.markdown = md.str();
+     << "\n**Realised cost.** Each strategy plans in its own objective, so planned costs do not "
+        "compare across strategies. Every attempted goal is scored instead by what the flight "
+        "did, in one cost in the thesis's order (safety, then time, then energy): cost = w_crash "
+        "[crashed] + w_timeout [timed out] + w_time time + w_energy energy, with "
+     << base_weights.Text()
+     << ". A crash weighs about 40 goals' flight time; a goal's energy (a few kJ) weighs a few "
+        "seconds.\n\n**Pairing.** Every comparison of two strategies uses every goal (run, "
+        "index) that both attempted. A goal one of them did not reach stays in: its realised "
+        "cost carries the crash or timeout weight plus the time and energy it spent; its time "
+        "counts as the goal timeout ("
+     << FormatFixed(timeout, 0)
+     << " s; it did not arrive within it); its energy and expansions are what it spent (a lower "
+        "bound). Ratios are mean(B) / mean(A) over the pairs with a delta-method 95 % interval; "
+        "failure rates compare as a Newcombe difference or a log-scale ratio interval.\n\n"
+        "**Size.** \"slightly\" higher = the ratio's interval inside [1, 1.15]; \"markedly\" "
+        "higher = above 1.5; \"about a quarter\" = inside [0.1, 0.45] (so it excludes 1); "
+        "\"every aspect\" = every measure significant in the thesis's direction.\n";
 
-  auto paired_claim = [&](const std::string& text, const std::string& a, const std::string& b,
-                          double GoalRow::*field, Direction d, int digits) {
-    const Paired p = Compare(goals, a, b, field);
-    out.claims.push_back({text, b + " vs " + a + ": " + p.Text(digits), p.Verdict(d)});
+  std::vector<ClaimCheck> checks;
+  auto paired = [&](const std::string& claim, const std::string& a, const std::string& b,
+                    GoalMeasure measure, const ClaimRange& range,
+                    const RealisedCostWeights& weights = RealisedCostWeights{}) {
+    const PairedValues p = PairAttempts(attempts, a, b, measure, timeout, weights);
+    std::ostringstream test;
+    test << b << " / " << a << ", mean ratio over " << p.a.size()
+         << " goals both attempted (unreached: " << a << " " << p.unreached_a << ", " << b << " "
+         << p.unreached_b << "), delta method";
+    return CheckClaim(claim, PairedRatioInterval(p.a, p.b), range,
+                      static_cast<std::int64_t>(p.a.size()), "paired goals", test.str(), 3);
   };
-  auto failure_text = [&](const std::string& name) {
-    return failure.count(name) ? FormatInterval(failure.at(name), 3) : std::string("n/a");
+  auto get = [&](const std::string& name) { return agg.count(name) ? agg.at(name) : Agg{}; };
+  auto failure_difference = [&](const std::string& claim, const std::string& a,
+                                const std::string& b, const ClaimRange& range) {
+    const Agg x = get(a), y = get(b);
+    return CheckClaim(
+        claim, ProportionDifferenceInterval(y.crashes, y.attempted, x.crashes, x.attempted), range,
+        x.attempted + y.attempted, "attempted goals",
+        "crashes per attempted goal, " + b + " minus " + a + " (" + std::to_string(y.crashes) +
+            "/" + std::to_string(y.attempted) + " vs " + std::to_string(x.crashes) + "/" +
+            std::to_string(x.attempted) + "), Newcombe",
+        3);
   };
-  // 2-D worse than 3-D in every measure.
-  paired_claim("2-D takes longer than 3-D (fig. 6.2)", "3d", "2d", &GoalRow::time,
-               Direction::kHigher, 1);
-  paired_claim("2-D uses more energy than 3-D (fig. 6.2)", "3d", "2d", &GoalRow::energy,
-               Direction::kHigher, 0);
-  paired_claim("2-D costs more than 3-D (fig. 6.2; same objective)", "3d", "2d", &GoalRow::cost,
-               Direction::kHigher, 1);
-  paired_claim("2-D needs more expansions than 3-D (fig. 6.2)", "3d", "2d", &GoalRow::expansions,
-               Direction::kHigher, 0);
-  {
-    const Interval f2 = failure.count("2d") ? failure.at("2d") : Interval{};
-    const Interval f3 = failure.count("3d") ? failure.at("3d") : Interval{};
-    out.claims.push_back({"2-D fails more often than 3-D (fig. 6.2)",
-                          "2d " + failure_text("2d") + " vs 3d " + failure_text("3d"),
-                          f2.low > f3.high            ? "holds"
-                          : f2.estimate > f3.estimate ? "partly"
-                                                      : "does not hold"});
-  }
-  // Risk: failure rate to about a quarter, time slightly up.
-  {
-    const Interval f3 = failure.count("3d") ? failure.at("3d") : Interval{};
-    const Interval fr = failure.count("risk") ? failure.at("risk") : Interval{};
-    const double ratio = f3.estimate > 0 ? fr.estimate / f3.estimate : 0.0;
-    std::string verdict;
-    if (f3.estimate <= 0) {
-      verdict = "not testable here (3d never crashed)";
-    } else if (fr.high < f3.low && ratio >= 0.125 && ratio <= 0.5) {
-      verdict = "holds";
-    } else if (fr.estimate < f3.estimate) {
-      verdict = "partly (lower, but not clearly about a quarter)";
-    } else {
-      verdict = "does not hold";
+  auto failure_ratio = [&](const std::string& claim, const std::string& a, const std::string& b,
+                           const ClaimRange& range, const std::string& unit) {
+    const Agg x = get(a), y = get(b);
+    std::ostringstream test;
+    if (unit == "km") {
+      test << "crashes per km, " << b << " / " << a << " (" << y.crashes << " in "
+           << FormatFixed(y.km, 2) << " km vs " << x.crashes << " in " << FormatFixed(x.km, 2)
+           << " km), Poisson log-scale interval";
+      return CheckClaim(claim, RateRatioInterval(y.crashes, y.km, x.crashes, x.km), range,
+                        x.crashes + y.crashes, "crashes", test.str(), 3);
     }
-    out.claims.push_back({"adding risk cuts the failure rate to about a quarter (fig. 6.2)",
-                          "risk " + failure_text("risk") + " vs 3d " + failure_text("3d") +
-                              ": ratio " + FormatFixed(ratio, 2),
-                          verdict});
-  }
-  paired_claim("adding risk raises the traversal time slightly (fig. 6.2)", "3d", "risk",
-               &GoalRow::time, Direction::kHigher, 1);
-  // Height prior.
-  paired_claim("the height prior lowers the traversal time (fig. 6.2)", "risk", "prior",
-               &GoalRow::time, Direction::kLower, 1);
+    const bool mission = unit == "mission";
+    const std::int64_t yk = mission ? y.crashed_missions : y.crashes,
+                       yn = mission ? y.missions : y.attempted,
+                       xk = mission ? x.crashed_missions : x.crashes,
+                       xn = mission ? x.missions : x.attempted;
+    test << "crashes per " << (mission ? "mission" : "attempted goal") << ", " << b << " / " << a
+         << " (" << yk << "/" << yn << " vs " << xk << "/" << xn << "), Katz log-scale interval";
+    return CheckClaim(claim, RiskRatioInterval(yk, yn, xk, xn), range, xn + yn,
+                      mission ? "missions" : "attempted goals", test.str(), 3);
+  };
+
+  // 6.2.1: 2-D worse than 3-D in every aspect.
+  const std::vector<ClaimCheck> aspects{
+      paired("2d takes longer than 3d", "3d", "2d", GoalMeasure::kTime, kHigherRatio),
+      paired("2d uses more energy than 3d", "3d", "2d", GoalMeasure::kEnergy, kHigherRatio),
+      failure_difference("2d crashes more per goal than 3d", "3d", "2d",
+                         ClaimRange{0.0, std::numeric_limits<double>::infinity()}),
+      paired("2d has a higher realised cost than 3d", "3d", "2d", GoalMeasure::kRealisedCost,
+             kHigherRatio),
+      paired("2d expands more vertices than 3d", "3d", "2d", GoalMeasure::kExpansions,
+             kHigherRatio)};
+  for (const ClaimCheck& c : aspects) checks.push_back(c);
+  checks.push_back(
+      EveryAspect("the 2-D search is worse than the 3-D search in every aspect (6.2.1)", aspects));
+  // 6.2.2: risk cuts the failure rate to about a quarter; time slightly up.
+  checks.push_back(failure_ratio(
+      "adding risk reduces the failure rate to about a quarter of 3d's, per attempted goal (6.2.2)",
+      "3d", "risk", kAboutAQuarter, "goal"));
+  checks.push_back(failure_ratio("... per km flown", "3d", "risk", kAboutAQuarter, "km"));
+  checks.push_back(failure_ratio("... per mission", "3d", "risk", kAboutAQuarter, "mission"));
+  checks.push_back(paired("adding risk increases the traversal time slightly (6.2.2)", "3d", "risk",
+                          GoalMeasure::kTime, kSlightlyHigherRatio));
+  // 6.2.3: the height prior.
+  checks.push_back(paired("the height prior decreases the traversal time (6.2.3)", "risk", "prior",
+                          GoalMeasure::kTime, kLowerRatio));
+  checks.push_back(failure_difference(
+      "the height prior decreases the failure rate, per attempted goal (6.2.3)", "risk", "prior",
+      ClaimRange{-std::numeric_limits<double>::infinity(), 0.0}));
+  checks.push_back(failure_ratio("... per km flown", "risk", "prior", kLowerRatio, "km"));
+  checks.push_back(paired("the height prior increases the energy slightly (6.2.3)", "risk", "prior",
+                          GoalMeasure::kEnergy, kSlightlyHigherRatio));
+  checks.push_back(paired("the height prior decreases the overall cost (6.2.3)", "risk", "prior",
+                          GoalMeasure::kRealisedCost, kLowerRatio));
+  // 6.2.4: smoothness.
+  checks.push_back(paired("smoothness decreases the traversal time (6.2.4)", "prior", "smooth",
+                          GoalMeasure::kTime, kLowerRatio));
+  checks.push_back(paired("smoothness decreases the total cost (6.2.4)", "prior", "smooth",
+                          GoalMeasure::kRealisedCost, kLowerRatio));
+  checks.push_back(
+      paired("smoothness increases the iterations significantly (6.2.4; tested as "
+             "markedly, over +50 %)",
+             "prior", "smooth", GoalMeasure::kExpansions, kMarkedlyHigherRatio));
+  // The flight model's own figures (not thesis claims).
   {
-    const Interval fr = failure.count("risk") ? failure.at("risk") : Interval{};
-    const Interval fp = failure.count("prior") ? failure.at("prior") : Interval{};
-    out.claims.push_back({"the height prior lowers the failure rate (fig. 6.2)",
-                          "prior " + failure_text("prior") + " vs risk " + failure_text("risk"),
-                          fp.high < fr.low            ? "holds"
-                          : fp.estimate < fr.estimate ? "partly"
-                                                      : "does not hold"});
+    const Interval n{static_cast<double>(all_defects), static_cast<double>(all_defects),
+                     static_cast<double>(all_defects)};
+    checks.push_back(CheckClaim("no crash is a defect (class planner or follower; flight model)", n,
+                                ClaimRange{0.0, 0.0}, all_crashes, "crashes",
+                                "a count over every strategy's crashes", 0));
+    const Agg s = get("smooth");
+    checks.push_back(
+        CheckClaim("`smooth` crashes on at most 2 % of its attempted goals (flight "
+                   "model)",
+                   ProportionInterval(s.crashes, s.attempted), ClaimRange{0.0, 0.02}, s.attempted,
+                   "attempted goals", "Wilson", 3));
   }
-  paired_claim("the height prior raises the energy slightly (fig. 6.2)", "risk", "prior",
-               &GoalRow::energy, Direction::kHigher, 0);
-  paired_claim("the height prior lowers the total cost (fig. 6.2; objectives differ)", "risk",
-               "prior", &GoalRow::cost, Direction::kLower, 1);
-  // Smoothness.
-  paired_claim("smoothness lowers the traversal time (fig. 6.2)", "prior", "smooth", &GoalRow::time,
-               Direction::kLower, 1);
-  paired_claim("smoothness lowers the cost (fig. 6.2; objectives differ)", "prior", "smooth",
-               &GoalRow::cost, Direction::kLower, 1);
-  paired_claim("smoothness raises the iterations markedly (fig. 6.2)", "prior", "smooth",
-               &GoalRow::expansions, Direction::kHigher, 0);
+  md << "\n" << ClaimTable(checks);
+
+  // The cost verdicts under every weight halved and doubled.
+  struct CostClaim {
+    std::string claim, a, b;
+    ClaimRange range;
+  };
+  const std::vector<CostClaim> cost_claims{
+      {"2d costs more than 3d", "3d", "2d", kHigherRatio},
+      {"prior costs less than risk", "risk", "prior", kLowerRatio},
+      {"smooth costs less than prior", "prior", "smooth", kLowerRatio}};
+  std::vector<std::string> header{"claim"};
+  std::vector<std::vector<std::string>> sens(cost_claims.size());
+  std::vector<bool> stable(cost_claims.size(), true);
+  const auto variants = WeightVariants();
+  for (std::size_t k = 0; k < cost_claims.size(); ++k) sens[k].push_back(cost_claims[k].claim);
+  Verdict base_verdict[3] = {};
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    header.push_back(variants[v].first);
+    for (std::size_t k = 0; k < cost_claims.size(); ++k) {
+      const CostClaim& cc = cost_claims[k];
+      const ClaimCheck c =
+          paired(cc.claim, cc.a, cc.b, GoalMeasure::kRealisedCost, cc.range, variants[v].second);
+      if (v == 0) base_verdict[k] = c.verdict;
+      stable[k] = stable[k] && c.verdict == base_verdict[k];
+      sens[k].push_back(c.measured + ": " + VerdictName(c.verdict));
+    }
+  }
+  md << "\nThe realised-cost verdicts with each weight halved (x0.5) and doubled (x2); ratio "
+        "B / A and verdict:\n\n"
+     << MarkdownTable(header, sens);
+  for (std::size_t k = 0; k < cost_claims.size(); ++k) {
+    md << "- " << cost_claims[k].claim << ": "
+       << (stable[k] ? "the verdict is the same under every weight change"
+                     : "the verdict changes with the weights (see the table)")
+       << ".\n";
+  }
+  out.markdown = md.str();
+  for (const ClaimCheck& c : checks) {
+    out.claims.push_back({c.claim, c.measured + " (" + c.Sample() + ")", VerdictName(c.verdict)});
+  }
 
   const std::string plot = "strategies.png";
   if (RunPlotScript("strategies.py", {"--missions", m.path, "--goals", goal_table.path, "--out",

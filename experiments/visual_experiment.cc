@@ -69,6 +69,7 @@ void RunVisual(ExperimentContext& ctx) {
   FlightConfig base;
   base.planner = ctx.String("planner");
   base.small_camera = ctx.quick();
+  ApplyPresetParameters(ctx, &base);
   base.start = Eigen::Vector3d(ctx.Double("start-x"), kRowY, 2.5);
   base.explicit_goals = {Eigen::Vector3d(ctx.Double("goal-x"), kRowY, 2.5)};
   base.goal_timeout_in_seconds = 120.0;
@@ -158,8 +159,8 @@ SummaryOutput SummariseVisual(const SummaryInput& input) {
   out.markdown = "Two-house world, from x = " + input.parameters.at("start-x") +
                  " to x = " + input.parameters.at("goal-x") +
                  " along y = 12.5 at 2.5 m, planner `" + input.parameters.at("planner") + "`, " +
-                 std::to_string(input.runs) +
-                 " seed(s). Median [min, max] over the seeds; metres.\n\n" +
+                 std::to_string(input.runs) + " seed(s), " + PresetText(input.parameters) + ". " +
+                 kPresetReason + " Median [min, max] over the seeds; metres.\n\n" +
                  MarkdownTable({"strategy", "flights", "reached", "crashed", "altitude over houses",
                                 "lowest altitude between houses", "dip", "altitude std (x 15-45)",
                                 "max |y - 12.5| (x 15-45)"},
@@ -228,6 +229,7 @@ Experiment MakeVisualExperiment() {
       {"start-x", ParameterSpec::Type::kDouble, "5.5", "start x (m), y = 12.5, z = 2.5"},
       {"goal-x", ParameterSpec::Type::kDouble, "55.5", "goal x (m), y = 12.5, z = 2.5"},
   };
+  for (ParameterSpec& p : PresetParameters()) e.parameters.push_back(std::move(p));
   e.run = RunVisual;
   e.summarise = SummariseVisual;
   return e;

@@ -890,6 +890,7 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   add("planner.heuristic_weight", Num(o.planner.heuristic_weight));
   add("planner.risk_heuristic", o.planner.risk_heuristic ? "true" : "false");
   add("planner.rate_in_hertz", Num(o.planner.rate_in_hertz));
+  add("planner.incremental_rate_in_hertz", Num(o.planner.incremental_rate_in_hertz));
   add("planner.replan_when_path_blocked", o.planner.replan_when_path_blocked ? "true" : "false");
   add("planner.repair_radius_in_cells", std::to_string(o.planner.repair_radius_in_cells));
   const QuadrotorOptions& v = o.vehicle;

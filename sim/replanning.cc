@@ -52,6 +52,29 @@ class ViewTools {
 
   const Map& view() const { return *view_; }
 
+  // A changed cell on `path` (view cells) ahead of the vehicle (from the path cell nearest to it)
+  // is now above the risk ceiling.
+  bool PathAheadBlocked(const std::vector<Cell>& path, const ReplanInput& in) const {
+    if (path.empty() || in.changed_cells.empty()) return false;
+    const GridGeometry& g = view_->geometry();
+    std::size_t from = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const Point3 q = g.Center(path[i]);
+      const double d = (Eigen::Vector3d(q.x, q.y, q.z) - in.position_in_meters).squaredNorm();
+      if (d < best) {
+        best = d;
+        from = i;
+      }
+    }
+    std::unordered_set<CellId> ahead;
+    for (std::size_t i = from; i < path.size(); ++i) ahead.insert(g.Id(path[i]));
+    for (CellId c : ToView(in.changed_cells)) {
+      if (ahead.count(c) && !WithinRiskCeiling(view_->Risk(c), max_cell_risk_)) return true;
+    }
+    return false;
+  }
+
   bool Legal(const Cell& c) const {
     const GridGeometry& g = view_->geometry();
     return g.Contains(c) && WithinRiskCeiling(view_->Risk(g.Id(c)), max_cell_risk_);
@@ -195,29 +218,7 @@ class FixedRateReplanner final : public ReplanningPolicy {
   }
 
  private:
-  // A changed cell on the path ahead of the vehicle (from the path cell nearest to it) is now
-  // above the ceiling.
-  bool PathBlocked(const ReplanInput& in) const {
-    if (path_cells_.empty() || in.changed_cells.empty()) return false;
-    const Map& view = tools_.view();
-    const GridGeometry& g = view.geometry();
-    std::size_t from = 0;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < path_cells_.size(); ++i) {
-      const Point3 q = g.Center(path_cells_[i]);
-      const double d = (Eigen::Vector3d(q.x, q.y, q.z) - in.position_in_meters).squaredNorm();
-      if (d < best) {
-        best = d;
-        from = i;
-      }
-    }
-    std::unordered_set<CellId> ahead;
-    for (std::size_t i = from; i < path_cells_.size(); ++i) ahead.insert(g.Id(path_cells_[i]));
-    for (CellId c : tools_.ToView(in.changed_cells)) {
-      if (ahead.count(c) && !options_.cost.AllowsCellRisk(view.Risk(c))) return true;
-    }
-    return false;
-  }
+  bool PathBlocked(const ReplanInput& in) const { return tools_.PathAheadBlocked(path_cells_, in); }
 
   ViewTools<Map> tools_;
   PlannerOptions options_;
@@ -238,15 +239,17 @@ class IncrementalReplanner final : public ReplanningPolicy {
  public:
   IncrementalReplanner(const Map& view, int layer_offset, std::unique_ptr<Graph> graph,
                        PlannerKind kind, const ReplannerOptions& options, double max_cell_risk,
-                       int repair_radius)
-      : tools_(view, layer_offset, max_cell_risk, repair_radius),
+                       const PlannerChoice& choice)
+      : tools_(view, layer_offset, max_cell_risk, choice.repair_radius_in_cells),
         graph_(std::move(graph)),
         kind_(kind),
-        options_(options) {}
+        options_(options),
+        rate_in_hertz_(choice.incremental_rate_in_hertz),
+        replan_when_path_blocked_(choice.replan_when_path_blocked) {}
 
   std::string Name() const override {
-    return std::string(EnumToString(kind_)) + " on the " + Graph::kName +
-           " graph, every map update";
+    return std::string(EnumToString(kind_)) + " on the " + Graph::kName + " graph, " +
+           (rate_in_hertz_ > 0 ? "at " + Number(rate_in_hertz_) + " Hz" : "every map update");
   }
 
   void SetGoal(const Eigen::Vector3d& goal) override {
@@ -255,6 +258,19 @@ class IncrementalReplanner final : public ReplanningPolicy {
   }
 
   std::optional<PlanResult> OnMapUpdate(const ReplanInput& in) override {
+    // With a rate: collect the changed cells until a repair is due (file comment of
+    // PlannerChoice::incremental_rate_in_hertz).
+    PlanTrigger waited = PlanTrigger::kMapUpdate;
+    if (rate_in_hertz_ > 0 && !goal_pending_ && planner_) {
+      pending_.insert(pending_.end(), in.changed_cells.begin(), in.changed_cells.end());
+      if (in.time_in_seconds - last_plan_time_ >= 1.0 / rate_in_hertz_ - 1e-9) {
+        waited = PlanTrigger::kRate;
+      } else if (replan_when_path_blocked_ && tools_.PathAheadBlocked(path_cells_, in)) {
+        waited = PlanTrigger::kPathBlocked;
+      } else {
+        return std::nullopt;
+      }
+    }
     const auto wall_start = std::chrono::steady_clock::now();
     PlanResult r;
     const SearchQuery q = tools_.Query(in, goal_, &r);
@@ -263,13 +279,23 @@ class IncrementalReplanner final : public ReplanningPolicy {
       planner_ = MakeReplanningPlanner(kind_, *graph_, q, options_);
       goal_pending_ = false;
     } else {
-      r.trigger = PlanTrigger::kMapUpdate;
+      r.trigger = waited;
       planner_->MoveStart(q.start, q.start_heading);
-      const std::vector<CellId> changed = tools_.ToView(in.changed_cells);
+      std::vector<CellId> changed;
+      if (rate_in_hertz_ > 0) {
+        std::sort(pending_.begin(), pending_.end());
+        pending_.erase(std::unique(pending_.begin(), pending_.end()), pending_.end());
+        changed = tools_.ToView(pending_);
+      } else {
+        changed = tools_.ToView(in.changed_cells);
+      }
       planner_->NotifyCellsChanged(changed);
     }
+    pending_.clear();
+    last_plan_time_ = in.time_in_seconds;
     r.summary = planner_->Solve();
     tools_.FillPath(in, q, &r);
+    if (rate_in_hertz_ > 0) path_cells_ = r.summary.solved() ? r.summary.path : std::vector<Cell>{};
     r.wall_time_in_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return r;
@@ -283,6 +309,11 @@ class IncrementalReplanner final : public ReplanningPolicy {
   std::unique_ptr<ReplanningPlanner> planner_;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   bool goal_pending_ = false;
+  double rate_in_hertz_ = 0.0;  // 0: every map update
+  bool replan_when_path_blocked_ = true;
+  double last_plan_time_ = -std::numeric_limits<double>::infinity();
+  std::vector<CellId> pending_;  // full-map cells changed since the last repair
+  std::vector<Cell> path_cells_;
 };
 
 std::string Number(double v) {
@@ -332,12 +363,12 @@ std::unique_ptr<ReplanningPolicy> MakePolicyOn(const Map& view, int layer_offset
     using G = PoseGraph<Map>;
     return std::make_unique<IncrementalReplanner<Map, G>>(
         view, layer_offset, std::make_unique<G>(view, strategy.cost), kind, ro,
-        strategy.cost.max_cell_risk, choice.repair_radius_in_cells);
+        strategy.cost.max_cell_risk, choice);
   }
   using G = CellGraph3D<Map>;
   return std::make_unique<IncrementalReplanner<Map, G>>(
       view, layer_offset, std::make_unique<G>(view, strategy.cost, Connectivity::k10), kind, ro,
-      strategy.cost.max_cell_risk, choice.repair_radius_in_cells);
+      strategy.cost.max_cell_risk, choice);
 }
 
 }  // namespace
@@ -353,6 +384,9 @@ bool PlannerChoice::IsValid(std::string* error) const {
     m << "heuristic_weight = " << heuristic_weight << " must be finite and >= 1";
   } else if (!(rate_in_hertz > 0.0) || !std::isfinite(rate_in_hertz)) {
     m << "rate_in_hertz = " << rate_in_hertz << " must be finite and > 0";
+  } else if (!(incremental_rate_in_hertz >= 0.0) || !std::isfinite(incremental_rate_in_hertz)) {
+    m << "incremental_rate_in_hertz = " << incremental_rate_in_hertz
+      << " must be finite and >= 0 (0: every map update)";
   } else if (repair_radius_in_cells < 0 || repair_radius_in_cells > 10) {
     m << "repair_radius_in_cells = " << repair_radius_in_cells << " must be in [0, 10]";
   }

@@ -109,6 +109,11 @@ struct PlannerChoice {
   // every map update.)
   double rate_in_hertz = 1.0;
   bool replan_when_path_blocked = true;
+  // Incremental policies: repairs per second of simulated time; 0 (the default) repairs on every
+  // map update. With a rate, the changed cells are collected between repairs; a new goal, and
+  // (with replan_when_path_blocked) a changed cell that makes the path ahead illegal, repair at
+  // once, as for the fixed-rate policies.
+  double incremental_rate_in_hertz = 0.0;
   // Endpoint repair radius (file comment).
   int repair_radius_in_cells = 3;
 

@@ -61,6 +61,33 @@ TEST(StrategiesExperiment, OneRowPerRunAndStrategyConsistentWithTheFlightLogs) {
   }
 }
 
+TEST(LatencyExperiment, ReplanRateHoldsDStarLiteToTheStagedPipelinesRate) {
+  // At --replan-rate 1 D* Lite repairs at most once per simulated second, plus at once for a new
+  // goal or a blocked path, exactly like the staged pipeline; by default it repairs every update.
+  const std::map<std::string, std::string> p{
+      {"goals", "1"}, {"planners", "dstar-lite"}, {"replan-rate", "1"}};
+  auto slow = RunQuick("latency", 5, 1, p);
+  ASSERT_TRUE(slow.count("replans"));
+  const CsvTable& r = slow.at("replans");
+  const std::vector<std::string> trigger = Column(r, "trigger");
+  const std::vector<double> time = r.Numbers("time_s");
+  ASSERT_GE(r.rows.size(), 2u);
+  double last = -1e9;
+  for (std::size_t j = 0; j < r.rows.size(); ++j) {
+    EXPECT_NE(trigger[j], "map-update") << "replan " << j;
+    if (trigger[j] == "rate") EXPECT_GE(time[j] - last, 1.0 - 1e-6) << "replan " << j;
+    last = time[j];
+  }
+  auto every = RunQuick("latency", 5, 1, {{"goals", "1"}, {"planners", "dstar-lite"}});
+  const CsvTable& m_slow = slow.at("missions");
+  const CsvTable& m_every = every.at("missions");
+  const double per_second_slow = m_slow.Numbers("plans")[0] / m_slow.Numbers("simulated_time_s")[0];
+  const double per_second_every =
+      m_every.Numbers("plans")[0] / m_every.Numbers("simulated_time_s")[0];
+  EXPECT_LT(per_second_slow, 0.5 * per_second_every);
+  EXPECT_GE(m_slow.ColumnIndex("planning_cpu_s"), 0);
+}
+
 TEST(LatencyExperiment, SameSeedGivesIdenticalNonTimingColumnsAndOneRowPerReplan) {
   const std::map<std::string, std::string> p{{"goals", "1"}, {"planners", "staged,dstar-lite"}};
   auto a = RunQuick("latency", 5, 1, p);
@@ -73,7 +100,10 @@ TEST(LatencyExperiment, SameSeedGivesIdenticalNonTimingColumnsAndOneRowPerReplan
     ASSERT_EQ(ta.header, tb.header);
     ASSERT_EQ(ta.rows.size(), tb.rows.size());
     for (const std::string& column : ta.header) {
-      if (column.find("latency") != std::string::npos || column == "cpu_time_s") continue;
+      if (column.find("latency") != std::string::npos || column == "cpu_time_s" ||
+          column == "planning_cpu_s") {
+        continue;
+      }
       EXPECT_EQ(ta.Strings(column), tb.Strings(column)) << column;
     }
   }
