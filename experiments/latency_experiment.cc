@@ -286,8 +286,8 @@ std::string CpuSection(const CsvTable& missions, const CsvTable& replans,
                per_goal = (ds.cpu / ds.reached) / (st.cpu / st.reached);
   s << "\n**When is D* Lite worth it** (" << rate_text << "). D* Lite's median replan took x"
     << FormatFixed(med, 2) << " staged's and its p95 x" << FormatFixed(p95, 2)
-    << "; over a mission it spent x" << FormatFixed(cpu_ratio.estimate, 2) << " "
-    << FormatInterval(cpu_ratio, 2) << " staged's planning CPU (x" << FormatFixed(per_goal, 2)
+    << "; over a mission it spent x" << FormatInterval(cpu_ratio, 2)
+    << " staged's planning CPU (x" << FormatFixed(per_goal, 2)
     << " per goal reached, x" << FormatFixed(exp_ratio.estimate, 2) << " the expansions), reaching "
     << FormatFixed(ds.reached, 0) << " goals against " << FormatFixed(st.reached, 0) << ". ";
   const bool faster_replan = p95 < 1.0, cheaper = per_goal < 1.0;
@@ -332,6 +332,27 @@ SummaryOutput SummariseLatency(const SummaryInput& input) {
                 : "each planner at its own rate (static 1 Hz, incremental on every map update)";
   std::vector<ClaimCheck> checks;
   md << CpuSection(missions, replans, planners, rate_text, &checks);
+  // The flight model's figures: no defect crash, and staged and D* Lite each crash on at most
+  // 2 % of their attempted goals (a crash ends a mission, so crashed missions count the crashes).
+  {
+    int defects = 0, crashed = 0;
+    for (const PlannerLatency& p : planners) {
+      defects += p.defect_crashes;
+      crashed += p.crashed;
+      if (p.planner != "staged" && p.planner != "dstar-lite") continue;
+      checks.push_back(CheckClaim("`" + p.planner + "` crashes on at most 2 % of its attempted "
+                                  "goals (flight model)",
+                                  ProportionInterval(p.crashed, p.goals_attempted),
+                                  ClaimRange{0.0, 0.02}, p.goals_attempted, "attempted goals",
+                                  "Wilson", 3));
+    }
+    checks.push_back(CheckClaim("no crash is a defect (class planner or follower; flight model)",
+                                Interval{static_cast<double>(defects),
+                                         static_cast<double>(defects),
+                                         static_cast<double>(defects)},
+                                ClaimRange{0.0, 0.0}, crashed, "crashes",
+                                "a count over every planner's crashes", 0));
+  }
   if (!checks.empty()) md << "\n" << ClaimTable(checks);
   for (const ClaimCheck& c : checks) {
     out.claims.push_back({c.claim, c.measured + " (" + c.Sample() + ")", VerdictName(c.verdict)});

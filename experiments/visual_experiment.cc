@@ -8,18 +8,22 @@
 //   gap_min_altitude_m  lowest altitude while x is between the houses (26-34 m);
 //   house_altitude_m    median altitude while over a house's x-extent (15-25, 35-45 m);
 //   dip_m               house_altitude_m - gap_min_altitude_m: "descends between the houses"
-//                       when above 1.5 m (more than a cell), "holds its altitude" below 1 m;
+//                       when the mean over the seeds is surely above 1 m (one planning cell),
+//                       "holds its altitude" when surely below;
 //   altitude_std_m      the altitude's standard deviation over x 15-45 m;
 //   max_lateral_m       the largest |y - 12.5| over x 15-45 m: the street's middle (y = 21) is
-//                       8.5 m away, so "swerves to the street's middle" means more than half that.
+//                       8.5 m away, so "swerves to the street's middle" means more than half that;
+//                       `smooth` against `prior` is also compared paired by seed.
 // trajectory.csv holds the positions at 10 Hz for the plots, obstacles.csv the houses.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "experiments/experiment_list.h"
 #include "experiments/flight_runs.h"
+#include "experiments/verdict.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -139,7 +143,6 @@ SummaryOutput SummariseVisual(const SummaryInput& input) {
     a.sd.push_back(sd[i]);
     a.lateral.push_back(lateral[i]);
   }
-  auto med = [](const std::vector<double>& v) { return v.empty() ? NAN : Median(v); };
   auto range = [&](const std::vector<double>& v) {
     if (v.empty()) return std::string("n/a");
     return FormatFixed(Median(v), 2) + " [" +
@@ -165,41 +168,62 @@ SummaryOutput SummariseVisual(const SummaryInput& input) {
                                 "lowest altitude between houses", "dip", "altitude std (x 15-45)",
                                 "max |y - 12.5| (x 15-45)"},
                                rows);
-  auto get = [&](const std::string& name) -> const Agg* {
-    return agg.count(name) ? &agg.at(name) : nullptr;
-  };
-  if (const Agg* a = get("risk")) {
-    const double d = med(a->dip);
-    out.claims.push_back({"`risk` descends between the houses (ch. 6.3, fig. 6.5)",
-                          "median dip " + FormatFixed(d, 2) + " m (lowest " +
-                              FormatFixed(med(a->gap), 2) + " m between, " +
-                              FormatFixed(med(a->house), 2) + " m over the houses)",
-                          std::isnan(d) ? "not testable here (never flew along the houses)"
-                          : d > 1.5     ? "holds"
-                          : d > 1.0     ? "partly"
-                                        : "does not hold"});
-  }
-  for (const char* name : {"prior", "smooth"}) {
-    if (const Agg* a = get(name)) {
-      const double d = med(a->dip);
-      out.claims.push_back(
-          {std::string("`") + name + "` holds its altitude between the houses (ch. 6.3, fig. 6.5)",
-           "median dip " + FormatFixed(d, 2) + " m, altitude std " + FormatFixed(med(a->sd), 2) +
-               " m",
-           std::isnan(d) ? "not testable here (never flew along the houses)"
-           : d < 1.0     ? "holds"
-           : d < 1.5     ? "partly"
-                         : "does not hold"});
+  // The claims as verdicts (experiments/verdict.h) on the mean over the seeds (normal 95 %
+  // interval), and the swerve and the dip also paired by seed against `prior`.
+  std::map<std::string, std::map<int, std::pair<double, double>>> by_seed;  // dip, lateral
+  {
+    const std::vector<double> run = t.Numbers("run");
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      if (samples[i] > 0) by_seed[strategy[i]][static_cast<int>(run[i])] = {dip[i], lateral[i]};
     }
   }
-  if (const Agg* a = get("smooth")) {
-    const double l = med(a->lateral);
-    out.claims.push_back(
-        {"`smooth` does not swerve to the street's middle (ch. 6.3, fig. 6.6)",
-         "median max |y - 12.5| " + FormatFixed(l, 2) + " m (the street's middle is 8.5 m away)",
-         std::isnan(l) ? "not testable here"
-         : l < 4.5     ? "holds"
-                       : "does not hold"});
+  auto paired = [&](const std::string& a, const std::string& b, bool use_dip) {
+    std::vector<double> d;
+    if (!by_seed.count(a) || !by_seed.count(b)) return d;
+    for (const auto& [r, va] : by_seed.at(a)) {
+      const auto it = by_seed.at(b).find(r);
+      if (it == by_seed.at(b).end()) continue;
+      d.push_back(use_dip ? it->second.first - va.first : it->second.second - va.second);
+    }
+    return d;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<ClaimCheck> checks;
+  auto check = [&](const std::string& claim, const std::vector<double>& v, const ClaimRange& range,
+                   const std::string& test) {
+    const Interval i = v.size() >= 2 ? MeanInterval(v) : Interval{NAN, NAN, NAN};
+    checks.push_back(CheckClaim(claim, i, range, static_cast<std::int64_t>(v.size()), "flights",
+                                test + " (m), mean over the seeds, normal 95 % interval", 2));
+  };
+  auto values = [&](const std::string& name, std::vector<double> Agg::*field) {
+    return agg.count(name) ? agg.at(name).*field : std::vector<double>{};
+  };
+  // The houses are 6 m high (8 m at the ridge): a strategy whose median altitude over their
+  // x-extent is lower flew round them, not over them, and has nothing to descend from.
+  check("`risk` flies over the first house (fig. 6.6, the premise of its descent)",
+        values("risk", &Agg::house), ClaimRange{6.0, inf},
+        "median altitude while over the houses' x-extent; the houses are 6 m high");
+  // A dip of more than one 1 m planning cell is a descent; less is holding the altitude.
+  check("`risk` descends between the houses (ch. 6.3, fig. 6.6)", values("risk", &Agg::dip),
+        ClaimRange{1.0, inf}, "dip: median altitude over the houses minus the lowest between them");
+  check("`prior` holds its altitude between the houses (fig. 6.6)", values("prior", &Agg::dip),
+        ClaimRange{-inf, 1.0}, "dip");
+  check("`smooth` holds its altitude between the houses (fig. 6.6)", values("smooth", &Agg::dip),
+        ClaimRange{-inf, 1.0}, "dip");
+  check("`risk` dips further than `prior`", paired("prior", "risk", true), ClaimRange{0.0, inf},
+        "dip of risk minus dip of prior, paired by seed");
+  check("`risk` turns into the street's middle (fig. 6.5)", values("risk", &Agg::lateral),
+        ClaimRange{4.25, inf}, "largest |y - 12.5| over x 15-45");
+  check("`prior` turns into the street's middle (fig. 6.5)", values("prior", &Agg::lateral),
+        ClaimRange{4.25, inf},
+        "largest |y - 12.5| over x 15-45; the street's middle is 8.5 m away, half of it 4.25");
+  check("`smooth` does not turn into the street's middle (fig. 6.5)",
+        values("smooth", &Agg::lateral), ClaimRange{-inf, 4.25}, "largest |y - 12.5| over x 15-45");
+  check("`smooth` swerves less than `prior` (fig. 6.5)", paired("prior", "smooth", false),
+        ClaimRange{-inf, 0.0}, "largest |y - 12.5| of smooth minus prior's, paired by seed");
+  out.markdown += "\n" + ClaimTable(checks);
+  for (const ClaimCheck& c : checks) {
+    out.claims.push_back({c.claim, c.measured + " (" + c.Sample() + ")", VerdictName(c.verdict)});
   }
   const std::string top = "visual_top.png", profile = "visual_profile.png";
   if (RunPlotScript("visual.py",
