@@ -311,7 +311,7 @@ Experiment MakeCalibrationExperiment() {
       "height prior, fly held-out missions with defaults and fitted (paired); --phase "
       "all|train|evaluate for sharding";
   e.default_runs = 130;  // 30 training missions, 100 held-out pairs
-  e.quick_runs = 4;     // 3 training missions, 1 held-out pair, 1 goal each
+  e.quick_runs = 4;      // 3 training missions, 1 held-out pair, 1 goal each
   using T = ParameterSpec::Type;
   e.parameters = {
       {"phase", T::kString, "all",

@@ -274,8 +274,8 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
        << EnumToString(fit.status) << ": " << fit.message << ").\n\n";
   }
   if (have_after) {
-    const Interval diff =
-        ProportionDifferenceInterval(after.crashed, after.missions, before.crashed, before.missions);
+    const Interval diff = ProportionDifferenceInterval(after.crashed, after.missions,
+                                                       before.crashed, before.missions);
     int both = 0, only_default = 0, only_fitted = 0;
     {
       std::map<std::string, std::map<std::string, bool>> by_seed;

@@ -156,9 +156,10 @@ std::vector<ParameterSpec> PresetParameters() {
   return {
       {"risk-preset", ParameterSpec::Type::kString, std::string(EnumToString(defaults.risk_preset)),
        "cell-risk formula and map sensor model: " + EnumValidValues<RiskPreset>() +
-           " (sim/strategy.h)"},
+           " (reference: PX4-Avoidance's global_planner; thesis: ch. 5.1.3)"},
       {"cost-preset", ParameterSpec::Type::kString, std::string(EnumToString(defaults.cost_preset)),
-       "distance and turn costs: " + EnumValidValues<sim::CostPreset>() + " (sim/strategy.h)"},
+       "distance and turn costs: " + EnumValidValues<sim::CostPreset>() +
+           " (2017: c_u 5, smooth 20, switch 3; thesis-era: c_u 3, smooth 10, switch 1)"},
   };
 }
 

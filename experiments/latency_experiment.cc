@@ -264,8 +264,8 @@ std::string CpuSection(const CsvTable& missions, const CsvTable& replans,
   }
   const Interval cpu_ratio = PairedRatioInterval(a, b), exp_ratio = PairedRatioInterval(ea, eb);
   checks->push_back(CheckClaim(
-      "D* Lite spends less planning CPU per mission than staged at the same rate (ch. 3.6: is "
-      "dynamic search on the pose graph practical?)",
+      "D* Lite spends less planning CPU per mission than staged, " + rate_text +
+          " (ch. 3.6: is dynamic search on the pose graph practical?)",
       cpu_ratio, kLowerRatio, static_cast<std::int64_t>(a.size()), "paired missions",
       "dstar-lite / staged planning CPU, mean ratio over the runs both flew, delta method", 3));
   checks->push_back(CheckClaim("D* Lite expands fewer vertices per mission than staged", exp_ratio,
@@ -286,10 +286,10 @@ std::string CpuSection(const CsvTable& missions, const CsvTable& replans,
                per_goal = (ds.cpu / ds.reached) / (st.cpu / st.reached);
   s << "\n**When is D* Lite worth it** (" << rate_text << "). D* Lite's median replan took x"
     << FormatFixed(med, 2) << " staged's and its p95 x" << FormatFixed(p95, 2)
-    << "; over a mission it spent x" << FormatInterval(cpu_ratio, 2)
-    << " staged's planning CPU (x" << FormatFixed(per_goal, 2)
-    << " per goal reached, x" << FormatFixed(exp_ratio.estimate, 2) << " the expansions), reaching "
-    << FormatFixed(ds.reached, 0) << " goals against " << FormatFixed(st.reached, 0) << ". ";
+    << "; over a mission it spent x" << FormatInterval(cpu_ratio, 2) << " staged's planning CPU (x"
+    << FormatFixed(per_goal, 2) << " per goal reached, x" << FormatFixed(exp_ratio.estimate, 2)
+    << " the expansions), reaching " << FormatFixed(ds.reached, 0) << " goals against "
+    << FormatFixed(st.reached, 0) << ". ";
   const bool faster_replan = p95 < 1.0, cheaper = per_goal < 1.0;
   if (faster_replan && cheaper) {
     s << "Here it is worth it on both counts: a repair is quicker than a fresh staged plan, and "
@@ -340,15 +340,15 @@ SummaryOutput SummariseLatency(const SummaryInput& input) {
       defects += p.defect_crashes;
       crashed += p.crashed;
       if (p.planner != "staged" && p.planner != "dstar-lite") continue;
-      checks.push_back(CheckClaim("`" + p.planner + "` crashes on at most 2 % of its attempted "
-                                  "goals (flight model)",
+      checks.push_back(CheckClaim("`" + p.planner +
+                                      "` crashes on at most 2 % of its attempted "
+                                      "goals (flight model)",
                                   ProportionInterval(p.crashed, p.goals_attempted),
                                   ClaimRange{0.0, 0.02}, p.goals_attempted, "attempted goals",
                                   "Wilson", 3));
     }
     checks.push_back(CheckClaim("no crash is a defect (class planner or follower; flight model)",
-                                Interval{static_cast<double>(defects),
-                                         static_cast<double>(defects),
+                                Interval{static_cast<double>(defects), static_cast<double>(defects),
                                          static_cast<double>(defects)},
                                 ClaimRange{0.0, 0.0}, crashed, "crashes",
                                 "a count over every planner's crashes", 0));
