@@ -78,7 +78,9 @@
 // and the top key is not below the start's, ties decided by the second component: the first
 // search then expands about what forward A* does. While an underconsistent vertex is queued the
 // loop keeps the rounding-robust test on the first component alone, and either order of ties is
-// then correct (it only decides which tied vertex goes first).
+// then correct (it only decides which tied vertex goes first), but not equally fast: larger g
+// first lets a raised vertex be expanded before the tied vertices nearer the goal that decide its
+// new value, so a large raise can re-expand each vertex many times (DStarLiteOptions).
 //
 // Lifecycle (OMPL): construct on a graph; Initialize(query, options) (setup); Solve() any number
 // of times -- between calls, MoveStart and NotifyCellsChanged describe what changed, and Solve
@@ -114,9 +116,12 @@ struct DStarLiteOptions {
   // Focus the search with the graph's reverse distance lower bound h(s_start, s); false gives
   // h = 0 (an incremental backward Dijkstra). Either way the result is exact.
   bool use_heuristic = true;
-  // Order among keys with equal first components (their second component, below). Larger g
-  // (closest to the start first) is the default: docs/PERFORMANCE.md measures the three.
-  TieBreaking tie_breaking = TieBreaking::kLargerG;
+  // Order among keys with equal first components (their second component, below). Smaller g
+  // (the paper's) is the default: with larger g first, a repair that raises a large region (a
+  // maze corridor found blocked) re-expands its vertices over and over -- 512 M expansions and
+  // 176 s for one replan on maze512-4-0, scenario line 8952, against 1.0 M for the whole
+  // navigation with smaller g first. docs/PERFORMANCE.md measures the three.
+  TieBreaking tie_breaking = TieBreaking::kSmallerG;
   StopCondition stop;
 
   bool IsValid(std::string* error) const { return stop.IsValid(error); }
