@@ -171,12 +171,15 @@ double SpearmanCorrelation(const std::vector<double>& x, const std::vector<doubl
 Knee ChordKnee(const std::vector<double>& x, const std::vector<double>& y) {
   Knee knee;
   if (x.size() != y.size() || x.size() < 3) return knee;
-  const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
-  const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
-  const double xr = *xmax - *xmin > 0.0 ? *xmax - *xmin : 1.0;
-  const double yr = *ymax - *ymin > 0.0 ? *ymax - *ymin : 1.0;
-  auto nx = [&](std::size_t i) { return (x[i] - *xmin) / xr; };
-  auto ny = [&](std::size_t i) { return (y[i] - *ymin) / yr; };
+  // Plain locals, not structured bindings: clang 14 (the fuzz build) cannot capture those.
+  const auto x_range = std::minmax_element(x.begin(), x.end());
+  const auto y_range = std::minmax_element(y.begin(), y.end());
+  const double xmin = *x_range.first, xmax = *x_range.second;
+  const double ymin = *y_range.first, ymax = *y_range.second;
+  const double xr = xmax - xmin > 0.0 ? xmax - xmin : 1.0;
+  const double yr = ymax - ymin > 0.0 ? ymax - ymin : 1.0;
+  auto nx = [&](std::size_t i) { return (x[i] - xmin) / xr; };
+  auto ny = [&](std::size_t i) { return (y[i] - ymin) / yr; };
   const std::size_t last = x.size() - 1;
   const double cx = nx(last) - nx(0), cy = ny(last) - ny(0);
   const double length = std::hypot(cx, cy);
