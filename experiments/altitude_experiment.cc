@@ -198,7 +198,6 @@ SummaryOutput SummariseAltitude(const SummaryInput& input) {
       "Spearman's rho, 95 % interval by Fisher's z with the Bonett-Wright standard "
       "error (the distances taken as a sample); holds when it lies above 0";
   checks.push_back(rises);
-  out.markdown += "\n## Verdicts\n\n" + ClaimTable(checks);
   for (const ClaimCheck& c : checks) out.claims.push_back(AsClaim(c));
   const std::string plot = "altitude.png";
   if (RunPlotScript("altitude.py",

@@ -299,8 +299,7 @@ SummaryOutput SummariseBidirectional(const SummaryInput& input) {
       "ratio. Times are wall-clock search times on this machine.\n\n" +
       MarkdownTable({"alpha", "wall", "placements", "expansion ratio", "time ratio",
                      "wall effect (expansion ratio / no wall)", "unsolved searches"},
-                    rows) +
-      "\n## Verdicts\n\n" + ClaimTable(checks);
+                    rows);
   for (const ClaimCheck& c : checks) out.claims.push_back(AsClaim(c));
   const std::string plot = "bidirectional.png", view = "bidirectional_expanded.png";
   if (RunPlotScript("bidirectional.py",

@@ -10,8 +10,7 @@
 namespace riskplan::experiments {
 
 Claim AsClaim(const ClaimCheck& check) {
-  return {check.claim, check.measured + "; " + check.Sample() + "; " + check.test,
-          VerdictName(check.verdict)};
+  return {check.claim, check.measured, VerdictName(check.verdict), check.Sample(), check.test};
 }
 
 Interval SpearmanInterval(const std::vector<double>& x, const std::vector<double>& y) {

@@ -17,6 +17,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planners/statistics.h"
@@ -91,9 +92,18 @@ struct SummaryInput {
 // What the summary step produces: the markdown body (the framework adds the title, the command
 // and the provenance), and the claims table rows of a thesis reproduction.
 struct Claim {
+  Claim(std::string claim_text, std::string measured_text, std::string verdict_text,
+        std::string sample_text = "", std::string test_text = "")
+      : claim(std::move(claim_text)),
+        measured(std::move(measured_text)),
+        verdict(std::move(verdict_text)),
+        sample(std::move(sample_text)),
+        test(std::move(test_text)) {}
   std::string claim;     // the thesis's statement, with chapter / figure
   std::string measured;  // what was measured here, with intervals where runs are random
   std::string verdict;   // "holds", "does not hold", "partly", "not testable here"
+  std::string sample;    // the sample behind the figure ("40 missions"), when stated
+  std::string test;      // the test and the range checked, when stated
 };
 struct SummaryOutput {
   std::string markdown;
@@ -223,6 +233,8 @@ struct Interval {
 };
 Interval MeanInterval(const std::vector<double>& values);
 Interval ProportionInterval(std::int64_t successes, std::int64_t trials);
+// The same Wilson interval for counts that may be fractional (scaled counts, see verdict.h).
+Interval WilsonInterval(double successes, double trials);
 std::string FormatInterval(const Interval& interval, int digits);  // "0.12 [0.08, 0.16]"
 
 }  // namespace riskplan::experiments

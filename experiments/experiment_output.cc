@@ -105,9 +105,13 @@ std::vector<std::string> WriteSummary(const Experiment& experiment, const std::s
   s << output.markdown;
   if (!output.markdown.empty() && output.markdown.back() != '\n') s << "\n";
   if (!output.claims.empty()) {
+    // One table of every claim, with the sample and the test where the experiment states them.
     std::vector<std::vector<std::string>> rows;
-    for (const Claim& c : output.claims) rows.push_back({c.claim, c.measured, c.verdict});
-    s << "\n## Claims\n\n" << MarkdownTable({"claim", "measured here", "verdict"}, rows);
+    auto or_dash = [](const std::string& text) { return text.empty() ? std::string("-") : text; };
+    for (const Claim& c : output.claims)
+      rows.push_back({c.claim, c.measured, c.verdict, or_dash(c.sample), or_dash(c.test)});
+    s << "\n## Claims\n\n"
+      << MarkdownTable({"claim", "measured here", "verdict", "sample", "test"}, rows);
   }
   std::vector<std::string> written;
   bool any_plot = false;

@@ -81,14 +81,19 @@ Interval MeanInterval(const std::vector<double>& raw) {
   return interval;
 }
 
-Interval ProportionInterval(std::int64_t successes, std::int64_t trials) {
-  if (trials <= 0) return {std::nan(""), std::nan(""), std::nan("")};
-  const double n = static_cast<double>(trials);
-  const double p = static_cast<double>(successes) / n;
+Interval WilsonInterval(double successes, double trials) {
+  if (!(trials > 0) || !(successes >= 0) || successes > trials)
+    return {std::nan(""), std::nan(""), std::nan("")};
+  const double n = trials;
+  const double p = successes / n;
   const double z = 1.959964, z2 = z * z;
   const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
   const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n);
   return {p, std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+Interval ProportionInterval(std::int64_t successes, std::int64_t trials) {
+  return WilsonInterval(static_cast<double>(successes), static_cast<double>(trials));
 }
 
 std::string FormatInterval(const Interval& interval, int digits) {

@@ -293,10 +293,7 @@ SummaryOutput SummariseHeuristics(const SummaryInput& input) {
                    "lies below 1";
     checks.push_back(cheaper);
   }
-  out.markdown +=
-      "## Verdicts\n\nDominance holds when both the expansion and the cost rows "
-      "hold.\n\n" +
-      ClaimTable(checks);
+  out.markdown += "Dominance holds when both the expansion and the cost rows of the claims hold.\n";
   for (const ClaimCheck& c : checks) out.claims.push_back(AsClaim(c));
   const std::string plot = "heuristics.png", view = "heuristics_expanded.png";
   if (RunPlotScript(

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "experiments/claim_statistics.h"
 #include "experiments/experiment_list.h"
 #include "experiments/flight_runs.h"
 #include "experiments/internal/strategies_measures.h"
@@ -336,16 +337,35 @@ SummaryOutput SummariseLatency(const SummaryInput& input) {
   // 2 % of their attempted goals (a crash ends a mission, so crashed missions count the crashes).
   {
     int defects = 0, crashed = 0;
+    const PlannerLatency* staged = nullptr;
+    const PlannerLatency* dstar = nullptr;
     for (const PlannerLatency& p : planners) {
       defects += p.defect_crashes;
       crashed += p.crashed;
+      if (p.planner == "staged") staged = &p;
+      if (p.planner == "dstar-lite") dstar = &p;
       if (p.planner != "staged" && p.planner != "dstar-lite") continue;
-      checks.push_back(CheckClaim("`" + p.planner +
-                                      "` crashes on at most 2 % of its attempted "
-                                      "goals (flight model)",
-                                  ProportionInterval(p.crashed, p.goals_attempted),
-                                  ClaimRange{0.0, 0.02}, p.goals_attempted, "attempted goals",
-                                  "Wilson", 3));
+      const double k = p.crashed, n = p.goals_attempted;
+      checks.push_back(CheckClaim(
+          "`" + p.planner + "` crashes on at most 2 % of its attempted goals (flight model)",
+          ScaledInterval([k, n](double s) { return WilsonInterval(s * k, s * n); }),
+          ClaimRange{0.0, 0.02}, p.goals_attempted, "attempted goals", "Wilson", 3));
+    }
+    if (staged != nullptr && dstar != nullptr) {
+      const double k1 = dstar->crashed, n1 = dstar->goals_attempted, k2 = staged->crashed,
+                   n2 = staged->goals_attempted;
+      std::ostringstream test;
+      test << "crashes per attempted goal, dstar-lite minus staged (" << dstar->crashed << "/"
+           << dstar->goals_attempted << " vs " << staged->crashed << "/" << staged->goals_attempted
+           << "), Newcombe; equivalence margin 2 points";
+      checks.push_back(CheckClaim(
+          "`dstar-lite` and `staged` crash at rates within 2 points of each other (flight "
+          "model)",
+          ScaledInterval([=](double s) {
+            return ProportionDifferenceInterval(s * k1, s * n1, s * k2, s * n2);
+          }),
+          ClaimRange{-0.02, 0.02}, dstar->goals_attempted + staged->goals_attempted,
+          "attempted goals", test.str(), 3));
     }
     checks.push_back(CheckClaim("no crash is a defect (class planner or follower; flight model)",
                                 Interval{static_cast<double>(defects), static_cast<double>(defects),
@@ -353,9 +373,8 @@ SummaryOutput SummariseLatency(const SummaryInput& input) {
                                 ClaimRange{0.0, 0.0}, crashed, "crashes",
                                 "a count over every planner's crashes", 0));
   }
-  if (!checks.empty()) md << "\n" << ClaimTable(checks);
   for (const ClaimCheck& c : checks) {
-    out.claims.push_back({c.claim, c.measured + " (" + c.Sample() + ")", VerdictName(c.verdict)});
+    out.claims.push_back(AsClaim(c));
   }
   out.markdown = md.str();
   // The question of the benchmark: does incremental repair cut the latency of a replan?

@@ -367,7 +367,6 @@ SummaryOutput SummariseRiskBounds(const SummaryInput& input) {
              "; holds when it lies above 0";
     checks.push_back(c);
   }
-  out.markdown += "\n## Verdicts\n\n" + ClaimTable(checks);
   for (const ClaimCheck& c : checks) out.claims.push_back(AsClaim(c));
   double crossing = std::nan("");
   if (claim_curve != nullptr) {

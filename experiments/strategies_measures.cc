@@ -109,39 +109,38 @@ Interval PairedRatioInterval(const std::vector<double>& a, const std::vector<dou
   return {r, r - kZ * se, r + kZ * se};
 }
 
-namespace {
-Interval LogRatio(double y1, double y2, double ratio_scale, double var_log) {
-  const double r = (y1 / y2) * ratio_scale;
-  const double h = kZ * std::sqrt(var_log);
-  return {r, r * std::exp(-h), r * std::exp(h)};
-}
-}  // namespace
-
-Interval RiskRatioInterval(std::int64_t y1, std::int64_t n1, std::int64_t y2, std::int64_t n2) {
-  if (n1 <= 0 || n2 <= 0) return {kNaN, kNaN, kNaN};
-  double a = static_cast<double>(y1), b = static_cast<double>(y2);
-  double m1 = static_cast<double>(n1), m2 = static_cast<double>(n2);
-  if (y1 == 0 || y2 == 0) {
-    a += 0.5;
-    b += 0.5;
-    m1 += 0.5;
-    m2 += 0.5;
+Interval RiskRatioInterval(double y1, double n1, double y2, double n2) {
+  if (!(n1 > 0) || !(n2 > 0) || y1 < 0 || y2 < 0 || y1 > n1 || y2 > n2) return {kNaN, kNaN, kNaN};
+  const double inf = std::numeric_limits<double>::infinity();
+  // MOVER (Newcombe's recipe, as for the difference) on the log scale: the Wilson limits of
+  // each proportion, taken to logs, bound log p1 - log p2. A zero count has no log: then the
+  // ratio's limit on that side is 0 (y1 = 0) or infinite (y2 = 0), and the other limit is the
+  // ratio of the two proportions' outer Wilson limits, which is conservative.
+  const Interval a = WilsonInterval(y1, n1), b = WilsonInterval(y2, n2);
+  Interval r;
+  r.estimate = b.estimate > 0 ? a.estimate / b.estimate : kNaN;
+  if (y1 > 0 && y2 > 0) {
+    const double log_ratio = std::log(a.estimate) - std::log(b.estimate);
+    r.low = std::exp(log_ratio - std::hypot(std::log(a.estimate) - std::log(a.low),
+                                            std::log(b.high) - std::log(b.estimate)));
+    r.high = std::exp(log_ratio + std::hypot(std::log(a.high) - std::log(a.estimate),
+                                             std::log(b.estimate) - std::log(b.low)));
+  } else {
+    r.low = y1 > 0 ? a.low / b.high : 0.0;
+    r.high = y2 > 0 ? a.high / b.low : inf;
   }
-  const Interval i = LogRatio(a, b, m2 / m1, 1 / a - 1 / m1 + 1 / b - 1 / m2);
-  // The point estimate is the uncorrected ratio (undefined when the second rate is 0).
-  const double p1 = static_cast<double>(y1) / n1, p2 = static_cast<double>(y2) / n2;
-  return {p2 > 0 ? p1 / p2 : kNaN, i.low, i.high};
+  return r;
 }
 
-Interval RateRatioInterval(std::int64_t y1, double e1, std::int64_t y2, double e2) {
-  if (!(e1 > 0) || !(e2 > 0)) return {kNaN, kNaN, kNaN};
-  double a = static_cast<double>(y1), b = static_cast<double>(y2);
-  if (y1 == 0 || y2 == 0) {
-    a += 0.5;
-    b += 0.5;
-  }
-  const Interval i = LogRatio(a, b, e2 / e1, 1 / a + 1 / b);
-  return {y2 > 0 ? (y1 / e1) / (y2 / e2) : kNaN, i.low, i.high};
+Interval RateRatioInterval(double y1, double e1, double y2, double e2) {
+  if (!(e1 > 0) || !(e2 > 0) || y1 < 0 || y2 < 0) return {kNaN, kNaN, kNaN};
+  const double inf = std::numeric_limits<double>::infinity();
+  if (y1 + y2 <= 0) return {kNaN, 0.0, inf};
+  // Given y1 + y2 events, y1 is binomial with pi = R e1 / (R e1 + e2), R the rate ratio: the
+  // Wilson interval of pi maps to R = pi / (1 - pi) x e2 / e1.
+  const Interval pi = WilsonInterval(y1, y1 + y2);
+  auto ratio = [&](double p) { return p >= 1.0 ? inf : p / (1.0 - p) * (e2 / e1); };
+  return {y2 > 0 ? (y1 / e1) / (y2 / e2) : kNaN, ratio(pi.low), ratio(pi.high)};
 }
 
 ClaimCheck EveryAspect(const std::string& claim, const std::vector<ClaimCheck>& parts) {

@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "experiments/claim_statistics.h"
 #include "experiments/flight_runs.h"
 #include "experiments/internal/strategies.h"
 #include "experiments/internal/strategies_measures.h"
@@ -183,7 +184,10 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
      << FormatFixed(timeout, 0)
      << " s; it did not arrive within it); its energy and expansions are what it spent (a lower "
         "bound). Ratios are mean(B) / mean(A) over the pairs with a delta-method 95 % interval; "
-        "failure rates compare as a Newcombe difference or a log-scale ratio interval.\n\n"
+        "failure rates compare as a Newcombe difference, a log-scale MOVER ratio (per goal, per "
+        "mission) or a "
+        "conditional-binomial rate ratio (per km), all from Wilson intervals; a claim on counts "
+        "states the sample that would decide it by recomputing the interval at larger counts.\n\n"
         "**Size.** \"slightly\" higher = the ratio's interval inside [1, 1.15]; \"markedly\" "
         "higher = above 1.5; \"about a quarter\" = inside [0.1, 0.45] (so it excludes 1); "
         "\"every aspect\" = every measure significant in the thesis's direction.\n";
@@ -204,13 +208,16 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
   auto failure_difference = [&](const std::string& claim, const std::string& a,
                                 const std::string& b, const ClaimRange& range) {
     const Agg x = get(a), y = get(b);
-    return CheckClaim(
-        claim, ProportionDifferenceInterval(y.crashes, y.attempted, x.crashes, x.attempted), range,
-        x.attempted + y.attempted, "attempted goals",
-        "crashes per attempted goal, " + b + " minus " + a + " (" + std::to_string(y.crashes) +
-            "/" + std::to_string(y.attempted) + " vs " + std::to_string(x.crashes) + "/" +
-            std::to_string(x.attempted) + "), Newcombe",
-        3);
+    const ScaledInterval effect = [x, y](double s) {
+      return ProportionDifferenceInterval(s * y.crashes, s * y.attempted, s * x.crashes,
+                                          s * x.attempted);
+    };
+    return CheckClaim(claim, effect, range, x.attempted + y.attempted, "attempted goals",
+                      "crashes per attempted goal, " + b + " minus " + a + " (" +
+                          std::to_string(y.crashes) + "/" + std::to_string(y.attempted) + " vs " +
+                          std::to_string(x.crashes) + "/" + std::to_string(x.attempted) +
+                          "), Newcombe",
+                      3);
   };
   auto failure_ratio = [&](const std::string& claim, const std::string& a, const std::string& b,
                            const ClaimRange& range, const std::string& unit) {
@@ -219,9 +226,11 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
     if (unit == "km") {
       test << "crashes per km, " << b << " / " << a << " (" << y.crashes << " in "
            << FormatFixed(y.km, 2) << " km vs " << x.crashes << " in " << FormatFixed(x.km, 2)
-           << " km), Poisson log-scale interval";
-      return CheckClaim(claim, RateRatioInterval(y.crashes, y.km, x.crashes, x.km), range,
-                        x.crashes + y.crashes, "crashes", test.str(), 3);
+           << " km), conditional binomial (Wilson)";
+      const ScaledInterval effect = [x, y](double s) {
+        return RateRatioInterval(s * y.crashes, s * y.km, s * x.crashes, s * x.km);
+      };
+      return CheckClaim(claim, effect, range, x.crashes + y.crashes, "crashes", test.str(), 3);
     }
     const bool mission = unit == "mission";
     const std::int64_t yk = mission ? y.crashed_missions : y.crashes,
@@ -229,9 +238,13 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
                        xk = mission ? x.crashed_missions : x.crashes,
                        xn = mission ? x.missions : x.attempted;
     test << "crashes per " << (mission ? "mission" : "attempted goal") << ", " << b << " / " << a
-         << " (" << yk << "/" << yn << " vs " << xk << "/" << xn << "), Katz log-scale interval";
-    return CheckClaim(claim, RiskRatioInterval(yk, yn, xk, xn), range, xn + yn,
-                      mission ? "missions" : "attempted goals", test.str(), 3);
+         << " (" << yk << "/" << yn << " vs " << xk << "/" << xn
+         << "), log-scale MOVER from Wilson intervals";
+    const ScaledInterval effect = [=](double s) {
+      return RiskRatioInterval(s * yk, s * yn, s * xk, s * xn);
+    };
+    return CheckClaim(claim, effect, range, xn + yn, mission ? "missions" : "attempted goals",
+                      test.str(), 3);
   };
 
   // 6.2.1: 2-D worse than 3-D in every aspect.
@@ -283,14 +296,12 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
                                 ClaimRange{0.0, 0.0}, all_crashes, "crashes",
                                 "a count over every strategy's crashes", 0));
     const Agg s = get("smooth");
-    checks.push_back(
-        CheckClaim("`smooth` crashes on at most 2 % of its attempted goals (flight "
-                   "model)",
-                   ProportionInterval(s.crashes, s.attempted), ClaimRange{0.0, 0.02}, s.attempted,
-                   "attempted goals", "Wilson", 3));
+    checks.push_back(CheckClaim(
+        "`smooth` crashes on at most 2 % of its attempted goals (flight "
+        "model)",
+        ScaledInterval([s](double k) { return WilsonInterval(k * s.crashes, k * s.attempted); }),
+        ClaimRange{0.0, 0.02}, s.attempted, "attempted goals", "Wilson", 3));
   }
-  md << "\n" << ClaimTable(checks);
-
   // The cost verdicts under every weight halved and doubled.
   struct CostClaim {
     std::string claim, a, b;
@@ -328,7 +339,7 @@ SummaryOutput SummariseStrategies(const SummaryInput& input) {
   }
   out.markdown = md.str();
   for (const ClaimCheck& c : checks) {
-    out.claims.push_back({c.claim, c.measured + " (" + c.Sample() + ")", VerdictName(c.verdict)});
+    out.claims.push_back(AsClaim(c));
   }
 
   const std::string plot = "strategies.png";

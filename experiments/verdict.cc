@@ -63,6 +63,40 @@ std::int64_t DecisiveSample(const Interval& effect, const ClaimRange& range, std
   return n > 1e12 ? 0 : static_cast<std::int64_t>(n);
 }
 
+std::int64_t DecisiveSampleByScaling(const ScaledInterval& effect_at, const ClaimRange& range,
+                                     std::int64_t sample) {
+  if (sample <= 0) return 0;
+  auto decided = [&](double scale) {
+    return JudgeInterval(effect_at(scale), range) != Verdict::kInconclusive;
+  };
+  if (decided(1.0)) return 0;
+  // Double the scale until the claim is decided, then bisect on whole samples.
+  double low = 1.0, high = 2.0;
+  constexpr double kMaxScale = 1e6;
+  while (!decided(high)) {
+    low = high;
+    high *= 2.0;
+    if (high > kMaxScale) return 0;
+  }
+  const double n = static_cast<double>(sample);
+  std::int64_t lo = static_cast<std::int64_t>(std::floor(low * n));
+  std::int64_t hi = static_cast<std::int64_t>(std::ceil(high * n));
+  while (hi - lo > 1) {
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    (decided(static_cast<double>(mid) / n) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+ClaimCheck CheckClaim(const std::string& claim, const ScaledInterval& effect_at,
+                      const ClaimRange& range, std::int64_t sample, const std::string& sample_unit,
+                      const std::string& test, int digits) {
+  ClaimCheck c = CheckClaim(claim, effect_at(1.0), range, sample, sample_unit, test, digits);
+  c.decisive_sample =
+      c.verdict == Verdict::kInconclusive ? DecisiveSampleByScaling(effect_at, range, sample) : 0;
+  return c;
+}
+
 ClaimCheck CheckClaim(const std::string& claim, const Interval& effect, const ClaimRange& range,
                       std::int64_t sample, const std::string& sample_unit, const std::string& test,
                       int digits) {
@@ -77,9 +111,8 @@ ClaimCheck CheckClaim(const std::string& claim, const Interval& effect, const Cl
   return c;
 }
 
-Interval ProportionDifferenceInterval(std::int64_t y1, std::int64_t n1, std::int64_t y2,
-                                      std::int64_t n2) {
-  const Interval a = ProportionInterval(y1, n1), b = ProportionInterval(y2, n2);
+Interval ProportionDifferenceInterval(double y1, double n1, double y2, double n2) {
+  const Interval a = WilsonInterval(y1, n1), b = WilsonInterval(y2, n2);
   Interval d;
   d.estimate = a.estimate - b.estimate;
   d.low =
@@ -87,14 +120,6 @@ Interval ProportionDifferenceInterval(std::int64_t y1, std::int64_t n1, std::int
   d.high =
       d.estimate + std::sqrt(std::pow(a.high - a.estimate, 2) + std::pow(b.estimate - b.low, 2));
   return d;
-}
-
-std::string ClaimTable(const std::vector<ClaimCheck>& checks) {
-  std::vector<std::vector<std::string>> rows;
-  rows.reserve(checks.size());
-  for (const ClaimCheck& c : checks)
-    rows.push_back({c.claim, c.measured, VerdictName(c.verdict), c.Sample(), c.test});
-  return MarkdownTable({"claim", "measured (95 %)", "verdict", "sample", "test"}, rows);
 }
 
 }  // namespace riskplan::experiments

@@ -13,10 +13,15 @@
 // The sample that would decide an inconclusive claim is estimated from the interval's half
 // width, which shrinks as 1/sqrt(n): the n at which the half width would fit between the
 // estimate and the nearest edge of the range it straddles. It is an estimate (the effect may
-// move as n grows), stated as such.
+// move as n grows), stated as such. For an interval made from counts (a proportion, a difference
+// or ratio of proportions, a ratio of rates) the 1/sqrt(n) rule is wrong where a count is 0: a
+// Wilson upper limit at 0 events shrinks as 1/n. Such claims pass the interval as a function of
+// a scale s of every count and trial (proportions kept), and the decisive sample is the smallest
+// s x n whose recomputed interval decides the claim (DecisiveSampleByScaling).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -52,17 +57,25 @@ Verdict JudgeInterval(const Interval& effect, const ClaimRange& range);
 // The estimated sample that would decide `effect` against `range` (0 when already decided or
 // when it cannot be estimated).
 std::int64_t DecisiveSample(const Interval& effect, const ClaimRange& range, std::int64_t sample);
+// The interval of a count-based effect with every count and trial multiplied by `scale`.
+using ScaledInterval = std::function<Interval(double scale)>;
+// The smallest sample (a multiple of `sample`, up to 10^6 times it) at which effect_at decides
+// the claim; 0 when effect_at(1) already decides it or no scale up to 10^6 does.
+std::int64_t DecisiveSampleByScaling(const ScaledInterval& effect_at, const ClaimRange& range,
+                                     std::int64_t sample);
 // JudgeInterval and DecisiveSample together, filling a ClaimCheck.
 ClaimCheck CheckClaim(const std::string& claim, const Interval& effect, const ClaimRange& range,
                       std::int64_t sample, const std::string& sample_unit, const std::string& test,
                       int digits);
+// The same for a count-based effect: the interval is effect_at(1), the decisive sample comes
+// from DecisiveSampleByScaling.
+ClaimCheck CheckClaim(const std::string& claim, const ScaledInterval& effect_at,
+                      const ClaimRange& range, std::int64_t sample, const std::string& sample_unit,
+                      const std::string& test, int digits);
 
 // Newcombe's hybrid score interval (95 %) of p1 - p2 for two independent proportions, from their
 // Wilson intervals (Newcombe 1998, method 10).
-Interval ProportionDifferenceInterval(std::int64_t y1, std::int64_t n1, std::int64_t y2,
-                                      std::int64_t n2);
-
-// Markdown table of claim checks: claim | measured | verdict | sample | test.
-std::string ClaimTable(const std::vector<ClaimCheck>& checks);
+// Counts may be fractional (scaled counts).
+Interval ProportionDifferenceInterval(double y1, double n1, double y2, double n2);
 
 }  // namespace riskplan::experiments

@@ -21,6 +21,7 @@
 #include <map>
 #include <sstream>
 
+#include "experiments/claim_statistics.h"
 #include "experiments/experiment_list.h"
 #include "experiments/flight_runs.h"
 #include "experiments/verdict.h"
@@ -221,9 +222,8 @@ SummaryOutput SummariseVisual(const SummaryInput& input) {
         values("smooth", &Agg::lateral), ClaimRange{-inf, 4.25}, "largest |y - 12.5| over x 15-45");
   check("`smooth` swerves less than `prior` (fig. 6.5)", paired("prior", "smooth", false),
         ClaimRange{-inf, 0.0}, "largest |y - 12.5| of smooth minus prior's, paired by seed");
-  out.markdown += "\n" + ClaimTable(checks);
   for (const ClaimCheck& c : checks) {
-    out.claims.push_back({c.claim, c.measured + " (" + c.Sample() + ")", VerdictName(c.verdict)});
+    out.claims.push_back(AsClaim(c));
   }
   const std::string top = "visual_top.png", profile = "visual_profile.png";
   if (RunPlotScript("visual.py",

@@ -68,12 +68,15 @@ PairedValues PairAttempts(const AttemptsByStrategy& attempts, const std::string&
 // var(R) = var(b - R a) / (n mean(a)^2). The bounds are not finite with fewer than 2 pairs, the
 // estimate too when there is none or mean(a) <= 0.
 Interval PairedRatioInterval(const std::vector<double>& a, const std::vector<double>& b);
-// Ratio of two proportions (y1/n1) / (y2/n2), 95 % interval on the log scale (Katz); 0.5 is added
-// to each count when one is zero.
-Interval RiskRatioInterval(std::int64_t y1, std::int64_t n1, std::int64_t y2, std::int64_t n2);
-// Ratio of two Poisson rates (y1/e1) / (y2/e2), 95 % interval on the log scale; 0.5 is added to
-// each count when one is zero.
-Interval RateRatioInterval(std::int64_t y1, double e1, std::int64_t y2, double e2);
+// Ratio of two proportions (y1/n1) / (y2/n2) with its 95 % interval by MOVER on the log scale
+// from the two Wilson intervals. It stays valid at zero counts: y1 = 0 gives a lower limit of 0,
+// y2 = 0 an infinite upper limit (and no estimate). Counts may be fractional, so that
+// DecisiveSampleByScaling can scale them.
+Interval RiskRatioInterval(double y1, double n1, double y2, double n2);
+// Ratio of two Poisson rates (y1/e1) / (y2/e2) with its 95 % interval from the conditional
+// binomial: given y1 + y2 events, y1 ~ Binomial(y1 + y2, R e1 / (R e1 + e2)); the Wilson
+// interval of that proportion maps to R. y1 = 0 gives a lower limit of 0.
+Interval RateRatioInterval(double y1, double e1, double y2, double e2);
 
 // The thesis's words as ranges of a ratio (b / a).
 inline const ClaimRange kLowerRatio{-std::numeric_limits<double>::infinity(), 1.0};

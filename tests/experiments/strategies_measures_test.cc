@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace riskplan::experiments {
 namespace {
@@ -111,22 +112,69 @@ TEST(PairedRatioInterval, MatchesTheDeltaMethodComputedByHand) {
   EXPECT_EQ(JudgeInterval(one, kHigherRatio), Verdict::kInconclusive);
 }
 
-TEST(RatioIntervals, KatzAndPoissonLogScaleByHand) {
-  // 10/100 vs 20/100: RR 0.5, var(log RR) = 1/10 - 1/100 + 1/20 - 1/100 = 0.13.
+TEST(RatioIntervals, MoverAndConditionalBinomialByHand) {
+  // 10/100 vs 20/100. Wilson: [0.055229, 0.174366] and [0.133367, 0.288829]; on the log scale
+  // low = 0.5 exp(-hypot(ln(0.1 / 0.055229), ln(0.288829 / 0.2))) = 0.24873,
+  // high = 0.5 exp(hypot(ln(0.174366 / 0.1), ln(0.2 / 0.133367))) = 0.99485.
   const Interval rr = RiskRatioInterval(10, 100, 20, 100);
   EXPECT_DOUBLE_EQ(rr.estimate, 0.5);
-  EXPECT_NEAR(rr.low, 0.5 * std::exp(-1.959964 * std::sqrt(0.13)), 1e-6);
-  EXPECT_NEAR(rr.high, 0.5 * std::exp(1.959964 * std::sqrt(0.13)), 1e-6);
-  // 5 crashes in 10 km vs 20 in 10 km: 0.25, var(log) = 1/5 + 1/20.
+  EXPECT_NEAR(rr.low, 0.24873, 2e-4);
+  EXPECT_NEAR(rr.high, 0.99485, 2e-4);
+  // 1/20 vs 4/20, where u2 > 2 p2 (the MOVER-R closed form in the ratio itself fails there):
+  // [0.03827, 1.5101].
+  const Interval skewed = RiskRatioInterval(1, 20, 4, 20);
+  EXPECT_NEAR(skewed.low, 0.03827, 2e-4);
+  EXPECT_NEAR(skewed.high, 1.5101, 2e-3);
+  // 5 crashes in 10 km vs 20 in 10 km: given 25 crashes, 5/25 has the Wilson interval
+  // [0.08861, 0.39131], so R = pi / (1 - pi) lies in [0.09723, 0.64288].
   const Interval rate = RateRatioInterval(5, 10.0, 20, 10.0);
   EXPECT_DOUBLE_EQ(rate.estimate, 0.25);
-  EXPECT_NEAR(rate.low, 0.25 * std::exp(-1.959964 * std::sqrt(0.25)), 1e-6);
-  // No crash at all: the ratio is undefined, the interval finite and wide (0.5 added).
+  EXPECT_NEAR(rate.low, 0.09723, 5e-4);
+  EXPECT_NEAR(rate.high, 0.64288, 5e-4);
+  // No crash at all: the ratio is undefined, and so is every verdict on it.
   const Interval none = RiskRatioInterval(0, 50, 0, 50);
   EXPECT_FALSE(std::isfinite(none.estimate));
-  EXPECT_LT(none.low, 0.1);
-  EXPECT_GT(none.high, 10.0);
   EXPECT_EQ(JudgeInterval(none, kAboutAQuarter), Verdict::kInconclusive);
+  EXPECT_EQ(JudgeInterval(RateRatioInterval(0, 5.0, 0, 5.0), kAboutAQuarter),
+            Verdict::kInconclusive);
+}
+
+TEST(RatioIntervals, AZeroNumeratorKeepsTheEstimateInsideTheInterval) {
+  // 0 crashes in 32 km against 1 in 30 km: the estimate 0 must lie inside its interval, which
+  // a continuity-corrected log-scale interval does not give.
+  const Interval rate = RateRatioInterval(0, 32.0, 1, 30.0);
+  EXPECT_DOUBLE_EQ(rate.estimate, 0.0);
+  EXPECT_DOUBLE_EQ(rate.low, 0.0);
+  EXPECT_GT(rate.high, 1.0);
+  const Interval risk = RiskRatioInterval(0, 20, 4, 20);
+  EXPECT_DOUBLE_EQ(risk.estimate, 0.0);
+  EXPECT_DOUBLE_EQ(risk.low, 0.0);
+  EXPECT_GT(risk.high, 0.0);
+  // A zero denominator rate: no estimate and no finite upper limit.
+  const Interval up = RiskRatioInterval(3, 20, 0, 20);
+  EXPECT_FALSE(std::isfinite(up.estimate));
+  EXPECT_FALSE(std::isfinite(up.high));
+  EXPECT_GT(up.low, 0.0);
+}
+
+TEST(RatioIntervals, CoverTheTrueRatioAboutNinetyFivePercentOfTheTime) {
+  // Coverage by simulation, an oracle independent of the formulas: binomial counts with
+  // p1 = 0.05, p2 = 0.2 (ratio 0.25) on 200 trials each, and Poisson counts with rates 0.5
+  // and 2 per km over 20 km each.
+  std::mt19937_64 rng(7);
+  constexpr int kTrials = 4000;
+  int risk_covered = 0, rate_covered = 0;
+  std::binomial_distribution<int> b1(200, 0.05), b2(200, 0.2);
+  std::poisson_distribution<int> q1(10.0), q2(40.0);
+  for (int t = 0; t < kTrials; ++t) {
+    const Interval r = RiskRatioInterval(b1(rng), 200, b2(rng), 200);
+    risk_covered += r.low <= 0.25 && 0.25 <= r.high;
+    const Interval q = RateRatioInterval(q1(rng), 20.0, q2(rng), 20.0);
+    rate_covered += q.low <= 0.25 && 0.25 <= q.high;
+  }
+  // 95 % nominal; with 4000 trials the sampling error is about 0.35 points.
+  EXPECT_NEAR(risk_covered / static_cast<double>(kTrials), 0.95, 0.02);
+  EXPECT_NEAR(rate_covered / static_cast<double>(kTrials), 0.95, 0.02);
 }
 
 TEST(SizeWords, ThresholdsOfTheThesisWording) {

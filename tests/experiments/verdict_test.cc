@@ -53,6 +53,25 @@ TEST(DecisiveSample, ShrinksTheHalfWidthInsideTheRoomToTheEdge) {
   EXPECT_EQ(DecisiveSample({0.45, 0.3, 0.6}, quarter, 40), 0);
 }
 
+TEST(DecisiveSampleByScaling, ZeroEventsShrinkAsOneOverNNotOneOverRootN) {
+  // 0 crashes in 100 goals against "at most 2 %": the Wilson upper limit at 0 events is
+  // z^2 / (n + z^2), which is at most 0.02 from n = z^2 / 0.02 - z^2 = 188.2 on.
+  const ScaledInterval zero = [](double s) { return WilsonInterval(0.0, s * 100.0); };
+  const double z2 = 1.959964 * 1.959964;
+  EXPECT_EQ(DecisiveSampleByScaling(zero, {0.0, 0.02}, 100),
+            static_cast<std::int64_t>(std::ceil(z2 / 0.02 - z2)));
+  // The 1/sqrt(n) rule, which suits means, asks for more.
+  EXPECT_GT(DecisiveSample(zero(1.0), {0.0, 0.02}, 100), 300);
+  // Already decided, or never decided (the estimate sits on the edge): 0.
+  EXPECT_EQ(DecisiveSampleByScaling(zero, {0.0, 0.5}, 100), 0);
+  const ScaledInterval on_edge = [](double s) { return WilsonInterval(s * 2.0, s * 100.0); };
+  EXPECT_EQ(DecisiveSampleByScaling(on_edge, {0.0, 0.02}, 100), 0);
+  // The count-based CheckClaim states it.
+  const ClaimCheck c = CheckClaim("at most 2 %", zero, {0.0, 0.02}, 100, "goals", "Wilson", 3);
+  EXPECT_EQ(c.verdict, Verdict::kInconclusive);
+  EXPECT_EQ(c.decisive_sample, static_cast<std::int64_t>(std::ceil(z2 / 0.02 - z2)));
+}
+
 TEST(CheckClaim, FillsEveryField) {
   const ClaimCheck c = CheckClaim("prior lowers failures to about a quarter", {0.4, 0.2, 0.6},
                                   {0.1, 0.45}, 40, "missions", "ratio of failure rates", 2);
@@ -60,7 +79,6 @@ TEST(CheckClaim, FillsEveryField) {
   EXPECT_EQ(c.measured, "0.40 [0.20, 0.60]");
   EXPECT_EQ(c.Sample(), "40 missions (about 640 would decide it)");
   EXPECT_NE(c.test.find("[0.10, 0.45]"), std::string::npos);
-  EXPECT_NE(ClaimTable({c}).find("inconclusive"), std::string::npos);
 }
 
 }  // namespace
