@@ -1,7 +1,7 @@
 // riskplan scenarios: runs a MovingAI scenario file with one planner and writes, per scenario,
 // the published optimal cost next to ours, with the search's counters (CSV, self-describing
 // header), then a summary line: solved / total, the largest |cost - optimal|, expansions per
-// second.
+// second and the re-openings of closed vertices (0 where the heuristic is consistent).
 //
 // One Planner serves every scenario: its search state is reset lazily between queries, so the
 // expansions/s figure is the search's, not the allocator's. Time is the sum of the searches' own
@@ -120,11 +120,12 @@ void Run(const ScenariosArgs& a) {
 
   std::size_t solved = 0, within = 0;
   double max_error = 0.0, seconds = 0.0;
-  std::int64_t expansions = 0;
+  std::int64_t expansions = 0, reopened = 0;
   for (std::size_t i = 0; i < total; ++i) {
     const MovingAiScenario& s = scen.scenarios[i];
     const SearchSummary r = planner.Solve(SearchQuery{s.start, kAnyHeading, s.goal});
     expansions += r.expansions;
+    reopened += r.reopened;
     seconds += r.time_in_seconds;
     const double abs_error = std::abs(r.cost - s.optimal);
     const bool ok = r.solved() && abs_error <= s.optimal_tolerance + 1e-9 * s.optimal;
@@ -147,7 +148,7 @@ void Run(const ScenariosArgs& a) {
           << FormatNumber(max_error) << ", within printed precision " << within << "/" << total
           << ", " << expansions << " expansions in " << seconds * 1e3
           << " ms of search = " << (seconds > 0.0 ? expansions / seconds / 1e6 : 0.0)
-          << " M expansions/s";
+          << " M expansions/s, " << reopened << " re-openings";
   out << "# summary " << summary.str() << "\n";
   if (!to_stdout && !writer.Commit(&error)) Fail(kCommand, kExitBadInput, error);
   (to_stdout ? std::cerr : std::cout) << summary.str() << std::endl;
@@ -167,7 +168,7 @@ void RegisterScenariosCommand(CLI::App& app) {
       "Run a MovingAI scenario file (2-D .map.scen or 3-D .3dmap.3dscen, told apart by their "
       "content) with unit distance costs and no risk, and write per scenario the published "
       "optimal cost and ours as CSV (index = position among the scenario lines, from 0); then "
-      "print: solved/total, max |cost - optimal|, expansions per second.");
+      "print: solved/total, max |cost - optimal|, expansions per second, re-openings.");
   sub->add_option("--map", args->map,
                   "Map file: MovingAI 2-D (.map) or 3-D (.3dmap), 1 m cells, or riskplan .voxmap; "
                   "the format is recognised by the first line")

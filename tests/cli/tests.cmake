@@ -32,7 +32,7 @@ set(_valid_planners "dijkstra, astar, weighted-astar, greedy, bidirectional, saf
 # --- scenarios -------------------------------------------------------------------------------
 riskplan_cli_test(scenarios_arena_matches_the_published_optima
   EXPECT success
-  REGEX "solved 160/160, max \\|cost - optimal\\| [0-9.e-]+, within printed precision 160/160"
+  REGEX "solved 160/160, max \\|cost - optimal\\| [0-9.e-]+, within printed precision 160/160.*, 0 re-openings"
   OUT ${_w}/arena.csv OUT_STATE created CSV_ROWS 160
   ARGS scenarios --map ${_m}/2d/arena.map --scen ${_m}/2d/arena.map.scen --out ${_w}/arena.csv --check)
 riskplan_cli_test(scenarios_3d_defaults_to_26_connectivity
