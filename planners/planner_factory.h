@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -135,6 +136,8 @@ struct ReplannerOptions {
   StopCondition stop;
   // The anytime planners' schedule; the others search exactly.
   AnytimeOptions anytime;
+  // D* Lite's order among keys with equal first components; unset: DStarLiteOptions' default.
+  std::optional<TieBreaking> dstar_tie_breaking;
 };
 
 // The replanning form of `kind` on `graph` (which must outlive it), initialised for `query`;
@@ -159,6 +162,7 @@ std::unique_ptr<ReplanningPlanner> MakeReplanningPlanner(PlannerKind kind, const
       auto p = std::make_unique<ReplanningAdapter<DStarLite<Graph>>>(graph);
       DStarLiteOptions o;
       o.stop = options.stop;
+      if (options.dstar_tie_breaking) o.tie_breaking = *options.dstar_tie_breaking;
       p->planner().Initialize(query, o);
       return p;
     }

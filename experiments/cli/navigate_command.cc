@@ -35,6 +35,7 @@ struct NavigateArgs {
   int sensor_radius = 10;
   std::int64_t max_moves = 0;
   bool verify = false;
+  std::string tie_breaking;  // empty: D* Lite's default
   std::string out;
 };
 
@@ -83,6 +84,13 @@ void Run(const NavigateArgs& a) {
   o.sensor_radius_in_cells = a.sensor_radius;
   o.max_moves = a.max_moves;
   o.verify = a.verify;
+  if (!a.tie_breaking.empty()) {
+    TieBreaking rule{};
+    if (!EnumFromString(a.tie_breaking, &rule, &error)) {
+      Fail(kCommand, kExitBadInput, "--tie-breaking: " + error);
+    }
+    o.replanner.dstar_tie_breaking = rule;
+  }
   if (!o.IsValid(&error)) Fail(kCommand, kExitBadInput, error);
 
   // The last scenarios of a MovingAI file are the longest (buckets ascend): take `count` of
@@ -111,6 +119,9 @@ void Run(const NavigateArgs& a) {
       << "# sensor_radius_in_cells " << a.sensor_radius << " (disc, Euclidean)\n"
       << "# max_moves " << a.max_moves << " (0: 4 x cells)\n"
       << "# verify " << (a.verify ? "true" : "false") << "\n"
+      << "# dstar_tie_breaking "
+      << (a.tie_breaking.empty() ? EnumToString(DStarLiteOptions{}.tie_breaking) : a.tie_breaking)
+      << (a.tie_breaking.empty() ? " (default)" : "") << "\n"
       << "# seed none (the experiment is deterministic)\n"
       << "# knowledge free-space assumption: unknown cells cost as free; cost model distance "
          "(1 per cell, sqrt 2 diagonal, no corner cutting)\n"
@@ -193,6 +204,9 @@ void RegisterNavigateCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000));
   sub->add_option("--max-moves", args->max_moves, "Give up after this many moves (0: 4 x cells)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--tie-breaking", args->tie_breaking,
+                  "D* Lite's order among keys with equal first components: larger-g, smaller-g "
+                  "or none (default smaller-g; the A* baseline keeps larger-g)");
   sub->add_flag("--verify", args->verify,
                 "Check every replan against a fresh A* on the agent's map; exit 1 on a mismatch");
   sub->add_option("--out", args->out,
@@ -236,10 +250,12 @@ void RegisterNavigateCommand(CLI::App& app) {
       return;
     }
     if (sub->get_option("--scen")->count() + sub->get_option("--count")->count() +
-            sub->get_option("--stride")->count() + sub->get_option("--sensor-radius")->count() >
+            sub->get_option("--stride")->count() + sub->get_option("--sensor-radius")->count() +
+            sub->get_option("--tie-breaking")->count() >
         0) {
       Fail(kCommand, kExitBadInput,
-           "--scen, --count, --stride and --sensor-radius are for 2-D maps (--map), not --world");
+           "--scen, --count, --stride, --sensor-radius and --tie-breaking are for 2-D maps "
+           "(--map), not --world");
     }
     Navigate3DArgs a = *a3;
     if (sub->get_option("--planners")->count() > 0) a.planners = args->planners;

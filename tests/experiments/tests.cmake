@@ -28,6 +28,23 @@ riskplan_cli_test(navigate_world_nan_goal_is_named
 riskplan_cli_test(navigate_map_rejects_the_3d_only_staged_planner
   EXPECT 2 REGEX "planner 'staged' runs only in 3-D \\(--world\\)"
   ARGS navigate --map ${CMAKE_CURRENT_LIST_DIR}/../data/movingai/2d/arena.map --planners staged)
+# D* Lite's tie order: every rule repairs to a fresh search's cost (--verify exits 1 on a
+# mismatch); a rule outside the three is named.
+foreach(_rule larger-g smaller-g none)
+  riskplan_cli_test(navigate_map_dstar_tie_breaking_${_rule}_matches_fresh_searches
+    EXPECT success REGEX "dstar-lite +2 +2 "
+    OUT ${_nw}/tie_${_rule}.csv OUT_STATE created
+    ARGS navigate --map ${CMAKE_CURRENT_LIST_DIR}/../data/movingai/2d/arena.map --count 2
+         --planners dstar-lite --tie-breaking ${_rule} --verify --out ${_nw}/tie_${_rule}.csv)
+endforeach()
+riskplan_cli_test(navigate_map_unknown_tie_breaking_is_named
+  EXPECT 2 REGEX "--tie-breaking: unknown value 'largest-g' \\(valid: larger-g, smaller-g, none\\)"
+  OUT ${_nw}/tie_bad.csv OUT_STATE absent
+  ARGS navigate --map ${CMAKE_CURRENT_LIST_DIR}/../data/movingai/2d/arena.map
+       --tie-breaking largest-g --out ${_nw}/tie_bad.csv)
+riskplan_cli_test(navigate_world_rejects_tie_breaking
+  EXPECT 2 REGEX "--tie-breaking are for 2-D maps"
+  ARGS navigate --world default --tie-breaking smaller-g)
 
 # Every experiment's plot scripts (experiments/plots/) draw from the CSVs of a --quick run: the
 # run only warns when a plot fails, so these check that each PNG the summary links is written.
