@@ -1,14 +1,21 @@
 // `riskplan experiment calibration`: closing the loop of the risk-model
-// calibration. Training missions are flown with the strategy's default p_n and height prior, their
-// traversals are fitted (calibration/risk_fit.h, model default), and held-out missions (other
-// seeds) are flown twice each, with the defaults and with the fitted parameters, so the before /
-// after comparison is paired (same goals, same gusts, same camera noise).
+// calibration in rounds (calibration_rounds.h). Round k flies --train-missions training missions
+// around its parameters (from --start: the strategy's hand-set values or mis-set ones), each
+// explored within the stated ranges (a log-uniform factor per parameter, one band flown blind in
+// B of every B + 1 missions); all training traversals so far are fitted (calibration/risk_fit.h,
+// model planner by default); the round is accepted only if that fit predicts the crashes of the
+// round's own missions (exact Poisson-binomial 95 % interval), and an accepted round moves the
+// parameters toward the fit by at most --max-step times their hand-set values. Held-out missions
+// (other seeds) then fly with the hand-set defaults, with the calibrated parameters and, from a
+// mis-set start, with the mis-set ones: a paired comparison (same goals, gusts, camera noise).
 //
 // Runs and shards. Run r is one mission seed (ctx.RunSeed(r)). The fit needs every training
 // mission, so the phases are:
-//   --phase all       runs 0 .. train-missions-1 train, the rest evaluate; the fit happens in the
-//                     process between them, so it needs the whole experiment in one shard;
-//   --phase train     every run is a training mission; shardable; the summary fits the merged
+//   --phase all       runs 0 .. rounds * train-missions - 1 train (run r in round r / train-missions),
+//                     the rest evaluate; the fits happen in the process between the rounds, so it
+//                     needs the whole experiment in one shard;
+//   --phase train     every run is a training mission of one round around --start (explored);
+//                     shardable; the summary fits the merged
 //                     traversals and writes DIR/fitted.yaml (the `riskplan calibrate` format);
 //   --phase evaluate  every run is a held-out mission pair, the fitted side reading
 //                     --fitted-params FILE (e.g. the train phase's fitted.yaml); shardable; use a
@@ -23,6 +30,7 @@
 
 #include "calibration/risk_params_io.h"
 #include "experiments/calibration_loop.h"
+#include "experiments/calibration_rounds.h"
 #include "experiments/experiment_list.h"
 #include "maps/world_file.h"
 
@@ -34,6 +42,8 @@ namespace cal = riskplan::calibration;
 const std::vector<Column>& MissionColumns() {
   static const std::vector<Column> c{{"phase"},
                                      {"params"},
+                                     {"round"},
+                                     {"blind_band"},
                                      {"mission_seed"},
                                      {"strategy"},
                                      {"goals"},
@@ -70,8 +80,32 @@ const std::vector<Column>& TraversalColumns() {
   return c;
 }
 
+const std::vector<Column>& RoundColumns() {
+  static const std::vector<Column> c{{"round"},
+                                     {"missions"},
+                                     {"crashed_missions"},
+                                     {"traversals"},
+                                     {"flown_parameters"},
+                                     {"flown_predicted_crashes"},
+                                     {"flown_low_95"},
+                                     {"flown_high_95"},
+                                     {"fit_traversals"},
+                                     {"fit_status"},
+                                     {"fitted_parameters"},
+                                     {"predicted_crashes"},
+                                     {"predicted_sd"},
+                                     {"low_95"},
+                                     {"high_95"},
+                                     {"observed_crashes"},
+                                     {"interval_method"},
+                                     {"accepted"},
+                                     {"reason"},
+                                     {"next_parameters"}};
+  return c;
+}
+
 const std::vector<Column>& FitColumns() {
-  static const std::vector<Column> c{{"model"},          {"parameter"}, {"status"},   {"estimate"},
+  static const std::vector<Column> c{{"round"},          {"model"},          {"parameter"}, {"status"},   {"estimate"},
                                      {"standard_error"}, {"lower_95"},  {"upper_95"}, {"method"},
                                      {"used_value"},     {"note"}};
   return c;
@@ -87,6 +121,14 @@ struct Setup {
   double prior_log_sd = 1.0;
   RiskModelOptions defaults;  // the strategy's risk options: its hand-set p_n and prior
   maps::World world;
+  // The rounds (phase all; train flies one round around `start`).
+  int rounds = 1;
+  bool mis_set_start = false;
+  double max_step = 0.5;
+  ExplorationOptions exploration;
+  LoopParameters hand_set, start;
+  cal::FitOptions fit_options;  // bands, model, planner form, prior, min crashes
+  int TrainingRuns() const { return phase == "all" ? rounds * train_missions : 0; }
 };
 
 Setup ReadSetup(ExperimentContext& ctx) {
@@ -97,11 +139,17 @@ Setup ReadSetup(ExperimentContext& ctx) {
   }
   s.train_missions = static_cast<int>(ctx.Int("train-missions"));
   if (ctx.quick() && ctx.options().parameters.count("train-missions") == 0) s.train_missions = 3;
+  s.rounds = static_cast<int>(ctx.Int("rounds"));
+  if (ctx.quick() && ctx.options().parameters.count("rounds") == 0) s.rounds = 1;
+  if (s.rounds < 1) throw ExperimentError("--rounds must be >= 1");
   if (s.phase == "all") {
-    if (s.train_missions < 1 || s.train_missions >= ctx.runs()) {
-      throw ExperimentError("--train-missions: " + std::to_string(s.train_missions) +
-                            " must be in [1, runs - 1] (runs " + std::to_string(ctx.runs()) +
-                            "): phase all flies train-missions training runs, the rest held out");
+    if (s.train_missions < 1 ||
+        static_cast<std::int64_t>(s.train_missions) * s.rounds >= ctx.runs()) {
+      throw ExperimentError("--train-missions: " + std::to_string(s.train_missions) + " x " +
+                            std::to_string(s.rounds) + " rounds must be in [1, runs - 1] (runs " +
+                            std::to_string(ctx.runs()) +
+                            "): phase all flies rounds x train-missions training runs, the rest "
+                            "held out");
     }
     if (ctx.options().shard_count != 1) {
       throw ExperimentError(
@@ -143,6 +191,32 @@ Setup ReadSetup(ExperimentContext& ctx) {
   }
   // The risk options the strategy flies (risk: the prior averaged over altitude).
   s.defaults = StrategyRiskOptions(s.settings);
+  const std::string start = ctx.String("start");
+  if (start != "defaults" && start != "mis-set") {
+    throw ExperimentError("--start: '" + start + "' is not one of defaults, mis-set");
+  }
+  s.mis_set_start = start == "mis-set";
+  s.max_step = ctx.Double("max-step");
+  if (!(s.max_step > 0.0 && s.max_step <= 100.0)) {
+    throw ExperimentError("--max-step must be in (0, 100] (a fraction of the hand-set values)");
+  }
+  s.exploration.factor = ctx.Double("explore-factor");
+  s.exploration.blind_legs = ctx.Bool("blind-legs");
+  std::string why;
+  if (!s.exploration.IsValid(&why)) throw ExperimentError("--explore-factor: " + why);
+  if (s.rounds > 1 && s.model != cal::RiskFitModel::kPlanner) {
+    throw ExperimentError("--rounds " + std::to_string(s.rounds) +
+                          " needs --model planner (the rounds step in the planner's parameters)");
+  }
+  const int bands = static_cast<int>(s.bands.size());
+  s.hand_set = HandSetParameters(s.defaults, bands);
+  s.start = s.mis_set_start ? MisSetParameters(bands) : s.hand_set;
+  s.fit_options.band_min_altitude_in_meters = s.bands;
+  s.fit_options.model = s.model;
+  s.fit_options.planner_form = s.defaults;
+  s.fit_options.prior_log_sd = s.prior_log_sd;
+  s.fit_options.min_crashes = static_cast<int>(ctx.Int("min-crashes"));
+  if (s.fit_options.min_crashes < 1) throw ExperimentError("--min-crashes must be >= 1");
   std::string error;
   if (!maps::LoadWorld(ctx.String("world"), &s.world, &error)) {
     throw ExperimentError("--world: " + error);
@@ -162,9 +236,12 @@ std::uint64_t MissionSeed(const ExperimentContext& ctx, int index, bool train) {
   return z ^ (z >> 31);
 }
 
-void FlyAndRecord(ExperimentContext& ctx, const Setup& s, int run, std::uint64_t seed,
-                  const std::string& phase, const std::string& params,
-                  const RiskModelOptions* risk) {
+// Flies one mission and adds its rows; returns its traversal records.
+std::vector<cal::TraversalRecord> FlyAndRecord(ExperimentContext& ctx, const Setup& s, int run,
+                                               std::uint64_t seed, const std::string& phase,
+                                               const std::string& params,
+                                               const RiskModelOptions* risk, int round = -1,
+                                               int blind_band = -1) {
   const auto start = std::chrono::steady_clock::now();
   const sim::MissionOptions options = LoopMissionOptions(s.settings, seed, risk);
   const LoopMission m = FlyLoopMission(s.world, options, run);
@@ -178,6 +255,8 @@ void FlyAndRecord(ExperimentContext& ctx, const Setup& s, int run, std::uint64_t
       ctx.table("missions", MissionColumns()), run,
       {phase,
        params,
+       round < 0 ? std::string("-") : Table::Cell(round),
+       blind_band < 0 ? std::string("none") : Table::Cell(blind_band),
        seed_cell,
        ctx.String("strategy"),
        Table::Cell(s.settings.goals),
@@ -214,10 +293,11 @@ void FlyAndRecord(ExperimentContext& ctx, const Setup& s, int run, std::uint64_t
                Table::Cell(r.unknown ? 1 : 0), Table::Cell(r.altitude_in_meters),
                Table::Cell(r.crashed ? 1 : 0)});
   }
+  return m.records;
 }
 
-// The fit of phase all, from the training runs just flown; its rows go to the `fit` table.
-std::optional<RiskModelOptions> FitTraining(ExperimentContext& ctx, const Setup& s, int run) {
+// Every training record flown so far, from the traversals table.
+std::vector<cal::TraversalRecord> TrainingRecords(ExperimentContext& ctx) {
   std::vector<cal::TraversalRecord> records;
   for (const auto& row : ctx.table("traversals", TraversalColumns()).rows()) {
     if (row[1] != "train") continue;
@@ -230,13 +310,15 @@ std::optional<RiskModelOptions> FitTraining(ExperimentContext& ctx, const Setup&
     r.crashed = row[8] == "1";
     records.push_back(r);
   }
-  cal::FitOptions options;
-  options.band_min_altitude_in_meters = s.bands;
-  options.model = s.model;
-  options.planner_form = s.defaults;
-  options.prior_log_sd = s.prior_log_sd;
-  options.min_crashes = 5;
-  const cal::FitSummary fit = cal::FitRiskModel(records, options);
+  return records;
+}
+
+// Fits `records`; the estimates go to the `fit` table (tagged with the round), and `flown` gets
+// the planner's options of the fit (p_n and prior; nullopt without a usable estimate).
+cal::FitSummary FitAndRecord(ExperimentContext& ctx, const Setup& s, int run, int round,
+                             const std::vector<cal::TraversalRecord>& records,
+                             std::optional<RiskModelOptions>* flown) {
+  const cal::FitSummary fit = cal::FitRiskModel(records, s.fit_options);
   RiskModelOptions fitted;
   std::vector<std::string> notes;
   std::string error;
@@ -255,14 +337,108 @@ std::optional<RiskModelOptions> FitTraining(ExperimentContext& ctx, const Setup&
     }
     AddRunRow(
         table, run,
-        {std::string(EnumToString(s.model)), p.name,
+        {Table::Cell(round), std::string(EnumToString(s.model)), p.name,
          Table::Cell(std::string(EnumToString(p.status))), Table::Cell(p.estimate),
          Table::Cell(p.standard_error), Table::Cell(p.lower_95), Table::Cell(p.upper_95),
          Table::Cell(p.interval_method), Table::Cell(used),
          Table::Cell(usable ? p.note : std::string(EnumToString(fit.status)) + ": " + error)});
   }
-  if (!usable) return std::nullopt;
-  return fitted;
+  if (usable) *flown = fitted;
+  return fit;
+}
+
+// The loop's state between rounds (phase all).
+struct LoopState {
+  LoopParameters current;  // what the round flies (before exploration)
+  bool any_accepted = false;
+  // The round's missions: flown parameters and records.
+  std::vector<LoopParameters> flown;
+  std::vector<std::vector<cal::TraversalRecord>> records;
+  int crashed_missions = 0;
+  std::optional<RiskModelOptions> non_planner_fit;  // models default / scaled (one round)
+};
+
+std::string Cell(const cal::FitSummary& fit, const LoopParameters& p) {
+  return fit.HasEstimate() ? p.Describe() : std::string("-");
+}
+
+// Ends round `round`: fits every training record so far, checks the fit (and the parameters the
+// round flew) against the round's own missions, accepts or rejects the round and sets the next
+// round's parameters; one row of the `rounds` table.
+void CloseRound(ExperimentContext& ctx, const Setup& s, int run, int round, LoopState* state) {
+  const LoopParameters round_base = state->current;
+  const std::vector<cal::TraversalRecord> all = TrainingRecords(ctx);
+  std::optional<RiskModelOptions> fitted_options;
+  const cal::FitSummary fit = FitAndRecord(ctx, s, run, round, all, &fitted_options);
+  std::vector<cal::TraversalRecord> own;
+  std::vector<PredictedGroup> flown_groups;
+  std::int64_t flown_observed = 0;
+  std::string error;
+  for (std::size_t m = 0; m < state->records.size(); ++m) {
+    own.insert(own.end(), state->records[m].begin(), state->records[m].end());
+    AppendPredictedGroups(ParametersAsModel(state->flown[m], s.fit_options), state->records[m],
+                          &flown_groups, &flown_observed, &error);
+  }
+  const CrashPrediction flown = PredictCrashes(flown_groups, flown_observed);
+  CrashPrediction predicted;
+  predicted.observed = flown_observed;
+  if (fit.HasEstimate()) PredictRecordCrashes(fit, own, &predicted, &error);
+  const RoundDecision decision = JudgeRound(fit, predicted);
+  LoopParameters fitted = state->current;
+  if (fit.HasEstimate() && s.model == cal::RiskFitModel::kPlanner) {
+    cal::FitSummary used = fit;
+    for (cal::ParameterEstimate& p : used.parameters) {
+      if (s.upper_limits && p.status != cal::ParameterStatus::kNotIdentifiable &&
+          std::isfinite(p.upper_95)) {
+        p.estimate = p.upper_95;
+      }
+    }
+    ParametersFromFit(used, s.hand_set, &fitted);
+  }
+  if (decision.accepted) {
+    state->any_accepted = true;
+    if (s.model == cal::RiskFitModel::kPlanner) {
+      state->current = LimitStep(state->current, fitted, s.hand_set, s.max_step);
+    } else {
+      state->non_planner_fit = fitted_options;
+    }
+  }
+  std::int64_t crashes = 0;
+  for (const cal::TraversalRecord& r : own) crashes += r.crashed ? 1 : 0;
+  const LoopParameters& base = state->current;
+  AddRunRow(ctx.table("rounds", RoundColumns()), run,
+            {Table::Cell(round), Table::Cell(static_cast<std::int64_t>(state->records.size())),
+             Table::Cell(state->crashed_missions), Table::Cell(static_cast<std::int64_t>(own.size())),
+             round_base.Describe(),
+             Table::Cell(flown.expected), Table::Cell(flown.low_95), Table::Cell(flown.high_95),
+             Table::Cell(static_cast<std::int64_t>(all.size())),
+             std::string(EnumToString(fit.status)), Cell(fit, fitted),
+             fit.HasEstimate() ? Table::Cell(predicted.expected) : std::string("-"),
+             fit.HasEstimate() ? Table::Cell(predicted.sd) : std::string("-"),
+             fit.HasEstimate() ? Table::Cell(predicted.low_95) : std::string("-"),
+             fit.HasEstimate() ? Table::Cell(predicted.high_95) : std::string("-"),
+             Table::Cell(crashes), predicted.method, decision.accepted ? "yes" : "no",
+             decision.reason, base.Describe()});
+  state->flown.clear();
+  state->records.clear();
+  state->crashed_missions = 0;
+}
+
+// Salted mission seed for the exploration stream (so the factors are not the mission's streams).
+std::uint64_t ExplorationSeed(std::uint64_t mission_seed) {
+  std::uint64_t z = mission_seed ^ 0x6578706c6f726521ULL;  // "explore!"
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+RiskModelOptions RiskOf(const Setup& s, const LoopParameters& p) {
+  RiskModelOptions out;
+  std::string error;
+  if (!ParametersToRiskOptions(p, s.fit_options, s.defaults, &out, &error)) {
+    throw ExperimentError("parameters " + p.Describe() + ": " + error);
+  }
+  return out;
 }
 
 void RunCalibration(ExperimentContext& ctx) {
@@ -280,22 +456,43 @@ void RunCalibration(ExperimentContext& ctx) {
     }
     fitted = loaded;
   }
+  const RiskModelOptions mis_set = RiskOf(s, MisSetParameters(static_cast<int>(s.bands.size())));
+  LoopState state;
+  state.current = s.start;
   bool fitted_yet = s.phase != "all";
   for (int run : ctx.MyRuns()) {
-    const bool train = s.phase == "train" || (s.phase == "all" && run < s.train_missions);
+    const bool train = s.phase == "train" || (s.phase == "all" && run < s.TrainingRuns());
     if (train) {
-      FlyAndRecord(ctx, s, run, MissionSeed(ctx, run, true), "train", "default", nullptr);
+      const int round = s.phase == "all" ? run / s.train_missions : 0;
+      if (s.phase == "all" && round > 0 && run % s.train_missions == 0) {
+        CloseRound(ctx, s, run, round - 1, &state);
+      }
+      const std::uint64_t seed = MissionSeed(ctx, run, true);
+      const ExploredMission explored =
+          ExploreParameters(state.current, s.exploration, ExplorationSeed(seed), run);
+      const RiskModelOptions risk = RiskOf(s, explored.parameters);
+      const std::vector<cal::TraversalRecord> records =
+          FlyAndRecord(ctx, s, run, seed, "train", "explore", &risk, round, explored.blind_band);
+      state.flown.push_back(explored.parameters);
+      state.records.push_back(records);
+      for (const cal::TraversalRecord& r : records) state.crashed_missions += r.crashed ? 1 : 0;
       ctx.UnitDone();
       continue;
     }
     if (!fitted_yet) {
-      fitted = FitTraining(ctx, s, run);
+      CloseRound(ctx, s, run, s.rounds - 1, &state);
+      if (state.any_accepted) {
+        fitted = s.model == cal::RiskFitModel::kPlanner ? RiskOf(s, state.current)
+                                                        : state.non_planner_fit;
+      }
       fitted_yet = true;
     }
     const std::uint64_t seed =
-        MissionSeed(ctx, s.phase == "all" ? run - s.train_missions : run, false);
+        MissionSeed(ctx, s.phase == "all" ? run - s.TrainingRuns() : run, false);
     FlyAndRecord(ctx, s, run, seed, "evaluate", "default", nullptr);
-    // Without a usable fit (e.g. no crash in training) only the defaults fly; the summary says so.
+    if (s.mis_set_start) FlyAndRecord(ctx, s, run, seed, "evaluate", "mis-set", &mis_set);
+    // Without an accepted round (e.g. no crash in training) the calibrated side is not flown; the
+    // summary says so.
     if (fitted) FlyAndRecord(ctx, s, run, seed, "evaluate", "fitted", &*fitted);
     ctx.UnitDone();
   }
@@ -307,17 +504,31 @@ Experiment MakeCalibrationExperiment() {
   Experiment e;
   e.name = "calibration";
   e.description =
-      "closing the loop: train missions with default risk parameters, fit p_n and the "
-      "height prior, fly held-out missions with defaults and fitted (paired); --phase "
+      "closing the loop in rounds: explored training missions, fit p_n and the height prior, "
+      "accept a round only if its fit predicts its missions' crashes, step toward it; fly "
+      "held-out missions with defaults, calibrated (and mis-set) parameters (paired); --phase "
       "all|train|evaluate for sharding";
-  e.default_runs = 130;  // 30 training missions, 100 held-out pairs
-  e.quick_runs = 4;      // 3 training missions, 1 held-out pair, 1 goal each
+  e.default_runs = 130;  // 3 rounds of 10 training missions, 100 held-out pairs
+  e.quick_runs = 4;      // 1 round of 3 training missions, 1 held-out pair, 1 goal each
   using T = ParameterSpec::Type;
   e.parameters = {
       {"phase", T::kString, "all",
        "all (train, fit, evaluate in one process), train or evaluate (shardable)"},
-      {"train-missions", T::kInt, "30",
-       "phase all: runs below this are training missions (--quick: 3 unless given)"},
+      {"train-missions", T::kInt, "10",
+       "phase all: training missions per round (--quick: 3 unless given)"},
+      {"rounds", T::kInt, "3",
+       "phase all: train-fit-fly rounds; runs below rounds x train-missions train (--quick: 1)"},
+      {"start", T::kString, "defaults",
+       "parameters the first round flies: defaults (the strategy's hand-set p_n and prior) or "
+       "mis-set (p_n 0 and a zero prior)"},
+      {"max-step", T::kDouble, "0.5",
+       "an accepted round moves each parameter toward its fit by at most this times its "
+       "hand-set value"},
+      {"explore-factor", T::kDouble, "2",
+       "training missions fly each parameter times a log-uniform factor in [1/F, F] (1: none)"},
+      {"blind-legs", T::kBool, "true",
+       "training mission k flies band k mod (bands + 1) blind (its prior factor 0; the last "
+       "slot: none)"},
       {"fitted-params", T::kString, "", "phase evaluate: the fitted YAML (e.g. train's)"},
       {"use", T::kString, "estimate",
        "fitted values the planner gets: estimate (MLE) or upper-limit (95% upper limits)"},
@@ -331,6 +542,8 @@ Experiment MakeCalibrationExperiment() {
       {"model", T::kString, "planner",
        "fit whose p_n and prior the planner gets: planner (the strategy's risk preset's own "
        "form), default or scaled (its occupancy factor s is dropped: the planner has none)"},
+      {"min-crashes", T::kInt, "5",
+       "fewer crashes in the training traversals than this: no estimate (the round is rejected)"},
       {"prior-log-sd", T::kDouble, "1",
        "model planner: sd (log units) of the log-normal prior around the hand-set values; 0: "
        "maximum likelihood"},

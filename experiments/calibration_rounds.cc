@@ -33,7 +33,7 @@ double Step(double from, double to, double limit) {
 
 std::string LoopParameters::Describe() const {
   std::ostringstream s;
-  s << "p_n " << Num(neighbour_risk) << ", m";
+  s << "p_n " << Num(neighbour_risk) << "; m";
   for (double m : prior_scale) s << " " << Num(m);
   return s.str();
 }
@@ -173,19 +173,27 @@ CrashPrediction PredictCrashes(const std::vector<PredictedGroup>& groups, std::i
   return c;
 }
 
-bool PredictRecordCrashes(const cal::FitSummary& model,
-                          const std::vector<cal::TraversalRecord>& records, CrashPrediction* out,
-                          std::string* error) {
+bool AppendPredictedGroups(const cal::FitSummary& model,
+                           const std::vector<cal::TraversalRecord>& records,
+                           std::vector<PredictedGroup>* groups, std::int64_t* observed,
+                           std::string* error) {
   std::vector<cal::AggregatedRow> rows;
   if (!cal::AggregateRecords(records, cal::AggregationEdges(model.options), &rows, error)) {
     return false;
   }
+  for (const cal::AggregatedRow& r : rows) {
+    groups->push_back({cal::PredictedCrashProbability(model, r), r.traversals()});
+    *observed += r.crashed;
+  }
+  return true;
+}
+
+bool PredictRecordCrashes(const cal::FitSummary& model,
+                          const std::vector<cal::TraversalRecord>& records, CrashPrediction* out,
+                          std::string* error) {
   std::vector<PredictedGroup> groups;
   std::int64_t observed = 0;
-  for (const cal::AggregatedRow& r : rows) {
-    groups.push_back({cal::PredictedCrashProbability(model, r), r.traversals()});
-    observed += r.crashed;
-  }
+  if (!AppendPredictedGroups(model, records, &groups, &observed, error)) return false;
   *out = PredictCrashes(groups, observed);
   return true;
 }
@@ -194,11 +202,13 @@ RoundDecision JudgeRound(const cal::FitSummary& fit, const CrashPrediction& own)
   RoundDecision d;
   if (!fit.HasEstimate()) {
     d.reason = "no estimate (" + std::string(EnumToString(fit.status)) + "): " + fit.message;
+    std::replace(d.reason.begin(), d.reason.end(), ',', ';');  // a CSV cell
+    std::replace(d.reason.begin(), d.reason.end(), '\n', ' ');
     return d;
   }
-  const std::string counts = "observed " + std::to_string(own.observed) + ", predicted " +
-                             Num(own.expected) + ", 95 % interval [" + std::to_string(own.low_95) +
-                             ", " + std::to_string(own.high_95) + "]";
+  const std::string counts = "observed " + std::to_string(own.observed) + "; predicted " +
+                             Num(own.expected) + "; 95 % interval [" + std::to_string(own.low_95) +
+                             " " + std::to_string(own.high_95) + "]";
   d.accepted = own.inside;
   d.reason =
       (own.inside ? "accepted: " : "rejected: the fit does not predict its missions: ") + counts;

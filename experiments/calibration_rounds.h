@@ -41,7 +41,7 @@ struct LoopParameters {
   double neighbour_risk = 0.0;      // p_n
   std::vector<double> prior_scale;  // m_b, one per fitted band
 
-  // "p_n 0.5, m 1 0.8 0.3"
+  // "p_n 0.5; m 1 0.8 0.3" (no comma: it goes into CSV cells)
   std::string Describe() const;
 };
 
@@ -101,12 +101,19 @@ struct CrashPrediction {
   std::int64_t high_95 = 0;
   std::int64_t observed = 0;
   bool inside = false;  // low_95 <= observed <= high_95
-  std::string method = "poisson-binomial (exact convolution), central 95 %";
+  std::string method = "poisson-binomial (exact convolution); central 95 %";
 };
 
 // The Poisson-binomial predictive interval of the crash count of `groups` (file comment), with
 // `observed` placed against it.
 CrashPrediction PredictCrashes(const std::vector<PredictedGroup>& groups, std::int64_t observed);
+// Appends the groups of `records` under `model` (aggregated with AggregationEdges(model.options))
+// and adds their crashes to *observed, so that missions flown with different parameters can be
+// predicted together. False with *error for invalid records.
+bool AppendPredictedGroups(const calibration::FitSummary& model,
+                           const std::vector<calibration::TraversalRecord>& records,
+                           std::vector<PredictedGroup>* groups, std::int64_t* observed,
+                           std::string* error);
 // The groups of `records` under `model` (aggregated with AggregationEdges(model.options)), and
 // the observed crashes among them. False with *error for invalid records.
 bool PredictRecordCrashes(const calibration::FitSummary& model,
@@ -115,7 +122,7 @@ bool PredictRecordCrashes(const calibration::FitSummary& model,
 
 struct RoundDecision {
   bool accepted = false;
-  std::string reason;  // "observed 4 in [1, 7]" or why not
+  std::string reason;  // "accepted: observed 4; predicted 3.2; 95 % interval [1 7]" or why not
 };
 RoundDecision JudgeRound(const calibration::FitSummary& fit, const CrashPrediction& own_missions);
 

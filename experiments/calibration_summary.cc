@@ -24,7 +24,7 @@ std::string Param(const SummaryInput& in, const std::string& name) {
   return it == in.parameters.end() ? std::string() : it->second;
 }
 
-// Records of one phase/params from the traversals table.
+// Records of one phase/params (empty: any params) from the traversals table.
 std::vector<cal::TraversalRecord> Records(const CsvTable& t, const std::string& phase,
                                           const std::string& params) {
   const std::vector<std::string> ph = t.Strings("phase"), pa = t.Strings("params"),
@@ -34,7 +34,7 @@ std::vector<cal::TraversalRecord> Records(const CsvTable& t, const std::string& 
                             alt = t.Numbers("altitude_m"), crashed = t.Numbers("crashed");
   std::vector<cal::TraversalRecord> out;
   for (std::size_t i = 0; i < ph.size(); ++i) {
-    if (ph[i] != phase || pa[i] != params) continue;
+    if (ph[i] != phase || (!params.empty() && pa[i] != params)) continue;
     cal::TraversalRecord r;
     r.flight = static_cast<std::int64_t>(run[i]);
     r.occupancy = occ[i];
@@ -165,10 +165,10 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
 
   // The fit of the training traversals (all models).
   const CsvTable& traversals = in.tables.at("traversals");
-  const std::vector<cal::TraversalRecord> train = Records(traversals, "train", "default");
+  const std::vector<cal::TraversalRecord> train = Records(traversals, "train", "");
   cal::FitOptions fo;
   fo.band_min_altitude_in_meters = ParseBands(Param(in, "bands"), "bands");
-  fo.min_crashes = 5;
+  fo.min_crashes = Param(in, "min-crashes").empty() ? 5 : std::stoi(Param(in, "min-crashes"));
   {
     // Model planner's form and hand-set values: the strategy's defaults.
     LoopSettings settings;
