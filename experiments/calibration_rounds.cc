@@ -87,6 +87,17 @@ bool ParametersFromFit(const cal::FitSummary& fit, const LoopParameters& hand_se
   return true;
 }
 
+LoopParameters ParametersFromRiskOptions(const RiskModelOptions& flown,
+                                         const cal::FitOptions& options) {
+  LoopParameters p;
+  p.neighbour_risk = flown.neighbour_risk;
+  for (double edge : options.band_min_altitude_in_meters) {
+    const double hand = options.planner_form.height_prior.At(edge);
+    p.prior_scale.push_back(hand > 0.0 ? flown.height_prior.At(edge) / hand : 1.0);
+  }
+  return p;
+}
+
 bool ExplorationOptions::IsValid(std::string* error) const {
   if (!(factor >= 1.0 && factor <= 100.0)) {
     if (error) *error = "exploration factor = " + Num(factor) + " must be in [1, 100]";

@@ -66,6 +66,12 @@ bool ParametersToRiskOptions(const LoopParameters& p, const calibration::FitOpti
 bool ParametersFromFit(const calibration::FitSummary& fit, const LoopParameters& hand_set,
                        LoopParameters* out);
 
+// The parameters a planner's risk options correspond to: their p_n, and per band the ratio of
+// their prior to the hand-set one (options.planner_form) at the band's lower edge (1 where the
+// hand-set prior is 0). The inverse of ParametersToRiskOptions where no metre was clipped at 1.
+LoopParameters ParametersFromRiskOptions(const RiskModelOptions& flown,
+                                         const calibration::FitOptions& options);
+
 struct ExplorationOptions {
   double factor = 2.0;     // F >= 1: each parameter times a log-uniform factor in [1/F, F]
   bool blind_legs = true;  // one band flown blind in B of every B + 1 missions (file comment)

@@ -4,12 +4,14 @@
 // table of the held-out missions with intervals, the paired comparison, the held-out check of the
 // fitted crash probabilities, the reliability plot, and the claims.
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "calibration/risk_fit.h"
 #include "calibration/risk_params_io.h"
 #include "experiments/calibration_loop.h"
+#include "experiments/calibration_rounds.h"
 #include "experiments/run_info.h"
 #include "experiments/verdict.h"
 #include "planners/io/atomic_file.h"
@@ -78,6 +80,26 @@ std::string ReliabilityCsv(const cal::FitSummary& fit, const cal::CalibrationTab
   return out.str();
 }
 
+// "0:0.2 3:0.1" (DescribePrior) -> the prior; false when not of that form.
+bool ParsePrior(const std::string& text, HeightPrior* out) {
+  HeightPrior p;
+  std::istringstream in(text);
+  std::string item;
+  while (in >> item) {
+    const std::size_t colon = item.find(':');
+    if (colon == std::string::npos) return false;
+    try {
+      p.min_altitude_in_meters.push_back(std::stod(item.substr(0, colon)));
+      p.probability.push_back(std::stod(item.substr(colon + 1)));
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  if (p.probability.empty()) return false;
+  *out = p;
+  return true;
+}
+
 bool WriteText(const std::string& path, const std::string& text) {
   std::string error;
   return WriteFileAtomically(path, text, &error);
@@ -95,10 +117,19 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
      << (missions.rows.empty() ? std::string("?") : missions.Strings("goals").front())
      << " goals per mission, cruise " << Param(in, "cruise-speed") << " m/s, gusts "
      << Param(in, "gusts") << " m/s per axis, fitted bands from " << Param(in, "bands")
-     << " m, planner gets the " << Param(in, "use")
-     << ". Training missions fly the strategy's default p_n and height "
-     << "prior; each held-out mission (other seeds) flies twice, with the defaults and with the "
-     << "fitted parameters (same goals, gusts and camera noise: a paired comparison).\n\n";
+     << " m, planner gets the " << Param(in, "use") << ". The loop starts from the "
+     << (Param(in, "start") == "mis-set" ? "mis-set parameters (p_n 0, zero prior)"
+                                          : "strategy's hand-set p_n and prior")
+     << " and runs " << Param(in, "rounds") << " round(s) of " << Param(in, "train-missions")
+     << " training missions; each training mission flies every parameter times a log-uniform "
+     << "factor in [1/" << Param(in, "explore-factor") << ", " << Param(in, "explore-factor")
+     << "]" << (Param(in, "blind-legs") == "false" ? "" : " and one band in B of every B + 1 blind")
+     << "; after a round, all training traversals so far are fitted, and the round is accepted "
+     << "only if the fit's exact Poisson-binomial 95 % interval holds the crashes of the round's "
+     << "own missions; an accepted round moves each parameter toward its fit by at most "
+     << Param(in, "max-step") << " times its hand-set value. Each held-out mission (other seeds) "
+     << "flies with the hand-set defaults, the calibrated parameters and, from a mis-set start, "
+     << "the mis-set ones (same goals, gusts and camera noise: a paired comparison).\n\n";
 
   // Missions by side.
   std::map<std::string, Side> sides;  // "train/default", "evaluate/default", "evaluate/fitted"
@@ -135,7 +166,8 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     }
   }
   std::vector<std::vector<std::string>> rows;
-  for (const char* key : {"train/default", "evaluate/default", "evaluate/fitted"}) {
+  for (const char* key :
+       {"train/explore", "evaluate/default", "evaluate/mis-set", "evaluate/fitted"}) {
     if (!sides.count(key)) continue;
     const Side& s = sides[key];
     rows.push_back({key, std::to_string(s.missions), Rate(s.crashed, s.missions),
@@ -213,7 +245,10 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
   {
     std::vector<std::vector<std::string>> crash_rows;
     for (const auto& [phase_name, params] : std::vector<std::pair<std::string, std::string>>{
-             {"train", "default"}, {"evaluate", "default"}, {"evaluate", "fitted"}}) {
+             {"train", "explore"},
+             {"evaluate", "default"},
+             {"evaluate", "mis-set"},
+             {"evaluate", "fitted"}}) {
       const std::vector<cal::TraversalRecord> side = Records(traversals, phase_name, params);
       if (side.empty()) continue;
       const std::size_t bands = fo.band_min_altitude_in_meters.size();
@@ -266,72 +301,182 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     }
   }
 
-  // Before / after.
+  // The rounds of the loop (phase all).
+  if (in.tables.count("rounds") && !in.tables.at("rounds").rows.empty()) {
+    const CsvTable& r = in.tables.at("rounds");
+    std::vector<std::vector<std::string>> rows_out;
+    const auto round = r.Strings("round"), missions_n = r.Strings("missions"),
+               crashed = r.Strings("crashed_missions"), flown = r.Strings("flown_parameters"),
+               flown_pred = r.Strings("flown_predicted_crashes"), flown_lo = r.Strings("flown_low_95"),
+               flown_hi = r.Strings("flown_high_95"), status = r.Strings("fit_status"),
+               fitted_p = r.Strings("fitted_parameters"), pred = r.Strings("predicted_crashes"),
+               lo = r.Strings("low_95"), hi = r.Strings("high_95"),
+               observed = r.Strings("observed_crashes"), accepted = r.Strings("accepted"),
+               next = r.Strings("next_parameters");
+    for (std::size_t i = 0; i < round.size(); ++i) {
+      auto num = [](const std::string& v) {
+        try {
+          return FormatFixed(std::stod(v), 2);
+        } catch (const std::exception&) {
+          return v;
+        }
+      };
+      rows_out.push_back({round[i], flown[i], missions_n[i], crashed[i], observed[i],
+                          num(flown_pred[i]) + " [" + flown_lo[i] + ", " + flown_hi[i] + "]",
+                          status[i], fitted_p[i],
+                          pred[i] == "-" ? "-" : num(pred[i]) + " [" + lo[i] + ", " + hi[i] + "]",
+                          accepted[i], next[i]});
+    }
+    md << "## Rounds\n\n"
+       << MarkdownTable({"round", "parameters flown (before exploration)", "missions",
+                         "crashed missions", "crashes observed",
+                         "predicted by the parameters flown [95 %]", "fit", "fitted parameters",
+                         "predicted by the fit [95 %]", "accepted", "next round's parameters"},
+                        rows_out)
+       << "\nParameters: p_n, then the factor m on the hand-set prior per band. Predicted "
+       << "crashes: sum of the per-traversal crash probabilities of the round's own missions "
+       << "(each under the explored parameters it flew, or under the fit of every training "
+       << "traversal so far), with the exact Poisson-binomial central 95 % interval.\n\n";
+  }
+
+  // Held-out sides against each other.
   const bool have_after = sides.count("evaluate/fitted") > 0;
-  const Side before = sides["evaluate/default"], after = sides["evaluate/fitted"];
+  const bool have_mis_set = sides.count("evaluate/mis-set") > 0;
   if (sides.count("evaluate/default") && !have_after) {
-    md << "No held-out mission flew fitted parameters: the training data gave no usable estimate ("
+    md << "No held-out mission flew calibrated parameters: no round was accepted (last fit: "
        << EnumToString(fit.status) << ": " << fit.message << ").\n\n";
   }
-  if (have_after) {
-    const Interval diff = ProportionDifferenceInterval(after.crashed, after.missions,
-                                                       before.crashed, before.missions);
-    int both = 0, only_default = 0, only_fitted = 0;
-    {
-      std::map<std::string, std::map<std::string, bool>> by_seed;
-      const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
-                 seed = missions.Strings("mission_seed");
-      const auto crashed = missions.Numbers("crashed");
-      for (std::size_t i = 0; i < ph.size(); ++i) {
-        if (ph[i] == "evaluate") by_seed[seed[i]][pa[i]] = crashed[i] != 0.0;
-      }
-      for (const auto& [seed, m] : by_seed) {
-        if (m.size() != 2) continue;
-        const bool d = m.at("default"), f = m.at("fitted");
-        both += d && f;
-        only_default += d && !f;
-        only_fitted += !d && f;
-      }
+  // Per held-out mission seed: crashed per side; per (seed, goal): time per side.
+  std::map<std::string, std::map<std::string, bool>> crashed_by_seed;
+  {
+    const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
+               seed = missions.Strings("mission_seed");
+    const auto crashed = missions.Numbers("crashed");
+    for (std::size_t i = 0; i < ph.size(); ++i) {
+      if (ph[i] == "evaluate") crashed_by_seed[seed[i]][pa[i]] = crashed[i] != 0.0;
     }
-    std::vector<double> paired;
+  }
+  std::vector<ClaimCheck> checks;
+  auto compare = [&](const std::string& a, const std::string& b) {
+    // b minus a.
+    const Side& x = sides["evaluate/" + a];
+    const Side& y = sides["evaluate/" + b];
+    const Interval diff = ProportionDifferenceInterval(y.crashed, y.missions, x.crashed, x.missions);
+    int both = 0, only_a = 0, only_b = 0;
+    for (const auto& [seed, m] : crashed_by_seed) {
+      if (!m.count(a) || !m.count(b)) continue;
+      both += m.at(a) && m.at(b);
+      only_a += m.at(a) && !m.at(b);
+      only_b += !m.at(a) && m.at(b);
+    }
+    std::vector<double> paired, base;
     for (const auto& [key, m] : goal_time) {
-      if (m.size() == 2) paired.push_back(m.at("fitted") - m.at("default"));
-    }
-    md << "## Held-out missions: fitted vs default\n\n"
-       << "Crashed missions, fitted minus default: " << FormatInterval(diff, 3)
-       << " (Newcombe 95%). Paired by mission: both crashed " << both << ", only with defaults "
-       << only_default << ", only with fitted " << only_fitted << ". Time per goal reached on both "
-       << "sides, fitted minus default: "
-       << (paired.empty() ? std::string("-") : FormatInterval(MeanInterval(paired), 1) + " s")
-       << " (" << paired.size() << " goals).\n\n";
-    std::string verdict = "not shown (the difference is within the noise of " +
-                          std::to_string(before.missions) + " mission pairs)";
-    if (diff.high < 0.0) verdict = "holds";
-    if (diff.low > 0.0) {
-      // Why, from the fit: what p_n became, and which priors sit at the bound.
-      std::ostringstream why;
-      why << "does not hold: the fitted parameters crash more; the fit gave";
-      for (const cal::ParameterEstimate& p : fit.parameters) {
-        why << " " << p.name << " " << EnumToString(p.status);
-        if (p.status != cal::ParameterStatus::kNotIdentifiable) {
-          why << " " << FormatFixed(p.estimate, 4);
-        }
-        why << ";";
+      if (m.count(a) && m.count(b)) {
+        paired.push_back(m.at(b) - m.at(a));
+        base.push_back(m.at(a));
       }
-      why << " a planner given a hazard of 0 (at the bound) or a small p_n flies blind or beside "
-             "walls where the training policy hardly went (see the crash table)";
-      verdict = why.str();
     }
-    out.claims.push_back(
-        {"calibrating p_n and the height prior to logged crashes lowers the crash rate (thesis "
-         "ch. 5.1.3: the risk \"needs to be inferred ... and tested "
-         "empirically\")",
-         "crashed missions default " + Rate(before.crashed, before.missions) + ", fitted " +
-             Rate(after.crashed, after.missions) + "; difference " + FormatInterval(diff, 3),
-         verdict});
-  } else {
+    md << "- **" << b << " minus " << a << "**: crashed missions " << y.crashed << "/" << y.missions
+       << " vs " << x.crashed << "/" << x.missions << ", difference " << FormatInterval(diff, 3)
+       << " (Newcombe 95 %); paired by mission: both crashed " << both << ", only " << a << " "
+       << only_a << ", only " << b << " " << only_b << ". Time per goal reached on both sides, "
+       << b << " minus " << a << ": "
+       << (paired.empty() ? std::string("-") : FormatInterval(MeanInterval(paired), 1) + " s")
+       << " (" << paired.size() << " goals).\n";
+    struct Result {
+      Interval diff;
+      Interval relative_time;
+      std::int64_t missions, goals;
+    } result{diff, Interval{NAN, NAN, NAN}, x.missions + y.missions,
+             static_cast<std::int64_t>(paired.size())};
+    if (!paired.empty()) {
+      double mean_base = 0.0;
+      for (double v : base) mean_base += v / static_cast<double>(base.size());
+      const Interval t = MeanInterval(paired);
+      result.relative_time = {t.estimate / mean_base, t.low / mean_base, t.high / mean_base};
+    }
+    return result;
+  };
+  if (have_after || have_mis_set) md << "## Held-out missions\n\n";
+  const double inf = std::numeric_limits<double>::infinity();
+  if (have_after) {
+    const auto fd = compare("default", "fitted");
+    checks.push_back(CheckClaim(
+        "calibrated parameters crash at most 0.05 more often than the hand-set defaults", fd.diff,
+        ClaimRange{-inf, 0.05}, fd.missions, "missions",
+        "crashed missions, calibrated minus defaults, Newcombe 95 %", 3));
+    checks.push_back(CheckClaim(
+        "calibrated parameters take at most 10 % more time per goal reached than the defaults",
+        fd.relative_time, ClaimRange{-inf, 0.10}, fd.goals, "paired goals",
+        "mean paired time difference over the defaults' mean time on the same goals (normal 95 "
+        "%)",
+        3));
+  }
+  if (have_after && have_mis_set) {
+    const auto fm = compare("mis-set", "fitted");
+    checks.push_back(CheckClaim("from mis-set parameters, calibration lowers the crash rate",
+                                fm.diff, ClaimRange{-inf, 0.0}, fm.missions, "missions",
+                                "crashed missions, calibrated minus mis-set, Newcombe 95 %", 3));
+  }
+  if (have_mis_set) {
+    const auto md_ = compare("default", "mis-set");
+    checks.push_back(CheckClaim("mis-set parameters (p_n 0, zero prior) crash more than the "
+                                "hand-set defaults",
+                                md_.diff, ClaimRange{0.0, inf}, md_.missions, "missions",
+                                "crashed missions, mis-set minus defaults, Newcombe 95 %", 3));
+  }
+  if (!checks.empty()) md << "\n" << ClaimTable(checks) << "\n";
+  for (const ClaimCheck& c : checks) {
+    out.claims.push_back({c.claim, c.measured + " (" + c.Sample() + ")", VerdictName(c.verdict)});
+  }
+  if (!have_after) {
     out.claims.push_back({"calibration lowers the crash rate",
-                          "no held-out mission with fitted parameters", "not testable here"});
+                          "no held-out mission with calibrated parameters", "not testable here"});
+  }
+
+  // The model each held-out side flew: its predicted crashes on the side's own missions.
+  {
+    std::vector<std::vector<std::string>> flown_rows;
+    const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
+               pn = missions.Strings("neighbour_risk"), prior = missions.Strings("height_prior");
+    std::map<std::string, RiskModelOptions> flown_options;
+    for (std::size_t i = 0; i < ph.size(); ++i) {
+      if (ph[i] != "evaluate") continue;
+      RiskModelOptions o = fo.planner_form;
+      if (!ParsePrior(prior[i], &o.height_prior)) continue;
+      o.neighbour_risk = std::stod(pn[i]);
+      flown_options[pa[i]] = o;
+    }
+    cal::FitOptions planner_options = fo;
+    planner_options.model = cal::RiskFitModel::kPlanner;
+    for (const auto& [params, o] : flown_options) {
+      const LoopParameters p = ParametersFromRiskOptions(o, planner_options);
+      CrashPrediction c;
+      if (!PredictRecordCrashes(ParametersAsModel(p, planner_options),
+                                Records(traversals, "evaluate", params), &c, &error)) {
+        continue;
+      }
+      flown_rows.push_back({params, p.Describe(), std::to_string(c.observed),
+                            FormatFixed(c.expected, 2), "[" + std::to_string(c.low_95) + ", " +
+                            std::to_string(c.high_95) + "]", c.inside ? "yes" : "no"});
+      if (params == "fitted") {
+        out.claims.push_back(
+            {"the calibrated model (the one the planner flew) predicts the crashes of its held-out "
+             "missions",
+             std::to_string(c.observed) + " observed, " + FormatFixed(c.expected, 2) +
+                 " predicted, 95 % interval [" + std::to_string(c.low_95) + ", " +
+                 std::to_string(c.high_95) + "] (exact Poisson-binomial)",
+             c.inside ? "holds" : "does not hold"});
+      }
+    }
+    if (!flown_rows.empty()) {
+      md << "Predicted vs observed crashes of the model each held-out side flew (model `planner` "
+         << "with the side's own parameters, on the side's own traversals):\n\n"
+         << MarkdownTable({"side", "parameters", "observed", "predicted", "95 % interval",
+                           "inside"},
+                          flown_rows)
+         << "\n";
+    }
   }
 
   // Held-out check: the fitted crash probabilities against the held-out default missions (the

@@ -125,7 +125,7 @@ TEST(CalibrationRounds, RoundIsAcceptedOnlyWhenItsFitPredictsItsMissions) {
   const RoundDecision rejected = JudgeRound(fit, above);
   EXPECT_FALSE(rejected.accepted);
   EXPECT_NE(rejected.reason.find("observed 4"), std::string::npos) << rejected.reason;
-  EXPECT_NE(rejected.reason.find("[0, 3]"), std::string::npos) << rejected.reason;
+  EXPECT_NE(rejected.reason.find("[0 3]"), std::string::npos) << rejected.reason;
   cal::FitSummary none = fit;
   none.status = cal::FitStatus::kTooFewCrashes;
   none.message = "2 crashes";
@@ -171,6 +171,11 @@ TEST(CalibrationRounds, ParametersBecomeThePlannersPriorMetreByMetre) {
   ASSERT_TRUE(ParametersToRiskOptions(MisSetParameters(3), fo, hand, &out, &error)) << error;
   EXPECT_EQ(out.neighbour_risk, 0.0);
   for (double z = 0.25; z < 10.0; z += 0.5) EXPECT_EQ(out.height_prior.At(z), 0.0);
+  // The flown options give the parameters back (no metre clipped here).
+  ASSERT_TRUE(ParametersToRiskOptions(p, fo, hand, &out, &error)) << error;
+  const LoopParameters read = ParametersFromRiskOptions(out, fo);
+  EXPECT_DOUBLE_EQ(read.neighbour_risk, 0.3);
+  for (int b = 0; b < 3; ++b) EXPECT_NEAR(read.prior_scale[b], p.prior_scale[b], 1e-12);
   // A fit's parameters come back as they were.
   LoopParameters back;
   ASSERT_TRUE(ParametersFromFit(ParametersAsModel(p, fo), HandSetParameters(hand, 3), &back));
