@@ -44,6 +44,16 @@ TEST(CalibrationExperiment, RejectsBadInputNamingTheParameter) {
             std::string::npos);
   EXPECT_NE(Message({{"bands", "0,x"}}).find("'x' is not a number"), std::string::npos);
   EXPECT_NE(Message({{"use", "median"}}).find("--use"), std::string::npos);
+  EXPECT_NE(Message({{"start", "zero"}}).find("--start: 'zero'"), std::string::npos);
+  EXPECT_NE(Message({{"max-step", "0"}}).find("--max-step"), std::string::npos);
+  EXPECT_NE(Message({{"explore-factor", "0.5"}}).find("--explore-factor"), std::string::npos);
+  EXPECT_NE(Message({{"rounds", "0"}}).find("--rounds"), std::string::npos);
+  EXPECT_NE(Message({{"rounds", "2"}, {"train-missions", "1"}, {"model", "default"}})
+                .find("needs --model planner"),
+            std::string::npos);
+  EXPECT_NE(Message({{"rounds", "2"}, {"train-missions", "2"}}).find("x 2 rounds"),
+            std::string::npos);
+  EXPECT_NE(Message({{"min-crashes", "0"}}).find("--min-crashes"), std::string::npos);
   EXPECT_NE(Message({{"train-missions", "1"}}, 2, 2).find("cannot be sharded"), std::string::npos);
   EXPECT_NE(Message({{"phase", "evaluate"}}).find("needs --fitted-params"), std::string::npos);
   const std::string missing = ::testing::TempDir() + "/no_such_fitted.yaml";
