@@ -188,7 +188,10 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
                pn = missions.Strings("neighbour_risk"), prior = missions.Strings("height_prior");
     for (std::size_t i = 0; i < ph.size(); ++i) {
-      used[ph[i] + "/" + pa[i]] = "p_n " + pn[i] + ", height prior (from m: value) " + prior[i];
+      used[ph[i] + "/" + pa[i]] =
+          pa[i] == "explore"
+              ? std::string("explored per mission around the round's parameters (missions.csv)")
+              : "p_n " + pn[i] + ", height prior (from m: value) " + prior[i];
     }
     std::vector<std::vector<std::string>> u;
     for (const auto& [k, v] : used) u.push_back({k, v});
