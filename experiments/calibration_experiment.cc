@@ -11,7 +11,8 @@
 //
 // Runs and shards. Run r is one mission seed (ctx.RunSeed(r)). The fit needs every training
 // mission, so the phases are:
-//   --phase all       runs 0 .. rounds * train-missions - 1 train (run r in round r / train-missions),
+//   --phase all       runs 0 .. rounds * train-missions - 1 train (run r in round r /
+//   train-missions),
 //                     the rest evaluate; the fits happen in the process between the rounds, so it
 //                     needs the whole experiment in one shard;
 //   --phase train     every run is a training mission of one round around --start (explored);
@@ -105,9 +106,9 @@ const std::vector<Column>& RoundColumns() {
 }
 
 const std::vector<Column>& FitColumns() {
-  static const std::vector<Column> c{{"round"},          {"model"},          {"parameter"}, {"status"},   {"estimate"},
-                                     {"standard_error"}, {"lower_95"},  {"upper_95"}, {"method"},
-                                     {"used_value"},     {"note"}};
+  static const std::vector<Column> c{{"round"},    {"model"},          {"parameter"}, {"status"},
+                                     {"estimate"}, {"standard_error"}, {"lower_95"},  {"upper_95"},
+                                     {"method"},   {"used_value"},     {"note"}};
   return c;
 }
 
@@ -407,18 +408,26 @@ void CloseRound(ExperimentContext& ctx, const Setup& s, int run, int round, Loop
   for (const cal::TraversalRecord& r : own) crashes += r.crashed ? 1 : 0;
   const LoopParameters& base = state->current;
   AddRunRow(ctx.table("rounds", RoundColumns()), run,
-            {Table::Cell(round), Table::Cell(static_cast<std::int64_t>(state->records.size())),
-             Table::Cell(state->crashed_missions), Table::Cell(static_cast<std::int64_t>(own.size())),
+            {Table::Cell(round),
+             Table::Cell(static_cast<std::int64_t>(state->records.size())),
+             Table::Cell(state->crashed_missions),
+             Table::Cell(static_cast<std::int64_t>(own.size())),
              round_base.Describe(),
-             Table::Cell(flown.expected), Table::Cell(flown.low_95), Table::Cell(flown.high_95),
+             Table::Cell(flown.expected),
+             Table::Cell(flown.low_95),
+             Table::Cell(flown.high_95),
              Table::Cell(static_cast<std::int64_t>(all.size())),
-             std::string(EnumToString(fit.status)), Cell(fit, fitted),
+             std::string(EnumToString(fit.status)),
+             Cell(fit, fitted),
              fit.HasEstimate() ? Table::Cell(predicted.expected) : std::string("-"),
              fit.HasEstimate() ? Table::Cell(predicted.sd) : std::string("-"),
              fit.HasEstimate() ? Table::Cell(predicted.low_95) : std::string("-"),
              fit.HasEstimate() ? Table::Cell(predicted.high_95) : std::string("-"),
-             Table::Cell(crashes), predicted.method, decision.accepted ? "yes" : "no",
-             decision.reason, base.Describe()});
+             Table::Cell(crashes),
+             predicted.method,
+             decision.accepted ? "yes" : "no",
+             decision.reason,
+             base.Describe()});
   state->flown.clear();
   state->records.clear();
   state->crashed_missions = 0;

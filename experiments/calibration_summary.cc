@@ -119,11 +119,11 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
      << Param(in, "gusts") << " m/s per axis, fitted bands from " << Param(in, "bands")
      << " m, planner gets the " << Param(in, "use") << ". The loop starts from the "
      << (Param(in, "start") == "mis-set" ? "mis-set parameters (p_n 0, zero prior)"
-                                          : "strategy's hand-set p_n and prior")
+                                         : "strategy's hand-set p_n and prior")
      << " and runs " << Param(in, "rounds") << " round(s) of " << Param(in, "train-missions")
      << " training missions; each training mission flies every parameter times a log-uniform "
-     << "factor in [1/" << Param(in, "explore-factor") << ", " << Param(in, "explore-factor")
-     << "]" << (Param(in, "blind-legs") == "false" ? "" : " and one band in B of every B + 1 blind")
+     << "factor in [1/" << Param(in, "explore-factor") << ", " << Param(in, "explore-factor") << "]"
+     << (Param(in, "blind-legs") == "false" ? "" : " and one band in B of every B + 1 blind")
      << "; after a round, all training traversals so far are fitted, and the round is accepted "
      << "only if the fit's exact Poisson-binomial 95 % interval holds the crashes of the round's "
      << "own missions; an accepted round moves each parameter toward its fit by at most "
@@ -247,11 +247,11 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
   // Where the crashes happened: per side, by altitude band and known / unknown cell.
   {
     std::vector<std::vector<std::string>> crash_rows;
-    for (const auto& [phase_name, params] : std::vector<std::pair<std::string, std::string>>{
-             {"train", "explore"},
-             {"evaluate", "default"},
-             {"evaluate", "mis-set"},
-             {"evaluate", "fitted"}}) {
+    for (const auto& [phase_name, params] :
+         std::vector<std::pair<std::string, std::string>>{{"train", "explore"},
+                                                          {"evaluate", "default"},
+                                                          {"evaluate", "mis-set"},
+                                                          {"evaluate", "fitted"}}) {
       const std::vector<cal::TraversalRecord> side = Records(traversals, phase_name, params);
       if (side.empty()) continue;
       const std::size_t bands = fo.band_min_altitude_in_meters.size();
@@ -310,12 +310,12 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     std::vector<std::vector<std::string>> rows_out;
     const auto round = r.Strings("round"), missions_n = r.Strings("missions"),
                crashed = r.Strings("crashed_missions"), flown = r.Strings("flown_parameters"),
-               flown_pred = r.Strings("flown_predicted_crashes"), flown_lo = r.Strings("flown_low_95"),
-               flown_hi = r.Strings("flown_high_95"), status = r.Strings("fit_status"),
-               fitted_p = r.Strings("fitted_parameters"), pred = r.Strings("predicted_crashes"),
-               lo = r.Strings("low_95"), hi = r.Strings("high_95"),
-               observed = r.Strings("observed_crashes"), accepted = r.Strings("accepted"),
-               next = r.Strings("next_parameters");
+               flown_pred = r.Strings("flown_predicted_crashes"),
+               flown_lo = r.Strings("flown_low_95"), flown_hi = r.Strings("flown_high_95"),
+               status = r.Strings("fit_status"), fitted_p = r.Strings("fitted_parameters"),
+               pred = r.Strings("predicted_crashes"), lo = r.Strings("low_95"),
+               hi = r.Strings("high_95"), observed = r.Strings("observed_crashes"),
+               accepted = r.Strings("accepted"), next = r.Strings("next_parameters");
     for (std::size_t i = 0; i < round.size(); ++i) {
       auto num = [](const std::string& v) {
         try {
@@ -364,7 +364,8 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     // b minus a.
     const Side& x = sides["evaluate/" + a];
     const Side& y = sides["evaluate/" + b];
-    const Interval diff = ProportionDifferenceInterval(y.crashed, y.missions, x.crashed, x.missions);
+    const Interval diff =
+        ProportionDifferenceInterval(y.crashed, y.missions, x.crashed, x.missions);
     int both = 0, only_a = 0, only_b = 0;
     for (const auto& [seed, m] : crashed_by_seed) {
       if (!m.count(a) || !m.count(b)) continue;
@@ -404,10 +405,10 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
   const double inf = std::numeric_limits<double>::infinity();
   if (have_after) {
     const auto fd = compare("default", "fitted");
-    checks.push_back(CheckClaim(
-        "calibrated parameters crash at most 0.05 more often than the hand-set defaults", fd.diff,
-        ClaimRange{-inf, 0.05}, fd.missions, "missions",
-        "crashed missions, calibrated minus defaults, Newcombe 95 %", 3));
+    checks.push_back(
+        CheckClaim("calibrated parameters crash at most 0.05 more often than the hand-set defaults",
+                   fd.diff, ClaimRange{-inf, 0.05}, fd.missions, "missions",
+                   "crashed missions, calibrated minus defaults, Newcombe 95 %", 3));
     checks.push_back(CheckClaim(
         "calibrated parameters take at most 10 % more time per goal reached than the defaults",
         fd.relative_time, ClaimRange{-inf, 0.10}, fd.goals, "paired goals",
@@ -423,10 +424,11 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
   }
   if (have_mis_set) {
     const auto md_ = compare("default", "mis-set");
-    checks.push_back(CheckClaim("mis-set parameters (p_n 0, zero prior) crash more than the "
-                                "hand-set defaults",
-                                md_.diff, ClaimRange{0.0, inf}, md_.missions, "missions",
-                                "crashed missions, mis-set minus defaults, Newcombe 95 %", 3));
+    checks.push_back(
+        CheckClaim("mis-set parameters (p_n 0, zero prior) crash more than the "
+                   "hand-set defaults",
+                   md_.diff, ClaimRange{0.0, inf}, md_.missions, "missions",
+                   "crashed missions, mis-set minus defaults, Newcombe 95 %", 3));
   }
   if (!checks.empty()) md << "\n" << ClaimTable(checks) << "\n";
   for (const ClaimCheck& c : checks) {
@@ -460,8 +462,9 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
         continue;
       }
       flown_rows.push_back({params, p.Describe(), std::to_string(c.observed),
-                            FormatFixed(c.expected, 2), "[" + std::to_string(c.low_95) + ", " +
-                            std::to_string(c.high_95) + "]", c.inside ? "yes" : "no"});
+                            FormatFixed(c.expected, 2),
+                            "[" + std::to_string(c.low_95) + ", " + std::to_string(c.high_95) + "]",
+                            c.inside ? "yes" : "no"});
       if (params == "fitted") {
         out.claims.push_back(
             {"the calibrated model (the one the planner flew) predicts the crashes of its held-out "
@@ -475,9 +478,9 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     if (!flown_rows.empty()) {
       md << "Predicted vs observed crashes of the model each held-out side flew (model `planner` "
          << "with the side's own parameters, on the side's own traversals):\n\n"
-         << MarkdownTable({"side", "parameters", "observed", "predicted", "95 % interval",
-                           "inside"},
-                          flown_rows)
+         << MarkdownTable(
+                {"side", "parameters", "observed", "predicted", "95 % interval", "inside"},
+                flown_rows)
          << "\n";
     }
   }
