@@ -12,6 +12,7 @@
 #include "calibration/risk_params_io.h"
 #include "experiments/calibration_loop.h"
 #include "experiments/calibration_rounds.h"
+#include "experiments/claim_statistics.h"
 #include "experiments/run_info.h"
 #include "experiments/verdict.h"
 #include "planners/io/atomic_file.h"
@@ -388,10 +389,14 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
        << (paired.empty() ? std::string("-") : FormatInterval(MeanInterval(paired), 1) + " s")
        << " (" << paired.size() << " goals).\n";
     struct Result {
-      Interval diff;
+      ScaledInterval diff;  // the Newcombe interval at counts scaled by s
       Interval relative_time;
       std::int64_t missions, goals;
-    } result{diff, Interval{NAN, NAN, NAN}, x.missions + y.missions,
+    } result{[yc = double(y.crashed), yn = double(y.missions), xc = double(x.crashed),
+              xn = double(x.missions)](double s) {
+               return ProportionDifferenceInterval(s * yc, s * yn, s * xc, s * xn);
+             },
+             Interval{NAN, NAN, NAN}, x.missions + y.missions,
              static_cast<std::int64_t>(paired.size())};
     if (!paired.empty()) {
       double mean_base = 0.0;
@@ -430,10 +435,7 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
                    md_.diff, ClaimRange{0.0, inf}, md_.missions, "missions",
                    "crashed missions, mis-set minus defaults, Newcombe 95 %", 3));
   }
-  if (!checks.empty()) md << "\n" << ClaimTable(checks) << "\n";
-  for (const ClaimCheck& c : checks) {
-    out.claims.push_back({c.claim, c.measured + " (" + c.Sample() + ")", VerdictName(c.verdict)});
-  }
+  for (const ClaimCheck& c : checks) out.claims.push_back(AsClaim(c));
   if (!have_after) {
     out.claims.push_back({"calibration lowers the crash rate",
                           "no held-out mission with calibrated parameters", "not testable here"});
