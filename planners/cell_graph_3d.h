@@ -129,10 +129,9 @@ class CellGraph3D {
    public:
     Heuristic(const CellGraph3D& g, const Cell& target, const HeuristicOptions& o, bool reverse)
         : graph_(&g), target_(target), weight_(o.distance_weight), reverse_(reverse) {
-      if (o.risk && !reverse && g.cost_.objective == Objective::kExpectedRisk) {
-        risk_ = true;
-        risk_target_ = g.cost_.risk_weight * g.map_->Risk(g.map_->geometry().Id(target));
-      }
+      risk_ =
+          RiskHeuristicTerm(g.cost_, o, reverse,
+                            o.risk && !reverse ? g.map_->Risk(g.map_->geometry().Id(target)) : 0.0);
       if (!g.cost_.UsesDistance()) weight_ = 0.0;
     }
     double operator()(VertexId v) const {
@@ -140,12 +139,8 @@ class CellGraph3D {
       int dx = target_.x - c.x, dy = target_.y - c.y, dz = target_.z - c.z;
       if (reverse_) dx = -dx, dy = -dy, dz = -dz;
       double h = weight_ > 0.0 ? weight_ * graph_->distance_(dx, dy, dz) : 0.0;
-      if (risk_) {
-        const double cells = OctileCells(dx, dy, dz);
-        if (cells > 0.0) {
-          h += graph_->cost_.risk_weight * graph_->map_->PriorRisk(c.z) * (cells - 1.0) +
-               risk_target_;
-        }
+      if (risk_.active()) {
+        h += risk_(risk_.WeightedPrior(graph_->map_->PriorRisk(c.z)), OctileCells(dx, dy, dz));
       }
       return h;
     }
@@ -155,8 +150,7 @@ class CellGraph3D {
     Cell target_;
     double weight_;
     bool reverse_;
-    bool risk_ = false;
-    double risk_target_ = 0.0;
+    RiskHeuristicTerm risk_;
   };
   Heuristic MakeHeuristic(const Cell& target, const HeuristicOptions& o, bool reverse) const {
     return Heuristic(*this, target, o, reverse);

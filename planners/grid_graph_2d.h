@@ -129,20 +129,17 @@ class GridGraph2D {
                               : 0.0;
       straight_ = o.distance_weight * unit;
       diagonal_extra_ = o.distance_weight * unit * (std::numbers::sqrt2 - 1.0);
-      if (o.risk && !reverse && g.cost_.objective == Objective::kExpectedRisk) {
-        risk_prior_ = g.cost_.risk_weight * g.map_->PriorRisk(g.layer_);
-        risk_target_ = g.cost_.risk_weight * g.map_->Risk(g.CellIdOf(tx_ + nx_ * ty_));
-      }
+      risk_ =
+          RiskHeuristicTerm(g.cost_, o, reverse,
+                            o.risk && !reverse ? g.map_->Risk(g.CellIdOf(tx_ + nx_ * ty_)) : 0.0);
+      if (risk_.active()) risk_prior_ = risk_.WeightedPrior(g.map_->PriorRisk(g.layer_));
     }
     double operator()(VertexId v) const {
       const int y = div_nx_.Div(v);
       const int dx = std::abs(v - y * nx_ - tx_), dy = std::abs(y - ty_);
       const int lo = dx < dy ? dx : dy, hi = dx < dy ? dy : dx;
       double h = straight_ * hi + diagonal_extra_ * lo;
-      if (risk_prior_ > 0.0 || risk_target_ > 0.0) {
-        const double cells = hi + (std::numbers::sqrt2 - 1.0) * lo;
-        if (cells > 0.0) h += risk_prior_ * (cells - 1.0) + risk_target_;
-      }
+      if (risk_.active()) h += risk_(risk_prior_, hi + (std::numbers::sqrt2 - 1.0) * lo);
       return h;
     }
 
@@ -150,7 +147,8 @@ class GridGraph2D {
     int nx_;
     internal::FastDivider div_nx_;
     int tx_, ty_;
-    double straight_ = 0.0, diagonal_extra_ = 0.0, risk_prior_ = 0.0, risk_target_ = 0.0;
+    double straight_ = 0.0, diagonal_extra_ = 0.0, risk_prior_ = 0.0;
+    RiskHeuristicTerm risk_;
   };
   Heuristic MakeHeuristic(const Cell& target, const HeuristicOptions& o, bool reverse) const {
     return Heuristic(*this, target, o, reverse);

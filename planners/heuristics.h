@@ -62,4 +62,34 @@ class SmoothnessBound {
 // Eq. 5.5 in cells, unweighted: octile in the plane plus |dz|.
 double OctileCells(int dx, int dy, int dz);
 
+// The risk term of eq. 5.8, the one copy every graph's heuristic adds:
+//   lambda * (p_prior(u_z) * (h_d(u) - 1) + risk(t)),  h_d in cells, 0 at the target cell.
+// Active only when the options ask for it, the search runs forward and the objective prices risk
+// (a backward search's heuristic has no risk term).
+class RiskHeuristicTerm {
+ public:
+  RiskHeuristicTerm() = default;  // inactive
+  // `target_risk`: the map's risk of the target cell.
+  RiskHeuristicTerm(const CostModelOptions& cost, const HeuristicOptions& o, bool reverse,
+                    double target_risk) {
+    if (o.risk && !reverse && cost.objective == Objective::kExpectedRisk) {
+      active_ = true;
+      risk_weight_ = cost.risk_weight;
+      target_ = cost.risk_weight * target_risk;
+    }
+  }
+  bool active() const { return active_; }
+  // lambda * p_prior: what a graph whose vertices share one altitude computes once.
+  double WeightedPrior(double prior_risk) const { return risk_weight_ * prior_risk; }
+  // The term for a vertex `cells` (h_d) cells from the target, with WeightedPrior(p_prior(u_z)).
+  double operator()(double weighted_prior, double cells) const {
+    return cells > 0.0 ? weighted_prior * (cells - 1.0) + target_ : 0.0;
+  }
+
+ private:
+  bool active_ = false;
+  double risk_weight_ = 0.0;
+  double target_ = 0.0;
+};
+
 }  // namespace riskplan

@@ -175,10 +175,9 @@ class PoseGraph {
           weight_(g.cost_.UsesDistance() ? o.distance_weight : 0.0),
           smooth_(o.smoothness && !reverse && g.cost_.UsesTurns()),
           reverse_(reverse) {
-      if (o.risk && !reverse && g.cost_.objective == Objective::kExpectedRisk) {
-        risk_ = true;
-        risk_target_ = g.cost_.risk_weight * g.map_->Risk(g.map_->geometry().Id(target));
-      }
+      risk_ =
+          RiskHeuristicTerm(g.cost_, o, reverse,
+                            o.risk && !reverse ? g.map_->Risk(g.map_->geometry().Id(target)) : 0.0);
     }
     double operator()(VertexId v) const {
       const Cell c = graph_->CellOf(v);
@@ -186,12 +185,8 @@ class PoseGraph {
       if (reverse_) dx = -dx, dy = -dy, dz = -dz;
       double h = weight_ > 0.0 ? weight_ * graph_->distance_(dx, dy, dz) : 0.0;
       if (smooth_) h += graph_->smoothness_(HeadingOf(v), dx, dy, dz);
-      if (risk_) {
-        const double cells = OctileCells(dx, dy, dz);
-        if (cells > 0.0) {
-          h += graph_->cost_.risk_weight * graph_->map_->PriorRisk(c.z) * (cells - 1.0) +
-               risk_target_;
-        }
+      if (risk_.active()) {
+        h += risk_(risk_.WeightedPrior(graph_->map_->PriorRisk(c.z)), OctileCells(dx, dy, dz));
       }
       return h;
     }
@@ -202,8 +197,7 @@ class PoseGraph {
     double weight_;
     bool smooth_;
     bool reverse_;
-    bool risk_ = false;
-    double risk_target_ = 0.0;
+    RiskHeuristicTerm risk_;
   };
   Heuristic MakeHeuristic(const Cell& target, const HeuristicOptions& o, bool reverse) const {
     return Heuristic(*this, target, o, reverse);
