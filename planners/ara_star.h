@@ -100,17 +100,7 @@ class AraStar {
     SearchSummary s;
     s.changed_cells = pending_changed_cells_;
     pending_changed_cells_ = 0;
-    std::string error;
-    if (!initialized_) {
-      s.status = SearchStatus::kInvalidOptions;
-      s.message = "Solve() called before Initialize()";
-      return s;
-    }
-    if (!options_.IsValid(&error)) {
-      s.status = SearchStatus::kInvalidOptions;
-      s.message = error;
-      return s;
-    }
+    if (!internal::ValidateSetup(initialized_, options_, &s)) return s;
     if (!internal::ValidateQuery(*graph_, query_, &s)) return s;
     Begin(&s);
     double bound = kInf;

@@ -100,13 +100,7 @@
 #include <utility>
 #include <vector>
 
-#include "planners/internal/backward_repair.h"
-#include "planners/internal/change_processor.h"
-#include "planners/internal/endpoints.h"
-#include "planners/internal/key_heap.h"
-#include "planners/internal/lazy_records.h"
-#include "planners/internal/path_cache.h"
-#include "planners/internal/stop_checker.h"
+#include "planners/internal/incremental_core.h"
 #include "planners/search_options.h"
 #include "planners/search_summary.h"
 
@@ -150,156 +144,56 @@ static_assert(sizeof(IncrementalNode) == 32);
 
 }  // namespace internal
 
-// kHeapArity: the d of U's d-ary heap (4 by default; the repair benchmark compares 2).
+// kHeapArity: the d of U's d-ary heap (4 by default; the repair benchmark compares 2). The
+// lifecycle is internal::IncrementalCore's; this class supplies D* Lite's keys, termination test
+// and UpdateVertex.
 template <class Graph, int kHeapArity = 4>
-class DStarLite {
+class DStarLite
+    : public internal::IncrementalCore<DStarLite<Graph, kHeapArity>, Graph,
+                                       internal::IncrementalNode, DStarLiteOptions, kHeapArity> {
+  using Core = internal::IncrementalCore<DStarLite<Graph, kHeapArity>, Graph,
+                                         internal::IncrementalNode, DStarLiteOptions, kHeapArity>;
+  friend Core;
+
  public:
-  using Heuristic =
-      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, true));
+  using typename Core::Heuristic;
 
-  explicit DStarLite(const Graph& graph) : graph_(&graph), heap_(Positions{&records_}) {}
-  DStarLite(const DStarLite&) = delete;
-  DStarLite& operator=(const DStarLite&) = delete;
-
-  // Setup: a new query (goal, start) and options. The search itself runs in Solve(); invalid
-  // options or endpoints are reported there, through the Summary's status.
-  void Initialize(const SearchQuery& query, const DStarLiteOptions& options) {
-    options_ = options;
-    query_ = query;
-    initialized_ = true;
-    RequestReinitialization("");
-  }
+  explicit DStarLite(const Graph& graph) : Core(graph) {}
 
   // Computes (first call) or repairs (later calls) the shortest path from the current start to the
   // goal cell. Never restarts unless the state had to be re-initialised (Summary::reinitialized).
   SearchSummary Solve() {
     StopWatch watch;
     SearchSummary s;
-    counters_.MoveInto(&s);
-    const double pending_seconds = s.time_in_seconds;
-    if (!initialized_) {
-      s.status = SearchStatus::kInvalidOptions;
-      s.message = "Solve() called before Initialize()";
-      return s;
-    }
-    std::string error;
-    if (!options_.IsValid(&error)) {
-      s.status = SearchStatus::kInvalidOptions;
-      s.message = error;
-      return s;
-    }
-    if (records_.size() != static_cast<std::size_t>(graph_->NumVertices()) && !reinit_pending_) {
-      RequestReinitialization("the graph changed size (" + std::to_string(records_.size()) +
-                              " -> " + std::to_string(graph_->NumVertices()) +
-                              " vertices): vertex ids changed meaning");
-    }
-    if (!internal::ValidateQuery(*graph_, query_, &s)) {
-      s.time_in_seconds = pending_seconds + watch.Seconds();
-      return s;
-    }
-    if (reinit_pending_) {
-      s.reinitialized = true;
-      s.note = reinit_reason_.empty() ? "first search" : reinit_reason_;
-      Seed(&s);
-    }
-    ComputeShortestPath(&s, watch);
+    double pending_seconds = 0.0;
+    bool seeded = false;
+    if (!this->BeginSolve(watch, &s, &pending_seconds, &seeded)) return s;
+    this->ComputeShortestPath(&s, watch);
     if (s.status == SearchStatus::kSolved) {
       if (std::isinf(rhs_start_)) {
         s.status = SearchStatus::kNoPath;
         s.message = "the goal is not reachable from the start";
+      } else if (!this->ExtractPathAlong(&s)) {
+        s.status = SearchStatus::kNoPath;
+        s.message = "internal error: the g-values do not lead from the start to the goal";
       } else {
-        ExtractPath(&s);
+        s.quality = ResultQuality::kExact;
       }
     }
     s.time_in_seconds = pending_seconds + watch.Seconds();
     return s;
   }
 
-  // The robot moved (or the caller wants a path from elsewhere). Keys stay valid through k_m:
-  // k_m += h(s_last, s_start) ({38''}-{39''}); no vertex is touched.
-  void MoveStart(const Cell& cell, int heading = kAnyHeading) {
-    StopWatch watch;
-    query_.start = cell;
-    query_.start_heading = heading;
-    if (!initialized_ || reinit_pending_) return;
-    if (graph_->ContainsCell(cell)) {
-      if (!(cell == last_start_) && options_.use_heuristic) {
-        k_m_ += internal::StartMoveStep(*graph_, last_start_, cell);
-        heuristic_.emplace(graph_->MakeHeuristic(cell, HeuristicOptions{}, true));
-      }
-      last_start_ = cell;
-      SetStartVertices();
-    } else {
-      start_vertices_.clear();  // reported as kInvalidStart by Solve
-      start_cell_ = kInvalidCell;
-    }
-    counters_.seconds += watch.Seconds();
-  }
-
-  // The risk of these cells changed (DenseRiskMap::Finalize's result: any order, duplicates
-  // allowed). Re-examines every vertex whose outgoing edges depend on them ({40''}-{47''}, with
-  // rhs recomputed from the successors since the old costs are not known).
-  void NotifyCellsChanged(std::span<const CellId> cells) {
-    if (!initialized_ || reinit_pending_ || cells.empty()) return;
-    StopWatch watch;
-    changes_.Process(*graph_, cells, records_, goal_cell_, counters_,
-                     [&](VertexId u, Node& n) { UpdateVertex(u, n, counters_); });
-    counters_.seconds += watch.Seconds();
-  }
-  void NotifyCellsChanged(const std::vector<CellId>& cells) {
-    NotifyCellsChanged(std::span<const CellId>(cells));
-  }
-
-  // The cost model changed (a new graph over the same map with other lambda, turn costs...):
-  // every edge changed, so the next Solve starts over and says so.
-  void ResetCostModel(const Graph& graph) {
-    ResetGraph(graph, "the cost model changed: every edge cost changed, search restarted");
-  }
-  // Another graph object (rebuilt after the map grew, or over another map): vertex ids may have
-  // changed meaning, so the next Solve starts over and reports `reason`.
-  void ResetGraph(const Graph& graph, std::string reason) {
-    graph_ = &graph;
-    RequestReinitialization(std::move(reason));
-  }
-  // Discards the search state; the next Solve searches from scratch and reports `reason`.
-  void RequestReinitialization(std::string reason) {
-    reinit_pending_ = true;
-    reinit_reason_ = std::move(reason);
-    counters_ = internal::RepairCounters{};
-  }
-  // Releases the memory; the next Solve re-initialises.
-  void Clear() {
-    records_.Release();
-    heap_.Release();
-    changes_.Release();
-    path_cache_.Release();
-    RequestReinitialization("state released by Clear()");
-  }
-
-  const SearchQuery& query() const { return query_; }
-  const Graph& graph() const { return *graph_; }
-  double G(VertexId v) const {
-    const internal::IncrementalNode* n = records_.Find(v);
-    return n ? n->g : kInf;
-  }
-  double Rhs(VertexId v) const {
-    if (IsGoal(v)) return 0.0;
-    const internal::IncrementalNode* n = records_.Find(v);
-    return n ? n->rhs : kInf;
-  }
-  double k_m() const { return k_m_; }
-  std::size_t QueueSize() const { return heap_.Size(); }
-
   // Verifies the invariants of the file comment over every vertex; O(V * degree), for tests.
   bool CheckInvariants(std::string* error) const {
     if (reinit_pending_) return true;
     for (VertexId v = 0; v < graph_->NumVertices(); ++v) {
-      const internal::IncrementalNode* n = records_.Find(v);
+      const Node* n = records_.Find(v);
       const double g = n ? n->g : kInf;
       const double rhs = n ? n->rhs : kInf;
       const bool queued = n != nullptr && n->heap >= 0;
-      if (!IsGoal(v) && graph_->IsEnterable(graph_->CellIdOf(v))) {
-        const double want = ComputeRhs(v).rhs;
+      if (!this->IsGoal(v) && graph_->IsEnterable(graph_->CellIdOf(v))) {
+        const double want = this->ComputeRhs(v).rhs;
         // A lookahead may stay a relative kImprovementTolerance above the exact minimum
         // (internal/improvement.h), plus the rounding of differently ordered sums.
         const double tol =
@@ -320,15 +214,19 @@ class DStarLite {
   }
 
  private:
-  static constexpr double kInf = std::numeric_limits<double>::infinity();
   using Node = internal::IncrementalNode;
-  struct Positions {
-    internal::LazyRecords<Node>* records;
-    std::int32_t& operator()(VertexId v) const { return records->Raw(v).heap; }
-  };
+  using Core::graph_, Core::options_, Core::reinit_pending_, Core::records_, Core::heap_,
+      Core::k_m_, Core::rhs_start_, Core::start_underconsistent_, Core::start_cell_, Core::kInf;
 
-  bool IsGoal(VertexId v) const { return graph_->CellIdOf(v) == goal_cell_; }
-  double H(VertexId v) const { return heuristic_ ? (*heuristic_)(v) : 0.0; }
+  // Policy members of internal::IncrementalCore.
+  static constexpr bool kPopUnderconsistent = false;  // UpdateVertex re-keys or removes it
+  static constexpr bool kCachedPathMayBeCheaper = false;
+  bool UsesHeuristic() const { return options_.use_heuristic; }
+  double StartMoveWeight() const { return 1.0; }
+  void OnChange() {}
+  void ResetPolicyState() { underconsistent_ = 0; }
+  void OnExpandedOverconsistent(Node&) {}
+
   // The second key component: min(g, rhs) for the paper's smaller-g order, its negation for
   // larger g first, 0 for none (see "Tie-breaking" in the file comment).
   double SecondKey(double m) const {
@@ -342,9 +240,9 @@ class DStarLite {
     }
     return 0.0;
   }
-  internal::Key CalculateKey(VertexId v, const Node& n) const {  // {01''}
+  internal::Key KeyOf(VertexId v, const Node& n) const {  // {01''}
     const double m = std::min(n.g, n.rhs);
-    return {m + H(v) + k_m_, SecondKey(m)};
+    return {m + this->H(v) + k_m_, SecondKey(m)};
   }
   internal::Key StartKey() const { return {rhs_start_ + k_m_, SecondKey(rhs_start_)}; }
   // {10''}'s "U.TopKey() < CalculateKey(s_start)" is false: the search may stop.
@@ -358,172 +256,22 @@ class DStarLite {
            top.k2 >= start.k2;
   }
 
-  internal::Lookahead ComputeRhs(VertexId u) const {
-    return internal::MinLookahead(*graph_, u, [this](VertexId v) { return G(v); });
-  }
-  // rhs(s*) and whether a start vertex supporting it is underconsistent (see the file comment).
-  void UpdateStartRhs() {
-    rhs_start_ = kInf;
-    for (VertexId v : start_vertices_) rhs_start_ = std::min(rhs_start_, G(v));
-    start_underconsistent_ = false;
-    for (VertexId v : start_vertices_) {
-      if (G(v) == rhs_start_ && G(v) < Rhs(v)) start_underconsistent_ = true;
-    }
-    start_dirty_ = false;
-  }
-  void SetStartVertices() {
-    start_vertices_.clear();
-    graph_->ForEachVertexAt(query_.start, query_.start_heading,
-                            [&](VertexId v) { start_vertices_.push_back(v); });
-    start_cell_ = graph_->map().geometry().Id(query_.start);
-  }
-
   // {07''}-{09''}.
   template <class Counters>
   void UpdateVertex(VertexId v, Node& n, Counters& c) {
-    if (graph_->CellIdOf(v) == start_cell_) start_dirty_ = true;
+    if (graph_->CellIdOf(v) == start_cell_) this->start_dirty_ = true;
     const std::uint32_t under = n.g < n.rhs ? 1u : 0u;
     underconsistent_ += static_cast<std::int64_t>(under) - static_cast<std::int64_t>(n.under);
     n.under = under;
     if (n.g != n.rhs) {
-      const internal::Key k = CalculateKey(v, n);
-      if (n.heap >= 0) {
-        if (heap_.KeyOf(v) == k) return;
-        heap_.Update(v, k);
-        ++c.heap_updates;
-      } else {
-        heap_.Insert(v, k);
-        ++c.heap_pushes;
-      }
-      ++c.key_updates;
-    } else if (n.heap >= 0) {
-      heap_.Remove(v);
-      ++c.heap_updates;
-    }
-  }
-
-  // Initialize() of the paper ({02''}-{06''}), with lazily reset records. Called by Solve once the
-  // endpoints are known to be inside the graph.
-  void Seed(SearchSummary* s) {
-    records_.Begin(static_cast<std::size_t>(graph_->NumVertices()));
-    heap_.Forget();
-    k_m_ = 0.0;
-    underconsistent_ = 0;
-    last_start_ = query_.start;
-    goal_cell_ = graph_->map().geometry().Id(query_.goal);
-    if (options_.use_heuristic) {
-      heuristic_.emplace(graph_->MakeHeuristic(query_.start, HeuristicOptions{}, true));
+      this->Requeue(v, n, KeyOf(v, n), c);
     } else {
-      heuristic_.reset();
+      this->Dequeue(v, n, c);
     }
-    SetStartVertices();
-    changes_.Snapshot(*graph_);
-    path_cache_.Reset();
-    graph_->ForEachVertexAt(query_.goal, kAnyHeading, [&](VertexId v) {
-      Node& n = records_.Touch(v);
-      n.rhs = 0.0;
-      UpdateVertex(v, n, *s);
-    });
-    reinit_pending_ = false;
-    reinit_reason_.clear();
   }
 
-  // {10''}-{28''}. Sets s->status to kSolved when the loop ends by its own condition.
-  void ComputeShortestPath(SearchSummary* s, const StopWatch& watch) {
-    internal::StopChecker stop_checker(options_.stop, watch);
-    UpdateStartRhs();
-    if (stop_checker.CancelledAtStart(s)) return;
-    const auto update = [this, s](VertexId p, Node& m) { UpdateVertex(p, m, *s); };
-    while (!heap_.Empty()) {
-      const typename Heap::Entry top = heap_.Top();
-      if (start_dirty_) UpdateStartRhs();
-      // {10''}, robust to ties: see "Floating point" in the file comment.
-      if (ReachedStart(top.key)) break;
-      if (stop_checker.ShouldStop(s->expansions, s)) return;
-      const VertexId u = top.v;
-      Node& n = records_.Raw(u);
-      const internal::Key k_new = CalculateKey(u, n);  // {13''}
-      if (top.key < k_new) {                           // {14''}-{15''}: k_m or h grew
-        heap_.Update(u, k_new);
-        ++s->heap_updates;
-        ++s->key_updates;
-        continue;
-      }
-      ++s->expansions;
-      if (n.g > n.rhs) {  // {16''}-{21''}: overconsistent, becomes consistent
-        n.g = n.rhs;
-        heap_.Pop();
-        ++s->heap_pops;
-        const double gu = n.g;
-        if (graph_->CellIdOf(u) == start_cell_) start_dirty_ = true;
-        internal::LowerPredecessors(*graph_, u, gu, goal_cell_, records_, s, update);
-      } else {  // {22''}-{28''}: underconsistent, g raised to infinity
-        const double g_old = n.g;
-        n.g = kInf;
-        internal::RaisePredecessors(
-            *graph_, u, g_old, goal_cell_, records_, s,
-            [this](VertexId p) { return ComputeRhs(p); }, update);
-        UpdateVertex(u, n, *s);  // {28''} for s = u: rhs(u) does not depend on g(u)
-      }
-    }
-    if (start_dirty_) UpdateStartRhs();
-    s->status = SearchStatus::kSolved;
-  }
-
-  // The path from the best start vertex: back-pointers, reusing the previous path's still valid
-  // goal-side part and its breakdown (internal/path_cache.h); if their sum disagrees with rhs(s*)
-  // (rounding ties can leave a back-pointer on an equally good but different successor, never on
-  // a worse one), the paper's walk over argmin c(s, s') + g(s') (O(length x degree)).
-  void ExtractPath(SearchSummary* s) {
-    const auto g_of = [this](VertexId v) { return G(v); };
-    const VertexId first = internal::BestStartVertex(start_vertices_, g_of);
-    const std::size_t limit = static_cast<std::size_t>(graph_->NumVertices());
-    auto bp_of = [&](VertexId v) {
-      const internal::IncrementalNode* n = records_.Find(v);
-      return n ? n->bp : kInvalidVertex;
-    };
-    if (path_cache_.Extract(*graph_, first, goal_cell_, bp_of, limit, s)) {
-      if (std::abs(s->breakdown.total - rhs_start_) <= 1e-9 * std::max(1.0, rhs_start_)) {
-        s->cost = s->breakdown.total;
-        s->status = SearchStatus::kSolved;
-        s->quality = ResultQuality::kExact;
-        return;
-      }
-    }
-    path_cache_.Reset();
-    if (!internal::WalkLookaheadPath(*graph_, first, goal_cell_, g_of, limit, s)) {
-      s->status = SearchStatus::kNoPath;
-      s->message = "internal error: the g-values do not lead from the start to the goal";
-      return;
-    }
-    s->quality = ResultQuality::kExact;
-  }
-
-  using Heap = internal::IndexedKeyHeap<Positions, kHeapArity>;
-
-  const Graph* graph_;
-  DStarLiteOptions options_;
-  SearchQuery query_;
-  bool initialized_ = false;
-  bool reinit_pending_ = true;
-  std::string reinit_reason_;
-
-  internal::LazyRecords<Node> records_;
-  Heap heap_;
-  std::optional<Heuristic> heuristic_;
-  double k_m_ = 0.0;
-  Cell last_start_;
-  CellId goal_cell_ = kInvalidCell;
-  CellId start_cell_ = kInvalidCell;
-  std::vector<VertexId> start_vertices_;
-  double rhs_start_ = kInf;
-  bool start_underconsistent_ = false;
   // How many queued vertices are underconsistent (see "Tie-breaking"), kept by UpdateVertex.
   std::int64_t underconsistent_ = 0;
-  bool start_dirty_ = true;
-  internal::ChangeProcessor<Graph> changes_;
-  internal::PathCache<Graph> path_cache_;
-  internal::RepairCounters counters_;
 };
 
 }  // namespace riskplan

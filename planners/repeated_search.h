@@ -63,17 +63,7 @@ class RepeatedSearch {
   // A search from scratch on the current graph (lazily reset state).
   SearchSummary Solve() {
     SearchSummary s;
-    std::string error;
-    if (!initialized_) {
-      s.status = SearchStatus::kInvalidOptions;
-      s.message = "Solve() called before Initialize()";
-      return s;
-    }
-    if (!options_.IsValid(&error)) {
-      s.status = SearchStatus::kInvalidOptions;
-      s.message = error;
-      return s;
-    }
+    if (!internal::ValidateSetup(initialized_, options_, &s)) return s;
     if (options_.direction == SearchDirection::kForward) {
       s = forward_.Solve(query_, options_.search);
     } else {

@@ -109,17 +109,7 @@ class WarmStartAStar {
     s.changed_cells = pending_.changed_cells;
     const double pending_seconds = pending_.seconds;
     pending_ = Pending{};
-    std::string error;
-    if (!initialized_) {
-      s.status = SearchStatus::kInvalidOptions;
-      s.message = "Solve() called before Initialize()";
-      return s;
-    }
-    if (!options_.IsValid(&error)) {
-      s.status = SearchStatus::kInvalidOptions;
-      s.message = error;
-      return s;
-    }
+    if (!internal::ValidateSetup(initialized_, options_, &s)) return s;
     if (!internal::ValidateQuery(*graph_, query_, &s)) return s;
     if (forget_pending_ || learned_.size() != static_cast<std::size_t>(graph_->NumVertices())) {
       s.reinitialized = true;

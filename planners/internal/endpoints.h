@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sstream>
+#include <string>
 
 #include "planners/search_options.h"
 #include "planners/search_summary.h"
@@ -26,6 +27,24 @@ bool CheckEndpoint(const Graph& graph, const Cell& c, const char* what, SearchSt
   summary->status = status;
   summary->message = msg.str();
   return false;
+}
+
+// The checks before a replanning search's Solve: it was initialised and its options are valid.
+// False, with s's status and message saying why, when it may not run.
+template <class Options>
+bool ValidateSetup(bool initialized, const Options& options, SearchSummary* s) {
+  if (!initialized) {
+    s->status = SearchStatus::kInvalidOptions;
+    s->message = "Solve() called before Initialize()";
+    return false;
+  }
+  std::string error;
+  if (!options.IsValid(&error)) {
+    s->status = SearchStatus::kInvalidOptions;
+    s->message = error;
+    return false;
+  }
+  return true;
 }
 
 template <class Graph>

@@ -1,0 +1,365 @@
+// The lifecycle D* Lite (planners/dstar_lite.h) and Anytime D* (planners/anytime_dstar.h) share
+// (planners-internal): both search backwards from the goal cell with one-step lookaheads, treat
+// the start as a virtual vertex s* joined to the start cell's vertices by zero-cost edges, absorb
+// start moves into k_m and repair edge-cost changes through the back-pointers. This class holds
+// that state and the steps built on it -- setup and re-initialisation, the checks before a Solve,
+// seeding the goal, start moves, change processing, the compute-shortest-path loop ({10''}-{28''})
+// and path extraction -- once; the two searches supply, as policy members of `Derived` (CRTP),
+// only what tells them apart:
+//
+//   Key KeyOf(VertexId, const Node&) const       the key of an inconsistent vertex
+//   bool ReachedStart(const Key& top) const      the loop's termination test {10''}
+//   void UpdateVertex(VertexId, Node&, C&)       queueing a vertex whose g or rhs changed, with
+//                                                Requeue / Dequeue below (C: the counters)
+//   void OnExpandedOverconsistent(Node&)         after g := rhs (Anytime D*: into CLOSED)
+//   bool UsesHeuristic() const                   false: h = 0 and k_m stays 0
+//   double StartMoveWeight() const               k_m += weight * h(s_last, s_start)
+//   void OnChange()                              the start moved or cells changed
+//   void ResetPolicyState()                      when the search (re)starts, before the goal is
+//                                                seeded
+//   static constexpr bool kPopUnderconsistent    pop an underconsistent top before raising it
+//                                                (else UpdateVertex re-keys or removes it)
+//   static constexpr bool kCachedPathMayBeCheaper  accept a cached path costing less than rhs(s*)
+//                                                (a bound, not an exact value, is known)
+//
+// Derived declares `friend` this class for its private policy members and inherits the public
+// interface (Initialize, MoveStart, NotifyCellsChanged, ResetCostModel, ResetGraph,
+// RequestReinitialization, Clear, query, graph, G, Rhs, k_m, QueueSize); it writes Solve with
+// BeginSolve, ComputeShortestPath and ExtractPathAlong.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planners/internal/backward_repair.h"
+#include "planners/internal/change_processor.h"
+#include "planners/internal/endpoints.h"
+#include "planners/internal/key_heap.h"
+#include "planners/internal/lazy_records.h"
+#include "planners/internal/path_cache.h"
+#include "planners/internal/stop_checker.h"
+#include "planners/search_options.h"
+#include "planners/search_summary.h"
+
+namespace riskplan::internal {
+
+template <class Derived, class Graph, class Node, class Options, int kHeapArity = 4>
+class IncrementalCore {
+ public:
+  using Heuristic =
+      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, true));
+
+  explicit IncrementalCore(const Graph& graph) : graph_(&graph), heap_(Positions{&records_}) {}
+  IncrementalCore(const IncrementalCore&) = delete;
+  IncrementalCore& operator=(const IncrementalCore&) = delete;
+
+  // Setup: a new query (goal, start) and options. The search itself runs in Solve(); invalid
+  // options or endpoints are reported there, through the Summary's status.
+  void Initialize(const SearchQuery& query, const Options& options) {
+    options_ = options;
+    query_ = query;
+    initialized_ = true;
+    RequestReinitialization("");
+  }
+
+  // The robot moved (or the caller wants a path from elsewhere). Keys stay valid through k_m:
+  // k_m += weight * h(s_last, s_start) ({38''}-{39''}); no vertex is touched.
+  void MoveStart(const Cell& cell, int heading = kAnyHeading) {
+    StopWatch watch;
+    query_.start = cell;
+    query_.start_heading = heading;
+    if (!initialized_ || reinit_pending_) return;
+    derived().OnChange();
+    if (graph_->ContainsCell(cell)) {
+      if (!(cell == last_start_) && derived().UsesHeuristic()) {
+        k_m_ += derived().StartMoveWeight() * StartMoveStep(*graph_, last_start_, cell);
+        heuristic_.emplace(graph_->MakeHeuristic(cell, HeuristicOptions{}, true));
+      }
+      last_start_ = cell;
+      SetStartVertices();
+    } else {
+      start_vertices_.clear();  // reported as kInvalidStart by Solve
+      start_cell_ = kInvalidCell;
+    }
+    counters_.seconds += watch.Seconds();
+  }
+
+  // The risk of these cells changed (DenseRiskMap::Finalize's result: any order, duplicates
+  // allowed). Re-examines every vertex whose outgoing edges depend on them ({40''}-{47''},
+  // internal/change_processor.h).
+  void NotifyCellsChanged(std::span<const CellId> cells) {
+    if (!initialized_ || reinit_pending_ || cells.empty()) return;
+    StopWatch watch;
+    derived().OnChange();
+    changes_.Process(*graph_, cells, records_, goal_cell_, counters_,
+                     [&](VertexId u, Node& n) { derived().UpdateVertex(u, n, counters_); });
+    counters_.seconds += watch.Seconds();
+  }
+  void NotifyCellsChanged(const std::vector<CellId>& cells) {
+    NotifyCellsChanged(std::span<const CellId>(cells));
+  }
+
+  // The cost model changed (a new graph over the same map with other lambda, turn costs...):
+  // every edge changed, so the next Solve starts over and says so.
+  void ResetCostModel(const Graph& graph) {
+    ResetGraph(graph, "the cost model changed: every edge cost changed, search restarted");
+  }
+  // Another graph object (rebuilt after the map grew, or over another map): vertex ids may have
+  // changed meaning, so the next Solve starts over and reports `reason`.
+  void ResetGraph(const Graph& graph, std::string reason) {
+    graph_ = &graph;
+    RequestReinitialization(std::move(reason));
+  }
+  // Discards the search state; the next Solve searches from scratch and reports `reason`.
+  void RequestReinitialization(std::string reason) {
+    reinit_pending_ = true;
+    reinit_reason_ = std::move(reason);
+    counters_ = RepairCounters{};
+  }
+  // Releases the memory; the next Solve re-initialises.
+  void Clear() {
+    records_.Release();
+    heap_.Release();
+    changes_.Release();
+    path_cache_.Release();
+    RequestReinitialization("state released by Clear()");
+  }
+
+  const SearchQuery& query() const { return query_; }
+  const Graph& graph() const { return *graph_; }
+  double G(VertexId v) const {
+    const Node* n = records_.Find(v);
+    return n ? n->g : kInf;
+  }
+  double Rhs(VertexId v) const {
+    if (IsGoal(v)) return 0.0;
+    const Node* n = records_.Find(v);
+    return n ? n->rhs : kInf;
+  }
+  double k_m() const { return k_m_; }
+  std::size_t QueueSize() const { return heap_.Size(); }
+
+ protected:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  struct Positions {
+    LazyRecords<Node>* records;
+    std::int32_t& operator()(VertexId v) const { return records->Raw(v).heap; }
+  };
+  using Heap = IndexedKeyHeap<Positions, kHeapArity>;
+
+  Derived& derived() { return static_cast<Derived&>(*this); }
+  const Derived& derived() const { return static_cast<const Derived&>(*this); }
+
+  bool IsGoal(VertexId v) const { return graph_->CellIdOf(v) == goal_cell_; }
+  double H(VertexId v) const { return heuristic_ ? (*heuristic_)(v) : 0.0; }
+  Lookahead ComputeRhs(VertexId u) const {
+    return MinLookahead(*graph_, u, [this](VertexId v) { return G(v); });
+  }
+
+  // The start of every Solve: counters carried over from the calls since the last one, the
+  // checks of the options, the graph's size and the endpoints, and (first call, or after a
+  // re-initialisation was requested) seeding. False when the search cannot run: `s` then says
+  // why. `pending_seconds`: the time spent in MoveStart / NotifyCellsChanged since, which the
+  // Summary's time includes.
+  bool BeginSolve(const StopWatch& watch, SearchSummary* s, double* pending_seconds, bool* seeded) {
+    counters_.MoveInto(s);
+    *pending_seconds = s->time_in_seconds;
+    *seeded = false;
+    if (!ValidateSetup(initialized_, options_, s)) return false;
+    if (records_.size() != static_cast<std::size_t>(graph_->NumVertices()) && !reinit_pending_) {
+      RequestReinitialization("the graph changed size (" + std::to_string(records_.size()) +
+                              " -> " + std::to_string(graph_->NumVertices()) +
+                              " vertices): vertex ids changed meaning");
+    }
+    if (!ValidateQuery(*graph_, query_, s)) {
+      s->time_in_seconds = *pending_seconds + watch.Seconds();
+      return false;
+    }
+    if (reinit_pending_) {
+      s->reinitialized = true;
+      s->note = reinit_reason_.empty() ? "first search" : reinit_reason_;
+      Seed(s);
+      *seeded = true;
+    }
+    return true;
+  }
+
+  // rhs(s*) and whether a queued start vertex supporting it is underconsistent (see "Goal and
+  // start" in dstar_lite.h).
+  void UpdateStartRhs() {
+    rhs_start_ = kInf;
+    for (VertexId v : start_vertices_) rhs_start_ = std::min(rhs_start_, G(v));
+    start_underconsistent_ = false;
+    for (VertexId v : start_vertices_) {
+      const Node* n = records_.Find(v);
+      if (n != nullptr && n->g == rhs_start_ && n->g < Rhs(v) && n->heap >= 0) {
+        start_underconsistent_ = true;
+      }
+    }
+    start_dirty_ = false;
+  }
+  void SetStartVertices() {
+    start_vertices_.clear();
+    graph_->ForEachVertexAt(query_.start, query_.start_heading,
+                            [&](VertexId v) { start_vertices_.push_back(v); });
+    start_cell_ = graph_->map().geometry().Id(query_.start);
+    start_dirty_ = true;
+  }
+
+  // UpdateVertex's queue step for an inconsistent v with key k: inserted, re-keyed, or left.
+  template <class Counters>
+  void Requeue(VertexId v, const Node& n, const Key& k, Counters& c) {
+    if (n.heap >= 0) {
+      if (heap_.KeyOf(v) == k) return;
+      heap_.Update(v, k);
+      ++c.heap_updates;
+    } else {
+      heap_.Insert(v, k);
+      ++c.heap_pushes;
+    }
+    ++c.key_updates;
+  }
+  // UpdateVertex's step for a consistent v: out of the queue.
+  template <class Counters>
+  void Dequeue(VertexId v, const Node& n, Counters& c) {
+    if (n.heap >= 0) {
+      heap_.Remove(v);
+      ++c.heap_updates;
+    }
+  }
+
+  // Initialize() of the papers ({02''}-{06''}), with lazily reset records. Called by BeginSolve
+  // once the endpoints are known to be inside the graph.
+  void Seed(SearchSummary* s) {
+    records_.Begin(static_cast<std::size_t>(graph_->NumVertices()));
+    heap_.Forget();
+    derived().ResetPolicyState();
+    k_m_ = 0.0;
+    last_start_ = query_.start;
+    goal_cell_ = graph_->map().geometry().Id(query_.goal);
+    if (derived().UsesHeuristic()) {
+      heuristic_.emplace(graph_->MakeHeuristic(query_.start, HeuristicOptions{}, true));
+    } else {
+      heuristic_.reset();
+    }
+    SetStartVertices();
+    changes_.Snapshot(*graph_);
+    path_cache_.Reset();
+    graph_->ForEachVertexAt(query_.goal, kAnyHeading, [&](VertexId v) {
+      Node& n = records_.Touch(v);
+      n.rhs = 0.0;
+      derived().UpdateVertex(v, n, *s);
+    });
+    reinit_pending_ = false;
+    reinit_reason_.clear();
+  }
+
+  // {10''}-{28''} (Anytime D*'s ComputeOrImprovePath), with lazy re-keying ({14''}). Returns
+  // true and sets s->status to kSolved when the loop ends by its own condition; false when the
+  // stop condition interrupted it (s says why).
+  bool ComputeShortestPath(SearchSummary* s, const StopWatch& watch) {
+    StopChecker stop_checker(options_.stop, watch);
+    UpdateStartRhs();
+    if (stop_checker.CancelledAtStart(s)) return false;
+    const auto update = [this, s](VertexId p, Node& m) { derived().UpdateVertex(p, m, *s); };
+    while (!heap_.Empty()) {
+      const typename Heap::Entry top = heap_.Top();
+      if (start_dirty_) UpdateStartRhs();
+      // {10''}, robust to ties: see "Floating point" in dstar_lite.h.
+      if (derived().ReachedStart(top.key)) break;
+      if (stop_checker.ShouldStop(s->expansions, s)) return false;
+      const VertexId u = top.v;
+      Node& n = records_.Raw(u);
+      const Key k_new = derived().KeyOf(u, n);  // {13''}
+      if (top.key < k_new) {                    // {14''}-{15''}: k_m or h grew
+        heap_.Update(u, k_new);
+        ++s->heap_updates;
+        ++s->key_updates;
+        continue;
+      }
+      ++s->expansions;
+      const bool overconsistent = n.g > n.rhs;
+      if (overconsistent || Derived::kPopUnderconsistent) {
+        heap_.Pop();
+        ++s->heap_pops;
+      }
+      if (graph_->CellIdOf(u) == start_cell_) start_dirty_ = true;
+      if (overconsistent) {  // {16''}-{21''}: becomes consistent
+        n.g = n.rhs;
+        derived().OnExpandedOverconsistent(n);
+        LowerPredecessors(*graph_, u, n.g, goal_cell_, records_, s, update);
+      } else {  // {22''}-{28''}: g raised to infinity
+        const double g_old = n.g;
+        n.g = kInf;
+        RaisePredecessors(
+            *graph_, u, g_old, goal_cell_, records_, s,
+            [this](VertexId p) { return ComputeRhs(p); }, update);
+        derived().UpdateVertex(u, n, *s);  // {28''} for s = u: rhs(u) does not depend on g(u)
+      }
+    }
+    if (start_dirty_) UpdateStartRhs();
+    s->status = SearchStatus::kSolved;
+    return true;
+  }
+
+  // The path from the best start vertex: back-pointers, reusing the previous path's still valid
+  // goal-side part and its breakdown (internal/path_cache.h), accepted when its cost agrees with
+  // rhs(s*) (or, with kCachedPathMayBeCheaper, does not exceed it); otherwise -- rounding ties
+  // can leave a back-pointer on an equally good but different successor -- the papers' walk over
+  // argmin c(s, s') + g(s') (O(length x degree)). False when no start vertex has a finite g or
+  // the g-values do not lead to the goal.
+  bool ExtractPathAlong(SearchSummary* s) {
+    const auto g_of = [this](VertexId v) { return G(v); };
+    const VertexId first = BestStartVertex(start_vertices_, g_of);
+    if (first == kInvalidVertex) return false;
+    const std::size_t limit = static_cast<std::size_t>(graph_->NumVertices());
+    auto bp_of = [&](VertexId v) {
+      const Node* n = records_.Find(v);
+      return n ? n->bp : kInvalidVertex;
+    };
+    if (path_cache_.Extract(*graph_, first, goal_cell_, bp_of, limit, s)) {
+      const double tol = 1e-9 * std::max(1.0, rhs_start_);
+      const bool accept = Derived::kCachedPathMayBeCheaper
+                              ? s->breakdown.total <= rhs_start_ + tol
+                              : std::abs(s->breakdown.total - rhs_start_) <= tol;
+      if (accept) {
+        s->cost = s->breakdown.total;
+        s->status = SearchStatus::kSolved;
+        return true;
+      }
+    }
+    path_cache_.Reset();
+    return WalkLookaheadPath(*graph_, first, goal_cell_, g_of, limit, s);
+  }
+
+  const Graph* graph_;
+  Options options_;
+  SearchQuery query_;
+  bool initialized_ = false;
+  bool reinit_pending_ = true;
+  std::string reinit_reason_;
+
+  LazyRecords<Node> records_;
+  Heap heap_;
+  std::optional<Heuristic> heuristic_;
+  double k_m_ = 0.0;
+  Cell last_start_;
+  CellId goal_cell_ = kInvalidCell;
+  CellId start_cell_ = kInvalidCell;
+  std::vector<VertexId> start_vertices_;
+  double rhs_start_ = kInf;
+  bool start_underconsistent_ = false;
+  bool start_dirty_ = true;
+  ChangeProcessor<Graph> changes_;
+  PathCache<Graph> path_cache_;
+  RepairCounters counters_;
+};
+
+}  // namespace riskplan::internal
