@@ -20,8 +20,30 @@
 namespace riskplan::experiments {
 namespace {
 
+// The strategies named in --strategies (comma-separated), in the order of fig. 6.2's bars.
+std::vector<sim::Strategy> ChosenStrategies(const std::string& list) {
+  std::vector<sim::Strategy> chosen;
+  std::stringstream in(list);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    sim::Strategy s;
+    std::string error;
+    if (!EnumFromString(name, &s, &error, "strategy")) {
+      throw ExperimentError("--strategies: " + error);
+    }
+    chosen.push_back(s);
+  }
+  std::vector<sim::Strategy> ordered;
+  for (sim::Strategy s : kStrategies) {
+    if (std::find(chosen.begin(), chosen.end(), s) != chosen.end()) ordered.push_back(s);
+  }
+  if (ordered.empty()) throw ExperimentError("--strategies names no strategy");
+  return ordered;
+}
+
 void RunStrategies(ExperimentContext& ctx) {
   const maps::World world = LoadWorldOrThrow(ctx.String("world"));
+  const std::vector<sim::Strategy> strategies = ChosenStrategies(ctx.String("strategies"));
   FlightConfig base;
   base.planner = ctx.String("planner");
   base.goals = static_cast<int>(ctx.quick() ? std::min<std::int64_t>(ctx.Int("goals"), 2)
@@ -70,11 +92,11 @@ void RunStrategies(ExperimentContext& ctx) {
                                      {"plans"},
                                      {"expansions"},
                                      {"first_plan_cost"}});
-  ctx.SetWorkUnits(static_cast<std::int64_t>(ctx.MyRuns().size()) * 5);
+  ctx.SetWorkUnits(static_cast<std::int64_t>(ctx.MyRuns().size() * strategies.size()));
   for (int run : ctx.MyRuns()) {
     FlightConfig c = base;
     c.seed = ctx.RunSeed(run);
-    for (sim::Strategy strategy : kStrategies) {
+    for (sim::Strategy strategy : strategies) {
       c.strategy = strategy;
       const FlightResult f = FlyMission(world, MakeFlightOptions(c));
       const sim::MissionSummary& s = f.summary;
@@ -149,6 +171,8 @@ Experiment MakeStrategiesExperiment() {
       {"planner", ParameterSpec::Type::kString, "staged",
        "search algorithm: " + riskplan::PlannerNames(riskplan::PlannerUse::kMission)},
       {"max-expansions", ParameterSpec::Type::kInt, "5000", "expansion budget of one plan"},
+      {"strategies", ParameterSpec::Type::kString, "2d,3d,risk,prior,smooth",
+       "the strategies to fly, comma-separated (claims that need a missing one say n/a)"},
   };
   for (ParameterSpec& p : PresetParameters()) e.parameters.push_back(std::move(p));
   e.run = RunStrategies;

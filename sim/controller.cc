@@ -73,6 +73,11 @@ bool PathFollowerOptions::IsValid(std::string* error) const {
   RequirePositive(m, "corner_velocity_change_in_meters_per_second",
                   corner_velocity_change_in_meters_per_second);
   RequirePositive(m, "max_lead_in_meters", max_lead_in_meters);
+  if (m.str().empty() &&
+      !(view_half_angle_in_radians > 0.0 && view_half_angle_in_radians <= 3.141592653589793)) {
+    m << "view_half_angle_in_radians = " << view_half_angle_in_radians << " must be in (0, pi]";
+  }
+  RequirePositive(m, "blind_speed_in_meters_per_second", blind_speed_in_meters_per_second);
   return Finish(m, error);
 }
 

@@ -114,6 +114,13 @@ struct PathFollowerOptions {
   // vehicle's projection on the path by at most max_lead_in_meters.
   double corner_velocity_change_in_meters_per_second = 0.25;
   double max_lead_in_meters = 0.2;
+  // kCorridor with face_direction_of_travel: the camera looks along the nose, and the nose turns at
+  // a limited rate, so after a turn the vehicle would fly for a while towards space it has not
+  // seen. The reference therefore moves at most blind_speed while the path's horizontal direction
+  // is view_half_angle or more off the vehicle's heading, and at most a linear blend towards the
+  // cruise speed as the heading closes in on it (the mission sets the half angle from the camera).
+  double view_half_angle_in_radians = 0.7853981633974483;  // a 90 degree camera
+  double blind_speed_in_meters_per_second = 0.3;
 
   bool IsValid(std::string* error) const;
 };
@@ -122,7 +129,8 @@ struct PathFollowerOptions {
 // monotonically.
 // kCorridor (sim/path_follower_corridor.cc): a reference point moves along the path at a speed
 // profile that brakes (braking_acceleration) to a corner speed before each corner, accelerates at
-// the same rate after it, respects the cruise and climb/descent limits and stops at the end; the
+// the same rate after it, respects the cruise and climb/descent limits and stops at the end, and
+// stays slow while the vehicle's nose (its camera) does not yet point along the path; the
 // controller tracks it in position mode with the reference velocity as feed-forward. Because the
 // reference stays on the path and its velocity changes by at most
 // corner_velocity_change_in_meters_per_second at a corner, the vehicle stays close to the planned
@@ -168,6 +176,8 @@ class PathFollower {
   Setpoint UpdateCorridor(const VehicleState& state, double dt, Setpoint sp);
   // kCorridor: the profile's speed limit at arc length s, and the path's direction there.
   double CorridorSpeedLimit(double s) const;
+  // kCorridor: the speed the vehicle's heading allows along `tangent` (the camera's view).
+  double ViewSpeedLimit(double vehicle_yaw, const Eigen::Vector3d& tangent) const;
   Eigen::Vector3d TangentAt(double s) const;
   void TurnTowards(const Eigen::Vector3d& direction, double dt);
 

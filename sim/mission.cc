@@ -7,6 +7,7 @@
 #include <deque>
 #include <iomanip>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "planners/memory_budget.h"
@@ -431,6 +432,8 @@ MissionSummary Mission::Run(FlightLogWriter* log,
       o.controller.max_up_speed_in_meters_per_second;
   follower_options.max_down_speed_in_meters_per_second =
       o.controller.max_down_speed_in_meters_per_second;
+  follower_options.view_half_angle_in_radians =
+      std::min(std::numbers::pi, 0.5 * o.camera.horizontal_fov_in_radians);
   PathFollower follower(follower_options);
   follower.Hold(start_);
 
@@ -983,6 +986,7 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   add("follower.hold_distance_in_meters", Num(f.hold_distance_in_meters));
   add("follower.max_yaw_rate_in_radians_per_second", Num(f.max_yaw_rate_in_radians_per_second));
   add("follower.face_direction_of_travel", f.face_direction_of_travel ? "true" : "false");
+  add("follower.blind_speed_in_meters_per_second", Num(f.blind_speed_in_meters_per_second));
   const DepthCameraOptions& cam = o.camera;
   add("camera.horizontal_fov_in_radians", Num(cam.horizontal_fov_in_radians));
   add("camera.width_in_pixels", std::to_string(cam.width_in_pixels));

@@ -9,6 +9,14 @@
 //   - the stop at the end: sqrt(2 a (L - s)).
 // The reference accelerates at most at a, so it also leaves every corner slowly; its tangential
 // acceleration is fed forward, so the vehicle does not lag behind it when it brakes.
+//
+// The camera looks along the nose, which turns at a limited rate (1.5 rad/s: about 1 s for a
+// 90 degree corner, plus the yaw loop's lag). Without a further limit the reference reaches
+// 1.5 m/s along a new segment before the camera sees along it, and a wall first observed there
+// (a blocked path, replanned backwards) lies closer than the vehicle's stopping distance. So the
+// speed is also at most blind + (cruise - blind) * max(0, 1 - |heading error| / half angle), with
+// the heading error between the vehicle's yaw and the path's direction at the reference; the
+// reference brakes to it at most at a.
 #include <algorithm>
 #include <cmath>
 
@@ -67,6 +75,20 @@ double PathFollower::CorridorSpeedLimit(double s) const {
   return v;
 }
 
+double PathFollower::ViewSpeedLimit(double vehicle_yaw, const Eigen::Vector3d& tangent) const {
+  const PathFollowerOptions& o = options_;
+  const double horizontal = std::hypot(tangent.x(), tangent.y());
+  // A vertical segment, or a nose that does not follow the path: nothing to look along.
+  if (!o.face_direction_of_travel || horizontal < 0.1 * tangent.norm()) {
+    return o.cruise_speed_in_meters_per_second;
+  }
+  const double off = std::abs(WrapAngle(std::atan2(tangent.y(), tangent.x()) - vehicle_yaw));
+  const double seen = std::clamp(1.0 - off / o.view_half_angle_in_radians, 0.0, 1.0);
+  const double blind =
+      std::min(o.blind_speed_in_meters_per_second, o.cruise_speed_in_meters_per_second);
+  return blind + (o.cruise_speed_in_meters_per_second - blind) * seen;
+}
+
 Setpoint PathFollower::UpdateCorridor(const VehicleState& state, double dt, Setpoint sp) {
   const PathFollowerOptions& o = options_;
   double distance = 0.0;
@@ -90,6 +112,9 @@ Setpoint PathFollower::UpdateCorridor(const VehicleState& state, double dt, Setp
   reference_s_ = std::max(reference_s_, progress_);
   const double a = o.braking_acceleration_in_meters_per_second2;
   double v = std::min(CorridorSpeedLimit(reference_s_), reference_speed_ + a * dt);
+  // Do not outrun the camera: brake (at most at a) towards the speed the heading allows.
+  v = std::min(
+      v, std::max(ViewSpeedLimit(state.Yaw(), TangentAt(reference_s_)), reference_speed_ - a * dt));
   // Let the vehicle catch up when it lags.
   if (reference_s_ - progress_ > o.max_lead_in_meters) {
     v = std::min(v, std::max(0.0, reference_speed_ - a * dt));
