@@ -28,6 +28,10 @@ riskplan_cli_test(navigate_world_nan_goal_is_named
 riskplan_cli_test(navigate_map_rejects_the_3d_only_staged_planner
   EXPECT 2 REGEX "planner 'staged' runs only in 3-D \\(--world\\)"
   ARGS navigate --map ${CMAKE_CURRENT_LIST_DIR}/../data/movingai/2d/arena.map --planners staged)
+riskplan_cli_test(experiment_strategies_unknown_strategy_is_named
+  EXPECT 2 REGEX "--strategies: unknown strategy '4d' \\(valid: 2d, 3d, risk, prior, smooth\\)"
+  OUT ${_nw}/bad_strategies OUT_STATE absent
+  ARGS experiment strategies --strategies 2d,4d --runs 1 --no-progress --out ${_nw}/bad_strategies)
 
 # Every experiment's plot scripts (experiments/plots/) draw from the CSVs of a --quick run: the
 # run only warns when a plot fails, so these check that each PNG the summary links is written.
