@@ -45,6 +45,10 @@ riskplan_cli_test(navigate_map_unknown_tie_breaking_is_named
 riskplan_cli_test(navigate_world_rejects_tie_breaking
   EXPECT 2 REGEX "--tie-breaking are for 2-D maps"
   ARGS navigate --world default --tie-breaking smaller-g)
+riskplan_cli_test(experiment_strategies_unknown_strategy_is_named
+  EXPECT 2 REGEX "--strategies: unknown strategy '4d' \\(valid: 2d, 3d, risk, prior, smooth\\)"
+  OUT ${_nw}/bad_strategies OUT_STATE absent
+  ARGS experiment strategies --strategies 2d,4d --runs 1 --no-progress --out ${_nw}/bad_strategies)
 
 # Every experiment's plot scripts (experiments/plots/) draw from the CSVs of a --quick run: the
 # run only warns when a plot fails, so these check that each PNG the summary links is written.
