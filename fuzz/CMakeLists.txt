@@ -1,15 +1,7 @@
 # libFuzzer targets, one per input format (fuzz/README.md). Built when RISKPLAN_BUILD_FUZZERS is
 # on, which needs clang; scripts/fuzz.sh configures build-fuzz/ with clang-14, the libraries
 # instrumented for coverage (-fsanitize=fuzzer-no-link) and ASan + UBSan.
-set(riskplan_fuzzers
-  movingai_map=planners
-  movingai_scen=planners
-  voxmap=planners
-  world_yaml=maps
-  flight_log=sim
-  record_csv=calibration
-  risk_params=calibration
-  experiment_csv=experiments)
+include(${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake)
 foreach(entry ${riskplan_fuzzers})
   string(REPLACE "=" ";" parts ${entry})
   list(GET parts 0 name)

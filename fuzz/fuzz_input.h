@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <set>
 #include <string>
 
 #include "planners/memory_budget.h"
@@ -19,12 +20,26 @@ namespace riskplan::fuzz {
 // Larger declared sizes still reach the budget check, which is what the fuzzers exercise.
 inline const bool kFuzzMemoryBudgetSet = (SetMemoryBudgetInBytes(64.0 * 1024 * 1024), true);
 
+// The scratch files of this process, removed when it exits normally (a crash leaves its input in
+// the scratch file for a look, besides libFuzzer's own copy in the findings folder).
+struct ScratchFiles {
+  std::set<std::string> paths;
+  ~ScratchFiles() {
+    for (const std::string& path : paths) std::remove(path.c_str());
+  }
+};
+inline ScratchFiles& Scratch() {
+  static ScratchFiles files;
+  return files;
+}
+
 // Writes the fuzzer's bytes to the process's scratch file with the given extension and returns
 // its path (the same path for every call with that extension).
 inline std::string WriteInput(const std::uint8_t* data, std::size_t size, const char* extension) {
   const char* dir = ::access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
   const std::string path =
       std::string(dir) + "/riskplan-fuzz-" + std::to_string(::getpid()) + extension;
+  Scratch().paths.insert(path);
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (f == nullptr) __builtin_trap();
   if (size > 0 && std::fwrite(data, 1, size, f) != size) __builtin_trap();
