@@ -9,6 +9,7 @@
 
 #include "experiments/cli/cli_support.h"
 #include "experiments/cli/commands.h"
+#include "experiments/repeated_messages.h"
 #include "experiments/run_info.h"
 #include "planners/io/temporaries.h"
 #include "planners/memory_budget.h"
@@ -31,6 +32,9 @@ int CheckStandardOutput(int status) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OctoMap reports each out-of-bounds key or ray on std::cerr: a run that hits a bound in a loop
+  // shows each kind of such a message a few times, then only their count at the end.
+  riskplan::experiments::RepeatedMessageLimit library_messages(std::cerr);
   CLI::App app{
       "riskplan: risk-aware path planning for drones (thesis \"Risk-based Pathfinding for "
       "Drones\"). Exit status: 0 success, 1 not solved / check failed, 2 bad input or an "
