@@ -1,6 +1,8 @@
 #!/bin/bash
-# Replays every checked-in fuzz corpus (fuzz/corpus/*/) through its libFuzzer target, a few
-# seconds in all: a regression check for CI. Without clang++-14 it says so and exits 0.
+# Replays every checked-in fuzz corpus (fuzz/corpus/*/) through its libFuzzer program (seconds),
+# after building them with clang-14 in build-fuzz/ (every library, minutes on a cold cache). The
+# tests replay the same corpora without libFuzzer (tests/fuzz/tests.cmake); this script also checks
+# that the fuzz build compiles. Without clang++-14 it says so and exits 0.
 #   scripts/fuzz_replay.sh [BUILD_DIR]      (default build-fuzz/, configured as scripts/fuzz.sh does)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
