@@ -136,8 +136,9 @@ TEST(AsClaim, CarriesTheSampleAndTheTest) {
       CheckClaim("x rises", {0.8, 0.6, 0.9}, {0.0, 1.0}, 30, "distances", "Spearman, Fisher z", 2);
   const Claim claim = AsClaim(c);
   EXPECT_EQ(claim.verdict, "holds");
-  EXPECT_NE(claim.measured.find("30 distances"), std::string::npos) << claim.measured;
-  EXPECT_NE(claim.measured.find("Spearman, Fisher z"), std::string::npos) << claim.measured;
+  EXPECT_EQ(claim.measured, "0.80 [0.60, 0.90]");
+  EXPECT_EQ(claim.sample, "30 distances");
+  EXPECT_EQ(claim.test.rfind("Spearman, Fisher z", 0), 0u) << claim.test;
 }
 
 }  // namespace

@@ -213,8 +213,9 @@ TEST(RiskBoundsExperiment, SummaryBinsConstructedGridsByTheirExpectedFailures) {
   EXPECT_EQ(out.claims[0].verdict, "holds");  // 0.00484 < 0.005, both paths inside the bounds
   // Mean 2e-6 over 3 grids, every one equal: the interval is [2e-6, 2e-6], above 1e-6.
   EXPECT_EQ(out.claims[1].verdict, "does not hold") << out.claims[1].measured;
-  EXPECT_NE(out.claims[1].measured.find("2e-06 [2e-06, 2e-06]; 3 grids"), std::string::npos)
+  EXPECT_NE(out.claims[1].measured.find("2e-06 [2e-06, 2e-06]"), std::string::npos)
       << out.claims[1].measured;
+  EXPECT_EQ(out.claims[1].sample.rfind("3 grids", 0), 0u) << out.claims[1].sample;
   // 3x3 (2e-6) minus 2x2 (0): every resample gives 2e-6 > 0.
   EXPECT_EQ(out.claims[2].verdict, "holds") << out.claims[2].measured;
   // The 3x3 curve: 0 at the bin of 0.01, 2e-6 at 0.1: 1e-6 is half way, at 10^-1.5 = 0.0316.

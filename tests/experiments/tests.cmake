@@ -74,4 +74,7 @@ foreach(_case IN ITEMS risk-bounds:risk_bounds altitude:altitude heuristics:heur
     EXPECT success REGEX "wrote [^\n]*summary.md"
     OUT ${_pw}/${_name}/${_png}.png OUT_STATE created
     ARGS experiment ${_name} --quick --overwrite --no-progress --out ${_pw}/${_name})
+  # A --quick flight experiment takes about a minute of CPU; on a shared 2-core machine its wall
+  # time can pass the CLI tests' 120 s limit, which measures load, not behaviour.
+  set_tests_properties(cli.experiment_${_name}_quick_run_draws_${_png} PROPERTIES TIMEOUT 600)
 endforeach()
