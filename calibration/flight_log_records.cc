@@ -11,11 +11,12 @@
 namespace riskplan::calibration {
 
 bool LooksLikeFlightLog(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string first;
-  if (!std::getline(in, first)) return false;
+  // Only the magic's length is read, so a device or a file without newlines is not read whole.
   constexpr std::string_view kMagic = "riskplan-flight-log";
-  return first.compare(0, kMagic.size(), kMagic) == 0;
+  std::ifstream in(path, std::ios::binary);
+  std::string first(kMagic.size(), '\0');
+  if (!in.read(first.data(), static_cast<std::streamsize>(first.size()))) return false;
+  return first == kMagic;
 }
 
 bool ReadFlightLogRecords(const std::string& path, std::int64_t flight,

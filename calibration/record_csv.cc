@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "planners/io/atomic_file.h"
+#include "planners/io/input_file.h"
 
 namespace riskplan::calibration {
 namespace {
@@ -79,12 +80,9 @@ bool ReadRecordCsv(const std::string& path, std::vector<TraversalRecord>* record
                    RecordFileReport* report, std::string* error) {
   *report = RecordFileReport{};
   report->path = path;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (error) *error = path + ": cannot open: " + std::strerror(errno);
-    return false;
-  }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Bounded: a device is refused and a pipe read only up to a limit (planners/io/input_file.h).
+  std::string text;
+  if (!ReadInputFile(path, &text, error)) return false;
   if (text.empty()) {
     if (error) *error = path + ": empty file (no format line '" + kFormatName + ",1')";
     return false;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "planners/io/atomic_file.h"
+#include "planners/io/input_file.h"
 
 namespace riskplan::maps {
 namespace {
@@ -24,19 +25,8 @@ struct Header {
 };
 
 bool ReadWholeFile(const std::string& path, std::string* out, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = path + ": cannot open: " + std::strerror(errno);
-    return false;
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) {
-    *error = path + ": read error";
-    return false;
-  }
-  *out = s.str();
-  return true;
+  // Bounded: a device is refused and a pipe read only up to a limit (planners/io/input_file.h).
+  return ReadInputFile(path, out, error);
 }
 
 // Parses the text header (AbstractOcTree::readHeader's grammar: "id", "size", "res" lines,

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "maps/internal/builtin_worlds.h"
+#include "planners/io/input_file.h"
 
 namespace riskplan::maps {
 namespace {
@@ -253,14 +254,10 @@ bool ParseWorld(const std::string& text, const std::string& source, World* out,
 }
 
 bool LoadWorldFile(const std::string& path, World* out, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (error) *error = path + ": cannot open world file";
-    return false;
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return ParseWorld(s.str(), path, out, error);
+  // Bounded: a device is refused and a pipe read only up to a limit (planners/io/input_file.h).
+  std::string text;
+  if (!ReadInputFile(path, &text, error)) return false;
+  return ParseWorld(text, path, out, error);
 }
 
 std::vector<std::string> BuiltinWorldNames() {

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <variant>
 
+#include "planners/io/input_file.h"
+
 namespace riskplan::sim {
 namespace {
 
@@ -497,14 +499,10 @@ bool ParseFlightLog(std::string_view text, const std::string& source, FlightLog*
 }
 
 bool ReadFlightLog(const std::string& path, FlightLog* out, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (error) *error = "cannot open flight log '" + path + "': " + std::strerror(errno);
-    return false;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ParseFlightLog(ss.str(), path, out, error);
+  // Bounded: a device is refused and a pipe read only up to a limit (planners/io/input_file.h).
+  std::string text;
+  if (!ReadInputFile(path, &text, error)) return false;
+  return ParseFlightLog(text, path, out, error);
 }
 
 bool MaskWallClockFields(std::string_view text, std::string* out, std::string* error) {

@@ -50,7 +50,7 @@ bool CheckCellCount(const TextFile& file, std::int64_t cells, std::string* error
                                 " cells, more than the 2^31 - 1 a graph can index");
   }
   const std::string over = CheckMemoryBudget(static_cast<double>(cells) * kBytesPerMapCell,
-                                             "the map's " + std::to_string(cells) + " cells");
+                                             "a map of " + std::to_string(cells) + " cells");
   if (!over.empty()) return file.Fail(error, over);
   return true;
 }

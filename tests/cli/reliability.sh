@@ -228,16 +228,21 @@ case $case_name in
     ;;
   sizes_from_files_and_flags_are_checked_against_the_memory_budget)
     printf 'type octile\nheight 46000\nwidth 46000\nmap\n' >h.map
-    run 2 "h.map:[0-9]+: the map's 2116000000 cells needs [0-9.]+ GiB, more than the memory budget of 4.0 GiB" plan --map h.map --start 0,0 --goal 1,1
+    run 2 "h.map:[0-9]+: a map of 2116000000 cells needs [0-9.]+ GiB, more than the memory budget of 4.0 GiB" plan --map h.map --start 0,0 --goal 1,1
     printf 'voxel 1000 1000 1000\n' >v.3dmap
     run 2 "v.3dmap:1: .*needs .* GiB, more than the memory budget" plan --map v.3dmap --start 0,0,0 --goal 1,1,1
-    run 2 "cells needs 56 KiB, more than the memory budget of 10 KiB" --memory-budget 0.00001 plan --map "$M/arena.map" --start 1,11 --goal 1,12
+    run 2 "a map of [0-9]+ cells needs 56 KiB, more than the memory budget of 10 KiB" --memory-budget 0.00001 plan --map "$M/arena.map" --start 1,11 --goal 1,12
     run 0 "" --memory-budget 0.1 plan --map "$M/arena.map" --start 1,11 --goal 1,12
     run 2 "--flights 100000000 needs .*, more than the memory budget" calibrate --write-synthetic s.csv --flights 100000000
     [[ ! -e s.csv ]] || fail "s.csv written"
     run 2 "--runs 2000000000 needs .*memory budget" $(quick --runs 2000000000 --out big)
     [[ ! -e big ]] || fail "--out big left behind"
     run 2 "/dev/zero: is a character device, not a file to read" plan --map /dev/zero --start 0,0 --goal 1,1
+    # Every other loader reads through the same bounded reader: a device never hangs a command.
+    run 2 "/dev/zero: is a character device, not a file to read" calibrate --logs /dev/zero --out z.yaml
+    [[ ! -e z.yaml ]] || fail "calibrate --logs /dev/zero wrote z.yaml"
+    run 2 "/dev/zero: is a character device, not a file to read" fly --world /dev/zero --goals 1 --no-plots --out z1
+    [[ ! -e z1 ]] || fail "fly --world /dev/zero left --out z1"
     ;;
   unbounded_values_are_refused_with_their_bound)
     # A world of 8 km: the planning grid alone would need tens of GiB.
