@@ -9,6 +9,11 @@ function(riskplan_module_tests module)
   endif()
   set(target riskplan_${module}_tests)
   add_executable(${target} ${sources})
+  # Test programs compile at -O1 in the optimised configurations: they are instantiation-heavy
+  # (every planner x every graph), -O1 takes about 0.6x the compile CPU of -O2/-O3 per file, and
+  # their run time is a small part of a test run. The libraries and the CLI they test keep the
+  # configuration's flags, and benchmarks (tests/benchmarks) are built as configured.
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     RISKPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
