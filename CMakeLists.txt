@@ -32,6 +32,7 @@ add_compile_options(-Wall -Wextra)
 
 include(cmake/RiskplanDependencies.cmake)
 include(cmake/RiskplanRevision.cmake)
+include(cmake/RiskplanIncludes.cmake)
 
 # Modules, in dependency order: planners <- maps <- sim <- calibration <- experiments (the CLI).
 foreach(module planners maps sim calibration experiments)

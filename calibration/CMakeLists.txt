@@ -14,10 +14,7 @@ add_library(riskplan_calibration
 add_library(riskplan::calibration ALIAS riskplan_calibration)
 set_target_properties(riskplan_calibration PROPERTIES
   EXPORT_NAME calibration OUTPUT_NAME riskplan_calibration)
-target_include_directories(riskplan_calibration PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/riskplan>)
-target_compile_features(riskplan_calibration PUBLIC cxx_std_20)
+riskplan_module_includes(riskplan_calibration calibration)
 
 # cmake/RiskplanDependencies.cmake finds Ceres (and yaml-cpp) as soon as calibration/ exists; the
 # find_package calls here only matter if this folder is configured on its own.

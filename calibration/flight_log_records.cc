@@ -1,11 +1,11 @@
-#include "calibration/flight_log_records.h"
+#include "riskplan/calibration/flight_log_records.h"
 
 #include <cmath>
 #include <fstream>
 #include <string_view>
 
 #ifdef RISKPLAN_CALIBRATION_HAVE_SIM
-#include "sim/flight_log.h"
+#include "riskplan/sim/flight_log.h"
 #endif
 
 namespace riskplan::calibration {

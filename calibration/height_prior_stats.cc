@@ -1,11 +1,11 @@
-#include "calibration/height_prior_stats.h"
+#include "riskplan/calibration/height_prior_stats.h"
 
 #include <cmath>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 
-#include "calibration/records.h"
+#include "riskplan/calibration/records.h"
 
 namespace riskplan::calibration {
 

@@ -1,4 +1,4 @@
-#include "calibration/record_csv.h"
+#include "riskplan/calibration/record_csv.h"
 
 #include <cerrno>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "planners/io/atomic_file.h"
+#include "riskplan/planners/io/atomic_file.h"
 
 namespace riskplan::calibration {
 namespace {

@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "calibration/records.h"
+#include "riskplan/calibration/records.h"
 
 namespace riskplan::calibration {
 

@@ -1,4 +1,4 @@
-#include "calibration/records.h"
+#include "riskplan/calibration/records.h"
 
 #include <algorithm>
 #include <cmath>

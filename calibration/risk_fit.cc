@@ -1,4 +1,4 @@
-#include "calibration/risk_fit.h"
+#include "riskplan/calibration/risk_fit.h"
 
 #include <ceres/ceres.h>
 
@@ -10,7 +10,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "calibration/internal/logistic_fit.h"
+#include "riskplan/calibration/internal/logistic_fit.h"
 
 namespace riskplan::calibration {
 namespace {

@@ -65,9 +65,9 @@
 #include <utility>
 #include <vector>
 
-#include "calibration/records.h"
-#include "planners/enum_names.h"
-#include "planners/risk_model.h"
+#include "riskplan/calibration/records.h"
+#include "riskplan/planners/enum_names.h"
+#include "riskplan/planners/risk_model.h"
 
 namespace riskplan::calibration {
 

@@ -1,4 +1,4 @@
-#include "calibration/risk_params_io.h"
+#include "riskplan/calibration/risk_params_io.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,8 +7,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "planners/io/atomic_file.h"
-#include "planners/io/input_file.h"
+#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/planners/io/input_file.h"
 
 namespace riskplan::calibration {
 namespace {

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "calibration/risk_fit.h"
-#include "planners/risk_model.h"
+#include "riskplan/calibration/risk_fit.h"
+#include "riskplan/planners/risk_model.h"
 
 namespace riskplan::calibration {
 

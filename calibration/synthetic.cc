@@ -1,4 +1,4 @@
-#include "calibration/synthetic.h"
+#include "riskplan/calibration/synthetic.h"
 
 #include <cmath>
 #include <functional>

@@ -13,7 +13,7 @@
 #include <functional>
 #include <vector>
 
-#include "calibration/records.h"
+#include "riskplan/calibration/records.h"
 
 namespace riskplan::calibration {
 

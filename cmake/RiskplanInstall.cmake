@@ -3,7 +3,7 @@
 #
 #   cmake --install build --prefix P   gives
 #     P/lib/libriskplan_<module>.a                        riskplan::<module> for every module built
-#     P/include/riskplan/<module>/**/*.h                  #include "planners/astar.h" as in-tree
+#     P/include/riskplan/<module>/**/*.h                  #include "riskplan/planners/astar.h"
 #     P/bin/<program>                                     executables defined in the module folders
 #     P/lib/cmake/riskplan/riskplanConfig.cmake (+ version file, riskplanTargets.cmake)
 #
@@ -14,7 +14,8 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(RISKPLAN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/riskplan)
-# Must match the $<INSTALL_INTERFACE:include/riskplan> of the module targets.
+# The headers' folder; the module targets' $<INSTALL_INTERFACE:include> is its parent, since every
+# include names the riskplan/ prefix (cmake/RiskplanIncludes.cmake).
 set(RISKPLAN_INSTALL_INCLUDEDIR include/riskplan)
 
 # The in-project library targets a target links (directly), aliases resolved. Link items can be
@@ -84,7 +85,7 @@ if(_riskplan_exported)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-    INCLUDES DESTINATION ${RISKPLAN_INSTALL_INCLUDEDIR})
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()
 
 # Headers keep their in-tree path below include/riskplan: planners/*.h, planners/internal/*.h, ...

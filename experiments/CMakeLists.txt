@@ -8,10 +8,7 @@ add_library(riskplan_experiments ${riskplan_experiments_sources})
 add_library(riskplan::experiments ALIAS riskplan_experiments)
 set_target_properties(riskplan_experiments PROPERTIES
   EXPORT_NAME experiments OUTPUT_NAME riskplan_experiments)
-target_include_directories(riskplan_experiments PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/riskplan>)
-target_compile_features(riskplan_experiments PUBLIC cxx_std_20)
+riskplan_module_includes(riskplan_experiments experiments)
 # The experiments use every module below them (experiment_list.h); CLI11 stays in the CLI.
 target_link_libraries(riskplan_experiments PUBLIC riskplan::planners)
 foreach(dependency maps sim calibration)

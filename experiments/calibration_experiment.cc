@@ -29,11 +29,11 @@
 #include <cmath>
 #include <optional>
 
-#include "calibration/risk_params_io.h"
-#include "experiments/calibration_loop.h"
-#include "experiments/calibration_rounds.h"
-#include "experiments/experiment_list.h"
-#include "maps/world_file.h"
+#include "riskplan/calibration/risk_params_io.h"
+#include "riskplan/experiments/calibration_loop.h"
+#include "riskplan/experiments/calibration_rounds.h"
+#include "riskplan/experiments/experiment_list.h"
+#include "riskplan/maps/world_file.h"
 
 namespace riskplan::experiments {
 namespace {

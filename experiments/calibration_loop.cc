@@ -1,4 +1,4 @@
-#include "experiments/calibration_loop.h"
+#include "riskplan/experiments/calibration_loop.h"
 
 #include <unistd.h>
 
@@ -9,10 +9,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "calibration/flight_log_records.h"
-#include "experiments/experiment.h"
-#include "planners/io/temporaries.h"
-#include "sim/flight_log.h"
+#include "riskplan/calibration/flight_log_records.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/planners/io/temporaries.h"
+#include "riskplan/sim/flight_log.h"
 
 namespace riskplan::experiments {
 namespace {

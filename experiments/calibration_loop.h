@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "calibration/records.h"
-#include "calibration/risk_fit.h"
-#include "experiments/experiment.h"
-#include "maps/world.h"
-#include "planners/risk_model.h"
-#include "sim/mission.h"
+#include "riskplan/calibration/records.h"
+#include "riskplan/calibration/risk_fit.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/maps/world.h"
+#include "riskplan/planners/risk_model.h"
+#include "riskplan/sim/mission.h"
 
 namespace riskplan::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/calibration_rounds.h"
+#include "riskplan/experiments/calibration_rounds.h"
 
 #include <algorithm>
 #include <cmath>

@@ -31,9 +31,9 @@
 #include <string>
 #include <vector>
 
-#include "calibration/records.h"
-#include "calibration/risk_fit.h"
-#include "planners/risk_model.h"
+#include "riskplan/calibration/records.h"
+#include "riskplan/calibration/risk_fit.h"
+#include "riskplan/planners/risk_model.h"
 
 namespace riskplan::experiments {
 

@@ -8,14 +8,14 @@
 #include <map>
 #include <sstream>
 
-#include "calibration/risk_fit.h"
-#include "calibration/risk_params_io.h"
-#include "experiments/calibration_loop.h"
-#include "experiments/calibration_rounds.h"
-#include "experiments/claim_statistics.h"
-#include "experiments/run_info.h"
-#include "experiments/verdict.h"
-#include "planners/io/atomic_file.h"
+#include "riskplan/calibration/risk_fit.h"
+#include "riskplan/calibration/risk_params_io.h"
+#include "riskplan/experiments/calibration_loop.h"
+#include "riskplan/experiments/calibration_rounds.h"
+#include "riskplan/experiments/claim_statistics.h"
+#include "riskplan/experiments/run_info.h"
+#include "riskplan/experiments/verdict.h"
+#include "riskplan/planners/io/atomic_file.h"
 
 namespace riskplan::experiments {
 namespace {

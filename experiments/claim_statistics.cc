@@ -1,11 +1,11 @@
-#include "experiments/claim_statistics.h"
+#include "riskplan/experiments/claim_statistics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 
-#include "experiments/planning_setup.h"
+#include "riskplan/experiments/planning_setup.h"
 
 namespace riskplan::experiments {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/experiment.h"
-#include "experiments/verdict.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/experiments/verdict.h"
 
 namespace riskplan::experiments {
 

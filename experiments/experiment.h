@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "planners/statistics.h"
+#include "riskplan/planners/statistics.h"
 
 namespace riskplan::experiments {
 

@@ -1,5 +1,5 @@
 // The registry of `riskplan experiment` (experiment_list.h).
-#include "experiments/experiment_list.h"
+#include "riskplan/experiments/experiment_list.h"
 
 #include <algorithm>
 

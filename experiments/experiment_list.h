@@ -2,7 +2,7 @@
 // Add a line here and one in experiment_list.cc.
 #pragma once
 
-#include "experiments/experiment.h"
+#include "riskplan/experiments/experiment.h"
 
 namespace riskplan::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/flight_runs.h"
+#include "riskplan/experiments/flight_runs.h"
 
 #include <unistd.h>
 
@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "experiments/experiment.h"
-#include "maps/world_file.h"
-#include "planners/io/temporaries.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/maps/world_file.h"
+#include "riskplan/planners/io/temporaries.h"
 
 namespace riskplan::experiments {
 namespace {

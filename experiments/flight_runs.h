@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "experiments/experiment.h"
-#include "experiments/planning_setup.h"
-#include "maps/world.h"
-#include "sim/flight_log.h"
-#include "sim/mission.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/experiments/planning_setup.h"
+#include "riskplan/maps/world.h"
+#include "riskplan/sim/flight_log.h"
+#include "riskplan/sim/mission.h"
 
 namespace riskplan::experiments {
 

@@ -29,11 +29,11 @@
 #include <map>
 #include <random>
 
-#include "experiments/claim_statistics.h"
-#include "experiments/experiment_list.h"
-#include "experiments/planning_setup.h"
-#include "planners/dense_risk_map.h"
-#include "planners/planner.h"
+#include "riskplan/experiments/claim_statistics.h"
+#include "riskplan/experiments/experiment_list.h"
+#include "riskplan/experiments/planning_setup.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/planner.h"
 
 namespace riskplan::experiments {
 namespace {

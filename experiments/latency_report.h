@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/experiment.h"
+#include "riskplan/experiments/experiment.h"
 
 namespace riskplan::experiments {
 

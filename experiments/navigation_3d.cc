@@ -1,4 +1,4 @@
-#include "experiments/navigation_3d.h"
+#include "riskplan/experiments/navigation_3d.h"
 
 #include <time.h>
 
@@ -8,11 +8,11 @@
 #include <numbers>
 #include <sstream>
 
-#include "planners/best_first_search.h"
-#include "planners/pose_graph.h"
-#include "planners/staged_pipeline.h"
-#include "planners/statistics.h"
-#include "sim/random.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/pose_graph.h"
+#include "riskplan/planners/staged_pipeline.h"
+#include "riskplan/planners/statistics.h"
+#include "riskplan/sim/random.h"
 
 namespace riskplan::experiments {
 namespace {

@@ -36,11 +36,11 @@
 #include <utility>
 #include <vector>
 
-#include "maps/risk_octree.h"
-#include "maps/world.h"
-#include "planners/dense_risk_map.h"
-#include "planners/navigation.h"
-#include "sim/strategy.h"
+#include "riskplan/maps/risk_octree.h"
+#include "riskplan/maps/world.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/navigation.h"
+#include "riskplan/sim/strategy.h"
 
 namespace riskplan::experiments {
 

@@ -1,11 +1,11 @@
-#include "experiments/navigation_3d_report.h"
+#include "riskplan/experiments/navigation_3d_report.h"
 
 #include <algorithm>
 #include <iomanip>
 #include <numeric>
 #include <sstream>
 
-#include "experiments/experiment.h"
+#include "riskplan/experiments/experiment.h"
 
 namespace riskplan::experiments {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/navigation_3d.h"
+#include "riskplan/experiments/navigation_3d.h"
 
 namespace riskplan::experiments {
 

@@ -1,13 +1,13 @@
-#include "experiments/navigation_experiment.h"
+#include "riskplan/experiments/navigation_experiment.h"
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
-#include "planners/best_first_search.h"
-#include "planners/grid_graph_2d.h"
-#include "planners/statistics.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/grid_graph_2d.h"
+#include "riskplan/planners/statistics.h"
 
 namespace riskplan::experiments {
 namespace {

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "planners/navigation.h"
-#include "planners/voxel_grid.h"
+#include "riskplan/planners/navigation.h"
+#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::experiments {
 

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <sstream>
 
-#include "experiments/navigation_3d.h"
-#include "maps/voxelise.h"
-#include "planners/best_first_search.h"
-#include "planners/cell_graph_3d.h"
-#include "sim/random.h"
-#include "sim/sensors.h"
+#include "riskplan/experiments/navigation_3d.h"
+#include "riskplan/maps/voxelise.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/cell_graph_3d.h"
+#include "riskplan/sim/random.h"
+#include "riskplan/sim/sensors.h"
 
 namespace riskplan::experiments {
 namespace {

@@ -1,4 +1,4 @@
-#include "experiments/planning_setup.h"
+#include "riskplan/experiments/planning_setup.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <numeric>
 #include <sstream>
 
-#include "maps/voxelise.h"
-#include "maps/world_file.h"
+#include "riskplan/maps/voxelise.h"
+#include "riskplan/maps/world_file.h"
 
 namespace riskplan::experiments {
 

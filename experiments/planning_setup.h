@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "experiments/experiment.h"
-#include "maps/world.h"
-#include "planners/cost_model.h"
-#include "planners/planner.h"
-#include "planners/risk_model.h"
-#include "planners/voxel_grid.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/maps/world.h"
+#include "riskplan/planners/cost_model.h"
+#include "riskplan/planners/planner.h"
+#include "riskplan/planners/risk_model.h"
+#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/plot_runner.h"
+#include "riskplan/experiments/plot_runner.h"
 
 #include <spawn.h>
 #include <sys/wait.h>

@@ -1,4 +1,4 @@
-#include "experiments/repeated_messages.h"
+#include "riskplan/experiments/repeated_messages.h"
 
 #include <algorithm>
 #include <cctype>

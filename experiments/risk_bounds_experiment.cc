@@ -23,10 +23,10 @@
 #include <numeric>
 #include <random>
 
-#include "experiments/claim_statistics.h"
-#include "experiments/experiment_list.h"
-#include "experiments/planning_setup.h"
-#include "experiments/risk_paths.h"
+#include "riskplan/experiments/claim_statistics.h"
+#include "riskplan/experiments/experiment_list.h"
+#include "riskplan/experiments/planning_setup.h"
+#include "riskplan/experiments/risk_paths.h"
 
 namespace riskplan::experiments {
 namespace {

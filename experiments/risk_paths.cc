@@ -1,4 +1,4 @@
-#include "experiments/risk_paths.h"
+#include "riskplan/experiments/risk_paths.h"
 
 #include <cmath>
 #include <functional>

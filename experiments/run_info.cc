@@ -1,4 +1,4 @@
-#include "experiments/run_info.h"
+#include "riskplan/experiments/run_info.h"
 
 #include <unistd.h>
 

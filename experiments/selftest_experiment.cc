@@ -5,7 +5,7 @@
 #include <chrono>
 #include <random>
 
-#include "experiments/experiment_list.h"
+#include "riskplan/experiments/experiment_list.h"
 
 namespace riskplan::experiments {
 

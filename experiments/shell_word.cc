@@ -1,4 +1,4 @@
-#include "experiments/shell_word.h"
+#include "riskplan/experiments/shell_word.h"
 
 namespace riskplan::experiments {
 

@@ -13,9 +13,9 @@
 #include <map>
 #include <sstream>
 
-#include "experiments/experiment_list.h"
-#include "experiments/flight_runs.h"
-#include "experiments/internal/strategies.h"
+#include "riskplan/experiments/experiment_list.h"
+#include "riskplan/experiments/flight_runs.h"
+#include "riskplan/experiments/internal/strategies.h"
 
 namespace riskplan::experiments {
 namespace {

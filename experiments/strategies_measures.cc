@@ -1,4 +1,4 @@
-#include "experiments/internal/strategies_measures.h"
+#include "riskplan/experiments/internal/strategies_measures.h"
 
 #include <algorithm>
 #include <cmath>

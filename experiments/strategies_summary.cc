@@ -9,12 +9,12 @@
 #include <map>
 #include <sstream>
 
-#include "experiments/claim_statistics.h"
-#include "experiments/flight_runs.h"
-#include "experiments/internal/strategies.h"
-#include "experiments/internal/strategies_measures.h"
-#include "experiments/verdict.h"
-#include "sim/mission.h"
+#include "riskplan/experiments/claim_statistics.h"
+#include "riskplan/experiments/flight_runs.h"
+#include "riskplan/experiments/internal/strategies.h"
+#include "riskplan/experiments/internal/strategies_measures.h"
+#include "riskplan/experiments/verdict.h"
+#include "riskplan/sim/mission.h"
 
 namespace riskplan::experiments {
 namespace {

@@ -16,16 +16,16 @@
 #include <map>
 #include <sstream>
 
-#include "experiments/experiment_list.h"
-#include "experiments/internal/unknown_terrain_summary.h"
-#include "experiments/navigation_3d.h"
-#include "experiments/navigation_3d_report.h"
-#include "experiments/navigation_experiment.h"
-#include "experiments/plot_runner.h"
-#include "maps/world_file.h"
-#include "planners/io/map_file.h"
-#include "planners/io/movingai.h"
-#include "sim/random.h"
+#include "riskplan/experiments/experiment_list.h"
+#include "riskplan/experiments/internal/unknown_terrain_summary.h"
+#include "riskplan/experiments/navigation_3d.h"
+#include "riskplan/experiments/navigation_3d_report.h"
+#include "riskplan/experiments/navigation_experiment.h"
+#include "riskplan/experiments/plot_runner.h"
+#include "riskplan/maps/world_file.h"
+#include "riskplan/planners/io/map_file.h"
+#include "riskplan/planners/io/movingai.h"
+#include "riskplan/sim/random.h"
 
 namespace riskplan::experiments {
 namespace {

@@ -1,14 +1,14 @@
 // The summary of `riskplan experiment unknown-terrain` (unknown_terrain_experiment.cc): ratio
 // tables of every planner against its baseline, pooled over the runs, and the claims of the
 // targets. Computed from the CSVs alone.
-#include "experiments/internal/unknown_terrain_summary.h"
+#include "riskplan/experiments/internal/unknown_terrain_summary.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
-#include "experiments/navigation_3d_report.h"
+#include "riskplan/experiments/navigation_3d_report.h"
 
 namespace riskplan::experiments {
 namespace {

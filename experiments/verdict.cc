@@ -1,4 +1,4 @@
-#include "experiments/verdict.h"
+#include "riskplan/experiments/verdict.h"
 
 #include <algorithm>
 #include <cmath>

@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/experiment.h"
+#include "riskplan/experiments/experiment.h"
 
 namespace riskplan::experiments {
 

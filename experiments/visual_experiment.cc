@@ -21,10 +21,10 @@
 #include <map>
 #include <sstream>
 
-#include "experiments/claim_statistics.h"
-#include "experiments/experiment_list.h"
-#include "experiments/flight_runs.h"
-#include "experiments/verdict.h"
+#include "riskplan/experiments/claim_statistics.h"
+#include "riskplan/experiments/experiment_list.h"
+#include "riskplan/experiments/flight_runs.h"
+#include "riskplan/experiments/verdict.h"
 
 namespace riskplan::experiments {
 namespace {

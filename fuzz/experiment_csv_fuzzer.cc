@@ -2,8 +2,8 @@
 // reads each shard's tables; the typed accessors run over every column as a summary would.
 #include <exception>
 
-#include "experiments/experiment.h"
 #include "fuzz/fuzz_input.h"
+#include "riskplan/experiments/experiment.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = riskplan::fuzz::WriteInput(data, size, ".csv");

@@ -2,7 +2,7 @@
 #include <string_view>
 
 #include "fuzz/fuzz_input.h"
-#include "sim/flight_log.h"
+#include "riskplan/sim/flight_log.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -1,7 +1,7 @@
 // Fitted risk-parameter YAML files (calibration/risk_params_io.h), as `riskplan fly
 // --risk-params` reads them.
-#include "calibration/risk_params_io.h"
 #include "fuzz/fuzz_input.h"
+#include "riskplan/calibration/risk_params_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = riskplan::fuzz::WriteInput(data, size, ".yaml");

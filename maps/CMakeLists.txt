@@ -29,10 +29,7 @@ add_library(riskplan_maps
 )
 add_library(riskplan::maps ALIAS riskplan_maps)
 set_target_properties(riskplan_maps PROPERTIES EXPORT_NAME maps OUTPUT_NAME riskplan_maps)
-target_include_directories(riskplan_maps PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/riskplan>)
-target_compile_features(riskplan_maps PUBLIC cxx_std_20)
+riskplan_module_includes(riskplan_maps maps)
 # OctoMap is public (RiskOcTree derives from octomap::OcTree); yaml-cpp only serves the world
 # loader's .cc.
 target_link_libraries(riskplan_maps

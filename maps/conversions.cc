@@ -1,9 +1,9 @@
-#include "maps/conversions.h"
+#include "riskplan/maps/conversions.h"
 
 #include <algorithm>
 
-#include "maps/internal/octree_blocks.h"
-#include "maps/risk_octree.h"
+#include "riskplan/maps/internal/octree_blocks.h"
+#include "riskplan/maps/risk_octree.h"
 
 namespace riskplan::maps {
 

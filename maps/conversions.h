@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "maps/sensor_model.h"
-#include "planners/voxel_grid.h"
+#include "riskplan/maps/sensor_model.h"
+#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::maps {
 

@@ -1,4 +1,4 @@
-#include "maps/map_statistics.h"
+#include "riskplan/maps/map_statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "maps/conversions.h"
+#include "riskplan/maps/conversions.h"
 
 namespace riskplan::maps {
 

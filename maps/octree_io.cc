@@ -1,4 +1,4 @@
-#include "maps/octree_io.h"
+#include "riskplan/maps/octree_io.h"
 
 #include <cerrno>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "planners/io/atomic_file.h"
+#include "riskplan/planners/io/atomic_file.h"
 
 namespace riskplan::maps {
 namespace {

@@ -14,7 +14,7 @@
 #include <memory>
 #include <string>
 
-#include "maps/sensor_model.h"
+#include "riskplan/maps/sensor_model.h"
 
 namespace riskplan::maps {
 

@@ -1,4 +1,4 @@
-#include "maps/planning_input.h"
+#include "riskplan/maps/planning_input.h"
 
 #include <octomap/OcTree.h>
 
@@ -10,11 +10,11 @@
 #include <sstream>
 #include <utility>
 
-#include "maps/conversions.h"
-#include "maps/octree_io.h"
-#include "maps/voxelise.h"
-#include "maps/world_file.h"
-#include "planners/io/map_file.h"
+#include "riskplan/maps/conversions.h"
+#include "riskplan/maps/octree_io.h"
+#include "riskplan/maps/voxelise.h"
+#include "riskplan/maps/world_file.h"
+#include "riskplan/planners/io/map_file.h"
 
 namespace riskplan::maps {
 namespace {

@@ -17,10 +17,10 @@
 #include <utility>
 #include <vector>
 
-#include "maps/sensor_model.h"
-#include "planners/enum_names.h"
-#include "planners/types.h"
-#include "planners/voxel_grid.h"
+#include "riskplan/maps/sensor_model.h"
+#include "riskplan/planners/enum_names.h"
+#include "riskplan/planners/types.h"
+#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::maps {
 

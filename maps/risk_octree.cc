@@ -1,11 +1,11 @@
-#include "maps/risk_octree.h"
+#include "riskplan/maps/risk_octree.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "maps/internal/octree_blocks.h"
-#include "planners/check.h"
+#include "riskplan/maps/internal/octree_blocks.h"
+#include "riskplan/planners/check.h"
 
 namespace riskplan::maps {
 namespace {

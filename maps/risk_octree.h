@@ -27,10 +27,10 @@
 #include <string>
 #include <vector>
 
-#include "maps/sensor_model.h"
-#include "planners/risk_model.h"
-#include "planners/types.h"
-#include "planners/voxel_grid.h"
+#include "riskplan/maps/sensor_model.h"
+#include "riskplan/planners/risk_model.h"
+#include "riskplan/planners/types.h"
+#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::maps {
 

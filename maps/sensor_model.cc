@@ -1,4 +1,4 @@
-#include "maps/sensor_model.h"
+#include "riskplan/maps/sensor_model.h"
 
 #include <octomap/OcTree.h>
 

@@ -1,11 +1,11 @@
-#include "maps/voxelise.h"
+#include "riskplan/maps/voxelise.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "maps/internal/octree_blocks.h"
-#include "planners/memory_budget.h"
+#include "riskplan/maps/internal/octree_blocks.h"
+#include "riskplan/planners/memory_budget.h"
 
 namespace riskplan::maps {
 namespace {

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "planners/enum_names.h"
-#include "planners/types.h"
+#include "riskplan/planners/enum_names.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan::maps {
 

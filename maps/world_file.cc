@@ -1,4 +1,4 @@
-#include "maps/world_file.h"
+#include "riskplan/maps/world_file.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "maps/internal/builtin_worlds.h"
+#include "riskplan/maps/internal/builtin_worlds.h"
 
 namespace riskplan::maps {
 namespace {

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "maps/world.h"
+#include "riskplan/maps/world.h"
 
 namespace riskplan::maps {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "maps/world.h"
+#include "riskplan/maps/world.h"
 
 namespace riskplan::maps {
 namespace {

@@ -17,7 +17,4 @@ add_library(riskplan_planners
 )
 add_library(riskplan::planners ALIAS riskplan_planners)
 set_target_properties(riskplan_planners PROPERTIES EXPORT_NAME planners OUTPUT_NAME riskplan_planners)
-target_include_directories(riskplan_planners PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/riskplan>)
-target_compile_features(riskplan_planners PUBLIC cxx_std_20)
+riskplan_module_includes(riskplan_planners planners)

@@ -33,9 +33,9 @@
 #include <string>
 #include <vector>
 
-#include "planners/anytime_options.h"
-#include "planners/internal/incremental_core.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/anytime_options.h"
+#include "riskplan/planners/internal/incremental_core.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/search_options.h"
+#include "riskplan/planners/search_options.h"
 
 namespace riskplan {
 

@@ -28,11 +28,11 @@
 #include <string>
 #include <vector>
 
-#include "planners/anytime_options.h"
-#include "planners/internal/endpoints.h"
-#include "planners/internal/key_heap.h"
-#include "planners/internal/lazy_records.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/anytime_options.h"
+#include "riskplan/planners/internal/endpoints.h"
+#include "riskplan/planners/internal/key_heap.h"
+#include "riskplan/planners/internal/lazy_records.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
 

@@ -21,11 +21,11 @@
 #include <utility>
 #include <vector>
 
-#include "planners/internal/best_first_loop.h"
-#include "planners/internal/endpoints.h"
-#include "planners/search_options.h"
-#include "planners/search_state.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/internal/best_first_loop.h"
+#include "riskplan/planners/internal/endpoints.h"
+#include "riskplan/planners/search_options.h"
+#include "riskplan/planners/search_state.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
 

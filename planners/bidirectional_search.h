@@ -11,13 +11,13 @@
 #include <limits>
 #include <vector>
 
-#include "planners/internal/endpoints.h"
-#include "planners/internal/improvement.h"
-#include "planners/internal/open_list.h"
-#include "planners/internal/stop_checker.h"
-#include "planners/search_options.h"
-#include "planners/search_state.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/internal/endpoints.h"
+#include "riskplan/planners/internal/improvement.h"
+#include "riskplan/planners/internal/open_list.h"
+#include "riskplan/planners/internal/stop_checker.h"
+#include "riskplan/planners/search_options.h"
+#include "riskplan/planners/search_state.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
 

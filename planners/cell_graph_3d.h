@@ -8,12 +8,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "planners/cost_model.h"
-#include "planners/heuristics.h"
-#include "planners/internal/fast_divide.h"
-#include "planners/internal/neighbourhood_mask.h"
-#include "planners/planning_map.h"
-#include "planners/search_graph.h"
+#include "riskplan/planners/cost_model.h"
+#include "riskplan/planners/heuristics.h"
+#include "riskplan/planners/internal/fast_divide.h"
+#include "riskplan/planners/internal/neighbourhood_mask.h"
+#include "riskplan/planners/planning_map.h"
+#include "riskplan/planners/search_graph.h"
 
 namespace riskplan {
 

@@ -1,4 +1,4 @@
-#include "planners/check.h"
+#include "riskplan/planners/check.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "planners/cost_model.h"
+#include "riskplan/planners/cost_model.h"
 
 #include <algorithm>
 #include <sstream>

@@ -16,8 +16,8 @@
 #include <string>
 #include <utility>
 
-#include "planners/enum_names.h"
-#include "planners/moves.h"
+#include "riskplan/planners/enum_names.h"
+#include "riskplan/planners/moves.h"
 
 namespace riskplan {
 

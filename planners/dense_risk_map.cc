@@ -1,8 +1,8 @@
-#include "planners/dense_risk_map.h"
+#include "riskplan/planners/dense_risk_map.h"
 
 #include <algorithm>
 
-#include "planners/check.h"
+#include "riskplan/planners/check.h"
 
 namespace riskplan {
 

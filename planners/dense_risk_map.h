@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "planners/risk_model.h"
-#include "planners/voxel_grid.h"
+#include "riskplan/planners/risk_model.h"
+#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan {
 

@@ -100,9 +100,9 @@
 #include <utility>
 #include <vector>
 
-#include "planners/internal/incremental_core.h"
-#include "planners/search_options.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/internal/incremental_core.h"
+#include "riskplan/planners/search_options.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
 

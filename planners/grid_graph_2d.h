@@ -9,11 +9,11 @@
 #include <numbers>
 #include <string>
 
-#include "planners/cost_model.h"
-#include "planners/heuristics.h"
-#include "planners/internal/fast_divide.h"
-#include "planners/planning_map.h"
-#include "planners/search_graph.h"
+#include "riskplan/planners/cost_model.h"
+#include "riskplan/planners/heuristics.h"
+#include "riskplan/planners/internal/fast_divide.h"
+#include "riskplan/planners/planning_map.h"
+#include "riskplan/planners/search_graph.h"
 
 namespace riskplan {
 

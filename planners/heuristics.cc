@@ -1,4 +1,4 @@
-#include "planners/heuristics.h"
+#include "riskplan/planners/heuristics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -19,9 +19,9 @@
 #include <array>
 #include <vector>
 
-#include "planners/cost_model.h"
-#include "planners/moves.h"
-#include "planners/types.h"
+#include "riskplan/planners/cost_model.h"
+#include "riskplan/planners/moves.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan {
 

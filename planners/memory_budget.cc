@@ -1,4 +1,4 @@
-#include "planners/memory_budget.h"
+#include "riskplan/planners/memory_budget.h"
 
 #include <cmath>
 #include <cstdio>

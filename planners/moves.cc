@@ -1,4 +1,4 @@
-#include "planners/moves.h"
+#include "riskplan/planners/moves.h"
 
 #include <vector>
 

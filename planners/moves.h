@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "planners/enum_names.h"
+#include "riskplan/planners/enum_names.h"
 
 namespace riskplan {
 

@@ -28,8 +28,8 @@
 #include <utility>
 #include <vector>
 
-#include "planners/dense_risk_map.h"
-#include "planners/planner_factory.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/planner_factory.h"
 
 namespace riskplan {
 

@@ -1,7 +1,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "planners/staged_pipeline.h"
+#include "riskplan/planners/staged_pipeline.h"
 
 namespace riskplan {
 

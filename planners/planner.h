@@ -7,12 +7,12 @@
 #include <string>
 #include <utility>
 
-#include "planners/cell_graph_3d.h"
-#include "planners/grid_graph_2d.h"
-#include "planners/planner_factory.h"
-#include "planners/planner_registry.h"
-#include "planners/pose_graph.h"
-#include "planners/staged_pipeline.h"
+#include "riskplan/planners/cell_graph_3d.h"
+#include "riskplan/planners/grid_graph_2d.h"
+#include "riskplan/planners/planner_factory.h"
+#include "riskplan/planners/planner_registry.h"
+#include "riskplan/planners/pose_graph.h"
+#include "riskplan/planners/staged_pipeline.h"
 
 namespace riskplan {
 

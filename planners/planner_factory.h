@@ -13,16 +13,16 @@
 #include <string>
 #include <type_traits>
 
-#include "planners/anytime_dstar.h"
-#include "planners/ara_star.h"
-#include "planners/best_first_search.h"
-#include "planners/bidirectional_search.h"
-#include "planners/dstar_lite.h"
-#include "planners/planner_registry.h"
-#include "planners/repeated_search.h"
-#include "planners/search_graph.h"
-#include "planners/staged_pipeline.h"
-#include "planners/warm_start_astar.h"
+#include "riskplan/planners/anytime_dstar.h"
+#include "riskplan/planners/ara_star.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/bidirectional_search.h"
+#include "riskplan/planners/dstar_lite.h"
+#include "riskplan/planners/planner_registry.h"
+#include "riskplan/planners/repeated_search.h"
+#include "riskplan/planners/search_graph.h"
+#include "riskplan/planners/staged_pipeline.h"
+#include "riskplan/planners/warm_start_astar.h"
 
 namespace riskplan {
 

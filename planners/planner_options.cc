@@ -1,6 +1,6 @@
 #include <sstream>
 
-#include "planners/planner.h"
+#include "riskplan/planners/planner.h"
 
 namespace riskplan {
 

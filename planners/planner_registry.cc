@@ -1,4 +1,4 @@
-#include "planners/planner_registry.h"
+#include "riskplan/planners/planner_registry.h"
 
 namespace riskplan {
 

@@ -6,7 +6,7 @@
 
 #include <concepts>
 
-#include "planners/types.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "planners/cost_model.h"
-#include "planners/risk_model.h"
+#include "riskplan/planners/cost_model.h"
+#include "riskplan/planners/risk_model.h"
 
 namespace riskplan {
 

@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "planners/best_first_search.h"
-#include "planners/internal/endpoints.h"
-#include "planners/reversed_graph.h"
-#include "planners/search_options.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/internal/endpoints.h"
+#include "riskplan/planners/reversed_graph.h"
+#include "riskplan/planners/search_options.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
 

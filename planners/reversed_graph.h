@@ -8,7 +8,7 @@
 // not a SearchGraph. Path costs are summed on the base graph (its edge order fixes the rounding).
 #pragma once
 
-#include "planners/search_graph.h"
+#include "riskplan/planners/search_graph.h"
 
 namespace riskplan {
 

@@ -1,4 +1,4 @@
-#include "planners/risk_model.h"
+#include "riskplan/planners/risk_model.h"
 
 #include <algorithm>
 #include <cmath>

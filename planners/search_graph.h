@@ -13,11 +13,11 @@
 #include <limits>
 #include <string>
 
-#include "planners/check.h"
-#include "planners/cost_model.h"
-#include "planners/heuristics.h"
-#include "planners/planning_map.h"
-#include "planners/types.h"
+#include "riskplan/planners/check.h"
+#include "riskplan/planners/cost_model.h"
+#include "riskplan/planners/heuristics.h"
+#include "riskplan/planners/planning_map.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan {
 

@@ -8,10 +8,10 @@
 #include <string>
 #include <utility>
 
-#include "planners/enum_names.h"
-#include "planners/heuristics.h"
-#include "planners/moves.h"
-#include "planners/types.h"
+#include "riskplan/planners/enum_names.h"
+#include "riskplan/planners/heuristics.h"
+#include "riskplan/planners/moves.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan {
 

@@ -9,7 +9,7 @@
 #include <memory>
 #include <new>
 
-#include "planners/types.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan {
 

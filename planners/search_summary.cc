@@ -1,9 +1,9 @@
-#include "planners/search_summary.h"
+#include "riskplan/planners/search_summary.h"
 
 #include <cmath>
 #include <sstream>
 
-#include "planners/search_options.h"
+#include "riskplan/planners/search_options.h"
 
 namespace riskplan {
 

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "planners/best_first_search.h"
-#include "planners/cell_graph_3d.h"
-#include "planners/grid_graph_2d.h"
-#include "planners/pose_graph.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/cell_graph_3d.h"
+#include "riskplan/planners/grid_graph_2d.h"
+#include "riskplan/planners/pose_graph.h"
 
 namespace riskplan {
 

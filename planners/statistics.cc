@@ -1,4 +1,4 @@
-#include "planners/statistics.h"
+#include "riskplan/planners/statistics.h"
 
 #include <algorithm>
 #include <cmath>

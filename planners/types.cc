@@ -1,6 +1,6 @@
-#include "planners/types.h"
+#include "riskplan/planners/types.h"
 
-#include "planners/check.h"
+#include "riskplan/planners/check.h"
 
 namespace riskplan {
 

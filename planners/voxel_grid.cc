@@ -1,4 +1,4 @@
-#include "planners/voxel_grid.h"
+#include "riskplan/planners/voxel_grid.h"
 
 #include <algorithm>
 

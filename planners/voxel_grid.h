@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "planners/types.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan {
 

@@ -38,15 +38,15 @@
 #include <utility>
 #include <vector>
 
-#include "planners/internal/best_first_loop.h"
-#include "planners/internal/endpoints.h"
-#include "planners/internal/improvement.h"
-#include "planners/internal/lazy_records.h"
-#include "planners/internal/open_list.h"
-#include "planners/internal/stop_checker.h"
-#include "planners/search_options.h"
-#include "planners/search_state.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/internal/best_first_loop.h"
+#include "riskplan/planners/internal/endpoints.h"
+#include "riskplan/planners/internal/improvement.h"
+#include "riskplan/planners/internal/lazy_records.h"
+#include "riskplan/planners/internal/open_list.h"
+#include "riskplan/planners/internal/stop_checker.h"
+#include "riskplan/planners/search_options.h"
+#include "riskplan/planners/search_state.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
 

@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "bindings.h"
-#include "planners/cell_graph_3d.h"
-#include "planners/dense_risk_map.h"
-#include "planners/grid_graph_2d.h"
-#include "planners/navigation.h"
-#include "planners/planner_factory.h"
-#include "planners/planner_registry.h"
-#include "planners/pose_graph.h"
+#include "riskplan/planners/cell_graph_3d.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/grid_graph_2d.h"
+#include "riskplan/planners/navigation.h"
+#include "riskplan/planners/planner_factory.h"
+#include "riskplan/planners/planner_registry.h"
+#include "riskplan/planners/pose_graph.h"
 
 namespace riskplan::python {
 namespace {

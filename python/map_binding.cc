@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "bindings.h"
-#include "maps/planning_input.h"
-#include "planners/dense_risk_map.h"
+#include "riskplan/maps/planning_input.h"
+#include "riskplan/planners/dense_risk_map.h"
 
 namespace riskplan::python {
 namespace {

@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "bindings.h"
-#include "planners/dense_risk_map.h"
-#include "planners/presets.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/presets.h"
 
 namespace riskplan::python {
 namespace {

@@ -35,10 +35,7 @@ add_library(riskplan_sim
 )
 add_library(riskplan::sim ALIAS riskplan_sim)
 set_target_properties(riskplan_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME riskplan_sim)
-target_include_directories(riskplan_sim PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/riskplan>)
-target_compile_features(riskplan_sim PUBLIC cxx_std_20)
+riskplan_module_includes(riskplan_sim sim)
 target_link_libraries(riskplan_sim
   PUBLIC riskplan::maps riskplan::planners Eigen3::Eigen ${riskplan_sim_bullet_target})
 

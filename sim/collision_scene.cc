@@ -1,4 +1,4 @@
-#include "sim/collision_scene.h"
+#include "riskplan/sim/collision_scene.h"
 
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <btBulletCollisionCommon.h>

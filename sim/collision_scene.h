@@ -16,7 +16,7 @@
 #include <span>
 #include <string>
 
-#include "sim/obstacles.h"
+#include "riskplan/sim/obstacles.h"
 
 class btBroadphaseInterface;
 class btBvhTriangleMeshShape;

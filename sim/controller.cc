@@ -1,4 +1,4 @@
-#include "sim/controller.h"
+#include "riskplan/sim/controller.h"
 
 #include <Eigen/LU>
 #include <algorithm>

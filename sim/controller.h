@@ -31,8 +31,8 @@
 #include <string>
 #include <vector>
 
-#include "planners/enum_names.h"
-#include "sim/quadrotor.h"
+#include "riskplan/planners/enum_names.h"
+#include "riskplan/sim/quadrotor.h"
 
 namespace riskplan::sim {
 

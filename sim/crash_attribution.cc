@@ -1,4 +1,4 @@
-#include "sim/crash_attribution.h"
+#include "riskplan/sim/crash_attribution.h"
 
 namespace riskplan::sim {
 

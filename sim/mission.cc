@@ -1,4 +1,4 @@
-#include "sim/mission.h"
+#include "riskplan/sim/mission.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,11 +10,11 @@
 #include <numbers>
 #include <sstream>
 
-#include "planners/memory_budget.h"
-#include "planners/statistics.h"
+#include "riskplan/planners/memory_budget.h"
+#include "riskplan/planners/statistics.h"
 #include "riskplan/revision.h"  // generated: cmake/RiskplanRevision.cmake
-#include "sim/random.h"
-#include "sim/world_adapter.h"
+#include "riskplan/sim/random.h"
+#include "riskplan/sim/world_adapter.h"
 
 namespace riskplan::sim {
 namespace {

@@ -33,17 +33,17 @@
 #include <string>
 #include <vector>
 
-#include "maps/risk_octree.h"
-#include "maps/sensor_model.h"
-#include "maps/world.h"
-#include "sim/collision_scene.h"
-#include "sim/controller.h"
-#include "sim/crash_attribution.h"
-#include "sim/flight_log.h"
-#include "sim/quadrotor.h"
-#include "sim/replanning.h"
-#include "sim/sensors.h"
-#include "sim/strategy.h"
+#include "riskplan/maps/risk_octree.h"
+#include "riskplan/maps/sensor_model.h"
+#include "riskplan/maps/world.h"
+#include "riskplan/sim/collision_scene.h"
+#include "riskplan/sim/controller.h"
+#include "riskplan/sim/crash_attribution.h"
+#include "riskplan/sim/flight_log.h"
+#include "riskplan/sim/quadrotor.h"
+#include "riskplan/sim/replanning.h"
+#include "riskplan/sim/sensors.h"
+#include "riskplan/sim/strategy.h"
 
 namespace riskplan::sim {
 

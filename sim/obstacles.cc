@@ -1,4 +1,4 @@
-#include "sim/obstacles.h"
+#include "riskplan/sim/obstacles.h"
 
 #include <algorithm>
 #include <cmath>

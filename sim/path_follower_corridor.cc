@@ -20,7 +20,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/controller.h"
+#include "riskplan/sim/controller.h"
 
 namespace riskplan::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/quadrotor.h"
+#include "riskplan/sim/quadrotor.h"
 
 #include <btBulletDynamicsCommon.h>
 
@@ -8,7 +8,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "sim/collision_scene.h"
+#include "riskplan/sim/collision_scene.h"
 
 namespace riskplan::sim {
 namespace {

@@ -31,7 +31,7 @@
 #include <memory>
 #include <string>
 
-#include "sim/random.h"
+#include "riskplan/sim/random.h"
 
 class btRigidBody;
 class btCollisionShape;

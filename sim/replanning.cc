@@ -1,4 +1,4 @@
-#include "sim/replanning.h"
+#include "riskplan/sim/replanning.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,8 +8,8 @@
 #include <sstream>
 #include <unordered_set>
 
-#include "planners/moves.h"
-#include "planners/navigation.h"
+#include "riskplan/planners/moves.h"
+#include "riskplan/planners/navigation.h"
 
 namespace riskplan::sim {
 namespace {

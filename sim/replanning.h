@@ -27,10 +27,10 @@
 #include <string>
 #include <vector>
 
-#include "maps/risk_octree.h"
-#include "planners/planner.h"
-#include "planners/search_summary.h"
-#include "sim/strategy.h"
+#include "riskplan/maps/risk_octree.h"
+#include "riskplan/planners/planner.h"
+#include "riskplan/planners/search_summary.h"
+#include "riskplan/sim/strategy.h"
 
 namespace riskplan::sim {
 

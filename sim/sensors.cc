@@ -1,4 +1,4 @@
-#include "sim/sensors.h"
+#include "riskplan/sim/sensors.h"
 
 #include <cmath>
 #include <limits>

@@ -28,11 +28,11 @@
 #include <utility>
 #include <vector>
 
-#include "maps/risk_octree.h"
-#include "planners/enum_names.h"
-#include "sim/collision_scene.h"
-#include "sim/quadrotor.h"
-#include "sim/random.h"
+#include "riskplan/maps/risk_octree.h"
+#include "riskplan/planners/enum_names.h"
+#include "riskplan/sim/collision_scene.h"
+#include "riskplan/sim/quadrotor.h"
+#include "riskplan/sim/random.h"
 
 namespace riskplan::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/strategy.h"
+#include "riskplan/sim/strategy.h"
 
 #include <cmath>
 #include <sstream>

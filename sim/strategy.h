@@ -30,10 +30,10 @@
 #include <string_view>
 #include <utility>
 
-#include "planners/cost_model.h"
-#include "planners/enum_names.h"
-#include "planners/planner.h"
-#include "planners/risk_model.h"
+#include "riskplan/planners/cost_model.h"
+#include "riskplan/planners/enum_names.h"
+#include "riskplan/planners/planner.h"
+#include "riskplan/planners/risk_model.h"
 
 namespace riskplan::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/world_adapter.h"
+#include "riskplan/sim/world_adapter.h"
 
 namespace riskplan::sim {
 namespace {

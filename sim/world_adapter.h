@@ -4,8 +4,8 @@
 // surfaces (street markings) do not collide and are kept only for the flight log's header.
 #pragma once
 
-#include "maps/world.h"
-#include "sim/obstacles.h"
+#include "riskplan/maps/world.h"
+#include "riskplan/sim/obstacles.h"
 
 namespace riskplan::sim {
 

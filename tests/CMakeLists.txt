@@ -10,6 +10,8 @@ function(riskplan_module_tests module)
   set(target riskplan_${module}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  # tests/support/*.h, included as "tests/support/...".
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE
     RISKPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     RISKPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

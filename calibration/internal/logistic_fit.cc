@@ -1,4 +1,4 @@
-#include "calibration/internal/logistic_fit.h"
+#include "riskplan/calibration/internal/logistic_fit.h"
 
 #include <ceres/ceres.h>
 

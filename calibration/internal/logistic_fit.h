@@ -21,8 +21,8 @@
 
 #include <vector>
 
-#include "calibration/records.h"
-#include "calibration/risk_fit.h"
+#include "riskplan/calibration/records.h"
+#include "riskplan/calibration/risk_fit.h"
 
 namespace riskplan::calibration::internal {
 

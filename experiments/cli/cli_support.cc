@@ -1,4 +1,4 @@
-#include "experiments/cli/cli_support.h"
+#include "riskplan/experiments/cli/cli_support.h"
 
 #include <charconv>
 #include <iostream>

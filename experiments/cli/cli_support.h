@@ -7,10 +7,10 @@
 #include <string_view>
 #include <vector>
 
-#include "planners/enum_names.h"
-#include "planners/io/result_folder.h"
-#include "planners/planner_registry.h"
-#include "planners/types.h"
+#include "riskplan/planners/enum_names.h"
+#include "riskplan/planners/io/result_folder.h"
+#include "riskplan/planners/planner_registry.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan::cli {
 

@@ -14,10 +14,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "experiments/cli/cli_support.h"
-#include "experiments/cli/commands.h"
-#include "experiments/experiment_list.h"
-#include "experiments/latency_report.h"
+#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/experiments/cli/commands.h"
+#include "riskplan/experiments/experiment_list.h"
+#include "riskplan/experiments/latency_report.h"
 
 namespace riskplan::cli {
 namespace {

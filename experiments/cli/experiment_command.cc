@@ -7,9 +7,9 @@
 #include <iostream>
 #include <memory>
 
-#include "experiments/cli/cli_support.h"
-#include "experiments/cli/commands.h"
-#include "experiments/experiment_list.h"
+#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/experiments/cli/commands.h"
+#include "riskplan/experiments/experiment_list.h"
 
 namespace riskplan::cli {
 namespace {

@@ -32,18 +32,18 @@
 #include <string>
 #include <vector>
 
-#include "calibration/risk_params_io.h"
-#include "experiments/cli/cli_support.h"
-#include "experiments/cli/commands.h"
-#include "experiments/experiment.h"
-#include "experiments/plot_runner.h"
-#include "experiments/run_info.h"
-#include "experiments/shell_word.h"
-#include "maps/octree_io.h"
-#include "maps/world_file.h"
-#include "planners/io/result_folder.h"
-#include "sim/flight_log.h"
-#include "sim/mission.h"
+#include "riskplan/calibration/risk_params_io.h"
+#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/experiments/cli/commands.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/experiments/plot_runner.h"
+#include "riskplan/experiments/run_info.h"
+#include "riskplan/experiments/shell_word.h"
+#include "riskplan/maps/octree_io.h"
+#include "riskplan/maps/world_file.h"
+#include "riskplan/planners/io/result_folder.h"
+#include "riskplan/sim/flight_log.h"
+#include "riskplan/sim/mission.h"
 
 namespace riskplan::cli {
 namespace {

@@ -7,12 +7,12 @@
 #include <iostream>
 #include <new>
 
-#include "experiments/cli/cli_support.h"
-#include "experiments/cli/commands.h"
-#include "experiments/repeated_messages.h"
-#include "experiments/run_info.h"
-#include "planners/io/temporaries.h"
-#include "planners/memory_budget.h"
+#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/experiments/cli/commands.h"
+#include "riskplan/experiments/repeated_messages.h"
+#include "riskplan/experiments/run_info.h"
+#include "riskplan/planners/io/temporaries.h"
+#include "riskplan/planners/memory_budget.h"
 
 namespace {
 

@@ -16,20 +16,20 @@
 #include <memory>
 #include <sstream>
 
-#include "experiments/cli/cli_support.h"
-#include "experiments/cli/commands.h"
-#include "experiments/experiment.h"
-#include "experiments/plot_runner.h"
-#include "experiments/run_info.h"
-#include "experiments/shell_word.h"
-#include "maps/conversions.h"
-#include "maps/map_statistics.h"
-#include "maps/octree_io.h"
-#include "maps/voxelise.h"
-#include "maps/world_file.h"
-#include "planners/io/atomic_file.h"
-#include "planners/io/map_file.h"
-#include "planners/io/result_folder.h"
+#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/experiments/cli/commands.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/experiments/plot_runner.h"
+#include "riskplan/experiments/run_info.h"
+#include "riskplan/experiments/shell_word.h"
+#include "riskplan/maps/conversions.h"
+#include "riskplan/maps/map_statistics.h"
+#include "riskplan/maps/octree_io.h"
+#include "riskplan/maps/voxelise.h"
+#include "riskplan/maps/world_file.h"
+#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/planners/io/map_file.h"
+#include "riskplan/planners/io/result_folder.h"
 
 namespace riskplan::cli {
 namespace {

@@ -1,20 +1,20 @@
 // riskplan navigate --world (navigate_3d.h): seeded random or given problems in a world, every
 // chosen planner replanning on the same map updates; a CSV row per problem x planner with options
 // and seed in the header, then the ratios against each planner's baseline.
-#include "experiments/cli/navigate_3d.h"
+#include "riskplan/experiments/cli/navigate_3d.h"
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
 
-#include "experiments/cli/cli_support.h"
-#include "experiments/navigation_3d.h"
-#include "experiments/navigation_3d_report.h"
-#include "experiments/run_info.h"
-#include "maps/world_file.h"
-#include "planners/io/atomic_file.h"
-#include "sim/random.h"
+#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/experiments/navigation_3d.h"
+#include "riskplan/experiments/navigation_3d_report.h"
+#include "riskplan/experiments/run_info.h"
+#include "riskplan/maps/world_file.h"
+#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/sim/random.h"
 
 namespace riskplan::cli {
 namespace {

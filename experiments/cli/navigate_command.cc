@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "experiments/cli/cli_support.h"
-#include "experiments/cli/commands.h"
-#include "experiments/cli/navigate_3d.h"
-#include "experiments/navigation_3d.h"
-#include "experiments/navigation_experiment.h"
-#include "experiments/run_info.h"
-#include "planners/io/atomic_file.h"
-#include "planners/io/map_file.h"
-#include "planners/io/movingai.h"
+#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/experiments/cli/commands.h"
+#include "riskplan/experiments/cli/navigate_3d.h"
+#include "riskplan/experiments/navigation_3d.h"
+#include "riskplan/experiments/navigation_experiment.h"
+#include "riskplan/experiments/run_info.h"
+#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/planners/io/map_file.h"
+#include "riskplan/planners/io/movingai.h"
 
 namespace riskplan::cli {
 namespace {

@@ -12,14 +12,14 @@
 #include <string>
 #include <utility>
 
-#include "experiments/cli/cli_support.h"
-#include "experiments/cli/commands.h"
-#include "experiments/cli/plan_octomap.h"
-#include "experiments/run_info.h"
-#include "planners/dense_risk_map.h"
-#include "planners/io/atomic_file.h"
-#include "planners/planner.h"
-#include "planners/presets.h"
+#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/experiments/cli/commands.h"
+#include "riskplan/experiments/cli/plan_octomap.h"
+#include "riskplan/experiments/run_info.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/planners/planner.h"
+#include "riskplan/planners/presets.h"
 
 namespace riskplan::cli {
 namespace {

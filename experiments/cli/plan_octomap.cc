@@ -1,13 +1,13 @@
-#include "experiments/cli/plan_octomap.h"
+#include "riskplan/experiments/cli/plan_octomap.h"
 
 #include <charconv>
 #include <cmath>
 #include <sstream>
 #include <utility>
 
-#include "experiments/cli/cli_support.h"
-#include "planners/io/atomic_file.h"
-#include "planners/presets.h"
+#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/planners/presets.h"
 
 namespace riskplan::cli {
 namespace {

@@ -12,14 +12,14 @@
 #include <sstream>
 #include <string>
 
-#include "experiments/cli/cli_support.h"
-#include "experiments/cli/commands.h"
-#include "experiments/run_info.h"
-#include "planners/dense_risk_map.h"
-#include "planners/io/atomic_file.h"
-#include "planners/io/map_file.h"
-#include "planners/io/movingai.h"
-#include "planners/planner.h"
+#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/experiments/cli/commands.h"
+#include "riskplan/experiments/run_info.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/planners/io/map_file.h"
+#include "riskplan/planners/io/movingai.h"
+#include "riskplan/planners/planner.h"
 
 namespace riskplan::cli {
 namespace {

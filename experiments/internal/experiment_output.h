@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "experiments/experiment.h"
-#include "experiments/shell_word.h"
-#include "planners/io/result_folder.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/experiments/shell_word.h"
+#include "riskplan/planners/io/result_folder.h"
 
 namespace riskplan::experiments {
 

@@ -2,8 +2,8 @@
 // (strategies_summary.cc) (experiments-internal).
 #pragma once
 
-#include "experiments/experiment.h"
-#include "sim/strategy.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/sim/strategy.h"
 
 namespace riskplan::experiments {
 

@@ -24,8 +24,8 @@
 #include <utility>
 #include <vector>
 
-#include "experiments/experiment.h"
-#include "experiments/verdict.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/experiments/verdict.h"
 
 namespace riskplan::experiments {
 

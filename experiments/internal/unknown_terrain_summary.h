@@ -2,7 +2,7 @@
 // for its Experiment entry in unknown_terrain_experiment.cc (experiments-internal).
 #pragma once
 
-#include "experiments/experiment.h"
+#include "riskplan/experiments/experiment.h"
 
 namespace riskplan::experiments {
 

@@ -1,4 +1,4 @@
-#include "maps/internal/octree_blocks.h"
+#include "riskplan/maps/internal/octree_blocks.h"
 
 #include <algorithm>
 

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <type_traits>
 
-#include "planners/check.h"
-#include "planners/types.h"
+#include "riskplan/planners/check.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan::maps::internal {
 

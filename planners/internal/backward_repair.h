@@ -12,10 +12,10 @@
 #include <limits>
 #include <vector>
 
-#include "planners/internal/change_processor.h"
-#include "planners/internal/endpoints.h"
-#include "planners/internal/improvement.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/internal/change_processor.h"
+#include "riskplan/planners/internal/endpoints.h"
+#include "riskplan/planners/internal/improvement.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan::internal {
 

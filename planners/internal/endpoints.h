@@ -4,8 +4,8 @@
 #include <sstream>
 #include <string>
 
-#include "planners/search_options.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/search_options.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan::internal {
 

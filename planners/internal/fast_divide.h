@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "planners/check.h"
+#include "riskplan/planners/check.h"
 
 namespace riskplan::internal {
 

@@ -38,15 +38,15 @@
 #include <utility>
 #include <vector>
 
-#include "planners/internal/backward_repair.h"
-#include "planners/internal/change_processor.h"
-#include "planners/internal/endpoints.h"
-#include "planners/internal/key_heap.h"
-#include "planners/internal/lazy_records.h"
-#include "planners/internal/path_cache.h"
-#include "planners/internal/stop_checker.h"
-#include "planners/search_options.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/internal/backward_repair.h"
+#include "riskplan/planners/internal/change_processor.h"
+#include "riskplan/planners/internal/endpoints.h"
+#include "riskplan/planners/internal/key_heap.h"
+#include "riskplan/planners/internal/lazy_records.h"
+#include "riskplan/planners/internal/path_cache.h"
+#include "riskplan/planners/internal/stop_checker.h"
+#include "riskplan/planners/search_options.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan::internal {
 

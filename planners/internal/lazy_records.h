@@ -13,7 +13,7 @@
 #include <new>
 #include <type_traits>
 
-#include "planners/types.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan::internal {
 

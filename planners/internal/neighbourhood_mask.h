@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "planners/moves.h"
+#include "riskplan/planners/moves.h"
 
 namespace riskplan::internal {
 

@@ -10,8 +10,8 @@
 #include <cstring>
 #include <vector>
 
-#include "planners/search_options.h"
-#include "planners/types.h"
+#include "riskplan/planners/search_options.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan::internal {
 

@@ -7,8 +7,8 @@
 #include <limits>
 #include <string>
 
-#include "planners/search_options.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/search_options.h"
+#include "riskplan/planners/search_summary.h"
 
 namespace riskplan::internal {
 

@@ -1,4 +1,4 @@
-#include "planners/io/atomic_file.h"
+#include "riskplan/planners/io/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "planners/io/temporaries.h"
+#include "riskplan/planners/io/temporaries.h"
 
 namespace riskplan {
 namespace {

@@ -1,4 +1,4 @@
-#include "planners/io/input_file.h"
+#include "riskplan/planners/io/input_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "planners/memory_budget.h"
+#include "riskplan/planners/memory_budget.h"
 
 namespace riskplan {
 

@@ -1,8 +1,8 @@
-#include "planners/io/map_file.h"
+#include "riskplan/planners/io/map_file.h"
 
-#include "planners/io/internal/text_file.h"
-#include "planners/io/movingai.h"
-#include "planners/io/voxel_map_file.h"
+#include "riskplan/planners/io/internal/text_file.h"
+#include "riskplan/planners/io/movingai.h"
+#include "riskplan/planners/io/voxel_map_file.h"
 
 namespace riskplan {
 

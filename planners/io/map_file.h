@@ -7,8 +7,8 @@
 #include <string>
 #include <utility>
 
-#include "planners/enum_names.h"
-#include "planners/voxel_grid.h"
+#include "riskplan/planners/enum_names.h"
+#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan {
 

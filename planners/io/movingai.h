@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "planners/types.h"
-#include "planners/voxel_grid.h"
+#include "riskplan/planners/types.h"
+#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan {
 

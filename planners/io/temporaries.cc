@@ -1,4 +1,4 @@
-#include "planners/io/temporaries.h"
+#include "riskplan/planners/io/temporaries.h"
 
 #include <dirent.h>
 #include <fcntl.h>

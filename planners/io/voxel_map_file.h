@@ -23,7 +23,7 @@
 
 #include <string>
 
-#include "planners/voxel_grid.h"
+#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan {
 

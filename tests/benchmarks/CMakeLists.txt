@@ -9,6 +9,7 @@ foreach(src ${bench_sources})
   endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE riskplan::${module} benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/*.h
   target_compile_definitions(${name} PRIVATE
     RISKPLAN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     RISKPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "calibration/records.h"
-#include "calibration/risk_fit.h"
-#include "calibration/synthetic.h"
+#include "riskplan/calibration/records.h"
+#include "riskplan/calibration/risk_fit.h"
+#include "riskplan/calibration/synthetic.h"
 
 namespace {
 

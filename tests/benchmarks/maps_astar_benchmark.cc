@@ -9,11 +9,11 @@
 
 #include <random>
 
-#include "maps/voxelise.h"
-#include "planners/best_first_search.h"
-#include "planners/cell_graph_3d.h"
-#include "planners/dense_risk_map.h"
-#include "planners/pose_graph.h"
+#include "riskplan/maps/voxelise.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/cell_graph_3d.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/pose_graph.h"
 #include "tests/benchmarks/maps_bench_support.h"
 
 namespace riskplan::maps {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "maps/risk_octree.h"
-#include "maps/world_file.h"
+#include "riskplan/maps/risk_octree.h"
+#include "riskplan/maps/world_file.h"
 
 namespace riskplan::maps::bench {
 

@@ -11,7 +11,7 @@
 #include <benchmark/benchmark.h>
 #include <time.h>
 
-#include "maps/voxelise.h"
+#include "riskplan/maps/voxelise.h"
 #include "tests/benchmarks/maps_bench_support.h"
 
 namespace riskplan::maps {

@@ -9,8 +9,8 @@
 #include <map>
 #include <random>
 
-#include "maps/voxelise.h"
-#include "planners/dense_risk_map.h"
+#include "riskplan/maps/voxelise.h"
+#include "riskplan/planners/dense_risk_map.h"
 #include "tests/benchmarks/maps_bench_support.h"
 
 namespace riskplan::maps {

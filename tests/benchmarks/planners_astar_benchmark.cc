@@ -29,13 +29,13 @@
 #include <string>
 #include <vector>
 
-#include "planners/best_first_search.h"
-#include "planners/cell_graph_3d.h"
-#include "planners/dense_risk_map.h"
-#include "planners/dstar_lite.h"
-#include "planners/grid_graph_2d.h"
-#include "planners/io/movingai.h"
-#include "planners/pose_graph.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/cell_graph_3d.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/dstar_lite.h"
+#include "riskplan/planners/grid_graph_2d.h"
+#include "riskplan/planners/io/movingai.h"
+#include "riskplan/planners/pose_graph.h"
 #include "tests/support/graph_cases.h"
 
 namespace riskplan {

@@ -23,10 +23,10 @@
 #include <random>
 #include <string>
 
-#include "planners/grid_graph_2d.h"
-#include "planners/io/movingai.h"
-#include "planners/navigation.h"
-#include "planners/pose_graph.h"
+#include "riskplan/planners/grid_graph_2d.h"
+#include "riskplan/planners/io/movingai.h"
+#include "riskplan/planners/navigation.h"
+#include "riskplan/planners/pose_graph.h"
 
 namespace riskplan {
 namespace {

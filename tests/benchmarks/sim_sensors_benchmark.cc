@@ -7,13 +7,13 @@
 #include <memory>
 #include <string>
 
-#include "maps/world_file.h"
-#include "sim/collision_scene.h"
-#include "sim/controller.h"
-#include "sim/mission.h"
-#include "sim/quadrotor.h"
-#include "sim/sensors.h"
-#include "sim/world_adapter.h"
+#include "riskplan/maps/world_file.h"
+#include "riskplan/sim/collision_scene.h"
+#include "riskplan/sim/controller.h"
+#include "riskplan/sim/mission.h"
+#include "riskplan/sim/quadrotor.h"
+#include "riskplan/sim/sensors.h"
+#include "riskplan/sim/world_adapter.h"
 
 namespace riskplan::sim {
 namespace {

@@ -1,6 +1,6 @@
 // Simulator flight logs -> traversal records: the crash cell is the last one entered before the
 // crash, later cells are dropped, a crash-free log is censored, a cut log keeps its records.
-#include "calibration/flight_log_records.h"
+#include "riskplan/calibration/flight_log_records.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <vector>
 
 #ifdef RISKPLAN_CALIBRATION_HAVE_SIM
-#include "sim/flight_log.h"
+#include "riskplan/sim/flight_log.h"
 #endif
 
 namespace riskplan::calibration {

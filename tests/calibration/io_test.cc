@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "calibration/height_prior_stats.h"
-#include "calibration/record_csv.h"
-#include "calibration/risk_fit.h"
-#include "calibration/risk_params_io.h"
-#include "calibration/synthetic.h"
+#include "riskplan/calibration/height_prior_stats.h"
+#include "riskplan/calibration/record_csv.h"
+#include "riskplan/calibration/risk_fit.h"
+#include "riskplan/calibration/risk_params_io.h"
+#include "riskplan/calibration/synthetic.h"
 
 namespace riskplan::calibration {
 namespace {

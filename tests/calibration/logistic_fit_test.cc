@@ -9,10 +9,10 @@
 #include <fstream>
 #include <vector>
 
-#include "calibration/records.h"
-#include "calibration/risk_fit.h"
-#include "calibration/risk_params_io.h"
-#include "calibration/synthetic.h"
+#include "riskplan/calibration/records.h"
+#include "riskplan/calibration/risk_fit.h"
+#include "riskplan/calibration/risk_params_io.h"
+#include "riskplan/calibration/synthetic.h"
 
 namespace riskplan::calibration {
 namespace {

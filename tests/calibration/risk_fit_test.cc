@@ -1,7 +1,7 @@
 // The calibration fit against known truth: closed-form estimates and standard errors of one-row
 // problems, the profile-likelihood limit of a band without crashes, and recovery of synthetic
 // parameters with nominal coverage of the 95% intervals.
-#include "calibration/risk_fit.h"
+#include "riskplan/calibration/risk_fit.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <limits>
 #include <vector>
 
-#include "calibration/records.h"
-#include "calibration/synthetic.h"
+#include "riskplan/calibration/records.h"
+#include "riskplan/calibration/synthetic.h"
 
 namespace riskplan::calibration {
 namespace {

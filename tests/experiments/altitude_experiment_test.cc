@@ -9,9 +9,9 @@
 #include <limits>
 #include <set>
 
-#include "experiments/internal/experiment_output.h"
-#include "experiments/planning_setup.h"
-#include "planners/risk_model.h"
+#include "riskplan/experiments/internal/experiment_output.h"
+#include "riskplan/experiments/planning_setup.h"
+#include "riskplan/planners/risk_model.h"
 #include "tests/experiments/thesis_experiment_support.h"
 
 namespace riskplan::experiments {

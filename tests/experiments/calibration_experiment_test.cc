@@ -8,9 +8,9 @@
 #include <fstream>
 #include <string>
 
-#include "experiments/calibration_loop.h"
-#include "experiments/experiment.h"
-#include "experiments/experiment_list.h"
+#include "riskplan/experiments/calibration_loop.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/experiments/experiment_list.h"
 #include "tests/experiments/thesis_experiment_support.h"
 
 namespace riskplan::experiments {

@@ -1,7 +1,7 @@
 // The rounds of the calibration loop (experiments/calibration_rounds.h): the seeded exploration
 // stays within its stated ranges, the Poisson-binomial interval matches hand-computed and
 // closed-form binomial cases, and a round is accepted exactly when its fit predicts its missions.
-#include "experiments/calibration_rounds.h"
+#include "riskplan/experiments/calibration_rounds.h"
 
 #include <gtest/gtest.h>
 

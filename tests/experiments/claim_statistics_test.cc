@@ -1,6 +1,6 @@
 // The statistics behind the planner-only experiments' verdicts (experiments/claim_statistics.h),
 // against hand-computed values and constructed data.
-#include "experiments/claim_statistics.h"
+#include "riskplan/experiments/claim_statistics.h"
 
 #include <gtest/gtest.h>
 

@@ -12,10 +12,10 @@
 #include <sstream>
 #include <thread>
 
-#include "experiments/experiment.h"
-#include "experiments/experiment_list.h"
-#include "experiments/internal/experiment_output.h"
-#include "experiments/run_info.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/experiments/experiment_list.h"
+#include "riskplan/experiments/internal/experiment_output.h"
+#include "riskplan/experiments/run_info.h"
 
 namespace riskplan::experiments {
 namespace {

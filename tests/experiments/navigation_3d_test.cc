@@ -2,7 +2,7 @@
 // every replan of every planner against a fresh A* on the agent's current map (the --verify
 // machinery) and against the driver's A* from scratch, the agent's route against the ground truth,
 // endpoint errors, and determinism under a seed.
-#include "experiments/navigation_3d.h"
+#include "riskplan/experiments/navigation_3d.h"
 
 #include <gtest/gtest.h>
 

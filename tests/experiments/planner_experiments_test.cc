@@ -7,8 +7,8 @@
 #include <set>
 #include <tuple>
 
-#include "experiments/internal/experiment_output.h"
-#include "experiments/planning_setup.h"
+#include "riskplan/experiments/internal/experiment_output.h"
+#include "riskplan/experiments/planning_setup.h"
 #include "tests/experiments/thesis_experiment_support.h"
 
 namespace riskplan::experiments {

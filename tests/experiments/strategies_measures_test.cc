@@ -2,7 +2,7 @@
 // (experiments/internal/strategies_measures.h) on hand-built rows, against hand-computed values:
 // the realised cost, the pairing over every goal both strategies attempted, the ratio intervals,
 // and the thesis's size words as verdict ranges.
-#include "experiments/internal/strategies_measures.h"
+#include "riskplan/experiments/internal/strategies_measures.h"
 
 #include <gtest/gtest.h>
 

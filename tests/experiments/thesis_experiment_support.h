@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/experiment.h"
-#include "experiments/experiment_list.h"
+#include "riskplan/experiments/experiment.h"
+#include "riskplan/experiments/experiment_list.h"
 
 namespace riskplan::experiments::testing {
 

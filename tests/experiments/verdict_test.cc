@@ -1,6 +1,6 @@
 // The claim-verdict rule (experiments/verdict.h) and Newcombe's difference interval, against
 // published values and intervals constructed by hand.
-#include "experiments/verdict.h"
+#include "riskplan/experiments/verdict.h"
 
 #include <gtest/gtest.h>
 

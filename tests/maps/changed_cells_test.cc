@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "maps/risk_octree.h"
+#include "riskplan/maps/risk_octree.h"
 #include "tests/maps/risk_oracle.h"
 
 namespace riskplan::maps {

@@ -1,5 +1,5 @@
 // Dense grids (and so MovingAI maps) to OcTrees and back.
-#include "maps/conversions.h"
+#include "riskplan/maps/conversions.h"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <fstream>
 #include <random>
 
-#include "maps/risk_octree.h"
-#include "planners/io/movingai.h"
+#include "riskplan/maps/risk_octree.h"
+#include "riskplan/planners/io/movingai.h"
 #include "tests/maps/risk_oracle.h"
 #include "tests/support/random_maps.h"
 

@@ -1,12 +1,12 @@
 // Map statistics (the empirical height prior) and the render projections, on a world whose voxel
 // counts are known exactly.
-#include "maps/map_statistics.h"
+#include "riskplan/maps/map_statistics.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "maps/voxelise.h"
+#include "riskplan/maps/voxelise.h"
 
 namespace riskplan::maps {
 namespace {

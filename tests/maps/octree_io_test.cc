@@ -1,6 +1,6 @@
 // .bt / .ot reading and writing: round trips, compatibility with OctoMap's own reader and writer
 // (what octovis uses), and clear errors for unreadable, truncated or corrupt files.
-#include "maps/octree_io.h"
+#include "riskplan/maps/octree_io.h"
 
 #include <gtest/gtest.h>
 

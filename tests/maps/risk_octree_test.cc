@@ -1,19 +1,19 @@
 // The OctoMap-backed planning map: options, the planning-cell occupancy rule (max over observed
 // voxels, unknown when none is), the risk formula against the oracle, no-return rays, and the
 // planners' graphs and searches running on it unchanged.
-#include "maps/risk_octree.h"
+#include "riskplan/maps/risk_octree.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "planners/best_first_search.h"
-#include "planners/cell_graph_3d.h"
-#include "planners/dense_risk_map.h"
-#include "planners/grid_graph_2d.h"
-#include "planners/planning_map.h"
-#include "planners/pose_graph.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/cell_graph_3d.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/grid_graph_2d.h"
+#include "riskplan/planners/planning_map.h"
+#include "riskplan/planners/pose_graph.h"
 #include "tests/maps/risk_oracle.h"
 #include "tests/support/graph_cases.h"
 #include "tests/support/reference_dijkstra.h"

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "maps/risk_octree.h"
+#include "riskplan/maps/risk_octree.h"
 
 namespace riskplan::testing {
 

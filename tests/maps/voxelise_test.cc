@@ -1,16 +1,16 @@
 // Voxelising worlds: the voxel rule (maps/voxelise.h) in the tree and in the dense grid, checked
 // against exact counts and the world's signed distance.
-#include "maps/voxelise.h"
+#include "riskplan/maps/voxelise.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "maps/risk_octree.h"
-#include "maps/world_file.h"
-#include "planners/best_first_search.h"
-#include "planners/cell_graph_3d.h"
+#include "riskplan/maps/risk_octree.h"
+#include "riskplan/maps/world_file.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/cell_graph_3d.h"
 
 namespace riskplan::maps {
 namespace {

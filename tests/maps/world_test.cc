@@ -1,6 +1,6 @@
 // Worlds: the built-in worlds' properties (thesis ch. 6.1, fig. 6.4), the loader's errors, and
 // the geometry queries (signed distance, ray casts, block tests) against sampled oracles.
-#include "maps/world.h"
+#include "riskplan/maps/world.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <numbers>
 #include <random>
 
-#include "maps/world_file.h"
+#include "riskplan/maps/world_file.h"
 
 namespace riskplan::maps {
 namespace {

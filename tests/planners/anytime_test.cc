@@ -5,9 +5,9 @@
 
 #include <random>
 
-#include "planners/anytime_dstar.h"
-#include "planners/ara_star.h"
-#include "planners/best_first_search.h"
+#include "riskplan/planners/anytime_dstar.h"
+#include "riskplan/planners/ara_star.h"
+#include "riskplan/planners/best_first_search.h"
 #include "tests/support/change_sequences.h"
 #include "tests/support/graph_cases.h"
 #include "tests/support/replanning_sequence.h"

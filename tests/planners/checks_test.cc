@@ -4,8 +4,8 @@
 
 #include <limits>
 
-#include "planners/check.h"
-#include "planners/planner.h"
+#include "riskplan/planners/check.h"
+#include "riskplan/planners/planner.h"
 
 namespace riskplan {
 namespace {

@@ -2,13 +2,13 @@
 // current map (docs/design.md section 6), on every graph type, with valid paths; plus edge cases:
 // blocked goal, occupied start, repeated changes at one cell, a change far from the path, a cost
 // model change, a grown map, an interrupted repair.
-#include "planners/dstar_lite.h"
+#include "riskplan/planners/dstar_lite.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "planners/best_first_search.h"
+#include "riskplan/planners/best_first_search.h"
 #include "tests/support/change_sequences.h"
 #include "tests/support/graph_cases.h"
 #include "tests/support/replanning_sequence.h"

@@ -1,4 +1,4 @@
-#include "planners/internal/fast_divide.h"
+#include "riskplan/planners/internal/fast_divide.h"
 
 #include <gtest/gtest.h>
 

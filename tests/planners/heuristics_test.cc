@@ -2,7 +2,7 @@
 // (never above the true cost to the goal, from an independent Dijkstra) and consistent
 // (h(u) <= c(u, v) + h(v) on every edge), on sampled pairs for every graph and several cost
 // models; the risk heuristic of eq. 5.8 is not admissible, shown by a counter-example.
-#include "planners/heuristics.h"
+#include "riskplan/planners/heuristics.h"
 
 #include <gtest/gtest.h>
 

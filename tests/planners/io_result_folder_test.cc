@@ -10,9 +10,9 @@
 #include <sstream>
 #include <string>
 
-#include "planners/io/atomic_file.h"
-#include "planners/io/result_folder.h"
-#include "planners/io/temporaries.h"
+#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/planners/io/result_folder.h"
+#include "riskplan/planners/io/temporaries.h"
 
 namespace riskplan {
 namespace {

@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "planners/io/atomic_file.h"
-#include "planners/io/map_file.h"
-#include "planners/io/voxel_map_file.h"
+#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/planners/io/map_file.h"
+#include "riskplan/planners/io/voxel_map_file.h"
 #include "tests/support/random_maps.h"
 
 namespace riskplan {

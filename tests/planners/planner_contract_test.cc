@@ -14,10 +14,10 @@
 #include <random>
 #include <string>
 
-#include "planners/planner.h"
-#include "planners/planner_factory.h"
-#include "planners/planner_registry.h"
-#include "planners/search_graph.h"
+#include "riskplan/planners/planner.h"
+#include "riskplan/planners/planner_factory.h"
+#include "riskplan/planners/planner_registry.h"
+#include "riskplan/planners/search_graph.h"
 #include "tests/support/change_sequences.h"
 #include "tests/support/graph_cases.h"
 #include "tests/support/reference_dijkstra.h"

@@ -1,7 +1,7 @@
 // ReversedGraph turns every edge round: its successors are the base graph's predecessors with the
 // same costs, its edge u -> v prices as the base edge v -> u, and its heuristic towards a cell is
 // the base graph's reverse heuristic. Checked on every graph against the base graph's own edges.
-#include "planners/reversed_graph.h"
+#include "riskplan/planners/reversed_graph.h"
 
 #include <gtest/gtest.h>
 

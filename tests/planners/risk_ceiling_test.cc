@@ -3,11 +3,11 @@
 // exactly 0.2 on unknown cells at 1-2 m and its ceiling is 0.2.
 #include <gtest/gtest.h>
 
-#include "planners/best_first_search.h"
-#include "planners/cell_graph_3d.h"
-#include "planners/dense_risk_map.h"
-#include "planners/grid_graph_2d.h"
-#include "planners/pose_graph.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/cell_graph_3d.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/grid_graph_2d.h"
+#include "riskplan/planners/pose_graph.h"
 
 namespace riskplan {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "planners/dense_risk_map.h"
-#include "planners/risk_model.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/risk_model.h"
 
 namespace riskplan {
 namespace {

@@ -5,7 +5,7 @@
 #include <functional>
 #include <random>
 
-#include "planners/planner.h"
+#include "riskplan/planners/planner.h"
 #include "tests/support/random_maps.h"
 
 namespace riskplan {

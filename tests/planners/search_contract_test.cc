@@ -8,8 +8,8 @@
 #include <cmath>
 #include <random>
 
-#include "planners/best_first_search.h"
-#include "planners/bidirectional_search.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/bidirectional_search.h"
 #include "tests/support/graph_cases.h"
 #include "tests/support/reference_dijkstra.h"
 

@@ -1,5 +1,5 @@
 // The staged pipeline of thesis Algorithm 3.
-#include "planners/staged_pipeline.h"
+#include "riskplan/planners/staged_pipeline.h"
 
 #include <gtest/gtest.h>
 

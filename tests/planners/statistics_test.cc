@@ -1,6 +1,6 @@
 // The one percentile and median definition (planners/statistics.h), against the nearest-rank
 // formula worked by hand: the value at rank ceil(p * n) of the n sorted finite values.
-#include "planners/statistics.h"
+#include "riskplan/planners/statistics.h"
 
 #include <gtest/gtest.h>
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <random>
 
-#include "planners/best_first_search.h"
-#include "planners/cell_graph_3d.h"
-#include "planners/dense_risk_map.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/cell_graph_3d.h"
+#include "riskplan/planners/dense_risk_map.h"
 
 namespace riskplan {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "planners/repeated_search.h"
-#include "planners/warm_start_astar.h"
+#include "riskplan/planners/repeated_search.h"
+#include "riskplan/planners/warm_start_astar.h"
 #include "tests/support/change_sequences.h"
 #include "tests/support/graph_cases.h"
 #include "tests/support/replanning_sequence.h"

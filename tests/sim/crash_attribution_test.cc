@@ -1,14 +1,14 @@
 // Crash attribution (sim/crash_attribution.h) on scripted flights, one per class, and the rule's
 // order on hand-made facts.
-#include "sim/crash_attribution.h"
+#include "riskplan/sim/crash_attribution.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "maps/world.h"
-#include "sim/flight_log.h"
-#include "sim/mission.h"
+#include "riskplan/maps/world.h"
+#include "riskplan/sim/flight_log.h"
+#include "riskplan/sim/mission.h"
 
 namespace riskplan::sim {
 namespace {

@@ -22,10 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/collision_scene.h"
-#include "sim/controller.h"
-#include "sim/quadrotor.h"
-#include "sim/sensors.h"
+#include "riskplan/sim/collision_scene.h"
+#include "riskplan/sim/controller.h"
+#include "riskplan/sim/quadrotor.h"
+#include "riskplan/sim/sensors.h"
 
 namespace riskplan::sim {
 namespace {

@@ -12,10 +12,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "maps/world_file.h"
-#include "planners/moves.h"
-#include "planners/planner.h"
-#include "sim/mission.h"
+#include "riskplan/maps/world_file.h"
+#include "riskplan/planners/moves.h"
+#include "riskplan/planners/planner.h"
+#include "riskplan/sim/mission.h"
 
 namespace riskplan::sim {
 namespace {

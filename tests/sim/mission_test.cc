@@ -1,6 +1,6 @@
 // Missions end to end: an empty world where every goal is reached, determinism of the flight log,
 // a crash that ends the mission, the strategies' configurations, and bad input.
-#include "sim/mission.h"
+#include "riskplan/sim/mission.h"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <sstream>
 #include <string>
 
-#include "maps/world.h"
-#include "maps/world_file.h"
-#include "sim/flight_log.h"
-#include "sim/strategy.h"
+#include "riskplan/maps/world.h"
+#include "riskplan/maps/world_file.h"
+#include "riskplan/sim/flight_log.h"
+#include "riskplan/sim/strategy.h"
 
 namespace riskplan::sim {
 namespace {

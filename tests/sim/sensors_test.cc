@@ -1,6 +1,6 @@
 // Ray casts and the depth camera against analytic distances (an axis-aligned box, a yawed box, a
 // cylinder, the ground), the noise and dropout models, and crash detection at a wall.
-#include "sim/sensors.h"
+#include "riskplan/sim/sensors.h"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <numbers>
 #include <string>
 
-#include "sim/collision_scene.h"
-#include "sim/controller.h"
-#include "sim/obstacles.h"
-#include "sim/quadrotor.h"
+#include "riskplan/sim/collision_scene.h"
+#include "riskplan/sim/controller.h"
+#include "riskplan/sim/obstacles.h"
+#include "riskplan/sim/quadrotor.h"
 
 namespace riskplan::sim {
 namespace {

@@ -12,8 +12,8 @@
 #include <random>
 #include <vector>
 
-#include "planners/dense_risk_map.h"
-#include "planners/search_summary.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/search_summary.h"
 #include "tests/support/reference_dijkstra.h"
 
 namespace riskplan::testing {

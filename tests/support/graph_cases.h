@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "planners/cell_graph_3d.h"
-#include "planners/grid_graph_2d.h"
-#include "planners/pose_graph.h"
+#include "riskplan/planners/cell_graph_3d.h"
+#include "riskplan/planners/grid_graph_2d.h"
+#include "riskplan/planners/pose_graph.h"
 #include "tests/support/random_maps.h"
 
 namespace riskplan::testing {

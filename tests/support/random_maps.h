@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <random>
 
-#include "planners/dense_risk_map.h"
+#include "riskplan/planners/dense_risk_map.h"
 
 namespace riskplan::testing {
 

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "planners/types.h"
+#include "riskplan/planners/types.h"
 
 namespace riskplan::testing {
 

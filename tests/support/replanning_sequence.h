@@ -16,7 +16,7 @@
 #include <random>
 #include <string>
 
-#include "planners/internal/endpoints.h"
+#include "riskplan/planners/internal/endpoints.h"
 #include "tests/support/change_sequences.h"
 #include "tests/support/graph_cases.h"
 

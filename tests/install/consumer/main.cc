@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <utility>
 
-#include "planners/best_first_search.h"
-#include "planners/dense_risk_map.h"
-#include "planners/grid_graph_2d.h"
+#include "riskplan/planners/best_first_search.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/grid_graph_2d.h"
 
 int main() {
   using riskplan::Cell;
