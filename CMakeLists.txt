@@ -34,8 +34,11 @@ include(cmake/RiskplanDependencies.cmake)
 include(cmake/RiskplanRevision.cmake)
 include(cmake/RiskplanIncludes.cmake)
 
-# Modules, in dependency order: planners <- maps <- sim <- calibration <- experiments (the CLI).
-foreach(module planners maps sim calibration experiments)
+# Modules, in dependency order (each uses only modules before it): core (shared vocabulary, file
+# I/O), flightlog (the log format), planners, maps, sim, navigation, calibration, framework (of
+# the experiments), experiments, and cli (the riskplan executable; no library).
+set(RISKPLAN_MODULES core flightlog planners maps sim navigation calibration framework experiments)
+foreach(module ${RISKPLAN_MODULES} cli)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -27,13 +27,7 @@ endif()
 target_link_libraries(riskplan_calibration
   PUBLIC riskplan::planners
   PRIVATE Ceres::ceres yaml-cpp)
-# The simulator's flight-log reader (sim/flight_log.h) turns its logs into records
-# (flight_log_records.cc) when riskplan::sim is built and contains the reader.
-if(TARGET riskplan_sim)
-  get_target_property(_riskplan_sim_sources riskplan_sim SOURCES)
-  if(_riskplan_sim_sources MATCHES "flight_log\\.cc" AND EXISTS ${PROJECT_SOURCE_DIR}/sim/flight_log.h)
-    target_link_libraries(riskplan_calibration PUBLIC riskplan::sim)
-    target_compile_definitions(riskplan_calibration PUBLIC RISKPLAN_CALIBRATION_HAVE_SIM=1)
-  endif()
-  unset(_riskplan_sim_sources)
-endif()
+# Flight logs (flightlog/flight_log.h) become records in flight_log_records.cc; the format's
+# reader needs no simulator, so calibration links no physics engine.
+target_link_libraries(riskplan_calibration PRIVATE riskplan::flightlog)
+target_compile_definitions(riskplan_calibration PUBLIC RISKPLAN_CALIBRATION_HAVE_SIM=1)

@@ -5,7 +5,7 @@
 #include <string_view>
 
 #ifdef RISKPLAN_CALIBRATION_HAVE_SIM
-#include "riskplan/sim/flight_log.h"
+#include "riskplan/flightlog/flight_log.h"
 #endif
 
 namespace riskplan::calibration {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "riskplan/core/voxel_grid.h"
 #include "riskplan/planners/risk_model.h"
-#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::calibration {
 

@@ -8,7 +8,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/core/io/atomic_file.h"
 
 namespace riskplan::calibration {
 namespace {

@@ -66,7 +66,7 @@
 #include <vector>
 
 #include "riskplan/calibration/records.h"
-#include "riskplan/planners/enum_names.h"
+#include "riskplan/core/enum_names.h"
 #include "riskplan/planners/risk_model.h"
 
 namespace riskplan::calibration {

@@ -7,8 +7,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "riskplan/planners/io/atomic_file.h"
-#include "riskplan/planners/io/input_file.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/input_file.h"
 
 namespace riskplan::calibration {
 namespace {

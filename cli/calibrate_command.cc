@@ -4,8 +4,8 @@
 // the fitted parameters as YAML (calibration::LoadRiskParams reads it) plus a reliability CSV and
 // its PNG plot (experiments/plots/plot_reliability.py).
 //
-// Input, told apart by the first line: simulator flight logs (sim/flight_log.h, one flight per
-// file, converted by calibration/flight_log_records.h when the build has the reader) and record
+// Input, told apart by the first line: simulator flight logs (flightlog/flight_log.h, one flight
+// per file, converted by calibration/flight_log_records.h when the build has the reader) and record
 // CSV files (format 1, calibration/record_csv.h).
 //
 // Exit status: 0 written; 1 no usable estimate (no crashes, too few crashes, a parameter at its
@@ -28,16 +28,16 @@
 #include "riskplan/calibration/risk_fit.h"
 #include "riskplan/calibration/risk_params_io.h"
 #include "riskplan/calibration/synthetic.h"
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/experiments/cli/commands.h"
-#include "riskplan/experiments/experiment.h"
-#include "riskplan/experiments/plot_runner.h"
-#include "riskplan/experiments/run_info.h"
-#include "riskplan/experiments/shell_word.h"
-#include "riskplan/planners/io/atomic_file.h"
-#include "riskplan/planners/io/result_folder.h"
-#include "riskplan/planners/io/temporaries.h"
-#include "riskplan/planners/memory_budget.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/cli/commands.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/result_folder.h"
+#include "riskplan/core/io/temporaries.h"
+#include "riskplan/core/memory_budget.h"
+#include "riskplan/framework/experiment.h"
+#include "riskplan/framework/plot_runner.h"
+#include "riskplan/framework/run_info.h"
+#include "riskplan/framework/shell_word.h"
 #include "riskplan/planners/risk_model.h"
 
 namespace riskplan::cli {

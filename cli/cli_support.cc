@@ -1,4 +1,4 @@
-#include "riskplan/experiments/cli/cli_support.h"
+#include "riskplan/cli/cli_support.h"
 
 #include <charconv>
 #include <iostream>

@@ -7,10 +7,10 @@
 #include <string_view>
 #include <vector>
 
-#include "riskplan/planners/enum_names.h"
-#include "riskplan/planners/io/result_folder.h"
+#include "riskplan/core/enum_names.h"
+#include "riskplan/core/io/result_folder.h"
+#include "riskplan/core/types.h"
 #include "riskplan/planners/planner_registry.h"
-#include "riskplan/planners/types.h"
 
 namespace riskplan::cli {
 

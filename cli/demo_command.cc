@@ -14,8 +14,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/experiments/cli/commands.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/cli/commands.h"
 #include "riskplan/experiments/experiment_list.h"
 #include "riskplan/experiments/latency_report.h"
 

@@ -7,8 +7,8 @@
 #include <iostream>
 #include <memory>
 
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/experiments/cli/commands.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/cli/commands.h"
 #include "riskplan/experiments/experiment_list.h"
 
 namespace riskplan::cli {

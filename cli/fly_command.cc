@@ -1,7 +1,7 @@
 // riskplan fly: one simulated mission (sim/mission.h) -- a world, a planner strategy, a search
 // algorithm, N goals -- with a summary on stdout and an output folder:
 //
-//   DIR/flight.log       the flight log (sim/flight_log.h), appended and flushed as it flies
+//   DIR/flight.log       the flight log (flightlog/flight_log.h), appended and flushed as it flies
 //   DIR/map.bt           the OctoMap the vehicle built, at the end
 //   DIR/summary.txt      the mission summary (metrics, time split) and how it was run
 //   DIR/trajectory.png   the trajectory over the world's top view  } experiments/plots/
@@ -13,7 +13,7 @@
 //
 // Nothing is written for bad input (unknown preset or strategy, a goal or start inside an
 // obstacle...): everything is checked before the folder is made. The run writes into a temporary
-// folder next to DIR and moves it into place at the end (planners/io/result_folder.h), so DIR is
+// folder next to DIR and moves it into place at the end (core/io/result_folder.h), so DIR is
 // either absent, the previous result or complete; the temporary is removed on any error and on
 // SIGINT / SIGTERM. --overwrite replaces only a folder riskplan wrote. Exit status: 0 mission
 // completed, 1 the vehicle crashed (the output is complete), 2 bad input or an output error.
@@ -33,16 +33,16 @@
 #include <vector>
 
 #include "riskplan/calibration/risk_params_io.h"
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/experiments/cli/commands.h"
-#include "riskplan/experiments/experiment.h"
-#include "riskplan/experiments/plot_runner.h"
-#include "riskplan/experiments/run_info.h"
-#include "riskplan/experiments/shell_word.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/cli/commands.h"
+#include "riskplan/core/io/result_folder.h"
+#include "riskplan/flightlog/flight_log.h"
+#include "riskplan/framework/experiment.h"
+#include "riskplan/framework/plot_runner.h"
+#include "riskplan/framework/run_info.h"
+#include "riskplan/framework/shell_word.h"
 #include "riskplan/maps/octree_io.h"
 #include "riskplan/maps/world_file.h"
-#include "riskplan/planners/io/result_folder.h"
-#include "riskplan/sim/flight_log.h"
 #include "riskplan/sim/mission.h"
 
 namespace riskplan::cli {

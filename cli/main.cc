@@ -1,4 +1,4 @@
-// build/bin/riskplan: one binary, one subcommand per experiment (experiments/cli/commands.h).
+// build/bin/riskplan: one binary, one subcommand per experiment (cli/commands.h).
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstdio>
@@ -7,12 +7,12 @@
 #include <iostream>
 #include <new>
 
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/experiments/cli/commands.h"
-#include "riskplan/experiments/repeated_messages.h"
-#include "riskplan/experiments/run_info.h"
-#include "riskplan/planners/io/temporaries.h"
-#include "riskplan/planners/memory_budget.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/cli/commands.h"
+#include "riskplan/core/io/temporaries.h"
+#include "riskplan/core/memory_budget.h"
+#include "riskplan/framework/repeated_messages.h"
+#include "riskplan/framework/run_info.h"
 
 namespace {
 

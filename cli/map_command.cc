@@ -16,20 +16,20 @@
 #include <memory>
 #include <sstream>
 
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/experiments/cli/commands.h"
-#include "riskplan/experiments/experiment.h"
-#include "riskplan/experiments/plot_runner.h"
-#include "riskplan/experiments/run_info.h"
-#include "riskplan/experiments/shell_word.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/cli/commands.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/map_file.h"
+#include "riskplan/core/io/result_folder.h"
+#include "riskplan/framework/experiment.h"
+#include "riskplan/framework/plot_runner.h"
+#include "riskplan/framework/run_info.h"
+#include "riskplan/framework/shell_word.h"
 #include "riskplan/maps/conversions.h"
 #include "riskplan/maps/map_statistics.h"
 #include "riskplan/maps/octree_io.h"
 #include "riskplan/maps/voxelise.h"
 #include "riskplan/maps/world_file.h"
-#include "riskplan/planners/io/atomic_file.h"
-#include "riskplan/planners/io/map_file.h"
-#include "riskplan/planners/io/result_folder.h"
 
 namespace riskplan::cli {
 namespace {

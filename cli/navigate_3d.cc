@@ -1,19 +1,19 @@
 // riskplan navigate --world (navigate_3d.h): seeded random or given problems in a world, every
 // chosen planner replanning on the same map updates; a CSV row per problem x planner with options
 // and seed in the header, then the ratios against each planner's baseline.
-#include "riskplan/experiments/cli/navigate_3d.h"
+#include "riskplan/cli/navigate_3d.h"
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
 
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/experiments/navigation_3d.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/core/io/atomic_file.h"
 #include "riskplan/experiments/navigation_3d_report.h"
-#include "riskplan/experiments/run_info.h"
+#include "riskplan/framework/run_info.h"
 #include "riskplan/maps/world_file.h"
-#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/navigation/navigation_3d.h"
 #include "riskplan/sim/random.h"
 
 namespace riskplan::cli {

@@ -1,4 +1,4 @@
-// riskplan navigate --world: the 3-D half of navigate_command.cc (experiments/navigation_3d.h).
+// riskplan navigate --world: the 3-D half of navigate_command.cc (navigation/navigation_3d.h).
 #pragma once
 
 #include <cstdint>

@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/experiments/cli/commands.h"
-#include "riskplan/experiments/cli/navigate_3d.h"
-#include "riskplan/experiments/navigation_3d.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/cli/commands.h"
+#include "riskplan/cli/navigate_3d.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/map_file.h"
+#include "riskplan/core/io/movingai.h"
 #include "riskplan/experiments/navigation_experiment.h"
-#include "riskplan/experiments/run_info.h"
-#include "riskplan/planners/io/atomic_file.h"
-#include "riskplan/planners/io/map_file.h"
-#include "riskplan/planners/io/movingai.h"
+#include "riskplan/framework/run_info.h"
+#include "riskplan/navigation/navigation_3d.h"
 
 namespace riskplan::cli {
 namespace {

@@ -12,12 +12,12 @@
 #include <string>
 #include <utility>
 
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/experiments/cli/commands.h"
-#include "riskplan/experiments/cli/plan_octomap.h"
-#include "riskplan/experiments/run_info.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/cli/commands.h"
+#include "riskplan/cli/plan_octomap.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/framework/run_info.h"
 #include "riskplan/planners/dense_risk_map.h"
-#include "riskplan/planners/io/atomic_file.h"
 #include "riskplan/planners/planner.h"
 #include "riskplan/planners/presets.h"
 

@@ -1,12 +1,12 @@
-#include "riskplan/experiments/cli/plan_octomap.h"
+#include "riskplan/cli/plan_octomap.h"
 
 #include <charconv>
 #include <cmath>
 #include <sstream>
 #include <utility>
 
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/core/io/atomic_file.h"
 #include "riskplan/planners/presets.h"
 
 namespace riskplan::cli {

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "riskplan/core/types.h"
 #include "riskplan/maps/planning_input.h"
 #include "riskplan/planners/risk_model.h"
 #include "riskplan/planners/search_summary.h"
-#include "riskplan/planners/types.h"
 
 namespace riskplan::cli {
 

@@ -12,13 +12,13 @@
 #include <sstream>
 #include <string>
 
-#include "riskplan/experiments/cli/cli_support.h"
-#include "riskplan/experiments/cli/commands.h"
-#include "riskplan/experiments/run_info.h"
+#include "riskplan/cli/cli_support.h"
+#include "riskplan/cli/commands.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/map_file.h"
+#include "riskplan/core/io/movingai.h"
+#include "riskplan/framework/run_info.h"
 #include "riskplan/planners/dense_risk_map.h"
-#include "riskplan/planners/io/atomic_file.h"
-#include "riskplan/planners/io/map_file.h"
-#include "riskplan/planners/io/movingai.h"
 #include "riskplan/planners/planner.h"
 
 namespace riskplan::cli {

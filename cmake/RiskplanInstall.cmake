@@ -63,7 +63,7 @@ endfunction()
 set(_riskplan_exported)
 set(_riskplan_worklist)
 set(_riskplan_installed_modules)
-foreach(module planners maps sim calibration experiments)
+foreach(module IN LISTS RISKPLAN_MODULES)
   if(TARGET riskplan_${module})
     list(APPEND _riskplan_worklist riskplan_${module})
     list(APPEND _riskplan_installed_modules ${module})
@@ -99,7 +99,7 @@ foreach(module IN LISTS _riskplan_installed_modules)
 endforeach()
 
 # Programs (the riskplan CLI, experiment drivers) defined in the module folders.
-foreach(module planners maps sim calibration experiments)
+foreach(module IN LISTS RISKPLAN_MODULES cli)
   if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     continue()
   endif()
@@ -113,7 +113,7 @@ foreach(module planners maps sim calibration experiments)
 endforeach()
 
 # The plot scripts and the bundled MovingAI maps the CLI uses: an installed riskplan finds them in
-# <prefix>/share/riskplan from its own location, <prefix>/bin/riskplan (experiments/plot_runner.h).
+# <prefix>/share/riskplan from its own location, <prefix>/bin/riskplan (framework/plot_runner.h).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/plots/
   DESTINATION ${CMAKE_INSTALL_DATADIR}/riskplan/plots
   FILES_MATCHING PATTERN "*.py")

@@ -1,4 +1,4 @@
-#include "riskplan/planners/check.h"
+#include "riskplan/core/check.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "riskplan/planners/memory_budget.h"
+#include "riskplan/core/memory_budget.h"
 
 #include <cmath>
 #include <cstdio>

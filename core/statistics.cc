@@ -1,4 +1,4 @@
-#include "riskplan/planners/statistics.h"
+#include "riskplan/core/statistics.h"
 
 #include <algorithm>
 #include <cmath>

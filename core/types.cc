@@ -1,6 +1,6 @@
-#include "riskplan/planners/types.h"
+#include "riskplan/core/types.h"
 
-#include "riskplan/planners/check.h"
+#include "riskplan/core/check.h"
 
 namespace riskplan {
 

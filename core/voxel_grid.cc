@@ -1,4 +1,4 @@
-#include "riskplan/planners/voxel_grid.h"
+#include "riskplan/core/voxel_grid.h"
 
 #include <algorithm>
 

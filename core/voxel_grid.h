@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "riskplan/planners/types.h"
+#include "riskplan/core/types.h"
 
 namespace riskplan {
 

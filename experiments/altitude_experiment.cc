@@ -26,9 +26,9 @@
 #include <chrono>
 #include <cmath>
 
-#include "riskplan/experiments/claim_statistics.h"
 #include "riskplan/experiments/experiment_list.h"
 #include "riskplan/experiments/planning_setup.h"
+#include "riskplan/framework/claim_statistics.h"
 #include "riskplan/planners/dense_risk_map.h"
 #include "riskplan/planners/planner.h"
 

@@ -10,9 +10,9 @@
 #include <stdexcept>
 
 #include "riskplan/calibration/flight_log_records.h"
-#include "riskplan/experiments/experiment.h"
-#include "riskplan/planners/io/temporaries.h"
-#include "riskplan/sim/flight_log.h"
+#include "riskplan/core/io/temporaries.h"
+#include "riskplan/flightlog/flight_log.h"
+#include "riskplan/framework/experiment.h"
 
 namespace riskplan::experiments {
 namespace {

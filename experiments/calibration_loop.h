@@ -10,7 +10,7 @@
 
 #include "riskplan/calibration/records.h"
 #include "riskplan/calibration/risk_fit.h"
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/framework/experiment.h"
 #include "riskplan/maps/world.h"
 #include "riskplan/planners/risk_model.h"
 #include "riskplan/sim/mission.h"

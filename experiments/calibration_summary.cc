@@ -10,12 +10,12 @@
 
 #include "riskplan/calibration/risk_fit.h"
 #include "riskplan/calibration/risk_params_io.h"
+#include "riskplan/core/io/atomic_file.h"
 #include "riskplan/experiments/calibration_loop.h"
 #include "riskplan/experiments/calibration_rounds.h"
-#include "riskplan/experiments/claim_statistics.h"
-#include "riskplan/experiments/run_info.h"
-#include "riskplan/experiments/verdict.h"
-#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/framework/claim_statistics.h"
+#include "riskplan/framework/run_info.h"
+#include "riskplan/framework/verdict.h"
 
 namespace riskplan::experiments {
 namespace {

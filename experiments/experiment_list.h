@@ -2,7 +2,7 @@
 // Add a line here and one in experiment_list.cc.
 #pragma once
 
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/framework/experiment.h"
 
 namespace riskplan::experiments {
 

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/core/io/temporaries.h"
+#include "riskplan/framework/experiment.h"
 #include "riskplan/maps/world_file.h"
-#include "riskplan/planners/io/temporaries.h"
 
 namespace riskplan::experiments {
 namespace {

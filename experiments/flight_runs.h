@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/experiments/experiment.h"
 #include "riskplan/experiments/planning_setup.h"
+#include "riskplan/flightlog/flight_log.h"
+#include "riskplan/framework/experiment.h"
 #include "riskplan/maps/world.h"
-#include "riskplan/sim/flight_log.h"
 #include "riskplan/sim/mission.h"
 
 namespace riskplan::experiments {

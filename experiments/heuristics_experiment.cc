@@ -29,9 +29,9 @@
 #include <map>
 #include <random>
 
-#include "riskplan/experiments/claim_statistics.h"
 #include "riskplan/experiments/experiment_list.h"
 #include "riskplan/experiments/planning_setup.h"
+#include "riskplan/framework/claim_statistics.h"
 #include "riskplan/planners/dense_risk_map.h"
 #include "riskplan/planners/planner.h"
 

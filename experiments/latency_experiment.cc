@@ -15,12 +15,12 @@
 #include <algorithm>
 #include <sstream>
 
-#include "riskplan/experiments/claim_statistics.h"
 #include "riskplan/experiments/experiment_list.h"
 #include "riskplan/experiments/flight_runs.h"
 #include "riskplan/experiments/internal/strategies_measures.h"
 #include "riskplan/experiments/latency_report.h"
-#include "riskplan/experiments/verdict.h"
+#include "riskplan/framework/claim_statistics.h"
+#include "riskplan/framework/verdict.h"
 
 namespace riskplan::experiments {
 namespace {

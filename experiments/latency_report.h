@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/framework/experiment.h"
 
 namespace riskplan::experiments {
 

@@ -5,7 +5,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/framework/experiment.h"
 
 namespace riskplan::experiments {
 namespace {

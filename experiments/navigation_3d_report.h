@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/experiments/navigation_3d.h"
+#include "riskplan/navigation/navigation_3d.h"
 
 namespace riskplan::experiments {
 

@@ -5,14 +5,14 @@
 #include <iomanip>
 #include <sstream>
 
+#include "riskplan/core/statistics.h"
 #include "riskplan/planners/best_first_search.h"
 #include "riskplan/planners/grid_graph_2d.h"
-#include "riskplan/planners/statistics.h"
 
 namespace riskplan::experiments {
 namespace {
 
-// planners/statistics.h's definitions; 0 without replans.
+// core/statistics.h's definitions; 0 without replans.
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   return q == 0.5 ? Median(std::move(v)) : Percentile(std::move(v), q);

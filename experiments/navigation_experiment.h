@@ -1,7 +1,7 @@
 // The unknown-terrain navigation experiment in 2-D: on a MovingAI map and
 // scenario, every chosen replanning search drives the same agent (free-space assumption, sensing
-// the true map within a radius after every move, one cell per move; planners/navigation.h), and
-// per problem x planner we keep the replans' figures; the summary compares every planner with
+// the true map within a radius after every move, one cell per move; navigation/navigation_2d.h),
+// and per problem x planner we keep the replans' figures; the summary compares every planner with
 // the repeated forward A* baseline (lazily reset state) on the same problems.
 //
 // Time is the searches' own timers (SearchSummary::time_in_seconds: MoveStart + change
@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/planners/navigation.h"
-#include "riskplan/planners/voxel_grid.h"
+#include "riskplan/core/voxel_grid.h"
+#include "riskplan/navigation/navigation_2d.h"
 
 namespace riskplan::experiments {
 

@@ -134,66 +134,6 @@ Cell VertexCell(GraphKind graph, const GridGeometry& geometry, VertexId v) {
   return geometry.CellOf(id);
 }
 
-namespace {
-std::vector<double> Ranks(const std::vector<double>& v) {
-  std::vector<std::size_t> order(v.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
-  std::vector<double> rank(v.size());
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i;
-    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
-    const double average = 0.5 * static_cast<double>(i + j) + 1.0;
-    for (std::size_t k = i; k <= j; ++k) rank[order[k]] = average;
-    i = j + 1;
-  }
-  return rank;
-}
-}  // namespace
-
-double SpearmanCorrelation(const std::vector<double>& x, const std::vector<double>& y) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (x.size() != y.size() || x.size() < 2) return nan;
-  const std::vector<double> rx = Ranks(x), ry = Ranks(y);
-  const double n = static_cast<double>(x.size());
-  const double mx = std::accumulate(rx.begin(), rx.end(), 0.0) / n;
-  const double my = std::accumulate(ry.begin(), ry.end(), 0.0) / n;
-  double sxy = 0.0, sxx = 0.0, syy = 0.0;
-  for (std::size_t i = 0; i < rx.size(); ++i) {
-    sxy += (rx[i] - mx) * (ry[i] - my);
-    sxx += (rx[i] - mx) * (rx[i] - mx);
-    syy += (ry[i] - my) * (ry[i] - my);
-  }
-  if (sxx == 0.0 || syy == 0.0) return nan;
-  return sxy / std::sqrt(sxx * syy);
-}
-
-Knee ChordKnee(const std::vector<double>& x, const std::vector<double>& y) {
-  Knee knee;
-  if (x.size() != y.size() || x.size() < 3) return knee;
-  // Plain locals, not structured bindings: clang 14 (the fuzz build) cannot capture those.
-  const auto x_range = std::minmax_element(x.begin(), x.end());
-  const auto y_range = std::minmax_element(y.begin(), y.end());
-  const double xmin = *x_range.first, xmax = *x_range.second;
-  const double ymin = *y_range.first, ymax = *y_range.second;
-  const double xr = xmax - xmin > 0.0 ? xmax - xmin : 1.0;
-  const double yr = ymax - ymin > 0.0 ? ymax - ymin : 1.0;
-  auto nx = [&](std::size_t i) { return (x[i] - xmin) / xr; };
-  auto ny = [&](std::size_t i) { return (y[i] - ymin) / yr; };
-  const std::size_t last = x.size() - 1;
-  const double cx = nx(last) - nx(0), cy = ny(last) - ny(0);
-  const double length = std::hypot(cx, cy);
-  for (std::size_t i = 1; i < last; ++i) {
-    const double px = nx(i) - nx(0), py = ny(i) - ny(0);
-    const double d = length > 0.0 ? std::abs(cx * py - cy * px) / length : std::hypot(px, py);
-    if (d > knee.distance) {
-      knee.distance = d;
-      knee.index = static_cast<int>(i);
-    }
-  }
-  return knee;
-}
-
 std::vector<Column> PictureColumns() {
   return {{"config"}, {"kind"}, {"x_m"}, {"y_m"}, {"z_m"}, {"count"}};
 }

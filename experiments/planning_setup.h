@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/core/voxel_grid.h"
+#include "riskplan/framework/experiment.h"
 #include "riskplan/maps/world.h"
 #include "riskplan/planners/cost_model.h"
 #include "riskplan/planners/planner.h"
 #include "riskplan/planners/risk_model.h"
-#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::experiments {
 
@@ -55,19 +55,6 @@ void ForgetBeyond(VoxelGrid* grid, const Cell& centre, double radius_in_meters);
 
 // The cell of a search vertex of the cell or pose graph (the pose graph packs cell x heading).
 Cell VertexCell(GraphKind graph, const GridGeometry& geometry, VertexId v);
-
-// Spearman's rank correlation (average ranks for ties); NaN with fewer than 2 points or a
-// constant series.
-double SpearmanCorrelation(const std::vector<double>& x, const std::vector<double>& y);
-
-// The knee of a curve (x_i, y_i), i in order: both axes normalised to [0, 1] by their range, the
-// point farthest from the chord between the first and the last point. Returns its index and
-// distance; index -1 with fewer than 3 points.
-struct Knee {
-  int index = -1;
-  double distance = 0.0;
-};
-Knee ChordKnee(const std::vector<double>& x, const std::vector<double>& y);
 
 // Top-view pictures of searches (table "picture"): columns config, kind, x_m, y_m, z_m, count.
 // kind "obstacle": per map column the top of the highest known occupied cell (z_m), count 1;

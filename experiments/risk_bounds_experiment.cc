@@ -23,10 +23,10 @@
 #include <numeric>
 #include <random>
 
-#include "riskplan/experiments/claim_statistics.h"
 #include "riskplan/experiments/experiment_list.h"
 #include "riskplan/experiments/planning_setup.h"
 #include "riskplan/experiments/risk_paths.h"
+#include "riskplan/framework/claim_statistics.h"
 
 namespace riskplan::experiments {
 namespace {

@@ -2,18 +2,18 @@
 // per strategy the failure rates (per attempted goal, per mission, per km flown), the crash
 // classes, per-goal means and one realised cost shared by all strategies; where the flown paths
 // came from (the staged pipeline's stages); and the claims of thesis fig. 6.2 as verdicts
-// (experiments/verdict.h) on paired comparisons over every goal two strategies both attempted
+// (framework/verdict.h) on paired comparisons over every goal two strategies both attempted
 // (experiments/internal/strategies_measures.h says how unreached goals count).
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
-#include "riskplan/experiments/claim_statistics.h"
 #include "riskplan/experiments/flight_runs.h"
 #include "riskplan/experiments/internal/strategies.h"
 #include "riskplan/experiments/internal/strategies_measures.h"
-#include "riskplan/experiments/verdict.h"
+#include "riskplan/framework/claim_statistics.h"
+#include "riskplan/framework/verdict.h"
 #include "riskplan/sim/mission.h"
 
 namespace riskplan::experiments {

@@ -6,7 +6,7 @@
 //    planner drives its own agent; baseline repeated forward A* (lazily reset).
 //  * 3-D: runs r < problems-3d also take a seeded random start/goal pair in the world (default
 //    `default`), navigated on the pose graph with the full cost model, a depth-ray fan into an
-//    OctoMap, every planner replanning on the same map updates (experiments/navigation_3d.h);
+//    OctoMap, every planner replanning on the same map updates (navigation/navigation_3d.h);
 //    baselines A* from scratch (D* Lite, warm starts) and the staged pipeline (Anytime D*, ARA*).
 // Tables: nav2d / nav3d (a row per run x planner), replans2d / replans3d (a row per replan; the
 // summary pools them for the median / p95). Times are timing columns: 2-D the searches' own
@@ -16,15 +16,15 @@
 #include <map>
 #include <sstream>
 
+#include "riskplan/core/io/map_file.h"
+#include "riskplan/core/io/movingai.h"
 #include "riskplan/experiments/experiment_list.h"
 #include "riskplan/experiments/internal/unknown_terrain_summary.h"
-#include "riskplan/experiments/navigation_3d.h"
 #include "riskplan/experiments/navigation_3d_report.h"
 #include "riskplan/experiments/navigation_experiment.h"
-#include "riskplan/experiments/plot_runner.h"
+#include "riskplan/framework/plot_runner.h"
 #include "riskplan/maps/world_file.h"
-#include "riskplan/planners/io/map_file.h"
-#include "riskplan/planners/io/movingai.h"
+#include "riskplan/navigation/navigation_3d.h"
 #include "riskplan/sim/random.h"
 
 namespace riskplan::experiments {

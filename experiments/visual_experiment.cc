@@ -21,10 +21,10 @@
 #include <map>
 #include <sstream>
 
-#include "riskplan/experiments/claim_statistics.h"
 #include "riskplan/experiments/experiment_list.h"
 #include "riskplan/experiments/flight_runs.h"
-#include "riskplan/experiments/verdict.h"
+#include "riskplan/framework/claim_statistics.h"
+#include "riskplan/framework/verdict.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -169,7 +169,7 @@ SummaryOutput SummariseVisual(const SummaryInput& input) {
                                 "lowest altitude between houses", "dip", "altitude std (x 15-45)",
                                 "max |y - 12.5| (x 15-45)"},
                                rows);
-  // The claims as verdicts (experiments/verdict.h) on the mean over the seeds (normal 95 %
+  // The claims as verdicts (framework/verdict.h) on the mean over the seeds (normal 95 %
   // interval), and the swerve and the dip also paired by seed against `prior`.
   std::map<std::string, std::map<int, std::pair<double, double>>> by_seed;  // dip, lateral
   {

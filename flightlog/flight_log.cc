@@ -1,4 +1,4 @@
-#include "riskplan/sim/flight_log.h"
+#include "riskplan/flightlog/flight_log.h"
 
 #include <fcntl.h>
 #include <unistd.h>

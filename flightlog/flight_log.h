@@ -17,7 +17,7 @@
 // newline -> "\\n". Numbers are printed with fixed decimals ("C" locale), so equal runs print
 // equal bytes.
 //
-// Record types of version 1 (fields in sim/flight_log.cc, kColumns):
+// Record types of version 1 (fields in flightlog/flight_log.cc, kColumns):
 //   box, cylinder, surface  the world's solids and ground markings (ground truth, for plots)
 //   goal                    a mission goal: index and position
 //   state                   the vehicle at the logged rate: time, position, velocity, attitude

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/experiments/experiment.h"
-#include "riskplan/experiments/verdict.h"
+#include "riskplan/framework/experiment.h"
+#include "riskplan/framework/verdict.h"
 
 namespace riskplan::experiments {
 
@@ -65,5 +65,18 @@ struct SweepKnee {
 };
 SweepKnee OriginKnee(const std::vector<double>& expansions, const std::vector<double>& cost,
                      double flat_tolerance);
+
+// Spearman's rank correlation (average ranks for ties); NaN with fewer than 2 points or a
+// constant series.
+double SpearmanCorrelation(const std::vector<double>& x, const std::vector<double>& y);
+
+// The knee of a curve (x_i, y_i), i in order: both axes normalised to [0, 1] by their range, the
+// point farthest from the chord between the first and the last point. Returns its index and
+// distance; index -1 with fewer than 3 points.
+struct Knee {
+  int index = -1;
+  double distance = 0.0;
+};
+Knee ChordKnee(const std::vector<double>& x, const std::vector<double>& y);
 
 }  // namespace riskplan::experiments

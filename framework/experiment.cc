@@ -1,6 +1,6 @@
 // The experiment framework's runner (experiment.h): options, the context an experiment fills,
 // progress lines, and writing the tables and the summary into the output folder.
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/framework/experiment.h"
 
 #include <unistd.h>
 
@@ -12,9 +12,9 @@
 #include <set>
 #include <sstream>
 
-#include "riskplan/experiments/internal/experiment_output.h"
-#include "riskplan/experiments/run_info.h"
-#include "riskplan/planners/memory_budget.h"
+#include "riskplan/core/memory_budget.h"
+#include "riskplan/framework/internal/experiment_output.h"
+#include "riskplan/framework/run_info.h"
 
 namespace riskplan::experiments {
 namespace fs = std::filesystem;

@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "riskplan/planners/statistics.h"
+#include "riskplan/core/statistics.h"
 
 namespace riskplan::experiments {
 
@@ -225,7 +225,7 @@ std::string MarkdownTable(const std::vector<std::string>& header,
                           const std::vector<std::vector<std::string>>& rows);
 std::string FormatFixed(double value, int digits);
 // Mean and a 95 % interval of the mean (normal approximation) and of a proportion (Wilson), for
-// the summaries' claim tables; Median and Percentile (nearest rank) are planners/statistics.h's.
+// the summaries' claim tables; Median and Percentile (nearest rank) are core/statistics.h's.
 using riskplan::Median;
 using riskplan::Percentile;
 struct Interval {

@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "riskplan/experiments/internal/experiment_output.h"
+#include "riskplan/framework/internal/experiment_output.h"
 
 namespace riskplan::experiments {
 namespace fs = std::filesystem;

@@ -1,11 +1,11 @@
 // The output folder of the experiment framework (internal/experiment_output.h).
-#include "riskplan/experiments/internal/experiment_output.h"
+#include "riskplan/framework/internal/experiment_output.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <sstream>
 
-#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/core/io/atomic_file.h"
 
 namespace riskplan::experiments {
 namespace fs = std::filesystem;

@@ -11,9 +11,9 @@
 #include <numeric>
 #include <sstream>
 
-#include "riskplan/experiments/experiment.h"
-#include "riskplan/experiments/internal/experiment_output.h"
-#include "riskplan/experiments/plot_runner.h"
+#include "riskplan/framework/experiment.h"
+#include "riskplan/framework/internal/experiment_output.h"
+#include "riskplan/framework/plot_runner.h"
 
 // The checked-in plot scripts; set by experiments/CMakeLists.txt.
 

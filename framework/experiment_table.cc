@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/framework/experiment.h"
 
 namespace riskplan::experiments {
 

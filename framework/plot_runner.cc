@@ -1,4 +1,4 @@
-#include "riskplan/experiments/plot_runner.h"
+#include "riskplan/framework/plot_runner.h"
 
 #include <spawn.h>
 #include <sys/wait.h>

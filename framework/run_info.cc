@@ -1,4 +1,4 @@
-#include "riskplan/experiments/run_info.h"
+#include "riskplan/framework/run_info.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "riskplan/experiments/shell_word.h"
+#include "riskplan/framework/shell_word.h"
 
 namespace riskplan::experiments {
 

@@ -1,4 +1,4 @@
-#include "riskplan/experiments/verdict.h"
+#include "riskplan/framework/verdict.h"
 
 #include <algorithm>
 #include <cmath>

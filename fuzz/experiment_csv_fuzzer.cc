@@ -1,9 +1,9 @@
-// Experiment result CSVs (experiments/experiment.h ReadCsvTable), as `riskplan experiment merge`
+// Experiment result CSVs (framework/experiment.h ReadCsvTable), as `riskplan experiment merge`
 // reads each shard's tables; the typed accessors run over every column as a summary would.
 #include <exception>
 
 #include "fuzz/fuzz_input.h"
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/framework/experiment.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = riskplan::fuzz::WriteInput(data, size, ".csv");

@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-#include "riskplan/planners/memory_budget.h"
+#include "riskplan/core/memory_budget.h"
 
 namespace riskplan::fuzz {
 

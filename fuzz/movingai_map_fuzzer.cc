@@ -1,7 +1,7 @@
 // MovingAI 2-D and 3-D maps and riskplan .voxmap files, as `riskplan plan --map` reads them
-// (the format is told apart by the first line, planners/io/map_file.h).
+// (the format is told apart by the first line, core/io/map_file.h).
 #include "fuzz/fuzz_input.h"
-#include "riskplan/planners/io/map_file.h"
+#include "riskplan/core/io/map_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = riskplan::fuzz::WriteInput(data, size, ".map");

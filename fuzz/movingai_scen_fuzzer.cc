@@ -1,6 +1,6 @@
-// MovingAI 2-D (.map.scen) and 3-D (.3dscen) scenario files (planners/io/movingai.h).
+// MovingAI 2-D (.map.scen) and 3-D (.3dscen) scenario files (core/io/movingai.h).
 #include "fuzz/fuzz_input.h"
-#include "riskplan/planners/io/movingai.h"
+#include "riskplan/core/io/movingai.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = riskplan::fuzz::WriteInput(data, size, ".scen");

@@ -2,11 +2,11 @@
 # riskplan::MODULE, and fuzz/corpus/NAME/ is its checked-in corpus. Included by fuzz/CMakeLists.txt
 # (the libFuzzer programs) and tests/fuzz/tests.cmake (the corpus replay tests).
 set(riskplan_fuzzers
-  movingai_map=planners
-  movingai_scen=planners
-  voxmap=planners
+  movingai_map=core
+  movingai_scen=core
+  voxmap=core
   world_yaml=maps
-  flight_log=sim
+  flight_log=flightlog
   record_csv=calibration
   risk_params=calibration
   experiment_csv=experiments)

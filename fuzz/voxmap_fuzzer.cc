@@ -1,6 +1,6 @@
-// riskplan .voxmap files (planners/io/voxel_map_file.h), through their own loader.
+// riskplan .voxmap files (core/io/voxel_map_file.h), through their own loader.
 #include "fuzz/fuzz_input.h"
-#include "riskplan/planners/io/voxel_map_file.h"
+#include "riskplan/core/io/voxel_map_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = riskplan::fuzz::WriteInput(data, size, ".voxmap");

@@ -1,5 +1,5 @@
 // Conversions between the dense grids of the planners (VoxelGrid: MovingAI maps through
-// planners/io/map_file.h, DenseRiskMap grids) and OctoMap trees.
+// core/io/map_file.h, DenseRiskMap grids) and OctoMap trees.
 #pragma once
 
 #include <octomap/OcTree.h>
@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "riskplan/core/voxel_grid.h"
 #include "riskplan/maps/sensor_model.h"
-#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::maps {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "riskplan/core/voxel_grid.h"
 #include "riskplan/maps/world.h"
 #include "riskplan/planners/risk_model.h"
-#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::maps {
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/core/io/atomic_file.h"
 
 namespace riskplan::maps {
 namespace {

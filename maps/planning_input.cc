@@ -10,11 +10,11 @@
 #include <sstream>
 #include <utility>
 
+#include "riskplan/core/io/map_file.h"
 #include "riskplan/maps/conversions.h"
 #include "riskplan/maps/octree_io.h"
 #include "riskplan/maps/voxelise.h"
 #include "riskplan/maps/world_file.h"
-#include "riskplan/planners/io/map_file.h"
 
 namespace riskplan::maps {
 namespace {

@@ -1,5 +1,5 @@
 // Every map input a planning query accepts, as one occupancy grid of planning cells:
-//   - a planners map file: MovingAI .map / .3dmap or riskplan .voxmap (planners/io/map_file.h);
+//   - a planners map file: MovingAI .map / .3dmap or riskplan .voxmap (core/io/map_file.h);
 //     one planning cell per map cell, in the file's own frame (cell size 1 m for MovingAI);
 //   - an OctoMap file, .bt or .ot (maps/octree_io.h), for example from octomap_server or a
 //     flight's map.bt: cells of `cell_size_in_meters` (default: the tree's resolution), each
@@ -17,10 +17,10 @@
 #include <utility>
 #include <vector>
 
+#include "riskplan/core/enum_names.h"
+#include "riskplan/core/types.h"
+#include "riskplan/core/voxel_grid.h"
 #include "riskplan/maps/sensor_model.h"
-#include "riskplan/planners/enum_names.h"
-#include "riskplan/planners/types.h"
-#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::maps {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "riskplan/core/check.h"
 #include "riskplan/maps/internal/octree_blocks.h"
-#include "riskplan/planners/check.h"
 
 namespace riskplan::maps {
 namespace {

@@ -27,10 +27,10 @@
 #include <string>
 #include <vector>
 
+#include "riskplan/core/types.h"
+#include "riskplan/core/voxel_grid.h"
 #include "riskplan/maps/sensor_model.h"
 #include "riskplan/planners/risk_model.h"
-#include "riskplan/planners/types.h"
-#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::maps {
 

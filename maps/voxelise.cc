@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "riskplan/core/memory_budget.h"
 #include "riskplan/maps/internal/octree_blocks.h"
-#include "riskplan/planners/memory_budget.h"
 
 namespace riskplan::maps {
 namespace {

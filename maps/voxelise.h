@@ -12,9 +12,9 @@
 #include <memory>
 #include <string>
 
+#include "riskplan/core/voxel_grid.h"
 #include "riskplan/maps/sensor_model.h"
 #include "riskplan/maps/world.h"
-#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::maps {
 

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "riskplan/planners/enum_names.h"
-#include "riskplan/planners/types.h"
+#include "riskplan/core/enum_names.h"
+#include "riskplan/core/types.h"
 
 namespace riskplan::maps {
 

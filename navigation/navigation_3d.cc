@@ -1,4 +1,4 @@
-#include "riskplan/experiments/navigation_3d.h"
+#include "riskplan/navigation/navigation_3d.h"
 
 #include <time.h>
 
@@ -8,10 +8,10 @@
 #include <numbers>
 #include <sstream>
 
+#include "riskplan/core/statistics.h"
 #include "riskplan/planners/best_first_search.h"
 #include "riskplan/planners/pose_graph.h"
 #include "riskplan/planners/staged_pipeline.h"
-#include "riskplan/planners/statistics.h"
 #include "riskplan/sim/random.h"
 
 namespace riskplan::experiments {

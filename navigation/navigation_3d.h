@@ -38,8 +38,8 @@
 
 #include "riskplan/maps/risk_octree.h"
 #include "riskplan/maps/world.h"
+#include "riskplan/navigation/navigation_2d.h"
 #include "riskplan/planners/dense_risk_map.h"
-#include "riskplan/planners/navigation.h"
 #include "riskplan/sim/strategy.h"
 
 namespace riskplan::experiments {

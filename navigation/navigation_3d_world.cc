@@ -1,11 +1,11 @@
-// NavigationWorld and the options of the 3-D navigation benchmark (experiments/navigation_3d.h):
+// NavigationWorld and the options of the 3-D navigation benchmark (navigation/navigation_3d.h):
 // the voxelised ground truth, the planning grid and the checks of a start or goal; the agent's
 // run itself is in navigation_3d.cc.
 #include <cmath>
 #include <sstream>
 
-#include "riskplan/experiments/navigation_3d.h"
 #include "riskplan/maps/voxelise.h"
+#include "riskplan/navigation/navigation_3d.h"
 #include "riskplan/planners/best_first_search.h"
 #include "riskplan/planners/cell_graph_3d.h"
 #include "riskplan/sim/random.h"

@@ -16,7 +16,7 @@
 #include <string>
 #include <utility>
 
-#include "riskplan/planners/enum_names.h"
+#include "riskplan/core/enum_names.h"
 #include "riskplan/planners/moves.h"
 
 namespace riskplan {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "riskplan/planners/check.h"
+#include "riskplan/core/check.h"
 
 namespace riskplan {
 

@@ -5,8 +5,8 @@
 
 #include <vector>
 
+#include "riskplan/core/voxel_grid.h"
 #include "riskplan/planners/risk_model.h"
-#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan {
 

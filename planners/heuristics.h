@@ -19,9 +19,9 @@
 #include <array>
 #include <vector>
 
+#include "riskplan/core/types.h"
 #include "riskplan/planners/cost_model.h"
 #include "riskplan/planners/moves.h"
-#include "riskplan/planners/types.h"
 
 namespace riskplan {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "riskplan/planners/enum_names.h"
+#include "riskplan/core/enum_names.h"
 
 namespace riskplan {
 

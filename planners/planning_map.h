@@ -6,7 +6,7 @@
 
 #include <concepts>
 
-#include "riskplan/planners/types.h"
+#include "riskplan/core/types.h"
 
 namespace riskplan {
 

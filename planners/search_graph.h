@@ -13,11 +13,11 @@
 #include <limits>
 #include <string>
 
-#include "riskplan/planners/check.h"
+#include "riskplan/core/check.h"
+#include "riskplan/core/types.h"
 #include "riskplan/planners/cost_model.h"
 #include "riskplan/planners/heuristics.h"
 #include "riskplan/planners/planning_map.h"
-#include "riskplan/planners/types.h"
 
 namespace riskplan {
 

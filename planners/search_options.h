@@ -8,10 +8,10 @@
 #include <string>
 #include <utility>
 
-#include "riskplan/planners/enum_names.h"
+#include "riskplan/core/enum_names.h"
+#include "riskplan/core/types.h"
 #include "riskplan/planners/heuristics.h"
 #include "riskplan/planners/moves.h"
-#include "riskplan/planners/types.h"
 
 namespace riskplan {
 

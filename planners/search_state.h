@@ -9,7 +9,7 @@
 #include <memory>
 #include <new>
 
-#include "riskplan/planners/types.h"
+#include "riskplan/core/types.h"
 
 namespace riskplan {
 

@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "riskplan/core/enum_names.h"
+#include "riskplan/core/types.h"
 #include "riskplan/planners/cost_model.h"
-#include "riskplan/planners/enum_names.h"
-#include "riskplan/planners/types.h"
 
 namespace riskplan {
 

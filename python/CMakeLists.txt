@@ -42,7 +42,8 @@ if(NOT TARGET riskplan::maps)
 endif()
 
 # The static libraries the extension links must be position independent.
-set_target_properties(riskplan_planners riskplan_maps PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(riskplan_core riskplan_planners riskplan_maps PROPERTIES
+  POSITION_INDEPENDENT_CODE ON)
 
 set(RISKPLAN_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/riskplan)
 file(GLOB _riskplan_binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)

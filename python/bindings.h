@@ -8,11 +8,11 @@
 
 #include <string>
 
+#include "riskplan/core/voxel_grid.h"
 #include "riskplan/planners/cost_model.h"
 #include "riskplan/planners/planner.h"
 #include "riskplan/planners/risk_model.h"
 #include "riskplan/planners/search_summary.h"
-#include "riskplan/planners/voxel_grid.h"
 
 namespace riskplan::python {
 

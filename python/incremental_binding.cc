@@ -1,5 +1,5 @@
 // riskplan.IncrementalPlanner: one replanning search (D* Lite and the others of
-// planners/navigation.h) on its own copy of a map, fed with changed cells.
+// navigation/navigation_2d.h) on its own copy of a map, fed with changed cells.
 #include <pybind11/stl.h>
 
 #include <memory>
@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "bindings.h"
+#include "riskplan/navigation/navigation_2d.h"
 #include "riskplan/planners/cell_graph_3d.h"
 #include "riskplan/planners/dense_risk_map.h"
 #include "riskplan/planners/grid_graph_2d.h"
-#include "riskplan/planners/navigation.h"
 #include "riskplan/planners/planner_factory.h"
 #include "riskplan/planners/planner_registry.h"
 #include "riskplan/planners/pose_graph.h"

@@ -1,4 +1,4 @@
-// riskplan.plan: one static query, as `riskplan plan` runs it (experiments/cli/plan_command.cc),
+// riskplan.plan: one static query, as `riskplan plan` runs it (cli/plan_command.cc),
 // with the same checks and messages.
 #include <pybind11/stl.h>
 

@@ -1,6 +1,7 @@
 # riskplan::sim — the Bullet flight simulator: static collision scene, quadrotor + cascaded
 # controller, depth camera and distance sensor, missions closing the loop with maps/ and planners/,
-# and the flight-log format. Depends on riskplan::planners and riskplan::maps (one way).
+# writing flight logs (riskplan::flightlog). Depends on riskplan::planners, riskplan::maps and
+# riskplan::flightlog (one way).
 #
 # Bullet: cmake/RiskplanDependencies.cmake provides riskplan::bullet (an alias of the pkg-config
 # target, since Debian's BulletConfig.cmake gives relative include paths, design.md section 5).
@@ -24,7 +25,6 @@ add_library(riskplan_sim
   controller.cc
   crash_attribution.cc
   path_follower_corridor.cc
-  flight_log.cc
   mission.cc
   obstacles.cc
   quadrotor.cc
@@ -37,7 +37,7 @@ add_library(riskplan::sim ALIAS riskplan_sim)
 set_target_properties(riskplan_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME riskplan_sim)
 riskplan_module_includes(riskplan_sim sim)
 target_link_libraries(riskplan_sim
-  PUBLIC riskplan::maps riskplan::planners Eigen3::Eigen ${riskplan_sim_bullet_target})
+  PUBLIC riskplan::maps riskplan::planners riskplan::flightlog Eigen3::Eigen ${riskplan_sim_bullet_target})
 
 # The git revision for flight-log headers (cmake/RiskplanRevision.cmake).
 riskplan_uses_revision(riskplan_sim)

@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/planners/enum_names.h"
+#include "riskplan/core/enum_names.h"
 #include "riskplan/sim/quadrotor.h"
 
 namespace riskplan::sim {

@@ -18,7 +18,7 @@
 #include <string_view>
 #include <utility>
 
-#include "riskplan/planners/enum_names.h"
+#include "riskplan/core/enum_names.h"
 
 namespace riskplan::sim {
 

@@ -10,8 +10,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "riskplan/planners/memory_budget.h"
-#include "riskplan/planners/statistics.h"
+#include "riskplan/core/memory_budget.h"
+#include "riskplan/core/statistics.h"
 #include "riskplan/revision.h"  // generated: cmake/RiskplanRevision.cmake
 #include "riskplan/sim/random.h"
 #include "riskplan/sim/world_adapter.h"

@@ -33,13 +33,13 @@
 #include <string>
 #include <vector>
 
+#include "riskplan/flightlog/flight_log.h"
 #include "riskplan/maps/risk_octree.h"
 #include "riskplan/maps/sensor_model.h"
 #include "riskplan/maps/world.h"
 #include "riskplan/sim/collision_scene.h"
 #include "riskplan/sim/controller.h"
 #include "riskplan/sim/crash_attribution.h"
-#include "riskplan/sim/flight_log.h"
 #include "riskplan/sim/quadrotor.h"
 #include "riskplan/sim/replanning.h"
 #include "riskplan/sim/sensors.h"

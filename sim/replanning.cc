@@ -9,7 +9,7 @@
 #include <unordered_set>
 
 #include "riskplan/planners/moves.h"
-#include "riskplan/planners/navigation.h"
+#include "riskplan/planners/planner_factory.h"
 
 namespace riskplan::sim {
 namespace {

@@ -28,8 +28,8 @@
 #include <utility>
 #include <vector>
 
+#include "riskplan/core/enum_names.h"
 #include "riskplan/maps/risk_octree.h"
-#include "riskplan/planners/enum_names.h"
 #include "riskplan/sim/collision_scene.h"
 #include "riskplan/sim/quadrotor.h"
 #include "riskplan/sim/random.h"

@@ -30,8 +30,8 @@
 #include <string_view>
 #include <utility>
 
+#include "riskplan/core/enum_names.h"
 #include "riskplan/planners/cost_model.h"
-#include "riskplan/planners/enum_names.h"
 #include "riskplan/planners/planner.h"
 #include "riskplan/planners/risk_model.h"
 

@@ -1,4 +1,4 @@
-#include "riskplan/planners/io/atomic_file.h"
+#include "riskplan/core/io/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "riskplan/planners/io/temporaries.h"
+#include "riskplan/core/io/temporaries.h"
 
 namespace riskplan {
 namespace {

@@ -1,4 +1,4 @@
-#include "riskplan/planners/io/input_file.h"
+#include "riskplan/core/io/input_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "riskplan/planners/memory_budget.h"
+#include "riskplan/core/memory_budget.h"
 
 namespace riskplan {
 

@@ -1,5 +1,5 @@
 // Reading a whole input file with bounds: a regular file must fit the memory budget
-// (planners/memory_budget.h); a FIFO or pipe (`--map <(...)`) is read up to kMaxPipeInputBytes;
+// (core/memory_budget.h); a FIFO or pipe (`--map <(...)`) is read up to kMaxPipeInputBytes;
 // a device, socket or folder is refused (`--map /dev/zero` would otherwise read until memory runs
 // out). Messages start with the path: "x.map: is a character device, not a file to read".
 #pragma once

@@ -1,8 +1,8 @@
-#include "riskplan/planners/io/map_file.h"
+#include "riskplan/core/io/map_file.h"
 
-#include "riskplan/planners/io/internal/text_file.h"
-#include "riskplan/planners/io/movingai.h"
-#include "riskplan/planners/io/voxel_map_file.h"
+#include "riskplan/core/io/internal/text_file.h"
+#include "riskplan/core/io/movingai.h"
+#include "riskplan/core/io/voxel_map_file.h"
 
 namespace riskplan {
 

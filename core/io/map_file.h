@@ -1,5 +1,5 @@
 // One entry point for every map file format the planners read: the MovingAI 2-D and 3-D maps
-// (planners/io/movingai.h) and the riskplan voxel map (planners/io/voxel_map_file.h). The format
+// (core/io/movingai.h) and the riskplan voxel map (core/io/voxel_map_file.h). The format
 // is recognised by the file's first line, not its name, so a renamed file still loads.
 #pragma once
 
@@ -7,8 +7,8 @@
 #include <string>
 #include <utility>
 
-#include "riskplan/planners/enum_names.h"
-#include "riskplan/planners/voxel_grid.h"
+#include "riskplan/core/enum_names.h"
+#include "riskplan/core/voxel_grid.h"
 
 namespace riskplan {
 

@@ -1,12 +1,12 @@
-#include "riskplan/planners/io/movingai.h"
+#include "riskplan/core/io/movingai.h"
 
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string_view>
 
-#include "riskplan/planners/io/internal/text_file.h"
-#include "riskplan/planners/memory_budget.h"
+#include "riskplan/core/io/internal/text_file.h"
+#include "riskplan/core/memory_budget.h"
 
 namespace riskplan {
 namespace {

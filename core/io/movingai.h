@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/planners/types.h"
-#include "riskplan/planners/voxel_grid.h"
+#include "riskplan/core/types.h"
+#include "riskplan/core/voxel_grid.h"
 
 namespace riskplan {
 

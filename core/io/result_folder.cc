@@ -1,4 +1,4 @@
-#include "riskplan/planners/io/result_folder.h"
+#include "riskplan/core/io/result_folder.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -11,8 +11,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "riskplan/planners/io/atomic_file.h"
-#include "riskplan/planners/io/temporaries.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/temporaries.h"
 
 namespace riskplan {
 namespace fs = std::filesystem;

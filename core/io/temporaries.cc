@@ -1,4 +1,4 @@
-#include "riskplan/planners/io/temporaries.h"
+#include "riskplan/core/io/temporaries.h"
 
 #include <dirent.h>
 #include <fcntl.h>

@@ -1,4 +1,4 @@
-#include "riskplan/planners/io/voxel_map_file.h"
+#include "riskplan/core/io/voxel_map_file.h"
 
 #include <charconv>
 #include <cmath>
@@ -9,9 +9,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "riskplan/planners/io/atomic_file.h"
-#include "riskplan/planners/io/internal/text_file.h"
-#include "riskplan/planners/memory_budget.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/internal/text_file.h"
+#include "riskplan/core/memory_budget.h"
 
 namespace riskplan {
 namespace {

@@ -13,7 +13,7 @@
 //   x y z unknown              a cell never observed
 //
 // Cell (x, y, z) covers [origin + i * R, origin + (i + 1) * R) per axis, z is altitude
-// (planners/types.h). The header lines come in this order. Blank lines and lines whose first
+// (core/types.h). The header lines come in this order. Blank lines and lines whose first
 // non-blank character is '#' are ignored anywhere. Numbers are plain decimals ("nan" and "inf"
 // are errors); the writer prints the shortest text that reads back to the same float/double, so
 // Save then Load reproduces the grid exactly (VoxelGrid's operator==).
@@ -23,7 +23,7 @@
 
 #include <string>
 
-#include "riskplan/planners/voxel_grid.h"
+#include "riskplan/core/voxel_grid.h"
 
 namespace riskplan {
 
@@ -32,7 +32,7 @@ inline constexpr const char* kVoxelMapExtension = ".voxmap";
 
 bool LoadVoxelMap(const std::string& path, VoxelGrid* out, std::string* error);
 
-// Writes `grid` atomically (planners/io/atomic_file.h): on failure no file, old or partial,
+// Writes `grid` atomically (core/io/atomic_file.h): on failure no file, old or partial,
 // is replaced. The default is the most frequent cell value, so only the other cells are listed.
 bool SaveVoxelMap(const VoxelGrid& grid, const std::string& path, std::string* error);
 

@@ -2,7 +2,7 @@
 // (strategies_summary.cc) (experiments-internal).
 #pragma once
 
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/framework/experiment.h"
 #include "riskplan/sim/strategy.h"
 
 namespace riskplan::experiments {

@@ -24,8 +24,8 @@
 #include <utility>
 #include <vector>
 
-#include "riskplan/experiments/experiment.h"
-#include "riskplan/experiments/verdict.h"
+#include "riskplan/framework/experiment.h"
+#include "riskplan/framework/verdict.h"
 
 namespace riskplan::experiments {
 

@@ -2,7 +2,7 @@
 // for its Experiment entry in unknown_terrain_experiment.cc (experiments-internal).
 #pragma once
 
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/framework/experiment.h"
 
 namespace riskplan::experiments {
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Plots of one simulated flight from its flight log (sim/flight_log.h, format
+"""Plots of one simulated flight from its flight log (flightlog/flight_log.h, format
 'riskplan-flight-log' version 1): the trajectory over the world's top view (boxes, cylinders,
 street surfaces, goals, crash) and the altitude over time (the kinds of picture in the thesis's
 fig. 6.5 and 6.6).

@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/experiments/experiment.h"
-#include "riskplan/experiments/shell_word.h"
-#include "riskplan/planners/io/result_folder.h"
+#include "riskplan/core/io/result_folder.h"
+#include "riskplan/framework/experiment.h"
+#include "riskplan/framework/shell_word.h"
 
 namespace riskplan::experiments {
 
-// Opens the result folder `dir` (planners/io/result_folder.h: written into a temporary folder,
+// Opens the result folder `dir` (core/io/result_folder.h: written into a temporary folder,
 // moved into place whole by Commit(); only a folder riskplan wrote is replaced, and only with
 // `overwrite`). Throws ExperimentError with the reason when `dir` may not be used.
 void OpenOutputDir(ResultFolder* folder, const std::string& dir, bool overwrite);

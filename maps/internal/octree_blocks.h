@@ -11,8 +11,8 @@
 #include <cmath>
 #include <type_traits>
 
-#include "riskplan/planners/check.h"
-#include "riskplan/planners/types.h"
+#include "riskplan/core/check.h"
+#include "riskplan/core/types.h"
 
 namespace riskplan::maps::internal {
 

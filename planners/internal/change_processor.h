@@ -38,9 +38,9 @@
 #include <span>
 #include <vector>
 
+#include "riskplan/core/types.h"
 #include "riskplan/planners/internal/lazy_records.h"
 #include "riskplan/planners/moves.h"
-#include "riskplan/planners/types.h"
 
 namespace riskplan::internal {
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "riskplan/planners/check.h"
+#include "riskplan/core/check.h"
 
 namespace riskplan::internal {
 

@@ -13,7 +13,7 @@
 #include <new>
 #include <type_traits>
 
-#include "riskplan/planners/types.h"
+#include "riskplan/core/types.h"
 
 namespace riskplan::internal {
 

@@ -10,8 +10,8 @@
 #include <cstring>
 #include <vector>
 
+#include "riskplan/core/types.h"
 #include "riskplan/planners/search_options.h"
-#include "riskplan/planners/types.h"
 
 namespace riskplan::internal {
 

@@ -24,9 +24,9 @@
 #include <new>
 #include <vector>
 
+#include "riskplan/core/types.h"
 #include "riskplan/planners/cost_model.h"
 #include "riskplan/planners/search_summary.h"
-#include "riskplan/planners/types.h"
 
 namespace riskplan::internal {
 

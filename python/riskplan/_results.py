@@ -1,5 +1,5 @@
 """Readers of the CLI's result files: experiment CSVs (experiments/README.md) and flight logs
-(sim/flight_log.h). Columns become numpy arrays (float64 when every value is a number, else str);
+(flightlog/flight_log.h). Columns become numpy arrays (float64 when every value is a number, else str);
 the provenance in the files' headers becomes `metadata`. With as_frame=True they are pandas
 DataFrames, the metadata in DataFrame.attrs."""
 import csv

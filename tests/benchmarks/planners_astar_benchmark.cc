@@ -29,12 +29,12 @@
 #include <string>
 #include <vector>
 
+#include "riskplan/core/io/movingai.h"
 #include "riskplan/planners/best_first_search.h"
 #include "riskplan/planners/cell_graph_3d.h"
 #include "riskplan/planners/dense_risk_map.h"
 #include "riskplan/planners/dstar_lite.h"
 #include "riskplan/planners/grid_graph_2d.h"
-#include "riskplan/planners/io/movingai.h"
 #include "riskplan/planners/pose_graph.h"
 #include "tests/support/graph_cases.h"
 

@@ -1,8 +1,8 @@
 // One repair after one simulated sensor update, per replanning search, against A* from scratch on
 // the same problems.
 //
-// A track is a navigation recorded once with D* Lite (planners/navigation.h): an agent with the
-// free-space assumption walks from start to goal, sensing the true map within a radius after
+// A track is a navigation recorded once with D* Lite (navigation/navigation_2d.h): an agent with
+// the free-space assumption walks from start to goal, sensing the true map within a radius after
 // every move. Every benchmark replays the same track: per iteration the agent moves to the next
 // recorded pose, the map senses there (not timed: the map's cost, the same for every planner),
 // and the planner under test gets MoveStart + NotifyCellsChanged + Solve (timed). So all planners
@@ -23,9 +23,9 @@
 #include <random>
 #include <string>
 
+#include "riskplan/core/io/movingai.h"
+#include "riskplan/navigation/navigation_2d.h"
 #include "riskplan/planners/grid_graph_2d.h"
-#include "riskplan/planners/io/movingai.h"
-#include "riskplan/planners/navigation.h"
 #include "riskplan/planners/pose_graph.h"
 
 namespace riskplan {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #ifdef RISKPLAN_CALIBRATION_HAVE_SIM
-#include "riskplan/sim/flight_log.h"
+#include "riskplan/flightlog/flight_log.h"
 #endif
 
 namespace riskplan::calibration {

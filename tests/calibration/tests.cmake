@@ -1,4 +1,4 @@
-# End-to-end tests of `riskplan calibrate` (experiments/cli/calibrate_command.cc): synthetic
+# End-to-end tests of `riskplan calibrate` (cli/calibrate_command.cc): synthetic
 # records are written, fitted and turned into YAML; bad inputs give their exit codes and no file.
 # Registered only when the riskplan binary and the calibration library are part of the build.
 if(TARGET riskplan AND TARGET riskplan::calibration AND

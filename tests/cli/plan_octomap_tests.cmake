@@ -1,4 +1,4 @@
-# `riskplan plan` on OctoMap files and worlds, in metres (experiments/cli/plan_octomap.cc);
+# `riskplan plan` on OctoMap files and worlds, in metres (cli/plan_octomap.cc);
 # included by tests/cli/tests.cmake, which defines riskplan_cli_test and the folders.
 
 # A flight's map.bt, from the flight's start to the goal it reached (plan_flight_map_test.py, plain

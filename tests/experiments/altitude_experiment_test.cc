@@ -9,8 +9,8 @@
 #include <limits>
 #include <set>
 
-#include "riskplan/experiments/internal/experiment_output.h"
 #include "riskplan/experiments/planning_setup.h"
+#include "riskplan/framework/internal/experiment_output.h"
 #include "riskplan/planners/risk_model.h"
 #include "tests/experiments/thesis_experiment_support.h"
 

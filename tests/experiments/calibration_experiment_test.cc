@@ -9,8 +9,8 @@
 #include <string>
 
 #include "riskplan/experiments/calibration_loop.h"
-#include "riskplan/experiments/experiment.h"
 #include "riskplan/experiments/experiment_list.h"
+#include "riskplan/framework/experiment.h"
 #include "tests/experiments/thesis_experiment_support.h"
 
 namespace riskplan::experiments {

@@ -1,6 +1,6 @@
-// The statistics behind the planner-only experiments' verdicts (experiments/claim_statistics.h),
+// The statistics behind the planner-only experiments' verdicts (framework/claim_statistics.h),
 // against hand-computed values and constructed data.
-#include "riskplan/experiments/claim_statistics.h"
+#include "riskplan/framework/claim_statistics.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The experiment framework (experiments/experiment.h): shards merged equal an unsharded run with
+// The experiment framework (framework/experiment.h): shards merged equal an unsharded run with
 // the same seed, the merge refuses incomplete or mismatched shards, results on disk are never
 // replaced by accident, parameters are checked, and the summary statistics match published
 // values.
@@ -12,10 +12,10 @@
 #include <sstream>
 #include <thread>
 
-#include "riskplan/experiments/experiment.h"
 #include "riskplan/experiments/experiment_list.h"
-#include "riskplan/experiments/internal/experiment_output.h"
-#include "riskplan/experiments/run_info.h"
+#include "riskplan/framework/experiment.h"
+#include "riskplan/framework/internal/experiment_output.h"
+#include "riskplan/framework/run_info.h"
 
 namespace riskplan::experiments {
 namespace {

@@ -9,7 +9,7 @@
 #include <map>
 #include <set>
 
-#include "riskplan/experiments/experiment.h"
+#include "riskplan/framework/experiment.h"
 #include "tests/experiments/thesis_experiment_support.h"
 
 namespace riskplan::experiments {

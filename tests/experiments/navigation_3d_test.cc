@@ -1,8 +1,8 @@
-// The 3-D unknown-terrain navigation (experiments/navigation_3d.h) on small hand-made worlds:
+// The 3-D unknown-terrain navigation (navigation/navigation_3d.h) on small hand-made worlds:
 // every replan of every planner against a fresh A* on the agent's current map (the --verify
 // machinery) and against the driver's A* from scratch, the agent's route against the ground truth,
 // endpoint errors, and determinism under a seed.
-#include "riskplan/experiments/navigation_3d.h"
+#include "riskplan/navigation/navigation_3d.h"
 
 #include <gtest/gtest.h>
 

@@ -7,8 +7,9 @@
 #include <set>
 #include <tuple>
 
-#include "riskplan/experiments/internal/experiment_output.h"
 #include "riskplan/experiments/planning_setup.h"
+#include "riskplan/framework/claim_statistics.h"
+#include "riskplan/framework/internal/experiment_output.h"
 #include "tests/experiments/thesis_experiment_support.h"
 
 namespace riskplan::experiments {

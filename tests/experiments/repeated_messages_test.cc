@@ -1,4 +1,4 @@
-#include "riskplan/experiments/repeated_messages.h"
+#include "riskplan/framework/repeated_messages.h"
 
 #include <gtest/gtest.h>
 

@@ -10,8 +10,8 @@
 #include <random>
 #include <set>
 
-#include "riskplan/experiments/internal/experiment_output.h"
 #include "riskplan/experiments/risk_paths.h"
+#include "riskplan/framework/internal/experiment_output.h"
 #include "tests/experiments/thesis_experiment_support.h"
 
 namespace riskplan::experiments {

@@ -1,4 +1,4 @@
-# End-to-end tests of `riskplan navigate --world` (experiments/cli/navigate_3d.cc), through the
+# End-to-end tests of `riskplan navigate --world` (cli/navigate_3d.cc), through the
 # CLI test driver of tests/cli/ (riskplan_cli_test: exit status, message, what is left on disk).
 if(NOT TARGET riskplan OR NOT COMMAND riskplan_cli_test)
   return()

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "riskplan/experiments/experiment.h"
 #include "riskplan/experiments/experiment_list.h"
+#include "riskplan/framework/experiment.h"
 
 namespace riskplan::experiments::testing {
 

@@ -1,6 +1,6 @@
-// The claim-verdict rule (experiments/verdict.h) and Newcombe's difference interval, against
+// The claim-verdict rule (framework/verdict.h) and Newcombe's difference interval, against
 // published values and intervals constructed by hand.
-#include "riskplan/experiments/verdict.h"
+#include "riskplan/framework/verdict.h"
 
 #include <gtest/gtest.h>
 

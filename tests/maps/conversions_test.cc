@@ -7,8 +7,8 @@
 #include <fstream>
 #include <random>
 
+#include "riskplan/core/io/movingai.h"
 #include "riskplan/maps/risk_octree.h"
-#include "riskplan/planners/io/movingai.h"
 #include "tests/maps/risk_oracle.h"
 #include "tests/support/random_maps.h"
 

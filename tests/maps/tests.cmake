@@ -1,4 +1,4 @@
-# End-to-end tests of `riskplan map` (experiments/cli/map_command.cc), through the CLI test
+# End-to-end tests of `riskplan map` (cli/map_command.cc), through the CLI test
 # driver of tests/cli/ (riskplan_cli_test: exit status, message, and what is left on disk).
 if(NOT TARGET riskplan OR NOT COMMAND riskplan_cli_test)
   return()

@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "riskplan/planners/check.h"
+#include "riskplan/core/check.h"
 #include "riskplan/planners/planner.h"
 
 namespace riskplan {

@@ -12,9 +12,9 @@
 #include <fstream>
 #include <string>
 
-#include "riskplan/planners/io/map_file.h"
-#include "riskplan/planners/io/movingai.h"
-#include "riskplan/planners/memory_budget.h"
+#include "riskplan/core/io/map_file.h"
+#include "riskplan/core/io/movingai.h"
+#include "riskplan/core/memory_budget.h"
 
 namespace riskplan {
 namespace {

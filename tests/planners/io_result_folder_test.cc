@@ -1,4 +1,4 @@
-// Result folders and atomic files (planners/io/result_folder.h, atomic_file.h): what may be
+// Result folders and atomic files (core/io/result_folder.h, atomic_file.h): what may be
 // replaced, what is refused, and that a replaced set is whole.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,9 +10,9 @@
 #include <sstream>
 #include <string>
 
-#include "riskplan/planners/io/atomic_file.h"
-#include "riskplan/planners/io/result_folder.h"
-#include "riskplan/planners/io/temporaries.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/result_folder.h"
+#include "riskplan/core/io/temporaries.h"
 
 namespace riskplan {
 namespace {

@@ -1,4 +1,4 @@
-// The riskplan voxel map format (planners/io/voxel_map_file.h) and the atomic writer: Save then
+// The riskplan voxel map format (core/io/voxel_map_file.h) and the atomic writer: Save then
 // Load reproduces a grid bit-exactly, malformed files are errors naming file and line, and a
 // failed save leaves neither a partial file nor a temporary behind.
 #include <gmock/gmock.h>
@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "riskplan/planners/io/atomic_file.h"
-#include "riskplan/planners/io/map_file.h"
-#include "riskplan/planners/io/voxel_map_file.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/map_file.h"
+#include "riskplan/core/io/voxel_map_file.h"
 #include "tests/support/random_maps.h"
 
 namespace riskplan {

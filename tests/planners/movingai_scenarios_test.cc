@@ -1,7 +1,7 @@
 // The MovingAI benchmarks as an independent oracle of the search core: A* with unit distance
 // costs (CostModelOptions::Distance(), no risk) must reproduce the published optimal cost of every
 // sampled scenario, to the precision the file printed plus, for 2-D files, the generator's float
-// sqrt(2) (MovingAiScenario::optimal_tolerance, planners/io/movingai.h), plus 1e-9 relative for
+// sqrt(2) (MovingAiScenario::optimal_tolerance, core/io/movingai.h), plus 1e-9 relative for
 // our own floating-point sums.
 //   2-D: GridGraph2D, 8-connected, no corner cutting (tests/data/movingai/SOURCE.md).
 //   3-D: CellGraph3D, 26-connected, a move needs its whole bounding box free.
@@ -23,12 +23,12 @@
 #include <string>
 #include <vector>
 
+#include "riskplan/core/io/movingai.h"
 #include "riskplan/planners/best_first_search.h"
 #include "riskplan/planners/cell_graph_3d.h"
 #include "riskplan/planners/dense_risk_map.h"
 #include "riskplan/planners/dstar_lite.h"
 #include "riskplan/planners/grid_graph_2d.h"
-#include "riskplan/planners/io/movingai.h"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define RISKPLAN_SLOW_BUILD 1

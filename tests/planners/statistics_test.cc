@@ -1,6 +1,6 @@
-// The one percentile and median definition (planners/statistics.h), against the nearest-rank
+// The one percentile and median definition (core/statistics.h), against the nearest-rank
 // formula worked by hand: the value at rank ceil(p * n) of the n sorted finite values.
-#include "riskplan/planners/statistics.h"
+#include "riskplan/core/statistics.h"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 
 #include <string>
 
+#include "riskplan/flightlog/flight_log.h"
 #include "riskplan/maps/world.h"
-#include "riskplan/sim/flight_log.h"
 #include "riskplan/sim/mission.h"
 
 namespace riskplan::sim {

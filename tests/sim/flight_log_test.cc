@@ -1,6 +1,6 @@
 // The flight-log format: typed round trip, escaping, a log cut short by a killed run, malformed
 // input, and the wall-clock masking the determinism check relies on.
-#include "riskplan/sim/flight_log.h"
+#include "riskplan/flightlog/flight_log.h"
 
 #include <gtest/gtest.h>
 

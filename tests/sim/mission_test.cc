@@ -8,9 +8,9 @@
 #include <sstream>
 #include <string>
 
+#include "riskplan/flightlog/flight_log.h"
 #include "riskplan/maps/world.h"
 #include "riskplan/maps/world_file.h"
-#include "riskplan/sim/flight_log.h"
 #include "riskplan/sim/strategy.h"
 
 namespace riskplan::sim {

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "riskplan/planners/types.h"
+#include "riskplan/core/types.h"
 
 namespace riskplan::testing {
 

@@ -1,4 +1,4 @@
-#include "riskplan/planners/io/internal/text_file.h"
+#include "riskplan/core/io/internal/text_file.h"
 
 #include <cerrno>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "riskplan/planners/io/input_file.h"
+#include "riskplan/core/io/input_file.h"
 
 namespace riskplan::internal {
 

@@ -1,4 +1,4 @@
-// Line-oriented reading of small text files for the loaders of planners/io/ (planners-internal).
+// Line-oriented reading of small text files for the loaders of core/io/ (planners-internal).
 // The whole file is read at once (the largest shipped file is under 2 MB); lines are numbered
 // from 1 and every error is formatted "path:line: what is wrong", the form editors and CI logs
 // turn into links.

@@ -10,7 +10,7 @@ target_link_libraries(riskplan_consumer PRIVATE riskplan::planners)
 # Every other installed module is linked too: its imported target must resolve, with the
 # third-party targets it names (riskplan::octomap, PkgConfig::BULLET, Ceres::ceres, ...) found by
 # riskplanConfig.cmake, or this configure step fails.
-foreach(module maps sim calibration experiments)
+foreach(module core flightlog maps sim navigation calibration framework experiments)
   if(TARGET riskplan::${module})
     message(STATUS "riskplan_consumer: also linking riskplan::${module}")
     target_link_libraries(riskplan_consumer PRIVATE riskplan::${module})
