@@ -11,12 +11,12 @@
 #   riskplan::bullet       libbullet-dev          Bullet physics (sim/); an     sim/ or above
 #                                                 alias of PkgConfig::BULLET
 #   Ceres::ceres           libceres-dev           calibration fits              calibration/ or above
-#   CLI11::CLI11           libcli11-dev           the command line              experiments/
+#   CLI11::CLI11           libcli11-dev           the command line              cli/
 #   GTest::gtest, gmock    libgtest-dev           tests/ (RISKPLAN_BUILD_TESTS)
 #   benchmark::benchmark   libbenchmark-dev       tests/benchmarks (RISKPLAN_BUILD_BENCHMARKS)
 #
-# "Or above" follows the dependency direction planners <- maps <- sim <- calibration <-
-# experiments: a module may use what the modules below it use, so a dependency is looked for as
+# "Or above" follows the module order core, flightlog, planners, maps, sim, navigation,
+# calibration, framework, experiments, cli (the top-level CMakeLists.txt): a module may use what the modules below it use, so a dependency is looked for as
 # soon as the lowest module that needs it has a CMakeLists.txt. The planners core needs none of
 # them (style.md: no OctoMap, Bullet or Ceres header in the search core).
 #
@@ -34,7 +34,7 @@ endmacro()
 
 # RISKPLAN_NEEDS_<module>: that module or one above it is part of this build.
 set(_riskplan_above FALSE)
-foreach(_module experiments calibration sim maps planners)
+foreach(_module cli experiments framework calibration navigation sim maps planners)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${_module}/CMakeLists.txt)
     set(_riskplan_above TRUE)
   endif()
@@ -64,7 +64,7 @@ if(RISKPLAN_NEEDS_calibration)
   riskplan_require(Ceres libceres-dev)
 endif()
 
-if(RISKPLAN_NEEDS_experiments)
+if(RISKPLAN_NEEDS_cli)
   find_package(CLI11 QUIET)
   riskplan_require(CLI11 libcli11-dev)
 endif()
