@@ -11,7 +11,8 @@ foreach(entry ${riskplan_fuzzers})
     continue()
   endif()
   add_executable(${name}_fuzzer ${name}_fuzzer.cc)
-  target_link_libraries(${name}_fuzzer PRIVATE ${library})
+  # fuzz_input.h sets the memory budget (riskplan::core).
+  target_link_libraries(${name}_fuzzer PRIVATE ${library} riskplan::core)
   target_include_directories(${name}_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined
                                                 -fno-sanitize-recover=undefined)

@@ -12,7 +12,8 @@ foreach(entry ${riskplan_fuzzers})
   endif()
   add_executable(${name}_replay ${PROJECT_SOURCE_DIR}/fuzz/${name}_fuzzer.cc
                                 ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cc)
-  target_link_libraries(${name}_replay PRIVATE riskplan::${module})
+  # fuzz/fuzz_input.h sets the memory budget (riskplan::core).
+  target_link_libraries(${name}_replay PRIVATE riskplan::${module} riskplan::core)
   target_include_directories(${name}_replay PRIVATE ${PROJECT_SOURCE_DIR})
   set_target_properties(${name}_replay PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                   ${PROJECT_BINARY_DIR}/fuzz-replay)
