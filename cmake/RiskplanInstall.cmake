@@ -84,8 +84,7 @@ if(_riskplan_exported)
     EXPORT riskplanTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 # Headers keep their in-tree path below include/riskplan: planners/*.h, planners/internal/*.h, ...
@@ -99,7 +98,7 @@ foreach(module IN LISTS _riskplan_installed_modules)
 endforeach()
 
 # Programs (the riskplan CLI, experiment drivers) defined in the module folders.
-foreach(module IN LISTS RISKPLAN_MODULES cli)
+foreach(module IN LISTS RISKPLAN_MODULES ITEMS cli)
   if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     continue()
   endif()
