@@ -14,10 +14,7 @@ add_library(riskplan_calibration
 add_library(riskplan::calibration ALIAS riskplan_calibration)
 set_target_properties(riskplan_calibration PROPERTIES
   EXPORT_NAME calibration OUTPUT_NAME riskplan_calibration)
-target_include_directories(riskplan_calibration PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/riskplan>)
-target_compile_features(riskplan_calibration PUBLIC cxx_std_20)
+riskplan_module_includes(riskplan_calibration calibration)
 
 # cmake/RiskplanDependencies.cmake finds Ceres (and yaml-cpp) as soon as calibration/ exists; the
 # find_package calls here only matter if this folder is configured on its own.
@@ -30,13 +27,7 @@ endif()
 target_link_libraries(riskplan_calibration
   PUBLIC riskplan::planners
   PRIVATE Ceres::ceres yaml-cpp)
-# The simulator's flight-log reader (sim/flight_log.h) turns its logs into records
-# (flight_log_records.cc) when riskplan::sim is built and contains the reader.
-if(TARGET riskplan_sim)
-  get_target_property(_riskplan_sim_sources riskplan_sim SOURCES)
-  if(_riskplan_sim_sources MATCHES "flight_log\\.cc" AND EXISTS ${PROJECT_SOURCE_DIR}/sim/flight_log.h)
-    target_link_libraries(riskplan_calibration PUBLIC riskplan::sim)
-    target_compile_definitions(riskplan_calibration PUBLIC RISKPLAN_CALIBRATION_HAVE_SIM=1)
-  endif()
-  unset(_riskplan_sim_sources)
-endif()
+# Flight logs (flightlog/flight_log.h) become records in flight_log_records.cc; the format's
+# reader needs no simulator, so calibration links no physics engine.
+target_link_libraries(riskplan_calibration PRIVATE riskplan::flightlog)
+target_compile_definitions(riskplan_calibration PUBLIC RISKPLAN_CALIBRATION_HAVE_SIM=1)

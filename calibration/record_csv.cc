@@ -1,4 +1,4 @@
-#include "calibration/record_csv.h"
+#include "riskplan/calibration/record_csv.h"
 
 #include <cerrno>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <iterator>
 #include <sstream>
 
-#include "planners/io/atomic_file.h"
-#include "planners/io/input_file.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/input_file.h"
 
 namespace riskplan::calibration {
 namespace {

@@ -3,7 +3,7 @@
 #
 #   cmake --install build --prefix P   gives
 #     P/lib/libriskplan_<module>.a                        riskplan::<module> for every module built
-#     P/include/riskplan/<module>/**/*.h                  #include "planners/astar.h" as in-tree
+#     P/include/riskplan/<module>/**/*.h                  #include "riskplan/planners/astar.h"
 #     P/bin/<program>                                     executables defined in the module folders
 #     P/lib/cmake/riskplan/riskplanConfig.cmake (+ version file, riskplanTargets.cmake)
 #
@@ -14,7 +14,8 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(RISKPLAN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/riskplan)
-# Must match the $<INSTALL_INTERFACE:include/riskplan> of the module targets.
+# The headers' folder; the module targets' $<INSTALL_INTERFACE:include> is its parent, since every
+# include names the riskplan/ prefix (cmake/RiskplanIncludes.cmake).
 set(RISKPLAN_INSTALL_INCLUDEDIR include/riskplan)
 
 # The in-project library targets a target links (directly), aliases resolved. Link items can be
@@ -62,7 +63,7 @@ endfunction()
 set(_riskplan_exported)
 set(_riskplan_worklist)
 set(_riskplan_installed_modules)
-foreach(module planners maps sim calibration experiments)
+foreach(module IN LISTS RISKPLAN_MODULES)
   if(TARGET riskplan_${module})
     list(APPEND _riskplan_worklist riskplan_${module})
     list(APPEND _riskplan_installed_modules ${module})
@@ -83,8 +84,7 @@ if(_riskplan_exported)
     EXPORT riskplanTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-    INCLUDES DESTINATION ${RISKPLAN_INSTALL_INCLUDEDIR})
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 # Headers keep their in-tree path below include/riskplan: planners/*.h, planners/internal/*.h, ...
@@ -98,7 +98,7 @@ foreach(module IN LISTS _riskplan_installed_modules)
 endforeach()
 
 # Programs (the riskplan CLI, experiment drivers) defined in the module folders.
-foreach(module planners maps sim calibration experiments)
+foreach(module IN LISTS RISKPLAN_MODULES ITEMS cli)
   if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     continue()
   endif()
@@ -112,7 +112,7 @@ foreach(module planners maps sim calibration experiments)
 endforeach()
 
 # The plot scripts and the bundled MovingAI maps the CLI uses: an installed riskplan finds them in
-# <prefix>/share/riskplan from its own location, <prefix>/bin/riskplan (experiments/plot_runner.h).
+# <prefix>/share/riskplan from its own location, <prefix>/bin/riskplan (framework/plot_runner.h).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/plots/
   DESTINATION ${CMAKE_INSTALL_DATADIR}/riskplan/plots
   FILES_MATCHING PATTERN "*.py")

@@ -1,4 +1,4 @@
-#include "maps/octree_io.h"
+#include "riskplan/maps/octree_io.h"
 
 #include <cerrno>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "planners/io/atomic_file.h"
-#include "planners/io/input_file.h"
+#include "riskplan/core/io/atomic_file.h"
+#include "riskplan/core/io/input_file.h"
 
 namespace riskplan::maps {
 namespace {

@@ -1,4 +1,4 @@
-#include "maps/world_file.h"
+#include "riskplan/maps/world_file.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "maps/internal/builtin_worlds.h"
-#include "planners/io/input_file.h"
+#include "riskplan/core/io/input_file.h"
+#include "riskplan/maps/internal/builtin_worlds.h"
 
 namespace riskplan::maps {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <concepts>
 
-#include "planners/types.h"
+#include "riskplan/core/types.h"
 
 namespace riskplan {
 

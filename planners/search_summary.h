@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "planners/cost_model.h"
-#include "planners/enum_names.h"
-#include "planners/types.h"
+#include "riskplan/core/enum_names.h"
+#include "riskplan/core/types.h"
+#include "riskplan/planners/cost_model.h"
 
 namespace riskplan {
 

@@ -1,4 +1,4 @@
-// riskplan.plan: one static query, as `riskplan plan` runs it (experiments/cli/plan_command.cc),
+// riskplan.plan: one static query, as `riskplan plan` runs it (cli/plan_command.cc),
 // with the same checks and messages.
 #include <pybind11/stl.h>
 
@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "bindings.h"
-#include "planners/dense_risk_map.h"
-#include "planners/presets.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/presets.h"
 
 namespace riskplan::python {
 namespace {

@@ -15,6 +15,8 @@ function(riskplan_module_tests module)
   # configuration's flags, and benchmarks (tests/benchmarks) are built as configured.
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  # tests/support/*.h, included as "tests/support/...".
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE
     RISKPLAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     RISKPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
