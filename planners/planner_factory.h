@@ -138,6 +138,11 @@ struct ReplannerOptions {
   AnytimeOptions anytime;
   // D* Lite's order among keys with equal first components; unset: DStarLiteOptions' default.
   std::optional<TieBreaking> dstar_tie_breaking;
+  // The risk heuristic of eq. 5.8 (not admissible) in the heuristic of the repeated forward A*,
+  // Adaptive A* and MPGAA*, as in the one-shot A*. The others ignore it: the backward searches'
+  // heuristics have no risk term (planners/heuristics.h), and ARA*'s bound needs an admissible
+  // heuristic.
+  bool risk_heuristic = false;
 };
 
 // The replanning form of `kind` on `graph` (which must outlive it), initialised for `query`;
@@ -155,6 +160,7 @@ std::unique_ptr<ReplanningPlanner> MakeReplanningPlanner(PlannerKind kind, const
           kind == PlannerKind::kAStar ? SearchDirection::kForward : SearchDirection::kBackward;
       o.search.algorithm = SearchAlgorithm::kAStar;
       o.search.stop = options.stop;
+      o.search.risk_heuristic = options.risk_heuristic && kind == PlannerKind::kAStar;
       p->planner().Initialize(query, o);
       return p;
     }
@@ -172,6 +178,7 @@ std::unique_ptr<ReplanningPlanner> MakeReplanningPlanner(PlannerKind kind, const
       WarmStartOptions o;
       o.mode = kind == PlannerKind::kAdaptiveAStar ? WarmStart::kAdaptive : WarmStart::kMultipath;
       o.stop = options.stop;
+      o.risk_heuristic = options.risk_heuristic;
       p->planner().Initialize(query, o);
       return p;
     }

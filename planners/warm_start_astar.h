@@ -19,10 +19,15 @@
 //   cleared when the change is reported; the consistency procedure above also redirects next(s)
 //   to the vertex that lowered h(s), so a repaired region leads back onto old paths.
 //
-// Both are exact (ResultQuality::kExact) with the graph's admissible heuristic; the risk
-// heuristic of eq. 5.8 is not offered. Interface as D* Lite's (planners/dstar_lite.h): Initialize,
-// Solve, MoveStart, NotifyCellsChanged, ResetCostModel (which forgets everything learned: the
-// learned values are distances under the old costs), Clear.
+// Both are exact (ResultQuality::kExact) with the graph's admissible heuristic. With
+// WarmStartOptions::risk_heuristic, h0 adds the risk term of eq. 5.8, as the one-shot A* of a
+// mission does (planners/heuristics.h): h0 is then not admissible, the learned values are not
+// either, and the result is heuristic (ResultQuality::kHeuristic); h0 is rebuilt on every Solve,
+// since the term reads the goal cell's current risk.
+//
+// Interface as D* Lite's (planners/dstar_lite.h): Initialize, Solve, MoveStart,
+// NotifyCellsChanged, ResetCostModel (which forgets everything learned: the learned values are
+// distances under the old costs), Clear.
 //
 // Summary counters: expansions, heap pushes/pops (key_updates = pushes), and rhs_updates = the
 // successor scans and heuristic corrections of the consistency procedure.
@@ -61,6 +66,8 @@ struct WarmStartOptions {
   WarmStart mode = WarmStart::kMultipath;
   // h0 includes the smoothness lower bound where the graph models headings (admissible).
   bool smoothness_heuristic = true;
+  // Add the risk heuristic of eq. 5.8 to h0 (not admissible: see the file comment).
+  bool risk_heuristic = false;
   StopCondition stop;
 
   bool IsValid(std::string* error) const { return stop.IsValid(error); }
@@ -116,12 +123,12 @@ class WarmStartAStar {
       s.note = forget_reason_.empty() ? "the graph changed size: learned values dropped"
                                       : forget_reason_;
       learned_.Begin(static_cast<std::size_t>(graph_->NumVertices()));
-      HeuristicOptions hopt;
-      hopt.smoothness = options_.smoothness_heuristic;
-      h0_.emplace(graph_->MakeHeuristic(query_.goal, hopt, false));
+      MakeH0();
       goal_cell_ = graph_->map().geometry().Id(query_.goal);
       forget_pending_ = false;
       forget_reason_.clear();
+    } else if (options_.risk_heuristic) {
+      MakeH0();  // the risk term reads the goal cell's current risk
     }
     Run(&s, watch);
     s.key_updates = s.heap_pushes;
@@ -237,6 +244,13 @@ class WarmStartAStar {
 
   static double Tolerance(double v) { return 1e-10 * std::max(1.0, std::abs(v)); }
 
+  void MakeH0() {
+    HeuristicOptions hopt;
+    hopt.smoothness = options_.smoothness_heuristic;
+    hopt.risk = options_.risk_heuristic;
+    h0_.emplace(graph_->MakeHeuristic(query_.goal, hopt, false));
+  }
+
   void Forget(std::string reason) {
     forget_pending_ = true;
     forget_reason_ = std::move(reason);
@@ -335,7 +349,7 @@ class WarmStartAStar {
     internal::FillPath(*graph_, std::move(path), s);
     s->cost = s->breakdown.total;
     s->status = SearchStatus::kSolved;
-    s->quality = ResultQuality::kExact;
+    s->quality = options_.risk_heuristic ? ResultQuality::kHeuristic : ResultQuality::kExact;
     if (via_chain) {
       s->note =
           "reused " + std::to_string(s->vertices.size() - prefix) + " vertices of an earlier path";

@@ -359,6 +359,9 @@ std::unique_ptr<ReplanningPolicy> MakePolicyOn(const Map& view, int layer_offset
   }
   ReplannerOptions ro;
   ro.stop.max_expansions = choice.max_expansions;
+  // The same heuristic as the one-shot A* of a mission (Adaptive A*, MPGAA*; the others ignore
+  // it, planners/planner_factory.h).
+  ro.risk_heuristic = choice.risk_heuristic;
   if (strategy.graph == GraphKind::kPose) {
     using G = PoseGraph<Map>;
     return std::make_unique<IncrementalReplanner<Map, G>>(

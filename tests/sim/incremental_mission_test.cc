@@ -77,5 +77,49 @@ TEST(IncrementalMission, DStarLiteRepairsEqualAFreshSearchInTheReportedMission) 
   EXPECT_EQ(compared, (solved + 7) / 8);
 }
 
+// Adaptive A* and MPGAA* in flight search with the heuristic of the mission's one-shot A* (the
+// risk term of eq. 5.8 included): their first plan for a goal, from scratch, is the same search as
+// A*'s, so it expands the same vertices and returns a path of the same cost. Oracle: the fixed-rate
+// A* policy (BestFirstSearch through Planner), flown on the same mission up to its first plan.
+TEST(IncrementalMission, WarmStartedFirstPlanIsTheOneShotAStarSearch) {
+  maps::World world;
+  std::string error;
+  ASSERT_TRUE(maps::LoadBuiltinWorld("default", &world, &error)) << error;
+  auto first_plan = [&](const std::string& planner, std::uint64_t seed) {
+    MissionOptions o;
+    o.strategy = Strategy::kSmooth;
+    o.planner.planner = planner;
+    o.planner.max_expansions = 0;  // the whole search, so that its cost is comparable
+    o.num_goals = 1;
+    o.seed = seed;
+    o.goal_timeout_in_seconds = 0.2;  // only the first plan is looked at
+    auto mission = Mission::Create(world, o, &error);
+    EXPECT_NE(mission, nullptr) << error;
+    SearchSummary first;
+    bool seen = false;
+    mission->SetPlanObserver([&](int, const ReplanInput&, const PlanResult& r) {
+      if (seen) return;
+      EXPECT_EQ(r.trigger, PlanTrigger::kNewGoal);
+      first = r.summary;
+      seen = true;
+    });
+    mission->Run(nullptr, {});
+    EXPECT_TRUE(seen) << planner;
+    return first;
+  };
+  for (std::uint64_t seed : {3, 5}) {
+    const SearchSummary a = first_plan("astar", seed);
+    ASSERT_TRUE(a.solved()) << a.message;
+    ASSERT_GT(a.expansions, 100);  // a real search, not a trivial one
+    for (const std::string planner : {"adaptive-astar", "mpgaa"}) {
+      const SearchSummary w = first_plan(planner, seed);
+      ASSERT_TRUE(w.solved()) << planner << ": " << w.message;
+      EXPECT_EQ(w.quality, ResultQuality::kHeuristic) << planner;
+      EXPECT_NEAR(w.cost, a.cost, 1e-9 * a.cost) << planner << ", seed " << seed;
+      EXPECT_EQ(w.expansions, a.expansions) << planner << ", seed " << seed;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace riskplan::sim
