@@ -414,6 +414,36 @@ FitSummary Fail(FitSummary s, FitStatus status, std::string message) {
   return s;
 }
 
+// Model "planner": the hand-set values' prediction for the parameter-dependent rows (FitSummary's
+// hand_set_predicted_crashes and common_factor_upper_95), and a sentence on it for the message.
+std::string HandSetEvidence(const FitData& d, const FitOptions& o, double informative_crashes,
+                            FitSummary* s) {
+  if (o.model != RiskFitModel::kPlanner || d.free_rows.empty()) return "";
+  const Layout& l = d.layout;
+  std::vector<double> theta0(l.names.size(), 1.0);
+  theta0[static_cast<std::size_t>(l.neighbour)] = o.planner_form.neighbour_risk;
+  double expected = 0.0, exposure = 0.0;
+  for (const RowHazard& row : d.free_rows) {
+    const double n = row.survived + row.crashed;
+    const double r = row.Hazard(theta0);
+    expected += n * -std::expm1(-r);
+    exposure += n * (r - row.offset);
+  }
+  s->hand_set_predicted_crashes = expected;
+  std::ostringstream out;
+  out << "; the hand-set values predict " << std::setprecision(3) << expected << " crash(es) in "
+      << "the cells whose risk depends on a parameter, where "
+      << static_cast<std::int64_t>(informative_crashes) << " happened";
+  if (informative_crashes == 0.0 && exposure > 0.0) {
+    s->common_factor_upper_95 = std::log(20.0) / exposure;
+    out << " (P(none) = " << std::setprecision(2) << std::exp(-exposure)
+        << " under them); a common factor on p_n and the band factors is at most "
+        << std::setprecision(3) << s->common_factor_upper_95
+        << " (one-sided 95 %), but no single parameter is estimated";
+  }
+  return out.str();
+}
+
 using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -566,19 +596,22 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
     }
   }
   if (s.traversals == 0) return Fail(s, FitStatus::kNoRecords, "no records to fit");
+  double informative_crashes = 0.0;  // in rows whose hazard depends on a parameter
+  for (const RowHazard& row : d.free_rows) informative_crashes += row.crashed;
+  const std::string evidence = HandSetEvidence(d, options, informative_crashes, &s);
   if (s.crashes - s.unexplainable_crashes == 0) {
     return Fail(s, FitStatus::kNoCrashes,
                 "no crash in " + std::to_string(s.traversals) +
-                    " traversals: the hazards are not identifiable (only upper limits are)");
+                    " traversals: the hazards are not identifiable (only upper limits are)" +
+                    evidence);
   }
-  double informative_crashes = 0.0;  // in rows whose hazard depends on a parameter
-  for (const RowHazard& row : d.free_rows) informative_crashes += row.crashed;
   if (informative_crashes < options.min_crashes) {
     return Fail(s, FitStatus::kTooFewCrashes,
                 std::to_string(static_cast<std::int64_t>(informative_crashes)) +
                     " crash(es) in cells whose risk depends on a parameter, fewer than "
                     "min_crashes = " +
-                    std::to_string(options.min_crashes) + ": too few crashes to estimate");
+                    std::to_string(options.min_crashes) + ": too few crashes to estimate" +
+                    evidence);
   }
   if (s.unexplainable_crashes > 0) {
     s.message = std::to_string(s.unexplainable_crashes) +

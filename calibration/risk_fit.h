@@ -196,6 +196,14 @@ struct FitSummary {
   // neighbourhood): the model cannot explain them; they are left out of the likelihood and
   // reported here.
   std::int64_t unexplainable_crashes = 0;
+  // Model "planner", what the hand-set values (planner_form's p_n, every band factor 1) say about
+  // the cells whose risk depends on a parameter: the crashes they predict there (sum of n h), and,
+  // with no crash there, the 95 % upper limit of a common factor k on all the parameters, from
+  // P(no crash | k) = exp(-k H) = 0.05 with H the hand-set parameter-dependent hazard summed over
+  // those traversals: k = ln 20 / H. k < 1 says the hand-set hazards are too high; no parameter
+  // is estimated from it (status kNoCrashes or kTooFewCrashes). NaN otherwise.
+  double hand_set_predicted_crashes = std::numeric_limits<double>::quiet_NaN();
+  double common_factor_upper_95 = std::numeric_limits<double>::quiet_NaN();
 
   std::string solver_brief_report;  // ceres::Solver::Summary::BriefReport() of the fit
   std::string solver_full_report;

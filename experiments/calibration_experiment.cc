@@ -545,7 +545,9 @@ Experiment MakeCalibrationExperiment() {
       {"strategy", T::kString, "prior", "risk, prior or smooth (the strategies with a risk model)"},
       {"goals", T::kInt, "3", "random goals per mission (--quick: 1 unless given)"},
       {"cruise-speed", T::kDouble, "6", "path-following speed, m/s (the sim default is 3)"},
-      {"gusts", T::kDouble, "3", "gust standard deviation per axis, m/s"},
+      {"gusts", T::kDouble, "6",
+       "gust standard deviation per axis, m/s (at 3 no mission crashed: 0 crashes in 4713 "
+       "training traversals, nothing to fit; at 6 about 15-25 % of 3-goal missions crash)"},
       {"goal-timeout", T::kDouble, "120", "seconds before a goal is given up"},
       {"bands", T::kString, "0,3,6", "lower edges of the fitted height-prior bands, metres"},
       {"model", T::kString, "planner",

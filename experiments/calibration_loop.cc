@@ -142,7 +142,8 @@ std::string DescribePrior(const HeightPrior& prior) {
   std::ostringstream s;
   for (std::size_t i = 0; i < prior.probability.size(); ++i) {
     if (i > 0) s << " ";
-    s << prior.min_altitude_in_meters[i] << ":" << prior.probability[i];
+    // Shortest round-trip text: the summary's calibrated.yaml reads these values back.
+    s << Table::Cell(prior.min_altitude_in_meters[i]) << ":" << Table::Cell(prior.probability[i]);
   }
   return s.str();
 }

@@ -121,8 +121,12 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
      << " m, planner gets the " << Param(in, "use") << ". The loop starts from the "
      << (Param(in, "start") == "mis-set" ? "mis-set parameters (p_n 0, zero prior)"
                                          : "strategy's hand-set p_n and prior")
-     << " and runs " << Param(in, "rounds") << " round(s) of " << Param(in, "train-missions")
-     << " training missions; each training mission flies every parameter times a log-uniform "
+     << (phase == "all" ? " and runs " + Param(in, "rounds") + " round(s) of " +
+                              Param(in, "train-missions") + " training missions"
+                        : std::string(" (phase ") + phase +
+                              ": every run is a training mission of one round, or a held-out "
+                              "mission)")
+     << "; each training mission flies every parameter times a log-uniform "
      << "factor in [1/" << Param(in, "explore-factor") << ", " << Param(in, "explore-factor") << "]"
      << (Param(in, "blind-legs") == "false" ? "" : " and one band in B of every B + 1 blind")
      << "; after a round, all training traversals so far are fitted, and the round is accepted "
@@ -467,6 +471,27 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
                             FormatFixed(c.expected, 2),
                             "[" + std::to_string(c.low_95) + ", " + std::to_string(c.high_95) + "]",
                             c.inside ? "yes" : "no"});
+      if (params == "fitted" && phase == "all") {
+        // The loop's final parameters, for `--phase evaluate --fitted-params calibrated.yaml`
+        // (more held-out missions, sharded, with the same --seed: the same missions).
+        std::ostringstream yaml;
+        yaml << "# The calibrated parameters the held-out missions of this loop flew (after its "
+             << "rounds; rounds.csv).\n# Fly more held-out missions with them: riskplan "
+             << "experiment calibration --phase evaluate --fitted-params calibrated.yaml\n"
+             << "neighbour_risk: " << Table::Cell(o.neighbour_risk)
+             << "\nheight_prior:\n  min_altitude_in_meters: [";
+        for (std::size_t k = 0; k < o.height_prior.probability.size(); ++k) {
+          yaml << (k ? ", " : "") << Table::Cell(o.height_prior.min_altitude_in_meters[k]);
+        }
+        yaml << "]\n  probability: [";
+        for (std::size_t k = 0; k < o.height_prior.probability.size(); ++k) {
+          yaml << (k ? ", " : "") << Table::Cell(o.height_prior.probability[k]);
+        }
+        yaml << "]\n";
+        if (WriteText(in.out_dir + "/calibrated.yaml", yaml.str())) {
+          md << "Wrote `calibrated.yaml` (the parameters the calibrated side flew).\n\n";
+        }
+      }
       if (params == "fitted") {
         out.claims.push_back(
             {"the calibrated model (the one the planner flew) predicts the crashes of its held-out "

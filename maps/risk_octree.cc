@@ -180,7 +180,8 @@ RiskOcTree::RiskTerms RiskOcTree::Terms(CellId id) const {
   const CellEvidence e = Evidence(id);
   RiskTerms t;
   t.own = static_cast<float>(formula_.OwnTerm(e, c.z));
-  if (formula_.HasNeighbourhood()) {
+  // Also without p_n: flight logs record the sum for calibration, which fits p_n from it.
+  if (!formula_.offsets().empty()) {
     t.neighbourhood = formula_.NeighbourSum(c, [this](CellId n) { return Evidence(n); });
   }
   t.risk = Risk(id);

@@ -411,5 +411,45 @@ TEST(PlannerFit, ASingleCrashRowGivesTooFewCrashesNotAnEstimateAtTheBound) {
   EXPECT_NE(fit.message.find("fewer than min_crashes = 5"), std::string::npos) << fit.message;
 }
 
+// No crash where the hand-set values predict about 10: evidence that they are too high, but with
+// or without the log-normal prior no parameter is estimated (its mode would be set by the prior's
+// width alone); the fit reports the hand-set prediction and the common factor's upper limit.
+TEST(PlannerFit, NoCrashWhereTheHandSetValuesPredictTenGivesNoEstimateButTheirUpperLimit) {
+  const int n = 40000;
+  const double c = 0.005 * 0.05;  // hand-set hazard of a blind cell at 4.5 m
+  for (double sd : {0.0, 1.0}) {
+    FitOptions o = PlannerBands();
+    o.prior_log_sd = sd;
+    const FitSummary fit = FitRiskModel(BlindRecords(4.5, n, 0), o);
+    EXPECT_EQ(fit.status, FitStatus::kNoCrashes) << fit.FullReport();
+    EXPECT_FALSE(fit.HasEstimate());
+    for (const ParameterEstimate& p : fit.parameters) EXPECT_TRUE(std::isnan(p.estimate));
+    EXPECT_NEAR(fit.hand_set_predicted_crashes, n * -std::expm1(-c), 1e-9 * n * c);
+    // exp(-k n c) = 0.05.
+    EXPECT_NEAR(fit.common_factor_upper_95, std::log(20.0) / (n * c), 1e-12);
+    EXPECT_LT(fit.common_factor_upper_95, 1.0);
+    EXPECT_NE(fit.message.find("predict 10 crash(es)"), std::string::npos) << fit.message;
+    EXPECT_NE(fit.message.find("no single parameter is estimated"), std::string::npos);
+    RiskModelOptions out;
+    std::string error;
+    EXPECT_FALSE(ToRiskModelOptions(fit, RiskModelOptions::Reference(), &out, nullptr, &error));
+  }
+  // Crashes only on observed obstacles (risk 1 whatever the parameters): still none in the
+  // parameter-dependent cells, so too few crashes, with the same evidence.
+  std::vector<TraversalRecord> records = BlindRecords(4.5, n, 0);
+  TraversalRecord wall;
+  wall.occupancy = 0.9;
+  wall.altitude_in_meters = 4.5;
+  wall.crashed = true;
+  records.push_back(wall);
+  const FitSummary fit = FitRiskModel(records, PlannerBands());
+  EXPECT_EQ(fit.status, FitStatus::kTooFewCrashes) << fit.FullReport();
+  EXPECT_NEAR(fit.common_factor_upper_95, std::log(20.0) / (n * c), 1e-12);
+  // Other models have no hand-set values to compare with.
+  FitOptions d = PlannerBands();
+  d.model = RiskFitModel::kDefault;
+  EXPECT_TRUE(std::isnan(FitRiskModel(BlindRecords(4.5, n, 0), d).common_factor_upper_95));
+}
+
 }  // namespace
 }  // namespace riskplan::calibration
