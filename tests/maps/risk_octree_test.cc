@@ -345,5 +345,33 @@ TEST(RiskOcTree, ReferencePresetKeepsEverHitCellsObstacles) {
   EXPECT_LT(tree.Terms(crossed).own, tree.formula().OwnTerm(CellEvidence{}, 3));
 }
 
+// Flight logs record the neighbour sum for calibration, which fits p_n from it: a map flown
+// with p_n = 0 reports the same sum as one with the reference p_n (whose risk is the oracle's),
+// while its risk has no neighbourhood term.
+TEST(RiskOcTree, ReportsTheNeighbourSumAlsoWithoutNeighbourRisk) {
+  RiskOcTreeOptions with = Options(GridGeometry(8, 4, 6, 1.0, {0, 0, 0}));
+  with.risk = RiskModelOptions::Reference();
+  with.sensor = SensorModelOptions::Reference();
+  RiskOcTreeOptions without = with;
+  without.risk.neighbour_risk = 0.0;
+  RiskOcTree a(1.0, with), b(1.0, without);
+  Scan scan;
+  scan.origin = {0.5, 2.5, 3.5};
+  scan.hits = {{6.5, 2.5, 3.5}, {6.5, 1.5, 2.5}};
+  for (RiskOcTree* t : {&a, &b}) {
+    t->InsertScan(scan);
+    t->Finalize();
+  }
+  const GridGeometry& g = a.geometry();
+  int with_neighbours = 0;
+  for (CellId c = 0; c < g.NumCells(); ++c) {
+    ASSERT_EQ(a.Risk(c), testing::OracleRisk(a, g, with.risk, g.CellOf(c)));
+    ASSERT_EQ(b.Risk(c), testing::OracleRisk(b, g, without.risk, g.CellOf(c)));
+    EXPECT_EQ(b.Terms(c).neighbourhood, a.Terms(c).neighbourhood) << ToString(g.CellOf(c));
+    with_neighbours += a.Terms(c).neighbourhood > 0.0;
+  }
+  EXPECT_GT(with_neighbours, 0);
+}
+
 }  // namespace
 }  // namespace riskplan::maps
