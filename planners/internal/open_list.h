@@ -83,22 +83,31 @@ class OpenList {
     h[i] = e;
   }
 
+  // Bottom-up: the hole left by the top walks down along the smaller children to a leaf (one
+  // comparison per level), then the last entry, which is usually among the largest, climbs back
+  // from there (rarely more than a level or two).
   OpenEntry Pop() {
     const OpenEntry top = heap_.front();
     const OpenEntry last = heap_.back();
     heap_.pop_back();
     const std::size_t n = heap_.size();
     if (n > 0) {
+      OpenEntry* h = heap_.data();
       std::size_t i = 0;
       for (;;) {
         std::size_t c = 2 * i + 1;
         if (c >= n) break;
-        if (c + 1 < n) c += static_cast<std::size_t>(Less(heap_[c + 1], heap_[c]));
-        if (!Less(heap_[c], last)) break;
-        heap_[i] = heap_[c];
+        if (c + 1 < n) c += static_cast<std::size_t>(Less(h[c + 1], h[c]));
+        h[i] = h[c];
         i = c;
       }
-      heap_[i] = last;
+      while (i > 0) {
+        const std::size_t p = (i - 1) / 2;
+        if (!Less(last, h[p])) break;
+        h[i] = h[p];
+        i = p;
+      }
+      h[i] = last;
     }
     return top;
   }
