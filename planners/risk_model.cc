@@ -172,6 +172,15 @@ CellRiskFormula::CellRiskFormula(const RiskModelOptions& options, const GridGeom
   }
 }
 
+bool CellRiskFormula::DependsOnOwnEvidenceOnly() const {
+  if (HasNeighbourhood()) return false;
+  for (std::size_t z = 0; z < prior_by_layer_.size(); ++z) {
+    if (prior_by_layer_[z] != prior_by_layer_.front()) return false;
+    if (IsGroundLayer(static_cast<int>(z))) return false;
+  }
+  return true;
+}
+
 double CellRiskFormula::PriorOfLayer(int z) const {
   return options_.height_prior.At(grid_.origin().z +
                                   (z + options_.prior_layer_shift + 0.5) * grid_.resolution());

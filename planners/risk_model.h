@@ -155,6 +155,9 @@ class CellRiskFormula {
 
   const std::vector<Cell>& offsets() const { return offsets_; }
   bool HasNeighbourhood() const { return options_.neighbour_risk > 0.0 && !offsets_.empty(); }
+  // True when r(c) is a function of c's own evidence alone, the same in every layer: no
+  // neighbourhood term, one height prior for all layers and no ground layers.
+  bool DependsOnOwnEvidenceOnly() const;
   const RiskModelOptions& options() const { return options_; }
   const GridGeometry& grid() const { return grid_; }
 
