@@ -1,6 +1,6 @@
 // VoxelGrid's one-byte-per-cell palette and DenseRiskMap's per-code risk cache, each against a
 // plain reference: a float and a known flag per cell, and the risk formula evaluated afresh.
-#include "planners/voxel_grid.h"
+#include "riskplan/core/voxel_grid.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "planners/dense_risk_map.h"
-#include "planners/risk_model.h"
+#include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/planners/risk_model.h"
 
 namespace riskplan {
 namespace {
