@@ -180,11 +180,11 @@ std::string BudgetNote(const std::vector<PlannerLatency>& planners, const CsvTab
   }
   if (s.tellp() == 0) return "";
   return s.str() +
-         "\nA forward search on the pose-lifted graph (from scratch, or with Adaptive A*'s and "
-         "MPGAA*'s learned heuristics) needs far more than this budget here: the distance "
-         "heuristic is weak against lambda 500 and the height prior (unknown-terrain measures "
-         "the 3-D A* baseline without a budget). D* Lite and Anytime D* repair a backward "
-         "search instead. A larger --max-expansions lets the forward searches finish.";
+         "\nA forward search on the pose-lifted graph (A* from scratch, or warm-started by "
+         "Adaptive A* and MPGAA*, all with the risk heuristic of eq. 5.8) needs more than this "
+         "budget toward some goals, and a search stopped by the budget keeps no learned "
+         "heuristic values, so the next replan is as large. D* Lite and Anytime D* repair a "
+         "backward search instead. A larger --max-expansions lets the forward searches finish.";
 }
 
 // Planning CPU per mission and per goal reached, per planner: the mission thread's CPU time in
