@@ -22,6 +22,7 @@ constexpr int kNoParam = -1;
 
 struct Layout {
   int scale = kNoParam;  // model "scaled"
+  int risk = kNoParam;   // model "planner" with fit_risk_scale: s
   int neighbour = kNoParam;
   std::vector<int> band;  // per band
   std::vector<std::string> names;
@@ -68,6 +69,10 @@ Layout MakeLayout(const FitOptions& o) {
     return static_cast<int>(l.names.size()) - 1;
   };
   if (o.model == RiskFitModel::kScaled) l.scale = add("occupancy_scale", o.max_occupancy_scale, 1);
+  if (planner && o.fit_risk_scale) {
+    l.risk = add("risk_scale", o.max_hazard, 0.0);
+    l.lower[static_cast<std::size_t>(l.risk)] = 1e-9;  // p_n = q / s needs s > 0
+  }
   l.neighbour = add("neighbour_risk", o.max_hazard, planner ? o.planner_form.neighbour_risk : 0.0);
   const std::size_t bands = o.band_min_altitude_in_meters.size();
   if (!planner) {
@@ -136,12 +141,20 @@ RowHazard MakePlannerRowHazard(const FitOptions& o, const Layout& l,
   h.crashed = static_cast<double>(row.crashed);
   const RiskModelOptions& f = o.planner_form;
   const PlannerLayer layer = PlannerLayerOf(o, fine, row.band);
+  // A term of fixed risk c: hazard c, or s * c with the risk scale.
+  auto fixed_risk = [&](double c) {
+    if (l.risk != kNoParam) {
+      h.Add(l.risk, c);
+    } else {
+      h.offset = c;
+    }
+  };
   if (!row.unknown && row.occupancy > 0.5) {
-    h.offset = 1.0;  // the obstacle floor: never fitted
+    fixed_risk(1.0);  // the obstacle floor: its risk is never fitted (only the scale reads it)
     return h;
   }
   if (layer.ground) {
-    h.offset = 1.0;
+    fixed_risk(1.0);
   } else {
     double own = 0.0;
     if (row.unknown) {
@@ -155,7 +168,7 @@ RowHazard MakePlannerRowHazard(const FitOptions& o, const Layout& l,
       if (row.unknown || f.prior_as_evidence) {
         h.Add(l.band[layer.fit_band], own);
       } else {
-        h.offset = own;  // the prior does not enter a seen cell's risk
+        fixed_risk(own);  // the prior does not enter a seen cell's risk
       }
     }
   }
@@ -265,6 +278,14 @@ struct LogNormalPriorResidual {
     out[0] = (log(a[0]) - log_center) * inverse_sd;
     return true;
   }
+  // On the ratio a / b (a product q = s * p_n against the risk scale s): log p_n's prior.
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* out) const {
+    using std::log;
+    if (!(a[0] > T(0.0)) || !(b[0] > T(0.0))) return false;
+    out[0] = (log(a[0]) - log(b[0]) - log_center) * inverse_sd;
+    return true;
+  }
 };
 
 template <class Functor>
@@ -295,12 +316,19 @@ bool HasPrior(const FitData& d, std::size_t p) {
   return d.identifiable[p] && std::isfinite(d.layout.center[p]);
 }
 
+// With a fitted risk scale the priors act on p_n = q / s and m_b = c_b / s.
+bool PriorOnRatio(const FitData& d) {
+  return d.layout.risk != kNoParam && d.identifiable[static_cast<std::size_t>(d.layout.risk)];
+}
+
 // Minus the log density of the log-normal priors (up to a constant).
 double PriorPenalty(const FitData& d, const std::vector<double>& theta) {
   double penalty = 0.0;
   for (std::size_t p = 0; p < theta.size(); ++p) {
     if (!HasPrior(d, p)) continue;
-    const double z = (std::log(theta[p]) - std::log(d.layout.center[p])) / d.prior_log_sd;
+    const double ratio =
+        PriorOnRatio(d) ? theta[p] / theta[static_cast<std::size_t>(d.layout.risk)] : theta[p];
+    const double z = (std::log(ratio) - std::log(d.layout.center[p])) / d.prior_log_sd;
     penalty += 0.5 * z * z;
   }
   return penalty;
@@ -309,10 +337,18 @@ double PriorPenalty(const FitData& d, const std::vector<double>& theta) {
 void AddPriorBlocks(const FitData& d, ceres::Problem* problem, std::vector<double>* theta) {
   for (std::size_t p = 0; p < theta->size(); ++p) {
     if (!HasPrior(d, p)) continue;
-    problem->AddResidualBlock(
-        new ceres::AutoDiffCostFunction<LogNormalPriorResidual, 1, 1>(
-            new LogNormalPriorResidual{std::log(d.layout.center[p]), 1.0 / d.prior_log_sd}),
-        nullptr, &(*theta)[p]);
+    const LogNormalPriorResidual f{std::log(d.layout.center[p]), 1.0 / d.prior_log_sd};
+    if (PriorOnRatio(d)) {
+      problem->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<LogNormalPriorResidual, 1, 1, 1>(
+              new LogNormalPriorResidual(f)),
+          nullptr, &(*theta)[p], &(*theta)[static_cast<std::size_t>(d.layout.risk)]);
+    } else {
+      problem->AddResidualBlock(
+          new ceres::AutoDiffCostFunction<LogNormalPriorResidual, 1, 1>(
+              new LogNormalPriorResidual(f)),
+          nullptr, &(*theta)[p]);
+    }
   }
 }
 
@@ -377,14 +413,28 @@ std::vector<double> InitialValues(const FitData& d) {
     }
   }
   std::vector<double> theta(l.names.size(), 0.0);
-  for (std::size_t p = 0; p < theta.size(); ++p) {
+  // The risk scale first (from the rate of its cells): the priors' starts are relative to it.
+  std::vector<std::size_t> order(theta.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (l.risk != kNoParam) std::swap(order[0], order[static_cast<std::size_t>(l.risk)]);
+  const double scale0 = [&] {
+    if (l.risk == kNoParam || !d.identifiable[static_cast<std::size_t>(l.risk)]) return 1.0;
+    const std::size_t p = static_cast<std::size_t>(l.risk);
+    const double rate = -std::log1p(-std::min(0.5, (y[p] + 0.5) / (n[p] + 1.0)));
+    return std::clamp(rate * n[p] / std::max(x[p], 1e-12), 1e-4, 0.5 * l.upper[p]);
+  }();
+  for (std::size_t p : order) {
     if (!d.identifiable[p]) continue;
     if (static_cast<int>(p) == l.scale) {
       theta[p] = 1.0;
       continue;
     }
-    if (HasPrior(d, p)) {  // start at the hand-set value
-      theta[p] = std::clamp(l.center[p], l.lower[p] * 10.0, 0.5 * l.upper[p]);
+    if (static_cast<int>(p) == l.risk) {
+      theta[p] = scale0;
+      continue;
+    }
+    if (HasPrior(d, p)) {  // start at the hand-set value (times the scale's start)
+      theta[p] = std::clamp(l.center[p] * scale0, l.lower[p] * 10.0, 0.5 * l.upper[p]);
       continue;
     }
     // Rate per unit of exposure (coefficient), with half a pseudo-crash so it is never 0.
@@ -650,6 +700,8 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
       e.status = ParameterStatus::kNotIdentifiable;
       if (static_cast<int>(p) == l.scale) {
         e.note = "no traversal of a known cell with occupancy > 0";
+      } else if (static_cast<int>(p) == l.risk) {
+        e.note = "no traversal whose risk does not depend on the other parameters";
       } else if (static_cast<int>(p) == l.neighbour) {
         e.note = "no traversal with a neighbourhood sum > 0";
       } else {
@@ -669,6 +721,13 @@ FitSummary FitRiskModel(const std::vector<AggregatedRow>& rows, const FitOptions
     }
     e.status = theta[p] <= l.lower[p] + options.at_bound_tolerance ? ParameterStatus::kAtBound
                                                                    : ParameterStatus::kEstimated;
+    if (e.status == ParameterStatus::kAtBound && static_cast<int>(p) == l.risk) {
+      // p_n = q / s and m_b = c_b / s are then unbounded: nothing the planner could fly.
+      return Fail(s, FitStatus::kTooFewCrashes,
+                  "risk_scale ends at its lower bound: no crash in the cells that identify it "
+                  "(obstacle, ground and seen-free cells of fixed risk), too few crashes to "
+                  "estimate it");
+    }
     if (e.status == ParameterStatus::kAtBound) {
       e.estimate = l.lower[p];
       e.note = "at the lower bound " + Fmt(l.lower[p]);
@@ -857,6 +916,9 @@ bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,
     return false;
   }
   *out = fallback;
+  // With a fitted risk scale s, neighbour_risk and prior_scale are q = s p_n and c_b = s m_b.
+  const double scale = fit.Value("risk_scale", 1.0);
+  out->risk_scale = scale;
   const ParameterEstimate* pn = fit.Find("neighbour_risk");
   if (pn->status == ParameterStatus::kNotIdentifiable) {
     if (notes) {
@@ -864,7 +926,7 @@ bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,
                        Fmt(fallback.neighbour_risk));
     }
   } else {
-    out->neighbour_risk = pn->estimate;
+    out->neighbour_risk = pn->estimate / scale;
   }
   // The prior's table: every edge of the fallback's and of the fit's bands, so that a band the data
   // cannot identify keeps the fallback's value at each of its altitudes.
@@ -895,9 +957,13 @@ bool ToRiskModelOptions(const FitSummary& fit, const RiskModelOptions& fallback,
     const double hand_set = fallback.height_prior.At(a);
     double v = hand_set;
     if (p->status != ParameterStatus::kNotIdentifiable) {
-      v = planner ? p->estimate * hand_set : p->estimate;
+      v = planner ? p->estimate / scale * hand_set : p->estimate;
     }
-    // The planner's prior is a probability in [0, 1].
+    // The planner's prior is a probability in [0, 1] (with a risk scale, m_b = c_b / s is not
+    // bounded by the fit's box on c_b).
+    if (planner && v > 1.0 && notes) {
+      notes->push_back("the prior at " + Fmt(a) + " m (" + Fmt(v) + ") clipped to 1");
+    }
     v = std::clamp(v, 0.0, 1.0);
     if (!out->height_prior.probability.empty() && out->height_prior.probability.back() == v) {
       continue;  // same value as the segment below

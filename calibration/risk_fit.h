@@ -54,6 +54,16 @@
 // FitOptions::prior_log_sd > 0 adds a log-normal prior (in the likelihood: a MAP fit) around the
 // hand-set values, p_n around planner_form.neighbour_risk and every m_b around 1, so that a band
 // flown blind a few times without a crash stays near its hand-set value instead of going to 0.
+// FitOptions::fit_risk_scale (model "planner") adds the preset's risk scale s
+// (RiskModelOptions::risk_scale): the crash hazard of a traversal is s times the planner's risk,
+// obstacle and ground cells included (their risk 1, the floor, becomes hazard s). It is fitted as
+// s and the products q = s * p_n and c_b = s * m_b, in which every row's hazard stays linear with
+// at most two terms; the parameters named neighbour_risk and prior_scale[b] are then q and c_b
+// (hazards per unit of the planner's terms), and ToRiskModelOptions gives the planner
+// p_n = q / s, m_b = c_b / s and risk_scale = s. The log-normal prior acts on p_n = q / s and
+// m_b = c_b / s around their hand-set values; s has none (s = 1, risk read as the hazard, is no
+// belief but the absence of a calibration). A risk_scale at its lower bound (no crash in the
+// cells that identify it) gives kTooFewCrashes.
 // A parameter that ends at its upper bound is not bounded by the data: the fit reports
 // kTooFewCrashes and no estimate (as it does with fewer than min_crashes crashes).
 #pragma once
@@ -145,6 +155,8 @@ struct FitOptions {
   // Model "planner": standard deviation of the log-normal prior on every parameter around its
   // hand-set value (log units; 1 puts 95% of the prior within a factor 7 of it); 0: none (MLE).
   double prior_log_sd = 0.0;
+  // Model "planner": fit the risk scale s too (file comment); off: s = 1, as the preset flies.
+  bool fit_risk_scale = false;
   // Fewer explainable crashes than this: kTooFewCrashes, no estimate.
   int min_crashes = 1;
   // Ceres trust-region limits and tolerances (Solver::Options of the same names).
@@ -163,7 +175,7 @@ struct FitOptions {
 };
 
 struct ParameterEstimate {
-  std::string name;  // "occupancy_scale", "neighbour_risk", "height_prior[i]"
+  std::string name;  // "occupancy_scale", "risk_scale", "neighbour_risk", "height_prior[i]"
   ParameterStatus status = ParameterStatus::kNotIdentifiable;
   double estimate = std::numeric_limits<double>::quiet_NaN();
   double standard_error = std::numeric_limits<double>::quiet_NaN();  // interior estimates only
@@ -178,7 +190,8 @@ struct FitSummary {
   std::string message;  // the cause, for anything but kConverged; warnings otherwise
   FitOptions options;
 
-  // Parameters in this order: occupancy_scale (model "scaled" only), neighbour_risk,
+  // Parameters in this order: occupancy_scale (model "scaled" only), risk_scale (model "planner"
+  // with fit_risk_scale only), neighbour_risk,
   // height_prior[0 .. bands - 1]; for model "logistic": known_intercept, occupancy_slope,
   // neighbour_slope, band_intercept[0 .. bands - 1].
   std::vector<ParameterEstimate> parameters;

@@ -75,11 +75,15 @@ bool RiskParamsToYaml(const FitSummary& fit, const RiskModelOptions& fallback,
   if (!ToRiskModelOptions(fit, fallback, &fitted, &notes, error)) return false;
   std::ostringstream out;
   out << "# riskplan risk-model parameters fitted by maximum likelihood (calibration/README.md).\n"
-      << "# Read by calibration::LoadRiskParams; the planner uses neighbour_risk and "
+      << "# Read by calibration::LoadRiskParams; the planner uses neighbour_risk, risk_scale and "
          "height_prior,\n"
       << "# everything under fit: is metadata.\n";
   for (const std::string& n : notes) out << "# NOTE: " << n << "\n";
   out << "neighbour_risk: " << Num(fitted.neighbour_risk) << "\n";
+  if (fit.Find("risk_scale") != nullptr) {
+    // Crash hazard per unit of risk: the planner flies lambda = crash cost x risk_scale.
+    out << "risk_scale: " << Num(fitted.risk_scale) << "\n";
+  }
   out << "height_prior:\n";
   out << "  min_altitude_in_meters: " << List(fitted.height_prior.min_altitude_in_meters) << "\n";
   out << "  probability: " << List(fitted.height_prior.probability) << "\n";
@@ -178,6 +182,16 @@ bool LoadRiskParams(const std::string& path, RiskModelOptions* options, std::str
         }
         if (!ReadNumber(path, value, "neighbour_risk", &out.neighbour_risk, error)) return false;
         any = true;
+      } else if (key == "risk_scale") {
+        if (!value.IsScalar()) {
+          if (error) *error = Where(path, value.Mark()) + ": risk_scale must be a number";
+          return false;
+        }
+        if (!ReadNumber(path, value, "risk_scale", &out.risk_scale, error)) return false;
+        if (!(out.risk_scale > 0.0)) {
+          if (error) *error = Where(path, value.Mark()) + ": risk_scale must be > 0";
+          return false;
+        }
       } else if (key == "height_prior") {
         if (!value.IsMap()) {
           if (error) {
@@ -237,7 +251,7 @@ bool LoadRiskParams(const std::string& path, RiskModelOptions* options, std::str
       } else {
         if (error) {
           *error = Where(path, kv.first.Mark()) + ": unknown key '" + key +
-                   "' (valid: neighbour_risk, height_prior, fit)";
+                   "' (valid: neighbour_risk, risk_scale, height_prior, fit)";
         }
         return false;
       }

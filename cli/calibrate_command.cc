@@ -56,6 +56,7 @@ struct CalibrateArgs {
   std::string fallback_prior;                     // default: the preset's
   double fallback_neighbour_risk = std::nan("");  // default: the preset's
   double prior_log_sd = 1.0;
+  bool fit_risk_scale = false;
   int min_crashes = 5;
   std::string csv;   // default: <out without extension>.reliability.csv
   std::string plot;  // default: <out without extension>.reliability.png
@@ -193,6 +194,7 @@ void Run(const CalibrateArgs& a) {
   options.num_threads = a.threads;
   options.model = EnumOf<cal::RiskFitModel>(a.model);
   options.prior_log_sd = a.prior_log_sd;
+  options.fit_risk_scale = a.fit_risk_scale;
   options.min_crashes = a.min_crashes;
   std::string error;
   // The hand-set values: the preset's p_n and prior, unless --fallback-* replace them.
@@ -433,6 +435,9 @@ void RegisterCalibrateCommand(CLI::App& app) {
                   "model planner: sd (log units) of the log-normal prior around the hand-set "
                   "values; 0 fits by maximum likelihood alone")
       ->check(CLI::Range(0.0, 100.0));
+  sub->add_flag("--fit-risk-scale", args->fit_risk_scale,
+               "model planner: also fit the risk scale s (crash hazard = s x the planner's risk; "
+               "written as risk_scale, flown as lambda = crash cost x s)");
   sub->add_option("--min-crashes", args->min_crashes,
                   "fewer crashes than this give no estimate (exit 1)")
       ->check(CLI::Range(1, 1000000000));

@@ -180,6 +180,7 @@ sim::MissionOptions Options(const FlyArgs& a) {
     }
     o.strategy_parameters.neighbour_risk = risk.neighbour_risk;
     o.strategy_parameters.height_prior = risk.height_prior;
+    o.strategy_parameters.risk_scale = risk.risk_scale;  // lambda = crash cost x risk_scale
     if (o.strategy == sim::Strategy::kRisk) {
       std::cerr << "riskplan fly: note: strategy 'risk' flies the height prior of '"
                 << a.risk_params << "' averaged over altitude\n";

@@ -63,6 +63,8 @@ const std::vector<Column>& MissionColumns() {
                                      {"unknown_traversals"},
                                      {"neighbour_risk"},
                                      {"height_prior"},
+                                     {"risk_scale"},
+                                     {"lambda"},
                                      {"wall_time_s", true}};
   return c;
 }
@@ -174,6 +176,10 @@ Setup ReadSetup(ExperimentContext& ctx) {
   s.settings.cruise_speed_in_meters_per_second = ctx.Double("cruise-speed");
   s.settings.gust_sigma_in_meters_per_second = ctx.Double("gusts");
   s.settings.goal_timeout_in_seconds = ctx.Double("goal-timeout");
+  s.settings.crash_cost = ctx.Double("crash-cost");
+  if (!(s.settings.crash_cost > 0.0 && std::isfinite(s.settings.crash_cost))) {
+    throw ExperimentError("--crash-cost must be finite and > 0 (metres of flight per crash)");
+  }
   s.bands = ParseBands(ctx.String("bands"), "bands");
   const std::string use = ctx.String("use");
   if (use != "estimate" && use != "upper-limit") {
@@ -217,6 +223,11 @@ Setup ReadSetup(ExperimentContext& ctx) {
   s.fit_options.planner_form = s.defaults;
   s.fit_options.prior_log_sd = s.prior_log_sd;
   s.fit_options.min_crashes = static_cast<int>(ctx.Int("min-crashes"));
+  const std::string scale = ctx.String("risk-scale");
+  if (scale != "fit" && scale != "fixed") {
+    throw ExperimentError("--risk-scale: '" + scale + "' is not one of fit, fixed");
+  }
+  s.fit_options.fit_risk_scale = scale == "fit" && s.model == cal::RiskFitModel::kPlanner;
   if (s.fit_options.min_crashes < 1) throw ExperimentError("--min-crashes must be >= 1");
   std::string error;
   if (!maps::LoadWorld(ctx.String("world"), &s.world, &error)) {
@@ -277,6 +288,8 @@ std::vector<cal::TraversalRecord> FlyAndRecord(ExperimentContext& ctx, const Set
        Table::Cell(sp.neighbour_risk),
        Table::Cell(s.settings.strategy == sim::Strategy::kRisk ? std::string("none (strategy risk)")
                                                                : DescribePrior(sp.height_prior)),
+       Table::Cell(sp.risk_scale),
+       Table::Cell(sp.risk_weight * sp.risk_scale),
        Table::Cell(wall)});
   Table& goals = ctx.table("goals", GoalColumns());
   for (const sim::GoalSummary& g : m.summary.goals) {
@@ -328,12 +341,16 @@ cal::FitSummary FitAndRecord(ExperimentContext& ctx, const Setup& s, int run, in
   for (const cal::ParameterEstimate& p : fit.parameters) {
     double used = std::nan("");
     if (usable && p.name == "neighbour_risk") used = fitted.neighbour_risk;
+    if (usable && p.name == "risk_scale") used = fitted.risk_scale;
     for (std::size_t b = 0; usable && b < s.bands.size(); ++b) {
       if (p.name == "height_prior[" + std::to_string(b) + "]") {
         used = fitted.height_prior.At(s.bands[b]);
       }
       if (p.name == "prior_scale[" + std::to_string(b) + "]") {
-        used = p.status == cal::ParameterStatus::kNotIdentifiable ? 1.0 : p.estimate;
+        // With the risk scale the fit's term is s * m_b; the planner flies m_b.
+        used = p.status == cal::ParameterStatus::kNotIdentifiable
+                   ? 1.0
+                   : p.estimate / (usable ? fitted.risk_scale : 1.0);
       }
     }
     AddRunRow(
@@ -555,6 +572,12 @@ Experiment MakeCalibrationExperiment() {
        "form), default or scaled (its occupancy factor s is dropped: the planner has none)"},
       {"min-crashes", T::kInt, "5",
        "fewer crashes in the training traversals than this: no estimate (the round is rejected)"},
+      {"risk-scale", T::kString, "fit",
+       "model planner: fit (a risk scale s: crash hazard = s x the planner's risk, flown as "
+       "lambda = crash-cost x s) or fixed (s = 1: the risk read as the hazard)"},
+      {"crash-cost", T::kDouble, "500",
+       "the stated cost of one crash in metres of flight; the planner flies lambda = crash-cost x "
+       "risk scale"},
       {"prior-log-sd", T::kDouble, "1",
        "model planner: sd (log units) of the log-normal prior around the hand-set values; 0: "
        "maximum likelihood"},

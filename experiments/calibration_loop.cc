@@ -44,9 +44,11 @@ sim::MissionOptions LoopMissionOptions(const LoopSettings& s, std::uint64_t seed
   o.goal_timeout_in_seconds = s.goal_timeout_in_seconds;
   o.planner.max_expansions = s.max_expansions;
   o.seed = seed;
+  o.strategy_parameters.risk_weight = s.crash_cost;
   if (risk != nullptr) {
     o.strategy_parameters.neighbour_risk = risk->neighbour_risk;
     o.strategy_parameters.height_prior = risk->height_prior;
+    o.strategy_parameters.risk_scale = risk->risk_scale;
   }
   std::string error;
   if (!o.IsValid(&error)) throw ExperimentError("invalid mission settings: " + error);

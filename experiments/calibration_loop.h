@@ -24,6 +24,9 @@ struct LoopSettings {
   double cruise_speed_in_meters_per_second = 3.0;
   double gust_sigma_in_meters_per_second = 1.0;
   double goal_timeout_in_seconds = 120.0;
+  // The stated cost of one crash, metres of flight: the strategy's risk_weight, so that the
+  // planner flies lambda = crash_cost x risk_scale (sim/strategy.h).
+  double crash_cost = 500.0;
   std::int64_t max_expansions = 5000;
 };
 

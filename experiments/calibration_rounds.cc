@@ -35,6 +35,7 @@ std::string LoopParameters::Describe() const {
   std::ostringstream s;
   s << "p_n " << Num(neighbour_risk) << "; m";
   for (double m : prior_scale) s << " " << Num(m);
+  s << "; s " << Num(risk_scale);
   return s.str();
 }
 
@@ -56,9 +57,13 @@ cal::FitSummary ParametersAsModel(const LoopParameters& p, const cal::FitOptions
   s.status = cal::FitStatus::kConverged;
   s.options = options;
   s.options.model = cal::RiskFitModel::kPlanner;
-  s.parameters.push_back(Estimated("neighbour_risk", p.neighbour_risk));
+  // With the risk scale, the fit's terms are q = s p_n and c_b = s m_b (risk_fit.h).
+  const double scale = options.fit_risk_scale ? p.risk_scale : 1.0;
+  if (options.fit_risk_scale) s.parameters.push_back(Estimated("risk_scale", p.risk_scale));
+  s.parameters.push_back(Estimated("neighbour_risk", scale * p.neighbour_risk));
   for (std::size_t b = 0; b < p.prior_scale.size(); ++b) {
-    s.parameters.push_back(Estimated("prior_scale[" + std::to_string(b) + "]", p.prior_scale[b]));
+    s.parameters.push_back(
+        Estimated("prior_scale[" + std::to_string(b) + "]", scale * p.prior_scale[b]));
   }
   return s;
 }
@@ -79,9 +84,12 @@ bool ParametersFromFit(const cal::FitSummary& fit, const LoopParameters& hand_se
                        LoopParameters* out) {
   if (!fit.HasEstimate() || fit.options.model != cal::RiskFitModel::kPlanner) return false;
   LoopParameters p = hand_set;
-  p.neighbour_risk = fit.Value("neighbour_risk", hand_set.neighbour_risk);
+  p.risk_scale = fit.Value("risk_scale", 1.0);
+  const double s = p.risk_scale;
+  p.neighbour_risk = fit.Value("neighbour_risk", s * hand_set.neighbour_risk) / s;
   for (std::size_t b = 0; b < p.prior_scale.size(); ++b) {
-    p.prior_scale[b] = fit.Value("prior_scale[" + std::to_string(b) + "]", hand_set.prior_scale[b]);
+    p.prior_scale[b] =
+        fit.Value("prior_scale[" + std::to_string(b) + "]", s * hand_set.prior_scale[b]) / s;
   }
   *out = p;
   return true;
@@ -91,6 +99,7 @@ LoopParameters ParametersFromRiskOptions(const RiskModelOptions& flown,
                                          const cal::FitOptions& options) {
   LoopParameters p;
   p.neighbour_risk = flown.neighbour_risk;
+  p.risk_scale = flown.risk_scale;
   for (double edge : options.band_min_altitude_in_meters) {
     const double hand = options.planner_form.height_prior.At(edge);
     p.prior_scale.push_back(hand > 0.0 ? flown.height_prior.At(edge) / hand : 1.0);
@@ -116,6 +125,7 @@ ExploredMission ExploreParameters(const LoopParameters& base, const ExplorationO
   // Drawn for every parameter even when F = 1, so the stream does not depend on the options.
   m.parameters.neighbour_risk *= std::exp(log_factor(random));
   for (double& s : m.parameters.prior_scale) s *= std::exp(log_factor(random));
+  m.parameters.risk_scale *= std::exp(log_factor(random));
   const int bands = static_cast<int>(base.prior_scale.size());
   if (options.blind_legs && bands > 0) {
     const int slot = mission_index % (bands + 1);
@@ -136,6 +146,8 @@ LoopParameters LimitStep(const LoopParameters& from, const LoopParameters& to,
     p.prior_scale[b] =
         Step(from.prior_scale[b], to.prior_scale[b], max_step * hand_set.prior_scale[b]);
   }
+  // The scale moves by the same share of its hand-set value (a fitted scale is > 0).
+  p.risk_scale = Step(from.risk_scale, to.risk_scale, max_step * hand_set.risk_scale);
   return p;
 }
 

@@ -3,8 +3,9 @@
 // fitted model against the crashes of the round's own missions, the acceptance of a round and the
 // limited step toward its fit.
 //
-// Parameters (LoopParameters) are those of fit model `planner` (calibration/risk_fit.h): p_n and
-// one factor m_b per fitted band on the hand-set prior of every metre of the band. The hand-set
+// Parameters (LoopParameters) are those of fit model `planner` (calibration/risk_fit.h): p_n,
+// one factor m_b per fitted band on the hand-set prior of every metre of the band, and the risk
+// scale s (crash hazard = s x risk; lambda = crash cost x s). The hand-set
 // values are p_n0 (the strategy's) and m_b = 1; "mis-set" is p_n = 0 and m_b = 0, i.e. no
 // neighbourhood term and a zero prior: strategy `risk`'s blindness.
 //
@@ -40,6 +41,9 @@ namespace riskplan::experiments {
 struct LoopParameters {
   double neighbour_risk = 0.0;      // p_n
   std::vector<double> prior_scale;  // m_b, one per fitted band
+  // s: crash hazard per unit of the planner's risk (RiskModelOptions::risk_scale); the planner
+  // flies lambda = crash cost x s. 1 at the hand-set and the mis-set start.
+  double risk_scale = 1.0;
 
   // "p_n 0.5; m 1 0.8 0.3" (no comma: it goes into CSV cells)
   std::string Describe() const;

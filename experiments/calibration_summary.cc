@@ -192,11 +192,14 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     std::map<std::string, std::string> used;
     const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
                pn = missions.Strings("neighbour_risk"), prior = missions.Strings("height_prior");
+    const std::vector<std::string> scale =
+        missions.ColumnIndex("risk_scale") >= 0 ? missions.Strings("risk_scale") : std::vector<std::string>{};
     for (std::size_t i = 0; i < ph.size(); ++i) {
       used[ph[i] + "/" + pa[i]] =
           pa[i] == "explore"
               ? std::string("explored per mission around the round's parameters (missions.csv)")
-              : "p_n " + pn[i] + ", height prior (from m: value) " + prior[i];
+              : "p_n " + pn[i] + ", height prior (from m: value) " + prior[i] +
+                    (i < scale.size() ? ", risk scale " + scale[i] : std::string());
     }
     std::vector<std::vector<std::string>> u;
     for (const auto& [k, v] : used) u.push_back({k, v});
@@ -218,6 +221,7 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     }
     const std::string sd = Param(in, "prior-log-sd");
     fo.prior_log_sd = sd.empty() ? 0.0 : std::stod(sd);
+    fo.fit_risk_scale = Param(in, "risk-scale") == "fit";
   }
   std::vector<cal::FitSummary> fits;
   for (const auto& [model, name] : EnumNames<cal::RiskFitModel>::kNames) {
@@ -450,16 +454,20 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     std::vector<std::vector<std::string>> flown_rows;
     const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
                pn = missions.Strings("neighbour_risk"), prior = missions.Strings("height_prior");
+    const std::vector<std::string> scale =
+        missions.ColumnIndex("risk_scale") >= 0 ? missions.Strings("risk_scale") : std::vector<std::string>{};
     std::map<std::string, RiskModelOptions> flown_options;
     for (std::size_t i = 0; i < ph.size(); ++i) {
       if (ph[i] != "evaluate") continue;
       RiskModelOptions o = fo.planner_form;
       if (!ParsePrior(prior[i], &o.height_prior)) continue;
       o.neighbour_risk = std::stod(pn[i]);
+      if (i < scale.size()) o.risk_scale = std::stod(scale[i]);
       flown_options[pa[i]] = o;
     }
     cal::FitOptions planner_options = fo;
     planner_options.model = cal::RiskFitModel::kPlanner;
+    planner_options.fit_risk_scale = true;  // the flown scale (1 when none was fitted)
     for (const auto& [params, o] : flown_options) {
       const LoopParameters p = ParametersFromRiskOptions(o, planner_options);
       CrashPrediction c;
@@ -479,7 +487,7 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
              << "rounds; rounds.csv).\n# Fly more held-out missions with them: riskplan "
              << "experiment calibration --phase evaluate --fitted-params calibrated.yaml\n"
              << "neighbour_risk: " << Table::Cell(o.neighbour_risk)
-             << "\nheight_prior:\n  min_altitude_in_meters: [";
+             << "\nrisk_scale: " << Table::Cell(o.risk_scale) << "\nheight_prior:\n  min_altitude_in_meters: [";
         for (std::size_t k = 0; k < o.height_prior.probability.size(); ++k) {
           yaml << (k ? ", " : "") << Table::Cell(o.height_prior.min_altitude_in_meters[k]);
         }

@@ -106,6 +106,8 @@ bool RiskModelOptions::IsValid(std::string* error) const {
     msg << "neighbour_risk (p_n) = " << neighbour_risk << " must be finite and >= 0";
   } else if (!(explore_penalty > 0.0 && explore_penalty <= 1.0)) {
     msg << "explore_penalty = " << explore_penalty << " must be in (0, 1]";
+  } else if (!(risk_scale > 0.0 && std::isfinite(risk_scale))) {
+    msg << "risk_scale = " << risk_scale << " must be finite and > 0";
   } else if (!(ground_clearance_in_meters >= 0.0 && std::isfinite(ground_clearance_in_meters))) {
     msg << "ground_clearance_in_meters = " << ground_clearance_in_meters
         << " must be finite and >= 0";

@@ -104,6 +104,12 @@ struct RiskModelOptions {
   double ground_clearance_in_meters = 0.0;
   int prior_layer_shift = 0;
   bool obstacle_floor = false;
+  // Crash probability per traversal per unit of r(c): a cell of risk r is crossed with crash
+  // hazard risk_scale * r (per-traversal crash probability 1 - exp(-risk_scale * r)). It does not
+  // change r(c), the ceiling or the obstacle floor; the strategy prices risk with
+  // lambda = crash cost x risk_scale (sim/strategy.h), so the trade-off in metres per expected
+  // crash stays the stated crash cost whatever the scale. 1: r read as the hazard itself.
+  double risk_scale = 1.0;
 
   // The presets of the file comment.
   static RiskModelOptions Thesis();

@@ -908,6 +908,7 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   add("strategy.down_cost_per_meter", Num(sp.down_cost_per_meter));
   add("strategy.risk_weight", Num(sp.risk_weight));
   add("strategy.neighbour_risk", Num(sp.neighbour_risk));
+  add("strategy.risk_scale", Num(sp.risk_scale));
   add("strategy.max_cell_risk", Num(sp.max_cell_risk));
   add("strategy.obstacle_occupancy_threshold", Num(sp.obstacle_occupancy_threshold));
   add("strategy.smooth_factor", Num(sp.smooth_factor));

@@ -36,6 +36,7 @@ bool StrategyParameters::IsValid(std::string* error) const {
   positive("down_cost_per_meter", down_cost_per_meter);
   nonneg("risk_weight", risk_weight);
   nonneg("neighbour_risk", neighbour_risk);
+  positive("risk_scale", risk_scale);
   nonneg("smooth_factor", smooth_factor);
   nonneg("vertical_switch_cost", vertical_switch_cost);
   if (m.str().empty() && !(max_cell_risk > 0.0 && max_cell_risk <= 1.0)) {
@@ -88,6 +89,7 @@ RiskModelOptions StrategyParameters::RiskModel() const {
   RiskModelOptions m = RiskModelOptions::ForPreset(risk_preset);
   m.neighbour_risk = neighbour_risk;
   m.height_prior = height_prior;
+  m.risk_scale = risk_scale;
   return m;
 }
 
@@ -134,7 +136,8 @@ StrategyConfig MakeStrategy(Strategy strategy, const StrategyParameters& p) {
       [[fallthrough]];
     case Strategy::kPrior:
     case Strategy::kRisk:
-      c.cost.risk_weight = p.risk_weight;
+      // lambda = crash cost x crash hazard per unit of risk: lambda * r = cost x expected crashes.
+      c.cost.risk_weight = p.risk_weight * p.risk_scale;
       c.cost.max_cell_risk = p.max_cell_risk;
       c.risk = model;
       if (strategy == Strategy::kRisk) {

@@ -73,7 +73,12 @@ struct StrategyParameters {
   double horizontal_cost_per_meter = 1.0;
   double up_cost_per_meter = 5.0;
   double down_cost_per_meter = 1.0;
-  double risk_weight = 500.0;                 // lambda
+  // The stated cost of one crash, in cost units (metres of flight): lambda at risk_scale 1.
+  double risk_weight = 500.0;
+  // Crash hazard per unit of cell risk (RiskModelOptions::risk_scale, e.g. fitted). The risk
+  // strategies fly lambda = risk_weight * risk_scale: a cell of risk r costs risk_weight times
+  // its expected crashes. The ceiling and the obstacle floor act on r and ignore it.
+  double risk_scale = 1.0;
   double neighbour_risk = 1.0;                // p_n
   double max_cell_risk = 0.2;                 // risk, prior, smooth
   double obstacle_occupancy_threshold = 0.5;  // 2d, 3d: the ceiling on occupancy alone

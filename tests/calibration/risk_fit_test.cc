@@ -384,6 +384,71 @@ TEST(PlannerFit, ObstacleCellsKeepTheFloorAndDoNotMoveTheFit) {
   EXPECT_EQ(with.Find("neighbour_risk")->status, ParameterStatus::kNotIdentifiable);
 }
 
+// With the risk scale, the hard-rule cells (observed obstacles: risk 1) identify s alone, and the
+// band factor the planner flies is the blind cells' hazard divided by s: closed forms.
+TEST(PlannerFit, RiskScaleComesFromHardRuleCellsAndTheBandFactorIsRelativeToIt) {
+  std::vector<TraversalRecord> records = BlindRecords(4.5, 39980, 20);
+  for (int i = 0; i < 1000; ++i) {
+    TraversalRecord r;
+    r.occupancy = 0.9;  // an observed obstacle: risk 1 whatever p_n and m_b
+    r.altitude_in_meters = 4.5;
+    r.crashed = i < 300;
+    r.flight = 300000 + i;
+    records.push_back(r);
+  }
+  FitOptions o = PlannerBands();
+  o.fit_risk_scale = true;
+  const FitSummary fit = FitRiskModel(records, o);
+  ASSERT_EQ(fit.status, FitStatus::kConverged) << fit.FullReport();
+  const double s = -std::log1p(-300.0 / 1000.0);
+  const double c = -std::log1p(-20.0 / 40000.0) / (0.005 * 0.05);  // s * m_1
+  ASSERT_NE(fit.Find("risk_scale"), nullptr);
+  EXPECT_EQ(fit.Find("risk_scale")->status, ParameterStatus::kEstimated);
+  EXPECT_NEAR(fit.Find("risk_scale")->estimate, s, 1e-6 * s);
+  EXPECT_NEAR(fit.Find("prior_scale[1]")->estimate, c, 1e-5 * c);
+  // SE of s: the binomial closed form sqrt(h / (n (1 - h))) of one row.
+  const double h = 0.3;
+  EXPECT_NEAR(fit.Find("risk_scale")->standard_error, std::sqrt(h / (1000 * (1 - h))), 1e-4);
+  RiskModelOptions out;
+  std::string error;
+  const RiskModelOptions reference = RiskModelOptions::Reference();
+  ASSERT_TRUE(ToRiskModelOptions(fit, reference, &out, nullptr, &error)) << error;
+  EXPECT_NEAR(out.risk_scale, s, 1e-6 * s);
+  for (double a : {3.5, 4.5, 5.5, 6.5}) {  // m_1 = c / s = 5.6: every metre stays below 1
+    EXPECT_NEAR(out.height_prior.At(a), c / s * reference.height_prior.At(a), 1e-5) << a;
+  }
+  EXPECT_EQ(out.neighbour_risk, reference.neighbour_risk);  // not identifiable: hand-set
+  // The hard rule does not move: the flown options still floor obstacles above the ceiling.
+  EXPECT_TRUE(out.obstacle_floor);
+  EXPECT_EQ(out.hits_are_obstacles, reference.hits_are_obstacles);
+  // The fit's crash probability of an obstacle traversal is 1 - exp(-s), of a blind one at 4.5 m
+  // 1 - exp(-s m_1 e prior0).
+  std::vector<AggregatedRow> rows;
+  ASSERT_TRUE(AggregateRecords(records, AggregationEdges(fit.options), &rows, &error)) << error;
+  for (const AggregatedRow& row : rows) {
+    const double expected = row.unknown ? 20.0 / 40000.0 : 0.3;
+    EXPECT_NEAR(PredictedCrashProbability(fit, row), expected, 1e-6) << row.unknown;
+  }
+}
+
+// Without a crash in the cells that identify the scale, p_n = q / s and m_b = c_b / s are
+// unbounded: no estimate.
+TEST(PlannerFit, RiskScaleWithoutHardRuleCrashesIsTooFewCrashes) {
+  std::vector<TraversalRecord> records = BlindRecords(4.5, 39980, 20);
+  for (int i = 0; i < 1000; ++i) {
+    TraversalRecord r;
+    r.occupancy = 0.9;
+    r.altitude_in_meters = 4.5;
+    r.flight = 300000 + i;
+    records.push_back(r);
+  }
+  FitOptions o = PlannerBands();
+  o.fit_risk_scale = true;
+  const FitSummary fit = FitRiskModel(records, o);
+  EXPECT_EQ(fit.status, FitStatus::kTooFewCrashes) << fit.FullReport();
+  EXPECT_NE(fit.message.find("risk_scale"), std::string::npos) << fit.message;
+}
+
 // One crash in one cell with a neighbourhood: the likelihood grows with p_n up to its bound, so
 // the fit must not call that an estimate.
 TEST(PlannerFit, ASingleCrashRowGivesTooFewCrashesNotAnEstimateAtTheBound) {

@@ -6,6 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+
+#include "riskplan/planners/cost_model.h"
+#include "riskplan/sim/strategy.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -182,6 +186,100 @@ TEST(CalibrationRounds, ParametersBecomeThePlannersPriorMetreByMetre) {
   EXPECT_DOUBLE_EQ(back.neighbour_risk, 0.3);
   EXPECT_EQ(back.prior_scale, p.prior_scale);
   EXPECT_FALSE(ParametersToRiskOptions(MisSetParameters(2), fo, hand, &out, &error));
+}
+
+// The planner's risk cost of a cell, lambda * r(c) with lambda = crash cost x s, equals the crash
+// cost times the crash hazard the fitted model (model `planner` with the risk scale) gives the
+// same cell, on cells computed by hand from the reference preset's terms; and the hard rule (an
+// observed obstacle above the ceiling) holds whatever the fitted values.
+TEST(CalibrationRounds, PlannerRiskCostIsCrashCostTimesTheFittedModelsHazard) {
+  cal::FitOptions fo;
+  fo.model = cal::RiskFitModel::kPlanner;
+  fo.band_min_altitude_in_meters = {0.0, 3.0, 6.0};
+  fo.planner_form = RiskModelOptions::Reference();
+  fo.fit_risk_scale = true;
+  LoopParameters p;
+  p.neighbour_risk = 0.5;
+  p.prior_scale = {1.0, 2.0, 1.0};
+  p.risk_scale = 0.04;
+  const double crash_cost = 500.0;
+  RiskModelOptions flown;
+  std::string error;
+  ASSERT_TRUE(ParametersToRiskOptions(p, fo, fo.planner_form, &flown, &error)) << error;
+  EXPECT_DOUBLE_EQ(flown.risk_scale, 0.04);
+  EXPECT_DOUBLE_EQ(flown.neighbour_risk, 0.5);
+  sim::StrategyParameters sp =
+      sim::StrategyParameters::ForPresets(RiskPreset::kReference, sim::CostPreset::k2017);
+  sp.risk_weight = crash_cost;
+  sp.neighbour_risk = flown.neighbour_risk;
+  sp.height_prior = flown.height_prior;
+  sp.risk_scale = flown.risk_scale;
+  const sim::StrategyConfig config = sim::MakeStrategy(sim::Strategy::kPrior, sp);
+  EXPECT_DOUBLE_EQ(config.cost.risk_weight, 20.0);  // 500 m per crash x 0.04
+  EXPECT_DOUBLE_EQ(config.cost.max_cell_risk, 0.2);
+
+  const GridGeometry grid(5, 5, 10, 1.0);
+  std::map<CellId, CellEvidence> seen;
+  const Cell free_cell{2, 2, 8}, obstacle{3, 2, 8};
+  seen[grid.Id(free_cell)] = {true, 0.2f, false};
+  seen[grid.Id(obstacle)] = {true, 0.9f, true};
+  auto evidence = [&](CellId id) {
+    const auto it = seen.find(id);
+    return it == seen.end() ? CellEvidence{} : it->second;
+  };
+  const CellRiskFormula formula(config.risk, grid);
+  const cal::FitSummary model = ParametersAsModel(p, fo);
+  auto fitted_hazard = [&](bool unknown, double occupancy, double altitude, double sum) {
+    cal::TraversalRecord r;
+    r.unknown = unknown;
+    r.occupancy = unknown ? 0.0 : occupancy;
+    r.neighbourhood = sum;
+    r.altitude_in_meters = altitude;
+    std::vector<cal::AggregatedRow> rows;
+    std::string why;
+    EXPECT_TRUE(cal::AggregateRecords({r}, cal::AggregationEdges(model.options), &rows, &why));
+    return cal::PredictedHazard(model, rows.at(0));
+  };
+
+  // An unknown cell at 4.5 m among unknown cells: the prior is read one layer up (0.05 at 5.5 m,
+  // band 1, m 2), its lower neighbour at 4.5 m (0.0833, band 1), its upper one at 6.5 m (0.033,
+  // band 2, m 1); own = 0.005 x m x prior, the sum runs over the centre and 6 faces.
+  const double own = 0.005 * 2 * 0.05, down = 0.005 * 2 * 0.0833, up = 0.005 * 1 * 0.033;
+  const double sum_a = 5 * own + down + up;
+  const double r_a = own + 0.5 * sum_a;
+  const Cell a{1, 1, 4};
+  EXPECT_NEAR(formula.Risk(a, evidence), r_a, 1e-7);
+  EXPECT_NEAR(formula.NeighbourSum(a, evidence), sum_a, 1e-7);
+  const double cost_a = config.cost.risk_weight * formula.Risk(a, evidence);
+  EXPECT_NEAR(cost_a, 20.0 * r_a, 1e-5);
+  EXPECT_NEAR(cost_a, crash_cost * fitted_hazard(true, 0, 4.5, sum_a), 1e-5 * cost_a);
+
+  // A seen-free cell (occupancy 0.2) at 8.5 m beside an observed obstacle: the prior read at
+  // 9.5 m is 0.0125 (band 2, m 1), the posterior post(p; q) = q p / (q p + (1 - q)(1 - p) + 1e-4)
+  // is the seen cell's term (times 0.005 when free, as it is for the obstacle neighbour).
+  auto post = [](double q, double v) { return q * v / (q * v + (1 - q) * (1 - v) + 1e-4); };
+  const double own_b = 0.005 * post(0.0125, 0.2f);
+  const double sum_b = own_b + post(0.0125, 0.9f) + 3 * 0.005 * 0.0125 + 0.005 * 0.001 +
+                       0.005 * 0.0166;
+  const double r_b = own_b + 0.5 * sum_b;
+  EXPECT_NEAR(formula.Risk(free_cell, evidence), r_b, 1e-7);
+  EXPECT_TRUE(WithinRiskCeiling(r_b, config.cost.max_cell_risk));
+  const double cost_b = config.cost.risk_weight * formula.Risk(free_cell, evidence);
+  EXPECT_NEAR(cost_b, crash_cost * fitted_hazard(false, 0.2f, 8.5, sum_b), 1e-5 * cost_b);
+
+  // The obstacle: risk at least 1, above the ceiling, whatever the fitted values; the fitted
+  // model gives it hazard s (risk 1 times the scale).
+  EXPECT_GE(formula.Risk(obstacle, evidence), 1.0f);
+  EXPECT_FALSE(WithinRiskCeiling(formula.Risk(obstacle, evidence), config.cost.max_cell_risk));
+  EXPECT_NEAR(fitted_hazard(false, 0.9, 8.5, 1.0), 0.04, 1e-12);
+  sim::StrategyParameters tiny = sp;
+  tiny.neighbour_risk = 1e-6;
+  tiny.risk_scale = 1e-6;
+  tiny.height_prior = HeightPrior::Zero();
+  const sim::StrategyConfig other = sim::MakeStrategy(sim::Strategy::kPrior, tiny);
+  const CellRiskFormula other_formula(other.risk, grid);
+  EXPECT_FALSE(
+      WithinRiskCeiling(other_formula.Risk(obstacle, evidence), other.cost.max_cell_risk));
 }
 
 }  // namespace
