@@ -83,7 +83,9 @@ std::string ReliabilityCsv(const cal::FitSummary& fit, const cal::CalibrationTab
 
 // "0:0.2 3:0.1" (DescribePrior) -> the prior; false when not of that form.
 bool ParsePrior(const std::string& text, HeightPrior* out) {
-  HeightPrior p;
+  HeightPrior p;  // starts as the zero prior's one band: cleared, or its 0 m edge would repeat
+  p.min_altitude_in_meters.clear();
+  p.probability.clear();
   std::istringstream in(text);
   std::string item;
   while (in >> item) {

@@ -54,6 +54,8 @@ TEST(CalibrationExperiment, RejectsBadInputNamingTheParameter) {
   EXPECT_NE(Message({{"rounds", "2"}, {"train-missions", "2"}}).find("x 2 rounds"),
             std::string::npos);
   EXPECT_NE(Message({{"min-crashes", "0"}}).find("--min-crashes"), std::string::npos);
+  EXPECT_NE(Message({{"risk-scale", "free"}}).find("--risk-scale: 'free'"), std::string::npos);
+  EXPECT_NE(Message({{"crash-cost", "0"}}).find("--crash-cost"), std::string::npos);
   EXPECT_NE(Message({{"train-missions", "1"}}, 2, 2).find("cannot be sharded"), std::string::npos);
   EXPECT_NE(Message({{"phase", "evaluate"}}).find("needs --fitted-params"), std::string::npos);
   const std::string missing = ::testing::TempDir() + "/no_such_fitted.yaml";
@@ -63,8 +65,8 @@ TEST(CalibrationExperiment, RejectsBadInputNamingTheParameter) {
 
 TEST(CalibrationExperiment, EvaluateRunFliesTheSameMissionWithDefaultsAndFittedParameters) {
   const std::string path = ::testing::TempDir() + "/calibration_experiment_fitted.yaml";
-  std::ofstream(path) << "neighbour_risk: 0.03\nheight_prior:\n  min_altitude_in_meters: [0, 5]\n"
-                         "  probability: [0.15, 0.01]\n";
+  std::ofstream(path) << "neighbour_risk: 0.03\nrisk_scale: 0.04\nheight_prior:\n"
+                         "  min_altitude_in_meters: [0, 5]\n  probability: [0.15, 0.01]\n";
   const std::map<std::string, std::string> p{{"phase", "evaluate"}, {"fitted-params", path}};
   const auto tables = testing::RunInMemory("calibration", 5, 1, p);
   ASSERT_EQ(tables.count("missions"), 1u);
@@ -83,6 +85,11 @@ TEST(CalibrationExperiment, EvaluateRunFliesTheSameMissionWithDefaultsAndFittedP
   EXPECT_EQ(m.rows()[0][column("neighbour_risk")], "1");  // the reference preset's p_n
   EXPECT_EQ(m.rows()[1][column("neighbour_risk")], "0.03");
   EXPECT_EQ(m.rows()[1][column("height_prior")], "0:0.15 5:0.01");
+  // lambda = crash cost (500 m) x risk scale: 500 for the defaults, 20 for the fitted file.
+  EXPECT_EQ(m.rows()[0][column("risk_scale")], "1");
+  EXPECT_EQ(m.rows()[0][column("lambda")], "500");
+  EXPECT_EQ(m.rows()[1][column("risk_scale")], "0.04");
+  EXPECT_EQ(m.rows()[1][column("lambda")], "20");
   // The same goals on both sides: straight distances per goal agree.
   const Table& g = tables.at("goals");
   ASSERT_EQ(g.rows().size(), 2u);
