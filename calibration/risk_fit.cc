@@ -339,15 +339,14 @@ void AddPriorBlocks(const FitData& d, ceres::Problem* problem, std::vector<doubl
     if (!HasPrior(d, p)) continue;
     const LogNormalPriorResidual f{std::log(d.layout.center[p]), 1.0 / d.prior_log_sd};
     if (PriorOnRatio(d)) {
-      problem->AddResidualBlock(
-          new ceres::AutoDiffCostFunction<LogNormalPriorResidual, 1, 1, 1>(
-              new LogNormalPriorResidual(f)),
-          nullptr, &(*theta)[p], &(*theta)[static_cast<std::size_t>(d.layout.risk)]);
+      problem->AddResidualBlock(new ceres::AutoDiffCostFunction<LogNormalPriorResidual, 1, 1, 1>(
+                                    new LogNormalPriorResidual(f)),
+                                nullptr, &(*theta)[p],
+                                &(*theta)[static_cast<std::size_t>(d.layout.risk)]);
     } else {
-      problem->AddResidualBlock(
-          new ceres::AutoDiffCostFunction<LogNormalPriorResidual, 1, 1>(
-              new LogNormalPriorResidual(f)),
-          nullptr, &(*theta)[p]);
+      problem->AddResidualBlock(new ceres::AutoDiffCostFunction<LogNormalPriorResidual, 1, 1>(
+                                    new LogNormalPriorResidual(f)),
+                                nullptr, &(*theta)[p]);
     }
   }
 }

@@ -436,8 +436,8 @@ void RegisterCalibrateCommand(CLI::App& app) {
                   "values; 0 fits by maximum likelihood alone")
       ->check(CLI::Range(0.0, 100.0));
   sub->add_flag("--fit-risk-scale", args->fit_risk_scale,
-               "model planner: also fit the risk scale s (crash hazard = s x the planner's risk; "
-               "written as risk_scale, flown as lambda = crash cost x s)");
+                "model planner: also fit the risk scale s (crash hazard = s x the planner's risk; "
+                "written as risk_scale, flown as lambda = crash cost x s)");
   sub->add_option("--min-crashes", args->min_crashes,
                   "fewer crashes than this give no estimate (exit 1)")
       ->check(CLI::Range(1, 1000000000));

@@ -530,7 +530,8 @@ Experiment MakeCalibrationExperiment() {
   Experiment e;
   e.name = "calibration";
   e.description =
-      "closing the loop in rounds: explored training missions, fit p_n and the height prior, "
+      "closing the loop in rounds: explored training missions, fit p_n, the height prior and the "
+      "risk scale (lambda = crash cost x scale), "
       "accept a round only if its fit predicts its missions' crashes, step toward it; fly "
       "held-out missions with defaults, calibrated (and mis-set) parameters (paired); --phase "
       "all|train|evaluate for sharding";

@@ -194,8 +194,9 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     std::map<std::string, std::string> used;
     const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
                pn = missions.Strings("neighbour_risk"), prior = missions.Strings("height_prior");
-    const std::vector<std::string> scale =
-        missions.ColumnIndex("risk_scale") >= 0 ? missions.Strings("risk_scale") : std::vector<std::string>{};
+    const std::vector<std::string> scale = missions.ColumnIndex("risk_scale") >= 0
+                                               ? missions.Strings("risk_scale")
+                                               : std::vector<std::string>{};
     for (std::size_t i = 0; i < ph.size(); ++i) {
       used[ph[i] + "/" + pa[i]] =
           pa[i] == "explore"
@@ -347,8 +348,12 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
                          "predicted by the parameters flown [95 %]", "fit", "fitted parameters",
                          "predicted by the fit [95 %]", "accepted", "next round's parameters"},
                         rows_out)
-       << "\nParameters: p_n, then the factor m on the hand-set prior per band. Predicted "
-       << "crashes: sum of the per-traversal crash probabilities of the round's own missions "
+       << "\nParameters: p_n, then the factor m on the hand-set prior per band, then the risk "
+       << "scale s (crash hazard = s x the planner's risk; the planner flies lambda = crash cost x "
+       << "s, the crash cost "
+       << (Param(in, "crash-cost").empty() ? "500" : Param(in, "crash-cost"))
+       << " m). Predicted crashes: sum of the per-traversal crash probabilities of the round's own "
+          "missions "
        << "(each under the explored parameters it flew, or under the fit of every training "
        << "traversal so far), with the exact Poisson-binomial central 95 % interval.\n\n";
   }
@@ -456,8 +461,9 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
     std::vector<std::vector<std::string>> flown_rows;
     const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
                pn = missions.Strings("neighbour_risk"), prior = missions.Strings("height_prior");
-    const std::vector<std::string> scale =
-        missions.ColumnIndex("risk_scale") >= 0 ? missions.Strings("risk_scale") : std::vector<std::string>{};
+    const std::vector<std::string> scale = missions.ColumnIndex("risk_scale") >= 0
+                                               ? missions.Strings("risk_scale")
+                                               : std::vector<std::string>{};
     std::map<std::string, RiskModelOptions> flown_options;
     for (std::size_t i = 0; i < ph.size(); ++i) {
       if (ph[i] != "evaluate") continue;
@@ -489,7 +495,8 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
              << "rounds; rounds.csv).\n# Fly more held-out missions with them: riskplan "
              << "experiment calibration --phase evaluate --fitted-params calibrated.yaml\n"
              << "neighbour_risk: " << Table::Cell(o.neighbour_risk)
-             << "\nrisk_scale: " << Table::Cell(o.risk_scale) << "\nheight_prior:\n  min_altitude_in_meters: [";
+             << "\nrisk_scale: " << Table::Cell(o.risk_scale)
+             << "\nheight_prior:\n  min_altitude_in_meters: [";
         for (std::size_t k = 0; k < o.height_prior.probability.size(); ++k) {
           yaml << (k ? ", " : "") << Table::Cell(o.height_prior.min_altitude_in_meters[k]);
         }

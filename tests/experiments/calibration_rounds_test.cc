@@ -259,8 +259,8 @@ TEST(CalibrationRounds, PlannerRiskCostIsCrashCostTimesTheFittedModelsHazard) {
   // is the seen cell's term (times 0.005 when free, as it is for the obstacle neighbour).
   auto post = [](double q, double v) { return q * v / (q * v + (1 - q) * (1 - v) + 1e-4); };
   const double own_b = 0.005 * post(0.0125, 0.2f);
-  const double sum_b = own_b + post(0.0125, 0.9f) + 3 * 0.005 * 0.0125 + 0.005 * 0.001 +
-                       0.005 * 0.0166;
+  const double sum_b =
+      own_b + post(0.0125, 0.9f) + 3 * 0.005 * 0.0125 + 0.005 * 0.001 + 0.005 * 0.0166;
   const double r_b = own_b + 0.5 * sum_b;
   EXPECT_NEAR(formula.Risk(free_cell, evidence), r_b, 1e-7);
   EXPECT_TRUE(WithinRiskCeiling(r_b, config.cost.max_cell_risk));
@@ -278,8 +278,7 @@ TEST(CalibrationRounds, PlannerRiskCostIsCrashCostTimesTheFittedModelsHazard) {
   tiny.height_prior = HeightPrior::Zero();
   const sim::StrategyConfig other = sim::MakeStrategy(sim::Strategy::kPrior, tiny);
   const CellRiskFormula other_formula(other.risk, grid);
-  EXPECT_FALSE(
-      WithinRiskCeiling(other_formula.Risk(obstacle, evidence), other.cost.max_cell_risk));
+  EXPECT_FALSE(WithinRiskCeiling(other_formula.Risk(obstacle, evidence), other.cost.max_cell_risk));
 }
 
 }  // namespace
