@@ -21,8 +21,15 @@ else()
 endif()
 
 # The sanitizer flags, also handed to the install test's consumer (tests/install/tests.cmake).
+# UBSan's null, alignment and vptr checks are left out: they instrument every pointer access and
+# virtual call and made sanitized compiles 1.7x slower (sim/controller.cc at -O1: 14.2 s with
+# them, 8.3 s without; AddressSanitizer alone 8.4 s), while ASan already reports a null
+# dereference as a SEGV with its stack, and the code has no misaligned or type-punned access to
+# find (the one cast of a byte buffer, in core/io/temporaries.cc, is aligned by alignas). Every
+# other UBSan check stays on (overflow, shifts, bounds, float casts, enums, ...).
 set(RISKPLAN_SANITIZER_COMPILE_FLAGS
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -fsanitize=address,undefined -fno-sanitize=null,alignment,vptr -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
 set(RISKPLAN_SANITIZER_LINK_FLAGS -fsanitize=address,undefined)
 if(RISKPLAN_SANITIZE)
   add_compile_options(${RISKPLAN_SANITIZER_COMPILE_FLAGS})

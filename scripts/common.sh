@@ -1,7 +1,7 @@
 # shellcheck shell=bash
 # Shared by scripts/run.sh, scripts/test.sh and .ci/run; source it, do not run it.
 # Functions: riskplan_install_dependencies, riskplan_configure DIR [cmake args...],
-# riskplan_build DIR, riskplan_ctest DIR, riskplan_summary_line DIR.
+# riskplan_build DIR, riskplan_ctest DIR [CTEST_ARGS...], riskplan_summary_line DIR.
 
 RISKPLAN_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 RISKPLAN_JOBS="${RISKPLAN_JOBS:-$(nproc)}"
@@ -68,7 +68,8 @@ riskplan_build() {
 # output is also kept in DIR/ctest.log for riskplan_summary_line. Returns ctest's status.
 riskplan_ctest() {
   local dir="$RISKPLAN_ROOT/$1"
-  (cd "$dir" && ctest --output-on-failure -j2 --no-tests=error --timeout 600) 2>&1 |
+  shift
+  (cd "$dir" && ctest --output-on-failure -j2 --no-tests=error --timeout 600 "$@") 2>&1 |
     tee "$dir/ctest.log"
 }
 
