@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <numbers>
 #include <sstream>
 
 #include "riskplan/cli/cli_support.h"
@@ -89,11 +90,10 @@ void RunNavigate3D(const Navigate3DArgs& a) {
   o.max_moves = a.max_moves;
   o.octomap_resolution_in_meters = a.octomap_resolution;
   o.truth_resolution_in_meters = a.truth_resolution;
-  o.sensor.max_range_in_meters = a.sensor_range;
-  o.sensor.horizontal_rays = a.sensor_width;
-  o.sensor.vertical_rays = a.sensor_height;
-  o.sensor.horizontal_fov_in_degrees = a.fov_h;
-  o.sensor.vertical_fov_in_degrees = a.fov_v;
+  o.camera.max_range_in_meters = a.sensor_range;
+  o.camera.width_in_pixels = a.sensor_width;
+  o.camera.height_in_pixels = a.sensor_height;
+  o.camera.horizontal_fov_in_radians = a.fov_h * std::numbers::pi / 180.0;
   if (!o.IsValid(&error)) Fail(kCommand, kExitBadInput, error);
   const auto nav = experiments::NavigationWorld::Create(world, o, &error);
   if (!nav) Fail(kCommand, kExitBadInput, "world '" + a.world + "': " + error);
@@ -167,9 +167,9 @@ void RunNavigate3D(const Navigate3DArgs& a) {
                     " m, >= " + FormatNumber(a.min_distance_in_meters) + " m apart)"
               : std::string(" (given)"))
       << "\n"
-      << "# sensor " << a.sensor_width << " x " << a.sensor_height << " rays, fov "
-      << FormatNumber(a.fov_h) << " x " << FormatNumber(a.fov_v) << " deg, range "
-      << FormatNumber(a.sensor_range) << " m, jittered per pixel (seeded)\n"
+      << "# camera " << a.sensor_width << " x " << a.sensor_height << " pixels, fov "
+      << FormatNumber(a.fov_h) << " deg horizontal, range " << FormatNumber(a.sensor_range)
+      << " m, the flights' depth noise and dropouts (seeded); no-return rays clear nothing\n"
       << "# octomap_resolution " << FormatNumber(a.octomap_resolution) << " m, truth_resolution "
       << FormatNumber(a.truth_resolution) << " m\n"
       << "# max_moves " << a.max_moves << "\n"

@@ -20,9 +20,10 @@ struct Navigate3DArgs {
   bool own_agents = false;
   double octomap_resolution = 1.0;
   double truth_resolution = 0.25;
+  // The flights' camera (sim::DepthCameraOptions): range, pixels, horizontal field of view.
   double sensor_range = 10.0;
-  int sensor_width = 32, sensor_height = 24;
-  double fov_h = 90.0, fov_v = 60.0;
+  int sensor_width = 64, sensor_height = 48;
+  double fov_h = 90.0;
   std::string out;
   std::string command_line;  // for the header
 };

@@ -187,7 +187,8 @@ void RegisterNavigateCommand(CLI::App& app) {
   CLI::Option* world_opt = sub->add_option(
       "--world", a3->world,
       "3-D instead: a world (built-in name such as 'default', or .yaml) navigated on the pose "
-      "graph with the smooth strategy's cost model, sensing with a depth-ray fan into an OctoMap");
+      "graph with the smooth strategy's cost model, sensing with the flights' depth camera into an "
+      "OctoMap");
   map_opt->excludes(world_opt);
   world_opt->excludes(map_opt);
   sub->add_option("--scen", args->scen, "Scenario file (default: <map>.scen)");
@@ -232,15 +233,19 @@ void RegisterNavigateCommand(CLI::App& app) {
       sub->add_option("--octomap-resolution", a3->octomap_resolution,
                       "3-D: the agent's OctoMap resolution, m (divides the 1 m cells)"),
       sub->add_option("--truth-resolution", a3->truth_resolution,
-                      "3-D: resolution of the voxelised ground truth the rays hit, m"),
+                      "3-D: resolution of the voxelised ground truth that checks starts and "
+                      "goals, m"),
       sub->add_option("--sensor-range", a3->sensor_range,
-                      "3-D: depth rays' range, m (at most 200)"),
-      sub->add_option("--sensor-rays", a3->sensor_width, "3-D: rays per image row (1..4096)")
+                      "3-D: the depth camera's range, m (at most 200)"),
+      sub->add_option("--sensor-rays", a3->sensor_width,
+                      "3-D: the depth camera's pixels per row (1..4096)")
           ->check(CLI::Range(1, 4096)),
-      sub->add_option("--sensor-rows", a3->sensor_height, "3-D: rows of rays (1..4096)")
+      sub->add_option("--sensor-rows", a3->sensor_height,
+                      "3-D: the depth camera's rows of pixels (1..4096); the vertical field of "
+                      "view follows from the pixels' aspect")
           ->check(CLI::Range(1, 4096)),
-      sub->add_option("--fov", a3->fov_h, "3-D: horizontal field of view, degrees"),
-      sub->add_option("--vertical-fov", a3->fov_v, "3-D: vertical field of view, degrees"),
+      sub->add_option("--fov", a3->fov_h,
+                      "3-D: the depth camera's horizontal field of view, degrees (0..177)"),
   };
   for (CLI::Option* opt : only3d) opt->needs(world_opt);
   sub->callback([args, a3, sub, map_opt, world_opt] {

@@ -5,9 +5,10 @@
 //    senses a disc, replans and moves one cell (experiments/navigation_experiment.h); every
 //    planner drives its own agent; baseline repeated forward A* (lazily reset).
 //  * 3-D: runs r < problems-3d also take a seeded random start/goal pair in the world (default
-//    `default`), navigated on the pose graph with the full cost model, a depth-ray fan into an
-//    OctoMap, every planner replanning on the same map updates (navigation/navigation_3d.h);
-//    baselines A* from scratch (D* Lite, warm starts) and the staged pipeline (Anytime D*, ARA*).
+//    `default`), navigated on the pose graph with the full cost model, the flights' depth camera
+//    into an OctoMap, every planner replanning on the same map updates
+//    (navigation/navigation_3d.h); baselines A* from scratch (D* Lite, warm starts) and the staged
+//    pipeline (Anytime D*, ARA*).
 // Tables: nav2d / nav3d (a row per run x planner), replans2d / replans3d (a row per replan; the
 // summary pools them for the median / p95). Times are timing columns: 2-D the searches' own
 // timers, 3-D thread CPU time (and the searches' wall timers).

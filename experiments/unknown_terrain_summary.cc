@@ -95,8 +95,8 @@ SummaryOutput SummariseUnknownTerrain(const SummaryInput& input) {
      << " cells; each planner drives its own agent; times: the searches' own timers\n\n"
      << MarkdownTable(RatioTableHeader(), RatioTableRows(r2)) << "\n### 3-D: world `"
      << input.parameters.at("world")
-     << "`, pose graph, full cost model (smooth strategy), depth-ray fan into an OctoMap; every "
-        "planner replans on the same map updates; times: thread CPU per replan\n\n"
+     << "`, pose graph, full cost model (smooth strategy), the flights' depth camera into an "
+        "OctoMap; every planner replans on the same map updates; times: thread CPU per replan\n\n"
      << MarkdownTable(RatioTableHeader(), RatioTableRows(r3));
   // Why a repair costs what it costs: the change feed per update, D* Lite's lookaheads.
   const std::vector<std::string> planner = rep3d.Strings("planner");

@@ -5,14 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <sstream>
 
 #include "riskplan/core/statistics.h"
 #include "riskplan/planners/best_first_search.h"
 #include "riskplan/planners/pose_graph.h"
 #include "riskplan/planners/staged_pipeline.h"
-#include "riskplan/sim/random.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -34,51 +32,13 @@ std::unique_ptr<ReplanningPlanner> MakePlanner(PlannerKind p, const Graph& graph
   return MakeReplanningPlanner(p, graph, q, ro);
 }
 
-// One depth frame from the centre of `cell`, looking along `yaw`, into `map`.
-void Sense(const NavigationWorld& w, const DepthSensorOptions& s, const Cell& cell, double yaw,
-           sim::Rng& rng, Map& map) {
-  const Point3 o = w.grid().Center(cell);
-  const octomap::point3d origin(static_cast<float>(o.x), static_cast<float>(o.y),
-                                static_cast<float>(o.z));
-  const double th = std::tan(0.5 * s.horizontal_fov_in_degrees * std::numbers::pi / 180.0);
-  const double tv = std::tan(0.5 * s.vertical_fov_in_degrees * std::numbers::pi / 180.0);
-  const double cy = std::cos(yaw), sy = std::sin(yaw);
-  const double ground = w.world().ground.height_in_meters;
-  const double below = 0.25 * map.getResolution();  // a ground hit lands in the voxel below
-  maps::Scan scan;
-  scan.origin = o;
-  scan.max_range_in_meters = s.max_range_in_meters;
-  for (int j = 0; j < s.vertical_rays; ++j) {
-    for (int i = 0; i < s.horizontal_rays; ++i) {
-      // Image-plane coordinates in [-1, 1], jittered within the pixel; camera frame x forward,
-      // y left, z up, rotated by the yaw about +z.
-      const double u = 1.0 - 2.0 * (i + rng.Uniform()) / s.horizontal_rays;
-      const double v = 1.0 - 2.0 * (j + rng.Uniform()) / s.vertical_rays;
-      const double fx = 1.0, fy = u * th, fz = v * tv;
-      const double n = std::sqrt(fx * fx + fy * fy + fz * fz);
-      const Point3 d{(cy * fx - sy * fy) / n, (sy * fx + cy * fy) / n, fz / n};
-      const octomap::point3d dir(static_cast<float>(d.x), static_cast<float>(d.y),
-                                 static_cast<float>(d.z));
-      octomap::point3d end;
-      double range = std::numeric_limits<double>::infinity();
-      if (w.truth().castRay(origin, dir, end, /*ignoreUnknownCells=*/true, s.max_range_in_meters)) {
-        range = (end - origin).norm();
-      }
-      bool ground_hit = false;
-      if (w.world().ground.present && d.z < 0.0) {
-        const double t = (ground - o.z) / d.z;
-        if (t <= s.max_range_in_meters && t < range) range = t, ground_hit = true;
-      }
-      if (range > s.max_range_in_meters) {
-        scan.no_return_directions.push_back(d);
-        continue;
-      }
-      Point3 hit{o.x + range * d.x, o.y + range * d.y, o.z + range * d.z};
-      if (ground_hit) hit.z = ground - below;
-      scan.hits.push_back(hit);
-    }
-  }
-  map.InsertScan(scan);
+// One camera frame from the centre of `cell`, looking level along `yaw`, into `map`.
+void Sense(const NavigationWorld& w, sim::DepthCamera& camera, const Cell& cell, double yaw,
+           sim::DepthFrame& frame, Map& map) {
+  const Point3 c = w.grid().Center(cell);
+  const Eigen::Quaterniond heading(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  camera.Capture(w.scene(), Eigen::Vector3d(c.x, c.y, c.z), heading, 0.0, &frame);
+  map.InsertScan(frame.ToScan());
 }
 
 double YawOfHeading(int heading, double previous) {
@@ -110,14 +70,17 @@ void RunShared(const NavigationWorld& w, const Problem3D& problem,
   Map map(o.octomap_resolution_in_meters, to);
   const Graph graph(map, w.strategy().cost);
   BestFirstSearch<Graph> fresh(graph);
-  sim::Rng rng(seed);
+  sim::DepthCameraOptions co = o.camera;
+  co.seed = seed;
+  sim::DepthCamera camera(co);
+  sim::DepthFrame frame;
 
   const std::size_t first = result->planners.size();
   double yaw = std::atan2(static_cast<double>(problem.goal.y - problem.start.y),
                           static_cast<double>(problem.goal.x - problem.start.x));
   auto sense = [&](const Cell& c) {
     const double t0 = ThreadCpuSeconds();
-    Sense(w, o.sensor, c, yaw, rng, map);
+    Sense(w, camera, c, yaw, frame, map);
     std::vector<CellId> changed = map.Finalize();
     result->sensing_cpu_seconds += ThreadCpuSeconds() - t0;
     ++result->frames;

@@ -1,7 +1,7 @@
 // 3-D navigation in unknown terrain: in a world of maps/worlds
-// (the built-in `default`), an agent that knows nothing senses with a simple depth sensor (a fan
-// of rays cast against the voxelised ground truth), its map is a maps::RiskOcTree updated by those
-// rays (Finalize() gives the exact changed cells), and after every map update every chosen planner
+// (the built-in `default`), an agent that knows nothing senses with the flights' depth camera, its
+// map is a maps::RiskOcTree updated by its frames (Finalize() gives the exact changed cells), and
+// after every map update every chosen planner
 // replans on the pose-lifted graph with the full cost model of the thesis's `smooth` strategy
 // (sim/strategy.h: c_h 1, c_u 5, c_d 1, quadratic turn costs, lambda 500, p_n 0.1, ceiling 0.2,
 // the reference height prior for unknown cells); the agent moves one cell, until it reaches the
@@ -16,17 +16,16 @@
 // and cost travelled are the driver's for every planner. `own_agents` instead gives every planner
 // its own agent and map (then the routes can differ where optimal paths tie).
 //
-// Sensor. A pinhole fan of horizontal_rays x vertical_rays rays over the field of view, looking
-// along the agent's heading (the yaw of its last horizontal move; initially towards the goal),
-// pitch 0, cast from the cell centre against the voxelised truth (octomap castRay, unknown =
-// outside the world = free) and the ground plane. Each ray's direction is jittered uniformly
-// within its pixel by a generator seeded from the run's seed, so a seed fixes every frame.
+// Sensor. The flights' depth camera (sim/sensors.h: a pinhole camera of W x H pixels, the
+// structured-light depth noise and the dropouts; a ray with no return clears nothing), mounted
+// level on an agent at the cell centre that looks along its heading (the yaw of its last
+// horizontal move; initially towards the goal), ray cast into the world's collision scene (the
+// same Bullet mesh and ground plane the vehicle flies in). The camera's generator is seeded from
+// the run's seed, so a seed fixes every frame.
 //
 // Time per replan: thread CPU time of MoveStart + NotifyCellsChanged + Solve (robust to other
 // processes on a shared machine), and the search's own wall timer (SearchSummary).
 #pragma once
-
-#include <octomap/OcTree.h>
 
 #include <array>
 #include <cstdint>
@@ -40,6 +39,8 @@
 #include "riskplan/maps/world.h"
 #include "riskplan/navigation/navigation_2d.h"
 #include "riskplan/planners/dense_risk_map.h"
+#include "riskplan/sim/collision_scene.h"
+#include "riskplan/sim/sensors.h"
 #include "riskplan/sim/strategy.h"
 
 namespace riskplan::experiments {
@@ -48,15 +49,6 @@ namespace riskplan::experiments {
 // replanning searches plus the thesis's staged pipeline run from scratch on every replan, the
 // Anytime D* baseline).
 
-struct DepthSensorOptions {
-  double horizontal_fov_in_degrees = 90.0;
-  double vertical_fov_in_degrees = 60.0;
-  int horizontal_rays = 32;
-  int vertical_rays = 24;
-  double max_range_in_meters = 10.0;
-  bool IsValid(std::string* error) const;
-};
-
 struct Navigation3DOptions {
   // The first one drives the agent (file comment); baselines: astar for dstar-lite and the warm
   // starts, staged for anytime-dstar and ara.
@@ -64,10 +56,12 @@ struct Navigation3DOptions {
                                     PlannerKind::kStaged, PlannerKind::kAnytimeDStar};
   bool own_agents = false;
   double octomap_resolution_in_meters = 1.0;  // the agent's map (the mission's default)
-  double truth_resolution_in_meters = 0.25;   // the voxelised ground truth the rays hit
+  // The voxelised ground truth of the start and goal checks (NavigationWorld::true_risk).
+  double truth_resolution_in_meters = 0.25;
   // The agent's map's sensor model: the mission's (sim/mission.h).
   maps::SensorModelOptions map_sensor = maps::SensorModelOptions::Reference();
-  DepthSensorOptions sensor;
+  // The flights' camera, with their defaults; its seed is replaced by the run's.
+  sim::DepthCameraOptions camera;
   // The `smooth` strategy's parameters (cell size, layers, costs, prior).
   sim::StrategyParameters strategy;
   // The schedule of ara, anytime-dstar and the staged pipeline (every stage on the pose graph).
@@ -85,15 +79,15 @@ struct Problem3D {
   Cell goal;
 };
 
-// The ground truth of a world and what is derived from it once: the voxelised tree the rays hit,
-// the planning grid, and the true risk of every planning cell (endpoint checks).
+// The ground truth of a world and what is derived from it once: the collision scene the camera's
+// rays hit, the planning grid, and the true risk of every planning cell (endpoint checks).
 class NavigationWorld {
  public:
   static std::unique_ptr<NavigationWorld> Create(const maps::World& world,
                                                  const Navigation3DOptions& options,
                                                  std::string* error);
   const maps::World& world() const { return world_; }
-  const octomap::OcTree& truth() const { return *truth_; }
+  const sim::CollisionScene& scene() const { return *scene_; }
   const GridGeometry& grid() const { return grid_; }
   const sim::StrategyConfig& strategy() const { return strategy_; }
   const DenseRiskMap& true_risk() const { return *true_risk_; }
@@ -110,7 +104,7 @@ class NavigationWorld {
 
  private:
   maps::World world_;
-  std::unique_ptr<octomap::OcTree> truth_;
+  std::unique_ptr<sim::CollisionScene> scene_;
   GridGeometry grid_;
   sim::StrategyConfig strategy_;
   std::unique_ptr<DenseRiskMap> true_risk_;
@@ -150,7 +144,7 @@ struct Navigation3DResult {
   std::int64_t frames = 0;
 };
 
-// Runs one problem. `seed` drives the sensor's jitter. The endpoints must have passed
+// Runs one problem. `seed` drives the camera's noise and dropouts. The endpoints must have passed
 // CheckEndpoint (else the planners report invalid-start / invalid-goal).
 Navigation3DResult RunNavigation3D(const NavigationWorld& world, const Problem3D& problem,
                                    const Navigation3DOptions& options, std::uint64_t seed);

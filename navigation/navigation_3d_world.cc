@@ -1,5 +1,5 @@
 // NavigationWorld and the options of the 3-D navigation benchmark (navigation/navigation_3d.h):
-// the voxelised ground truth, the planning grid and the checks of a start or goal; the agent's
+// the collision scene, the planning grid and the checks of a start or goal; the agent's
 // run itself is in navigation_3d.cc.
 #include <cmath>
 #include <sstream>
@@ -9,7 +9,7 @@
 #include "riskplan/planners/best_first_search.h"
 #include "riskplan/planners/cell_graph_3d.h"
 #include "riskplan/sim/random.h"
-#include "riskplan/sim/sensors.h"
+#include "riskplan/sim/world_adapter.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -19,28 +19,6 @@ std::string CellText(const Cell& c) {
 }
 
 }  // namespace
-
-bool DepthSensorOptions::IsValid(std::string* error) const {
-  std::ostringstream m;
-  auto bad_fov = [](double f) { return !std::isfinite(f) || f <= 0.0 || f >= 180.0; };
-  if (bad_fov(horizontal_fov_in_degrees)) {
-    m << "sensor horizontal_fov_in_degrees = " << horizontal_fov_in_degrees
-      << " must be in (0, 180)";
-  } else if (bad_fov(vertical_fov_in_degrees)) {
-    m << "sensor vertical_fov_in_degrees = " << vertical_fov_in_degrees << " must be in (0, 180)";
-  } else if (horizontal_rays < 1 || vertical_rays < 1 || horizontal_rays > 4096 ||
-             vertical_rays > 4096) {
-    m << "sensor rays = " << horizontal_rays << " x " << vertical_rays
-      << " must be within 1 x 1 .. 4096 x 4096";
-  } else if (!std::isfinite(max_range_in_meters) || max_range_in_meters <= 0.0 ||
-             max_range_in_meters > sim::kMaxCameraRangeInMeters) {
-    m << "sensor max_range_in_meters = " << max_range_in_meters << " must be in (0, "
-      << sim::kMaxCameraRangeInMeters << "]";
-  }
-  if (m.str().empty()) return true;
-  if (error) *error = m.str();
-  return false;
-}
 
 bool Navigation3DOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& s) {
@@ -67,9 +45,9 @@ bool Navigation3DOptions::IsValid(std::string* error) const {
     return fail(m.str());
   }
   if (max_moves < 1) return fail("max_moves = " + std::to_string(max_moves) + " must be >= 1");
-  if (!sensor.IsValid(error) || !map_sensor.IsValid(error) || !strategy.IsValid(error)) {
-    return false;
-  }
+  std::string e;
+  if (!camera.IsValid(&e)) return fail("camera " + e);
+  if (!map_sensor.IsValid(error) || !strategy.IsValid(error)) return false;
   return anytime.IsValid(error);
 }
 
@@ -81,8 +59,9 @@ std::unique_ptr<NavigationWorld> NavigationWorld::Create(const maps::World& worl
   w->world_ = world;
   maps::VoxeliseOptions vo;
   vo.resolution_in_meters = options.truth_resolution_in_meters;
-  w->truth_ = maps::VoxeliseWorld(world, vo, error);
-  if (!w->truth_) return nullptr;
+  w->scene_ = sim::CollisionScene::Create(sim::ObstaclesFromWorld(world),
+                                          sim::CollisionSceneOptions{}, error);
+  if (!w->scene_) return nullptr;
   w->strategy_ = sim::MakeStrategy(sim::Strategy::kSmooth, options.strategy);
   const double cell = options.strategy.cell_size_in_meters;
   const GridGeometry full = maps::WorldGrid(world, cell);

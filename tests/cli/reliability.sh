@@ -267,7 +267,7 @@ case $case_name in
     run 0 "Depth camera range, m \(at most 200\)" fly --help
     run 0 "at most 10\)" plan --help
     run 0 "Sensing radius in cells \(1\.\.1000" navigate --help
-    run 0 "rays per image row \(1\.\.4096\)" navigate --help
+    run 0 "pixels per row \(1\.\.4096\)" navigate --help
     ;;
   a_flight_blown_out_of_the_world_ends_as_left_world)
     # 45 m/s of wind, within the bound, is more than the vehicle holds against; an open world so

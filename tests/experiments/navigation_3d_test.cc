@@ -36,9 +36,9 @@ Navigation3DOptions SmallOptions() {
                 PlannerKind::kMultipathAStar, PlannerKind::kStaged,
                 PlannerKind::kAraStar,        PlannerKind::kAnytimeDStar};
   o.strategy.max_altitude_in_meters = 5.0;  // layers 0-4
-  o.sensor.horizontal_rays = 12;
-  o.sensor.vertical_rays = 8;
-  o.sensor.max_range_in_meters = 6.0;
+  o.camera.width_in_pixels = 12;
+  o.camera.height_in_pixels = 8;
+  o.camera.max_range_in_meters = 6.0;
   o.verify = true;
   o.max_moves = 300;
   return o;
@@ -176,7 +176,7 @@ TEST(Navigation3D, BadEndpointsAreNamed) {
 TEST(Navigation3D, InvalidOptionsNameTheField) {
   Navigation3DOptions o = SmallOptions();
   std::string error;
-  o.sensor.max_range_in_meters = std::nan("");
+  o.camera.max_range_in_meters = std::nan("");
   EXPECT_FALSE(o.IsValid(&error));
   EXPECT_NE(error.find("max_range_in_meters"), std::string::npos) << error;
   o = SmallOptions();
