@@ -10,9 +10,9 @@
 // above a relative 1e-12 (internal/improvement.h): with a consistent heuristic no vertex is then
 // re-opened on the rounding noise between equal sums of sqrt 2 and sqrt 3; Summary::reopened
 // counts the re-openings. The heap orders by f rounded to a relative 2^-32 (OrderKey), so that f
-// values equal up to rounding noise tie exactly and the tie-breaking rule decides among them; the
-// returned cost is then within a relative 2^-32 of the optimum (expansions match warthog's on
-// the MovingAI maps, docs/PERFORMANCE.md).
+// values equal up to rounding noise tie exactly and the tie-breaking rule, then the vertex id,
+// decides among them; the returned cost is within a relative 2^-32 of the optimum (expansions
+// match warthog's on the MovingAI maps within 0.001 %, docs/PERFORMANCE.md).
 // Planner lifecycle (OMPL): construct on a graph, Solve any number of times (state is reset
 // lazily, by generation stamps), Clear to release memory.
 #pragma once
@@ -133,7 +133,7 @@ class BestFirstSearch {
 
   const Graph* graph_;
   SearchState state_;
-  internal::OpenList open_;
+  internal::LoopOpenList<kRoundedKeys> open_;
   std::vector<VertexId> targets_;
 };
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -50,6 +51,7 @@ class GridGraph2D {
       move_cost_[static_cast<std::size_t>(d)] =
           cost.UsesDistance() ? cost.MoveDistanceCost(m, g.resolution()) : 0.0;
     }
+    distance_only_ = cost.objective == Objective::kExpectedRisk && cost.risk_weight == 0.0;
   }
 
   const Map& map() const { return *map_; }
@@ -77,11 +79,19 @@ class GridGraph2D {
   template <class F>
   void ForEachSuccessor(VertexId u, F&& f) const {
     const int y = div_nx_.Div(u), x = u - y * nx_;
-    const unsigned mask = EnterableMask(x, y, u);
-    for (int d = 0; d < 8; ++d) {
-      if (!MoveLegal(mask, d)) continue;
-      const VertexId v = u + offset_[static_cast<std::size_t>(d)];
-      f(v, move_cost_[static_cast<std::size_t>(d)] + cost_.RiskCost(map_->Risk(layer_offset_ + v)));
+    unsigned legal = LegalMoves(EnterableMask(x, y, u));
+    if (distance_only_) {
+      // RiskCost(r) = 0 * r = 0 for every enterable r: the same sums, without the second load.
+      for (; legal != 0; legal &= legal - 1) {
+        const auto d = static_cast<std::size_t>(std::countr_zero(legal));
+        f(u + offset_[d], move_cost_[d]);
+      }
+      return;
+    }
+    for (; legal != 0; legal &= legal - 1) {
+      const auto d = static_cast<std::size_t>(std::countr_zero(legal));
+      const VertexId v = u + offset_[d];
+      f(v, move_cost_[d] + cost_.RiskCost(map_->Risk(layer_offset_ + v)));
     }
   }
   // f(VertexId u, double edge_cost) for every edge u -> v.
@@ -90,11 +100,10 @@ class GridGraph2D {
     const int y = div_nx_.Div(v), x = v - y * nx_;
     if (!VertexEnterable(v)) return;
     const double risk = cost_.RiskCost(map_->Risk(layer_offset_ + v));
-    const unsigned mask = EnterableMask(x, y, v);
     // The moves are symmetric: u -> v is legal exactly when v -> u is.
-    for (int d = 0; d < 8; ++d) {
-      if (!MoveLegal(mask, d)) continue;
-      f(v + offset_[static_cast<std::size_t>(d)], move_cost_[static_cast<std::size_t>(d)] + risk);
+    for (unsigned legal = LegalMoves(EnterableMask(x, y, v)); legal != 0; legal &= legal - 1) {
+      const auto d = static_cast<std::size_t>(std::countr_zero(legal));
+      f(v + offset_[d], move_cost_[d] + risk);
     }
   }
 
@@ -169,12 +178,12 @@ class GridGraph2D {
     }
     return mask;
   }
-  // Straight headings are even, diagonals odd; a diagonal needs both neighbouring straights.
-  static bool MoveLegal(unsigned mask, int d) {
-    if (!(mask & (1u << d))) return false;
-    if ((d & 1) == 0) return true;
-    const unsigned sides = (1u << (d - 1)) | (1u << ((d + 1) & 7));
-    return (mask & sides) == sides;
+  // The legal moves among the enterable neighbours `mask`, in one go: straight headings are even,
+  // diagonals odd, and a diagonal d needs both neighbouring straights d - 1 and d + 1 (mod 8).
+  // Bit d of (mask << 1) is neighbour d - 1; of (mask >> 1) | (mask << 7), neighbour d + 1 mod 8.
+  static unsigned LegalMoves(unsigned mask) {
+    const unsigned sides = (mask << 1) & ((mask >> 1) | (mask << 7));
+    return mask & (0x55u | (sides & 0xAAu));
   }
 
   const Map* map_;
@@ -185,6 +194,7 @@ class GridGraph2D {
   CellId layer_offset_ = 0;
   std::array<VertexId, 8> offset_{};
   std::array<double, 8> move_cost_{};
+  bool distance_only_ = false;  // no risk term in an edge's cost (lambda 0, expected risk)
 };
 
 static_assert(SearchGraph<GridGraph2D<PlanningMapArchetype>>);

@@ -4,6 +4,8 @@
 // they seed it, what counts as a target and the rules below.
 #pragma once
 
+#include <type_traits>
+
 #include "riskplan/planners/internal/improvement.h"
 #include "riskplan/planners/internal/open_list.h"
 #include "riskplan/planners/internal/stop_checker.h"
@@ -21,28 +23,61 @@ struct BestFirstRules {
 };
 
 // kRoundedKeys: order by OrderKey(f) (f rounded to a relative 2^-32, so that priorities equal up
-// to rounding noise tie and tie_breaking decides), and keep the expanded entry in the heap until
-// its first improved successor replaces it (one sift instead of a pop's and a push's).
-// Otherwise order by f as computed and pop the entry before expanding it: the keys of the
-// backward and warm-started searches, whose recorded expansions depend on them.
+// to rounding noise tie and tie_breaking decides), packed with the tie into a RoundedOpenEntry,
+// and keep the expanded entry in the heap until its first improved successor replaces it (one
+// sift instead of a pop's and a push's). Otherwise order by f as computed (OpenEntry) and pop the
+// entry before expanding it: the keys of the backward and warm-started searches, whose recorded
+// expansions depend on them.
 template <bool kRoundedKeys>
-double LoopKey(double f) {
+using LoopOpenList = std::conditional_t<kRoundedKeys, RoundedOpenList, OpenList>;
+
+// An entry's first key for priority f, comparable with the `f` of the loop's entries.
+template <bool kRoundedKeys>
+auto LoopKey(double f) {
   if constexpr (kRoundedKeys) {
-    return OrderKey(f);
+    return OrderedBits(OrderKey(f));
   } else {
     return f;
+  }
+}
+
+// The tie of the loop's entries for a vertex of cost-so-far g, under the rule it was made with.
+template <bool kRoundedKeys>
+class LoopTie {
+ public:
+  explicit LoopTie(TieBreaking rule) : rule_(rule), code_(rule) {}
+  auto operator()(double g) const {
+    if constexpr (kRoundedKeys) {
+      return code_(g);
+    } else {
+      return TieKey(rule_, g);
+    }
+  }
+
+ private:
+  TieBreaking rule_;
+  TieCode code_;
+};
+
+template <bool kRoundedKeys>
+typename LoopOpenList<kRoundedKeys>::value_type LoopEntry(double f, double g, VertexId v,
+                                                          const LoopTie<kRoundedKeys>& tie) {
+  if constexpr (kRoundedKeys) {
+    return {LoopKey<true>(f), v, tie(g)};
+  } else {
+    return {f, tie(g), v};
   }
 }
 
 // Makes v a source: g = 0, h = h(v), pushed with key h(v).
 template <bool kRoundedKeys, class H>
 void SeedBestFirst(const BestFirstRules& rules, const H& h, VertexId v, SearchState* state,
-                   OpenList* open, SearchSummary* s) {
+                   LoopOpenList<kRoundedKeys>* open, SearchSummary* s) {
   bool fresh;
   SearchNode& n = state->Touch(v, &fresh);
   n.g = 0.0;
   n.h = h(v);
-  open->Push({LoopKey<kRoundedKeys>(n.h), TieKey(rules.tie_breaking, 0.0), v});
+  open->Push(LoopEntry<kRoundedKeys>(n.h, 0.0, v, LoopTie<kRoundedKeys>(rules.tie_breaking)));
   ++s->heap_pushes;
 }
 
@@ -51,10 +86,11 @@ void SeedBestFirst(const BestFirstRules& rules, const H& h, VertexId v, SearchSt
 // on_expand(v) is called for every expanded vertex. h(v) gives a fresh vertex's heuristic.
 template <bool kRoundedKeys, class Graph, class H, class AtTarget, class OnExpand>
 void RunBestFirst(const Graph& graph, const BestFirstRules& rules, const H& h, SearchState* state,
-                  OpenList* open, StopChecker* stop, AtTarget&& at_target, OnExpand&& on_expand,
-                  SearchSummary* s) {
+                  LoopOpenList<kRoundedKeys>* open, StopChecker* stop, AtTarget&& at_target,
+                  OnExpand&& on_expand, SearchSummary* s) {
+  const LoopTie<kRoundedKeys> tie(rules.tie_breaking);
   while (!open->Empty()) {
-    const OpenEntry top = open->Top();
+    const auto top = open->Top();
     ++s->heap_pops;
     SearchNode& node = state->Get(top.v);
     // Stale: g improved since the push (so f dropped), or already expanded without re-opening.
@@ -87,8 +123,7 @@ void RunBestFirst(const Graph& graph, const BestFirstRules& rules, const H& h, S
       m.g = ng;
       m.parent = top.v;
       state->Reopen(w);
-      const OpenEntry e{LoopKey<kRoundedKeys>(rules.g_weight * ng + m.h),
-                        TieKey(rules.tie_breaking, ng), w};
+      const auto e = LoopEntry<kRoundedKeys>(rules.g_weight * ng + m.h, ng, w, tie);
       if (top_in_heap) {
         open->ReplaceTop(e);
         top_in_heap = false;
