@@ -141,10 +141,15 @@ run_riskplan() {
   "$riskplan" scenarios --map "$1" --scen "$2" --out "$tmp/rp.csv" 2>&1 | parse_riskplan
 }
 # warthog: "<ms> <expansions>" summed over its per-instance lines (columns by header name).
+# Its rows go to a file, read after it exits, as riskplan's do (--out): every program writes its
+# output the same way. Written into a pipe that a reader empties line by line, a program's own
+# timer read about 3x less on the loaded machine than with the same output in a file (warthog
+# and riskplan alike, lak303d, load average 9): each written line wakes the reader, so the
+# program loses the processor at its writes, between searches, instead of inside them.
 run_warthog() {
-  "$warthog" --alg astar --scen "$2" --map "$1" 2>/dev/null |
-    awk -F'\t' 'NR == 1 {for (i = 1; i <= NF; ++i) c[$i] = i; next}
-      {e += $c["expanded"]; t += $c["nanos"]} END {printf "%.3f %d\n", t / 1e6, e}'
+  "$warthog" --alg astar --scen "$2" --map "$1" >"$tmp/wh.out" 2>/dev/null
+  awk -F'\t' 'NR == 1 {for (i = 1; i <= NF; ++i) c[$i] = i; next}
+    {e += $c["expanded"]; t += $c["nanos"]} END {printf "%.3f %d\n", t / 1e6, e}' "$tmp/wh.out"
 }
 # HOG2: "<ms> <expansions>".
 run_hog2() {
@@ -315,7 +320,10 @@ page="$out.tmp.$$"
   echo "larger g)."
   [[ -n "$warthog" ]] && echo "warthog: \`warthog --alg astar --map M --scen S\` (same files, same lines)."
   echo "Each program ran $runs times per map, alternating; times are the medians of the search"
-  echo "time each program reports, summed over the scenarios (loading excluded). \"within\": the"
+  echo "time each program reports, summed over the scenarios (loading excluded). Both write their"
+  echo "rows into a file (a program writing into a pipe read line by line loses the processor at"
+  echo "its writes rather than inside its searches, and its timer then reads up to 3x less on a"
+  echo "loaded machine; scripts/performance.sh). \"within\": the"
   echo "scenarios whose cost riskplan found equal to the published optimum within its printed precision."
   echo
   if [[ -n "$warthog" ]]; then
