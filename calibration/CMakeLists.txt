@@ -5,9 +5,13 @@ add_library(riskplan_calibration
   flight_log_records.cc
   height_prior_stats.cc
   internal/logistic_fit.cc
+  internal/risk_hazard.cc
+  internal/risk_intervals.cc
+  internal/risk_likelihood.cc
   record_csv.cc
   records.cc
   risk_fit.cc
+  risk_fit_report.cc
   risk_params_io.cc
   synthetic.cc
 )
