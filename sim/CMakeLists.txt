@@ -24,8 +24,13 @@ add_library(riskplan_sim
   collision_scene.cc
   controller.cc
   crash_attribution.cc
+  internal/cell_probe.cc
+  internal/mission_goals.cc
+  internal/mission_support.cc
   path_follower_corridor.cc
   mission.cc
+  mission_report.cc
+  mission_run.cc
   obstacles.cc
   quadrotor.cc
   replanning.cc
