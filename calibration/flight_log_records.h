@@ -1,4 +1,4 @@
-// Simulator flight logs (sim/flight_log.h, "riskplan-flight-log" version 1) -> traversal records.
+// Flight logs (flightlog/flight_log.h, "riskplan-flight-log" version 1) -> traversal records.
 //
 // One log is one mission, and a crash ends it (sim/mission.h). Every `cell` record (entering a
 // planning cell, with the map's belief then: known, occupancy, neighbourhood sum, centre

@@ -80,7 +80,7 @@ bool ReadRecordCsv(const std::string& path, std::vector<TraversalRecord>* record
                    RecordFileReport* report, std::string* error) {
   *report = RecordFileReport{};
   report->path = path;
-  // Bounded: a device is refused and a pipe read only up to a limit (planners/io/input_file.h).
+  // Bounded: a device is refused and a pipe read only up to a limit (core/io/input_file.h).
   std::string text;
   if (!ReadInputFile(path, &text, error)) return false;
   if (text.empty()) {

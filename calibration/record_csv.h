@@ -1,5 +1,5 @@
 // A documented CSV of traversal records, the calibration's own input format until the simulator's
-// flight-log reader (sim/flight_log.h) is used directly. Format version 1:
+// flight-log reader (flightlog/flight_log.h) is used directly. Format version 1:
 //
 //   riskplan-records,1
 //   flight,occupancy,neighbourhood,unknown,altitude_in_meters,crashed

@@ -3,7 +3,7 @@
 #
 #   cmake --install build --prefix P   gives
 #     P/lib/libriskplan_<module>.a                        riskplan::<module> for every module built
-#     P/include/riskplan/<module>/**/*.h                  #include "riskplan/planners/astar.h"
+#     P/include/riskplan/<module>/**/*.h                  #include "riskplan/core/types.h"
 #     P/bin/<program>                                     executables defined in the module folders
 #     P/lib/cmake/riskplan/riskplanConfig.cmake (+ version file, riskplanTargets.cmake)
 #

@@ -499,7 +499,7 @@ bool ParseFlightLog(std::string_view text, const std::string& source, FlightLog*
 }
 
 bool ReadFlightLog(const std::string& path, FlightLog* out, std::string* error) {
-  // Bounded: a device is refused and a pipe read only up to a limit (planners/io/input_file.h).
+  // Bounded: a device is refused and a pipe read only up to a limit (core/io/input_file.h).
   std::string text;
   if (!ReadInputFile(path, &text, error)) return false;
   return ParseFlightLog(text, path, out, error);

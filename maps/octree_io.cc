@@ -25,7 +25,7 @@ struct Header {
 };
 
 bool ReadWholeFile(const std::string& path, std::string* out, std::string* error) {
-  // Bounded: a device is refused and a pipe read only up to a limit (planners/io/input_file.h).
+  // Bounded: a device is refused and a pipe read only up to a limit (core/io/input_file.h).
   return ReadInputFile(path, out, error);
 }
 

@@ -254,7 +254,7 @@ bool ParseWorld(const std::string& text, const std::string& source, World* out,
 }
 
 bool LoadWorldFile(const std::string& path, World* out, std::string* error) {
-  // Bounded: a device is refused and a pipe read only up to a limit (planners/io/input_file.h).
+  // Bounded: a device is refused and a pipe read only up to a limit (core/io/input_file.h).
   std::string text;
   if (!ReadInputFile(path, &text, error)) return false;
   return ParseWorld(text, path, out, error);

@@ -11,7 +11,7 @@
 //
 // `center` is the middle of the solid (a box's or cylinder's mid-height); `label` and
 // `yaw_degrees` (within +-360) are optional. Every error names the source, the line and the field,
-// e.g. "maps/worlds/x.yaml:12: obstacles[3].size[1] = -2: must be > 0". Errors: YAML syntax,
+// e.g. "my_world.yaml:12: obstacles[3].size[1] = -2: must be > 0". Errors: YAML syntax,
 // unknown keys, unknown shapes (listing the valid ones), missing fields, non-numbers, NaN or
 // infinite values, non-positive sizes, and obstacles or surfaces reaching outside the bounds.
 #pragma once

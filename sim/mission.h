@@ -7,7 +7,7 @@
 //       -> OctoMap update (maps::RiskOcTree::InsertScan + Finalize) -> changed cells
 //       -> replanning policy (sim/replanning.h) -> maybe a new path for the follower;
 //   path follower -> cascaded controller -> rotor commands -> Bullet step (sim/quadrotor.h);
-//   distance sensor + contacts -> crash rule; goal check; log records (sim/flight_log.h).
+//   distance sensor + contacts -> crash rule; goal check; log records (flightlog/flight_log.h).
 // Planning takes no simulated time (the path is used at the frame it was planned at); its wall
 // time is measured (replanning latency) but never influences the flight, so runs repeat exactly.
 //

@@ -2,7 +2,7 @@
 # records are written, fitted and turned into YAML; bad inputs give their exit codes and no file.
 # Registered only when the riskplan binary and the calibration library are part of the build.
 if(TARGET riskplan AND TARGET riskplan::calibration AND
-   EXISTS ${PROJECT_SOURCE_DIR}/experiments/cli/calibrate_command.cc)
+   EXISTS ${PROJECT_SOURCE_DIR}/cli/calibrate_command.cc)
   set(_dir ${PROJECT_BINARY_DIR}/calibrate-test)
   set(_data ${CMAKE_CURRENT_LIST_DIR}/data)
   file(MAKE_DIRECTORY ${_dir})
