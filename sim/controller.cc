@@ -7,27 +7,13 @@
 #include <numbers>
 #include <sstream>
 
+#include "riskplan/sim/internal/option_checks.h"
+
 namespace riskplan::sim {
-namespace {
 
-// Appends "name = value must be ..." when !(value > 0) or not finite.
-void RequirePositive(std::ostringstream& msg, const char* name, double v) {
-  if (msg.str().empty() && !(v > 0.0 && std::isfinite(v))) {
-    msg << name << " = " << v << " must be finite and > 0";
-  }
-}
-void RequireNonNegative(std::ostringstream& msg, const char* name, double v) {
-  if (msg.str().empty() && !(v >= 0.0 && std::isfinite(v))) {
-    msg << name << " = " << v << " must be finite and >= 0";
-  }
-}
-bool Finish(const std::ostringstream& msg, std::string* error) {
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
-}
-
-}  // namespace
+using internal::Finish;
+using internal::RequireNonNegative;
+using internal::RequirePositive;
 
 double WrapAngle(double a) {
   a = std::remainder(a, 2.0 * std::numbers::pi);

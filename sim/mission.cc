@@ -10,12 +10,15 @@
 #include "riskplan/core/memory_budget.h"
 #include "riskplan/sim/internal/mission_goals.h"
 #include "riskplan/sim/internal/mission_support.h"
+#include "riskplan/sim/internal/option_checks.h"
 #include "riskplan/sim/world_adapter.h"
 
 namespace riskplan::sim {
 
 using internal::E;
 using internal::Num;
+using internal::RequireNonNegative;
+using internal::RequirePositive;
 using internal::Vec;
 
 bool MissionOptions::IsValid(std::string* error) const {
@@ -35,22 +38,13 @@ bool MissionOptions::IsValid(std::string* error) const {
   if (!sub("scene", scene.IsValid(&e))) return false;
   if (!sub("map_sensor", map_sensor.IsValid(&e))) return false;
   std::ostringstream m;
-  auto positive = [&](const char* name, double v) {
-    if (m.str().empty() && !(v > 0.0 && std::isfinite(v))) {
-      m << name << " = " << v << " must be finite and > 0";
-    }
-  };
-  positive("map_resolution_in_meters", map_resolution_in_meters);
-  positive("goal_tolerance_in_meters", goal_tolerance_in_meters);
-  positive("goal_timeout_in_seconds", goal_timeout_in_seconds);
-  positive("physics_rate_in_hertz", physics_rate_in_hertz);
-  positive("goal_clearance_in_meters", goal_clearance_in_meters);
-  positive("traverse_clearance_in_meters", traverse_clearance_in_meters);
-  if (m.str().empty() && !(scan_yaw_rate_in_radians_per_second >= 0.0 &&
-                           std::isfinite(scan_yaw_rate_in_radians_per_second))) {
-    m << "scan_yaw_rate_in_radians_per_second = " << scan_yaw_rate_in_radians_per_second
-      << " must be finite and >= 0";
-  }
+  RequirePositive(m, "map_resolution_in_meters", map_resolution_in_meters);
+  RequirePositive(m, "goal_tolerance_in_meters", goal_tolerance_in_meters);
+  RequirePositive(m, "goal_timeout_in_seconds", goal_timeout_in_seconds);
+  RequirePositive(m, "physics_rate_in_hertz", physics_rate_in_hertz);
+  RequirePositive(m, "goal_clearance_in_meters", goal_clearance_in_meters);
+  RequirePositive(m, "traverse_clearance_in_meters", traverse_clearance_in_meters);
+  RequireNonNegative(m, "scan_yaw_rate_in_radians_per_second", scan_yaw_rate_in_radians_per_second);
   if (m.str().empty()) {
     const double ratio = strategy_parameters.cell_size_in_meters / map_resolution_in_meters;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 || std::round(ratio) < 1) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "riskplan/sim/collision_scene.h"
+#include "riskplan/sim/internal/option_checks.h"
 
 namespace riskplan::sim {
 namespace {
@@ -84,31 +85,28 @@ double QuadrotorOptions::ElectricalPowerInWatts(const std::array<double, 4>& thr
   return p / denom;
 }
 
+using internal::RequireNonNegative;
+using internal::RequirePositive;
+
 bool QuadrotorOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
-  auto positive = [&](const char* name, double v) {
-    if (msg.str().empty() && !(v > 0.0 && std::isfinite(v))) {
-      msg << name << " = " << v << " must be finite and > 0";
-    }
-  };
-  positive("mass_in_kg", mass_in_kg);
-  for (int k = 0; k < 3; ++k) positive("inertia_in_kg_m2", inertia_in_kg_m2[k]);
-  positive("thrust_coefficient_in_newton_second2", thrust_coefficient_in_newton_second2);
-  positive("torque_coefficient_in_meters", torque_coefficient_in_meters);
-  positive("max_rotor_speed_in_radians_per_second", max_rotor_speed_in_radians_per_second);
-  positive("motor_time_constant_up_in_seconds", motor_time_constant_up_in_seconds);
-  positive("motor_time_constant_down_in_seconds", motor_time_constant_down_in_seconds);
-  positive("rotor_radius_in_meters", rotor_radius_in_meters);
-  positive("body_radius_in_meters", body_radius_in_meters);
-  positive("air_density_in_kg_per_m3", air_density_in_kg_per_m3);
+  RequirePositive(msg, "mass_in_kg", mass_in_kg);
+  for (int k = 0; k < 3; ++k) RequirePositive(msg, "inertia_in_kg_m2", inertia_in_kg_m2[k]);
+  RequirePositive(msg, "thrust_coefficient_in_newton_second2",
+                  thrust_coefficient_in_newton_second2);
+  RequirePositive(msg, "torque_coefficient_in_meters", torque_coefficient_in_meters);
+  RequirePositive(msg, "max_rotor_speed_in_radians_per_second",
+                  max_rotor_speed_in_radians_per_second);
+  RequirePositive(msg, "motor_time_constant_up_in_seconds", motor_time_constant_up_in_seconds);
+  RequirePositive(msg, "motor_time_constant_down_in_seconds", motor_time_constant_down_in_seconds);
+  RequirePositive(msg, "rotor_radius_in_meters", rotor_radius_in_meters);
+  RequirePositive(msg, "body_radius_in_meters", body_radius_in_meters);
+  RequirePositive(msg, "air_density_in_kg_per_m3", air_density_in_kg_per_m3);
   if (msg.str().empty() && !(power_efficiency > 0.0 && power_efficiency <= 1.0)) {
     msg << "power_efficiency = " << power_efficiency << " must be in (0, 1]";
   }
-  if (msg.str().empty() && !(linear_drag_in_newton_second_per_meter >= 0.0 &&
-                             std::isfinite(linear_drag_in_newton_second_per_meter))) {
-    msg << "linear_drag_in_newton_second_per_meter = " << linear_drag_in_newton_second_per_meter
-        << " must be finite and >= 0";
-  }
+  RequireNonNegative(msg, "linear_drag_in_newton_second_per_meter",
+                     linear_drag_in_newton_second_per_meter);
   for (int i = 0; i < 4 && msg.str().empty(); ++i) {
     if (rotor_spin[i] != 1 && rotor_spin[i] != -1) {
       msg << "rotor_spin[" << i << "] = " << rotor_spin[i] << " must be +1 or -1";

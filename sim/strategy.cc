@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "riskplan/sim/internal/option_checks.h"
+
 namespace riskplan::sim {
 namespace {
 
@@ -16,28 +18,21 @@ const char* RiskFormulaName(const RiskModelOptions& m) {
 
 }  // namespace
 
+using internal::RequireNonNegative;
+using internal::RequirePositive;
+
 bool StrategyParameters::IsValid(std::string* error) const {
   std::ostringstream m;
-  auto positive = [&](const char* name, double v) {
-    if (m.str().empty() && !(v > 0.0 && std::isfinite(v))) {
-      m << name << " = " << v << " must be finite and > 0";
-    }
-  };
-  auto nonneg = [&](const char* name, double v) {
-    if (m.str().empty() && !(v >= 0.0 && std::isfinite(v))) {
-      m << name << " = " << v << " must be finite and >= 0";
-    }
-  };
-  positive("cell_size_in_meters", cell_size_in_meters);
-  positive("max_altitude_in_meters", max_altitude_in_meters);
-  nonneg("altitude_2d_in_meters", altitude_2d_in_meters);
-  positive("horizontal_cost_per_meter", horizontal_cost_per_meter);
-  positive("up_cost_per_meter", up_cost_per_meter);
-  positive("down_cost_per_meter", down_cost_per_meter);
-  nonneg("risk_weight", risk_weight);
-  nonneg("neighbour_risk", neighbour_risk);
-  nonneg("smooth_factor", smooth_factor);
-  nonneg("vertical_switch_cost", vertical_switch_cost);
+  RequirePositive(m, "cell_size_in_meters", cell_size_in_meters);
+  RequirePositive(m, "max_altitude_in_meters", max_altitude_in_meters);
+  RequireNonNegative(m, "altitude_2d_in_meters", altitude_2d_in_meters);
+  RequirePositive(m, "horizontal_cost_per_meter", horizontal_cost_per_meter);
+  RequirePositive(m, "up_cost_per_meter", up_cost_per_meter);
+  RequirePositive(m, "down_cost_per_meter", down_cost_per_meter);
+  RequireNonNegative(m, "risk_weight", risk_weight);
+  RequireNonNegative(m, "neighbour_risk", neighbour_risk);
+  RequireNonNegative(m, "smooth_factor", smooth_factor);
+  RequireNonNegative(m, "vertical_switch_cost", vertical_switch_cost);
   if (m.str().empty() && !(max_cell_risk > 0.0 && max_cell_risk <= 1.0)) {
     m << "max_cell_risk = " << max_cell_risk << " must be in (0, 1]";
   }
