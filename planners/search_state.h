@@ -1,15 +1,15 @@
 // Per-search state with lazy reset: every vertex record carries the generation (search number)
 // that last wrote it, so starting a new search costs O(1) instead of clearing the arrays. The
-// array is allocated zeroed by the operating system (calloc), so untouched pages cost nothing.
+// array is allocated zeroed by the operating system (calloc), so untouched pages cost nothing
+// (internal/stamped_array.h).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <limits>
-#include <memory>
-#include <new>
 
 #include "riskplan/core/types.h"
+#include "riskplan/planners/internal/stamped_array.h"
 
 namespace riskplan {
 
@@ -23,40 +23,25 @@ struct SearchNode {
 class SearchState {
  public:
   // Starts a new search over `num_vertices` vertices.
-  void Begin(std::size_t num_vertices) {
-    if (num_vertices != size_) {
-      nodes_.reset(static_cast<SearchNode*>(std::calloc(num_vertices, sizeof(SearchNode))));
-      if (!nodes_ && num_vertices > 0) throw std::bad_alloc();
-      size_ = num_vertices;
-      generation_ = 0;
-    }
-    if (++generation_ >= (1u << 31)) {  // wrapped: clear once every 2^31 searches
-      for (std::size_t i = 0; i < size_; ++i) nodes_[i].stamp = 0;
-      generation_ = 1;
-    }
-  }
-  void Release() {
-    nodes_.reset();
-    size_ = 0;
-    generation_ = 0;
-  }
+  void Begin(std::size_t num_vertices) { nodes_.Begin(num_vertices); }
+  void Release() { nodes_.Release(); }
 
   bool Seen(VertexId v) const {
-    return (nodes_[static_cast<std::size_t>(v)].stamp >> 1) == generation_;
+    return (nodes_[static_cast<std::size_t>(v)].stamp >> 1) == nodes_.generation();
   }
   bool Closed(VertexId v) const {
-    return nodes_[static_cast<std::size_t>(v)].stamp == 2 * generation_ + 1;
+    return nodes_[static_cast<std::size_t>(v)].stamp == 2 * nodes_.generation() + 1;
   }
   void Close(VertexId v) { nodes_[static_cast<std::size_t>(v)].stamp |= 1u; }
   void Reopen(VertexId v) { nodes_[static_cast<std::size_t>(v)].stamp &= ~1u; }
   // The record of v, initialised (g = infinity, h unset) if this search has not touched it.
   SearchNode& Touch(VertexId v, bool* fresh) {
     SearchNode& n = nodes_[static_cast<std::size_t>(v)];
-    *fresh = (n.stamp >> 1) != generation_;
+    *fresh = (n.stamp >> 1) != nodes_.generation();
     if (*fresh) {
       n.g = std::numeric_limits<double>::infinity();
       n.parent = kInvalidVertex;
-      n.stamp = 2 * generation_;
+      n.stamp = 2 * nodes_.generation();
     }
     return n;
   }
@@ -66,15 +51,11 @@ class SearchState {
     return Seen(v) ? nodes_[static_cast<std::size_t>(v)].g
                    : std::numeric_limits<double>::infinity();
   }
-  std::size_t size() const { return size_; }
+  std::size_t size() const { return nodes_.size(); }
 
  private:
-  struct FreeDeleter {
-    void operator()(SearchNode* p) const { std::free(p); }
-  };
-  std::unique_ptr<SearchNode[], FreeDeleter> nodes_;
-  std::size_t size_ = 0;
-  std::uint32_t generation_ = 0;
+  // The stamp holds 2 * generation + closed: the count wraps after 2^31 - 1 searches.
+  internal::StampedArray<SearchNode, (1u << 31) - 1> nodes_;
 };
 
 }  // namespace riskplan
