@@ -77,29 +77,21 @@ NearestObstacle Nearest(const Obstacles& obstacles, const Eigen::Vector3d& p) {
   best.signed_distance_in_meters = std::numeric_limits<double>::infinity();
   int kind = -1;
   std::size_t index = 0;
-  for (std::size_t i = 0; i < obstacles.boxes.size(); ++i) {
-    const double d = SignedDistance(obstacles.boxes[i], p);
+  // Keeps the first solid at the smallest distance: kind 0 boxes, 1 cylinders, 2 the ground.
+  auto consider = [&](double d, int solid_kind, std::size_t solid_index) {
     if (d < best.signed_distance_in_meters) {
       best.signed_distance_in_meters = d;
-      kind = 0;
-      index = i;
+      kind = solid_kind;
+      index = solid_index;
     }
+  };
+  for (std::size_t i = 0; i < obstacles.boxes.size(); ++i) {
+    consider(SignedDistance(obstacles.boxes[i], p), 0, i);
   }
   for (std::size_t i = 0; i < obstacles.cylinders.size(); ++i) {
-    const double d = SignedDistance(obstacles.cylinders[i], p);
-    if (d < best.signed_distance_in_meters) {
-      best.signed_distance_in_meters = d;
-      kind = 1;
-      index = i;
-    }
+    consider(SignedDistance(obstacles.cylinders[i], p), 1, i);
   }
-  if (obstacles.has_ground) {
-    const double d = p.z() - obstacles.ground_z_in_meters;
-    if (d < best.signed_distance_in_meters) {
-      best.signed_distance_in_meters = d;
-      kind = 2;
-    }
-  }
+  if (obstacles.has_ground) consider(p.z() - obstacles.ground_z_in_meters, 2, index);
   std::ostringstream what;
   if (kind == 0) {
     what << "box #" << index << " '" << obstacles.boxes[index].name << "'";
