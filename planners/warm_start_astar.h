@@ -19,6 +19,16 @@
 //   cleared when the change is reported; the consistency procedure above also redirects next(s)
 //   to the vertex that lowered h(s), so a repaired region leads back onto old paths.
 //
+// * Both learn from a search that the stop condition cuts short, as Real-Time Adaptive A* does
+//   (RTAA*; Koenig & Likhachev, AAMAS 2006): with f_min the smallest f on OPEN, every closed
+//   vertex learns h(v) <- max(h(v), f_min - g(v)). It is admissible (a cheapest path from v to the
+//   goal leaves the closed set through an open vertex o with g(o) <= g(v) + dist(v, o), so
+//   f_min <= f(o) <= g(v) + dist(v, goal)) and a consistent h stays consistent (RTAA*'s paper,
+//   theorem 1). The summary's status stays kBudgetExhausted (or kTimeLimit), and its path is the
+//   partial path along the search tree to the open vertex of smallest f (ties: larger g), which
+//   is where a real-time search moves the agent: the next search, from there, starts with what this
+//   one learned instead of repeating it.
+//
 // Both are exact (ResultQuality::kExact) with the graph's admissible heuristic. With
 // WarmStartOptions::risk_heuristic, h0 adds the risk term of eq. 5.8, as the one-shot A* of a
 // mission does (planners/heuristics.h): h0 is then not admissible, the learned values are not
@@ -225,6 +235,8 @@ class WarmStartAStar {
   }
 
   const SearchQuery& query() const { return query_; }
+  // The smallest f on OPEN when the last truncated search stopped (infinity before any).
+  double last_open_f_min() const { return last_open_f_min_; }
   // The heuristic the next search uses at v (learned, or the graph's h0).
   double H(VertexId v) const {
     const internal::LearnedNode* l = learned_.Find(v);
@@ -316,6 +328,55 @@ class WarmStartAStar {
           return false;
         },
         [&](VertexId v) { expanded_.push_back(v); }, s);
+    if (s->status == SearchStatus::kBudgetExhausted || s->status == SearchStatus::kTimeLimit) {
+      LearnFromTruncatedSearch(s);
+    }
+  }
+
+  // RTAA*'s update after a search the stop condition cut short (file comment): f_min is the
+  // smallest f on OPEN, every closed vertex learns h(v) <- f_min - g(v), and the summary gets the
+  // partial path to the open vertex of smallest f (ties: larger g, as the loop's order). OPEN is
+  // taken as the sources and the successors of the closed vertices that are not closed
+  // themselves, which is exactly the set the loop's heap holds non-stale entries for (plus the
+  // entry it popped before stopping).
+  void LearnFromTruncatedSearch(SearchSummary* s) {
+    if (s->expansions == 0) return;
+    double f_min = kInf, best_g = -kInf;
+    VertexId best = kInvalidVertex;
+    auto consider = [&](VertexId w) {
+      if (state_.Closed(w)) return;
+      const SearchNode& n = state_.Get(w);
+      if (!std::isfinite(n.g)) return;
+      const double f = n.g + n.h;
+      if (f < f_min || (f == f_min && n.g > best_g)) f_min = f, best_g = n.g, best = w;
+    };
+    graph_->ForEachVertexAt(query_.start, query_.start_heading,
+                            [&](VertexId v) { consider(v); });
+    for (VertexId v : expanded_) {
+      if (!state_.Closed(v)) continue;  // re-opened since (an inconsistent h)
+      graph_->ForEachSuccessor(v, [&](VertexId w, double) { consider(w); });
+    }
+    if (best == kInvalidVertex || !std::isfinite(f_min)) return;
+    std::int64_t learned_count = 0;
+    for (VertexId v : expanded_) {
+      if (!state_.Closed(v)) continue;
+      const double learned = f_min - state_.Get(v).g;
+      if (learned > H(v)) {
+        learned_.Touch(v).h = learned;
+        ++learned_count;
+      }
+    }
+    std::vector<VertexId> path;
+    for (VertexId v = best; v != kInvalidVertex; v = state_.Get(v).parent) path.push_back(v);
+    std::reverse(path.begin(), path.end());
+    internal::FillPath(*graph_, std::move(path), s);
+    s->cost = s->breakdown.total;
+    s->quality = ResultQuality::kNone;
+    if (!s->note.empty()) s->note += "; ";
+    s->note += "truncated: " + std::to_string(learned_count) +
+               " expanded vertices learned h from the smallest open f; partial path to the open "
+               "vertex of smallest f";
+    last_open_f_min_ = f_min;
   }
 
   // Builds the path (A* prefix, then the reused chain), learns h on the expanded vertices and
@@ -368,6 +429,7 @@ class WarmStartAStar {
   internal::OpenList open_;
   internal::LazyRecords<internal::LearnedNode> learned_;
   std::uint32_t search_number_ = 0;
+  double last_open_f_min_ = std::numeric_limits<double>::infinity();
   std::vector<VertexId> expanded_;
   std::vector<VertexId> walked_;
   std::vector<VertexId> affected_;
