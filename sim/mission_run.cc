@@ -225,8 +225,10 @@ MissionSummary Mission::Run(FlightLogWriter* log,
         summary.expansions += plan->summary.expansions;
         latencies.push_back(plan->wall_time_in_seconds);
         if (plan->summary.status == SearchStatus::kBudgetExhausted) ++summary.budget_stopped_plans;
-        if (plan->summary.solved()) {
-          if (gs.first_plan_cost == 0.0) gs.first_plan_cost = plan->summary.cost;
+        if (plan->summary.solved() || plan->partial) {
+          if (gs.first_plan_cost == 0.0 && plan->summary.solved()) {
+            gs.first_plan_cost = plan->summary.cost;
+          }
           path_legal = probe.LegalWhenPlanned(plan->cells);
           if (follower.path().size() >= 2) previous_path = follower.path();
           follower.SetPath(plan->waypoints);

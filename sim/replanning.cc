@@ -39,6 +39,36 @@ std::vector<Eigen::Vector3d> DropCollinear(const std::vector<Eigen::Vector3d>& p
 
 std::string Number(double v);
 
+// The search stopped on its budget (or time) without reaching the goal.
+bool Truncated(const SearchSummary& s) {
+  return s.status == SearchStatus::kBudgetExhausted || s.status == SearchStatus::kTimeLimit;
+}
+
+// A forward A* with no memory across calls that, stopped by its budget, returns the partial path
+// to its best open vertex (planners/warm_start_astar.h, re-initialised on every call): what a
+// budget-stopped one-shot A* flies (file comment of sim/replanning.h).
+class PartialPathSearch {
+ public:
+  virtual ~PartialPathSearch() = default;
+  virtual SearchSummary Solve(const SearchQuery& q) = 0;
+};
+
+template <class Graph>
+class MemorylessAStar final : public PartialPathSearch {
+ public:
+  MemorylessAStar(std::unique_ptr<Graph> graph, const WarmStartOptions& options)
+      : graph_(std::move(graph)), search_(*graph_), options_(options) {}
+  SearchSummary Solve(const SearchQuery& q) override {
+    search_.Initialize(q, options_);
+    return search_.Solve();
+  }
+
+ private:
+  std::unique_ptr<Graph> graph_;
+  WarmStartAStar<Graph> search_;
+  WarmStartOptions options_;
+};
+
 // What every policy does with its map view: legality, the vehicle's cell, endpoint repair, and
 // turning a solved search into waypoints.
 template <PlanningMap Map>
@@ -73,6 +103,26 @@ class ViewTools {
       if (ahead.count(c) && !WithinRiskCeiling(view_->Risk(c), max_cell_risk_)) return true;
     }
     return false;
+  }
+
+  // Every cell of `path` (view cells) from the one nearest to the vehicle on is legal now.
+  bool PathAheadLegal(const std::vector<Cell>& path, const Eigen::Vector3d& position) const {
+    if (path.empty()) return false;
+    const GridGeometry& g = view_->geometry();
+    std::size_t from = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const Point3 q = g.Center(path[i]);
+      const double d = (Eigen::Vector3d(q.x, q.y, q.z) - position).squaredNorm();
+      if (d < best) {
+        best = d;
+        from = i;
+      }
+    }
+    for (std::size_t i = from; i < path.size(); ++i) {
+      if (!Legal(path[i])) return false;
+    }
+    return true;
   }
 
   bool Legal(const Cell& c) const {
@@ -131,9 +181,10 @@ class ViewTools {
     return q;
   }
 
-  // Waypoints and full-grid cells of a solved summary (PlanResult's contract).
+  // Waypoints and full-grid cells of a solved summary, or of a partial path (PlanResult's
+  // contract).
   void FillPath(const ReplanInput& in, const SearchQuery& q, PlanResult* r) const {
-    if (!r->summary.solved()) return;
+    if (!r->summary.solved() && !r->partial) return;
     const GridGeometry& g = view_->geometry();
     // The polyline through the cells' centres, so that a replanned path that keeps the cells
     // keeps the line (the follower's corridor); a repaired start is flown to from where the
@@ -175,12 +226,14 @@ template <PlanningMap Map>
 class FixedRateReplanner final : public ReplanningPolicy {
  public:
   // `layer_offset`: the view's layer 0 is layer `layer_offset` of the full map (0 unless 2d).
+  // `fallback`: the memoryless A* of a budget-stopped astar (nullptr for other planners).
   FixedRateReplanner(const Map& view, int layer_offset, const PlannerOptions& planner,
-                     const PlannerChoice& choice)
+                     const PlannerChoice& choice, std::unique_ptr<PartialPathSearch> fallback)
       : tools_(view, layer_offset, planner.cost.max_cell_risk, choice.repair_radius_in_cells),
         options_(planner),
         choice_(choice),
-        planner_(view, planner) {}
+        planner_(view, planner),
+        fallback_(std::move(fallback)) {}
 
   std::string Name() const override {
     return std::string(EnumToString(options_.planner)) + "@" + Number(choice_.rate_in_hertz) + "Hz";
@@ -190,6 +243,7 @@ class FixedRateReplanner final : public ReplanningPolicy {
     goal_ = goal;
     goal_pending_ = true;
     path_cells_.clear();
+    path_complete_ = false;
   }
 
   std::optional<PlanResult> OnMapUpdate(const ReplanInput& in) override {
@@ -210,8 +264,13 @@ class FixedRateReplanner final : public ReplanningPolicy {
     r.trigger = trigger;
     const SearchQuery q = tools_.Query(in, goal_, &r);
     r.summary = planner_.Solve(q);
-    tools_.FillPath(in, q, &r);
-    path_cells_ = r.summary.solved() ? r.summary.path : std::vector<Cell>{};
+    if (fallback_ && Truncated(r.summary)) {
+      FlyWhenTruncated(in, q, trigger, &r);
+    } else {
+      tools_.FillPath(in, q, &r);
+      path_cells_ = r.summary.solved() ? r.summary.path : std::vector<Cell>{};
+      path_complete_ = r.summary.solved();
+    }
     r.wall_time_in_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return r;
@@ -220,10 +279,39 @@ class FixedRateReplanner final : public ReplanningPolicy {
  private:
   bool PathBlocked(const ReplanInput& in) const { return tools_.PathAheadBlocked(path_cells_, in); }
 
+  // A budget-stopped A* (file comment of sim/replanning.h): keep a complete path that is still
+  // legal ahead (at the rate the mission keeps flying it when the plan has no waypoints), or fly
+  // the memoryless A*'s partial path.
+  void FlyWhenTruncated(const ReplanInput& in, const SearchQuery& q, PlanTrigger trigger,
+                        PlanResult* r) {
+    if (trigger == PlanTrigger::kRate && path_complete_ &&
+        tools_.PathAheadLegal(path_cells_, in.position_in_meters)) {
+      return;
+    }
+    SearchSummary p = fallback_->Solve(q);
+    p.expansions += r->summary.expansions;
+    p.heap_pushes += r->summary.heap_pushes;
+    p.heap_pops += r->summary.heap_pops;
+    p.time_in_seconds += r->summary.time_in_seconds;
+    if (p.solved() || (Truncated(p) && !p.path.empty())) {
+      r->partial = !p.solved();
+      r->summary = std::move(p);
+      tools_.FillPath(in, q, r);
+      path_cells_ = r->summary.path;
+      path_complete_ = r->summary.solved();
+    } else {
+      r->summary.expansions = p.expansions;
+      path_cells_.clear();
+      path_complete_ = false;
+    }
+  }
+
   ViewTools<Map> tools_;
   PlannerOptions options_;
   PlannerChoice choice_;
   Planner<Map> planner_;
+  std::unique_ptr<PartialPathSearch> fallback_;
+  bool path_complete_ = false;  // path_cells_ reach the goal (a solved plan)
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
   bool goal_pending_ = false;
   double last_plan_time_ = -std::numeric_limits<double>::infinity();
@@ -245,7 +333,9 @@ class IncrementalReplanner final : public ReplanningPolicy {
         kind_(kind),
         options_(options),
         rate_in_hertz_(choice.incremental_rate_in_hertz),
-        replan_when_path_blocked_(choice.replan_when_path_blocked) {}
+        replan_when_path_blocked_(choice.replan_when_path_blocked),
+        learns_when_truncated_(kind == PlannerKind::kAdaptiveAStar ||
+                               kind == PlannerKind::kMultipathAStar) {}
 
   std::string Name() const override {
     return std::string(EnumToString(kind_)) + " on the " + Graph::kName + " graph, " +
@@ -294,8 +384,12 @@ class IncrementalReplanner final : public ReplanningPolicy {
     pending_.clear();
     last_plan_time_ = in.time_in_seconds;
     r.summary = planner_->Solve();
+    // Adaptive A* and MPGAA* return the partial path of a budget-stopped search (file comment).
+    r.partial = learns_when_truncated_ && Truncated(r.summary) && !r.summary.path.empty();
     tools_.FillPath(in, q, &r);
-    if (rate_in_hertz_ > 0) path_cells_ = r.summary.solved() ? r.summary.path : std::vector<Cell>{};
+    if (rate_in_hertz_ > 0) {
+      path_cells_ = r.summary.solved() || r.partial ? r.summary.path : std::vector<Cell>{};
+    }
     r.wall_time_in_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return r;
@@ -311,6 +405,7 @@ class IncrementalReplanner final : public ReplanningPolicy {
   bool goal_pending_ = false;
   double rate_in_hertz_ = 0.0;  // 0: every map update
   bool replan_when_path_blocked_ = true;
+  bool learns_when_truncated_ = false;
   double last_plan_time_ = -std::numeric_limits<double>::infinity();
   std::vector<CellId> pending_;  // full-map cells changed since the last repair
   std::vector<Cell> path_cells_;
@@ -355,7 +450,29 @@ std::unique_ptr<ReplanningPolicy> MakePolicyOn(const Map& view, int layer_offset
                                                const PlannerChoice& choice) {
   PlannerKind kind;
   if (!IncrementalKind(choice.planner, &kind)) {
-    return std::make_unique<FixedRateReplanner<Map>>(view, layer_offset, po, choice);
+    std::unique_ptr<PartialPathSearch> fallback;
+    if (po.planner == PlannerKind::kAStar) {
+      WarmStartOptions wo;
+      wo.mode = WarmStart::kAdaptive;
+      wo.smoothness_heuristic = po.search.smoothness_heuristic;
+      wo.risk_heuristic = po.search.risk_heuristic;
+      wo.stop.max_expansions = choice.max_expansions;
+      if (strategy.graph == GraphKind::kPose) {
+        using G = PoseGraph<Map>;
+        fallback =
+            std::make_unique<MemorylessAStar<G>>(std::make_unique<G>(view, strategy.cost), wo);
+      } else if (strategy.graph == GraphKind::k2D) {
+        using G = GridGraph2D<Map>;
+        fallback = std::make_unique<MemorylessAStar<G>>(
+            std::make_unique<G>(view, strategy.cost, po.layer), wo);
+      } else {
+        using G = CellGraph3D<Map>;
+        fallback = std::make_unique<MemorylessAStar<G>>(
+            std::make_unique<G>(view, strategy.cost, Connectivity::k10), wo);
+      }
+    }
+    return std::make_unique<FixedRateReplanner<Map>>(view, layer_offset, po, choice,
+                                                     std::move(fallback));
   }
   ReplannerOptions ro;
   ro.stop.max_expansions = choice.max_expansions;

@@ -12,6 +12,17 @@
 //   update: a new goal starts a search; then MoveStart + NotifyCellsChanged + Solve.
 // Another policy implements ReplanningPolicy and adds its name to MakeReplanningPolicy.
 //
+// A search that the expansion budget stops finds no path to the goal. What the vehicle then flies:
+// * adaptive-astar and mpgaa learn from the stopped search (RTAA*'s update,
+//   planners/warm_start_astar.h) and return the partial path along their search tree to the open
+//   vertex of smallest f; the vehicle flies it, as a real-time search moves its agent, and the
+//   next repair starts there with what the stopped one learned;
+// * astar keeps the path it is flying while that is a complete path to the goal and still legal
+//   ahead (a plan at the rate); otherwise (a new goal, a blocked path, or a partial path flown)
+//   it runs a memoryless A* of the same heuristic and budget and flies the partial path to that
+//   search's best open vertex. Both searches' expansions count in the plan's.
+// * every other planner returns no path: the mission holds and scans (sim/mission.cc).
+//
 // Endpoint repair (both directions): when the vehicle's own cell is illegal (its believed risk is
 // above the ceiling -- it flew close to a newly seen wall) the plan starts from the nearest legal
 // cell within `repair_radius_in_cells` (the path then begins with the vehicle's position); an
@@ -74,6 +85,10 @@ struct PlanResult {
   std::vector<Eigen::Vector3d> waypoints;
   // Planning cells of the path in the full map's grid (the summary's are the planner's view).
   std::vector<Cell> cells;
+  // A search the expansion budget stopped (summary.status kBudgetExhausted) gave the partial
+  // path to its best open vertex, to fly instead of holding (file comment): `waypoints` and
+  // `cells` lead there and not to the goal.
+  bool partial = false;
   bool start_repaired = false;
   bool goal_repaired = false;
   Cell start_cell;
