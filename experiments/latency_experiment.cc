@@ -182,9 +182,11 @@ std::string BudgetNote(const std::vector<PlannerLatency>& planners, const CsvTab
   return s.str() +
          "\nA forward search on the pose-lifted graph (A* from scratch, or warm-started by "
          "Adaptive A* and MPGAA*, all with the risk heuristic of eq. 5.8) needs more than this "
-         "budget toward some goals, and a search stopped by the budget keeps no learned "
-         "heuristic values, so the next replan is as large. D* Lite and Anytime D* repair a "
-         "backward search instead. A larger --max-expansions lets the forward searches finish.";
+         "budget toward some goals. A stopped Adaptive A* or MPGAA* search raises the heuristic "
+         "of the vertices it closed (RTAA*'s update) and the vehicle flies its partial path to "
+         "the best open vertex; A* flies a memoryless search's partial path (sim/replanning.h). "
+         "D* Lite and Anytime D* repair a backward search instead. A larger --max-expansions "
+         "lets the forward searches finish.";
 }
 
 // Planning CPU per mission and per goal reached, per planner: the mission thread's CPU time in
