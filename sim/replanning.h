@@ -21,7 +21,7 @@
 //   ahead (a plan at the rate); otherwise (a new goal, a blocked path, or a partial path flown)
 //   it runs a memoryless A* of the same heuristic and budget and flies the partial path to that
 //   search's best open vertex. Both searches' expansions count in the plan's.
-// * every other planner returns no path: the mission holds and scans (sim/mission.cc).
+// * every other planner returns no path: the mission holds and scans (sim/mission_run.cc).
 //
 // Endpoint repair (both directions): when the vehicle's own cell is illegal (its believed risk is
 // above the ceiling -- it flew close to a newly seen wall) the plan starts from the nearest legal
