@@ -350,8 +350,7 @@ class WarmStartAStar {
       const double f = n.g + n.h;
       if (f < f_min || (f == f_min && n.g > best_g)) f_min = f, best_g = n.g, best = w;
     };
-    graph_->ForEachVertexAt(query_.start, query_.start_heading,
-                            [&](VertexId v) { consider(v); });
+    graph_->ForEachVertexAt(query_.start, query_.start_heading, [&](VertexId v) { consider(v); });
     for (VertexId v : expanded_) {
       if (!state_.Closed(v)) continue;  // re-opened since (an inconsistent h)
       graph_->ForEachSuccessor(v, [&](VertexId w, double) { consider(w); });

@@ -318,7 +318,7 @@ class FixedRateReplanner final : public ReplanningPolicy {
   std::vector<Cell> path_cells_;
 };
 
-// An incremental (or warm-started, or anytime) search from planners/navigation.h, repaired on
+// An incremental (or warm-started, or anytime) search from planners/planner_registry.h, repaired on
 // every map update: a new goal (or a goal cell moved by the repair) starts a new search; otherwise
 // the start moves to the vehicle's cell, the changed cells are fed in, and Solve continues the
 // previous search. An interrupted Solve (budget) continues at the next update.

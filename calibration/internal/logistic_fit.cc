@@ -68,7 +68,8 @@ double SaturatedNll(double survived, double crashed) {
   return -survived * std::log(survived / n) - crashed * std::log(crashed / n);
 }
 
-// Signed deviance residual, as for the hazard models (risk_likelihood.cc): squares sum to 2 NLL + c.
+// Signed deviance residual, as for the hazard models (risk_likelihood.cc): squares sum to 2 NLL +
+// c.
 struct Deviance {
   LogisticRow row;
   double saturated;

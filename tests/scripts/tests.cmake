@@ -8,7 +8,7 @@ find_program(RISKPLAN_PYTHON3 python3)
 if(RISKPLAN_PYTHON3)
   add_test(NAME scripts.every_path_a_comment_or_readme_names_exists
            COMMAND ${RISKPLAN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/check_path_mentions.py
-                   ${PROJECT_SOURCE_DIR} --skip-file sim/replanning.cc)
+                   ${PROJECT_SOURCE_DIR})
   set_tests_properties(scripts.every_path_a_comment_or_readme_names_exists PROPERTIES
                        LABELS scripts TIMEOUT 120)
 endif()
