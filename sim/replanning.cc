@@ -183,7 +183,7 @@ class ViewTools {
 
   // Waypoints and full-grid cells of a solved summary, or of a partial path (PlanResult's
   // contract).
-  void FillPath(const ReplanInput& in, const SearchQuery& q, PlanResult* r) const {
+  void FillPath(const ReplanInput& in, const SearchQuery& /*query*/, PlanResult* r) const {
     if (!r->summary.solved() && !r->partial) return;
     const GridGeometry& g = view_->geometry();
     // The polyline through the cells' centres, so that a replanned path that keeps the cells
