@@ -166,13 +166,20 @@ float RiskOcTree::LayerRisk(CellId id) const {
   const double own = formula_.OwnTerm(e, c.z);
   if (!formula_.HasNeighbourhood()) return formula_.Combine(e, own, 0.0);
   double sum = 0.0;
+  bool obstacle = false;
   if (Interior(c)) {
     // The stored terms, in the formula's offset order: the same sum as NeighbourSum's.
     for (CellId d : linear_offsets_) sum += neighbour_term_[static_cast<std::size_t>(id + d)];
+    if (formula_.options().obstacle_clearance) {
+      for (CellId d : linear_offsets_) {
+        if (flags_[static_cast<std::size_t>(id + d)] & kObstacle) obstacle = true;
+      }
+    }
   } else {
-    sum = formula_.NeighbourSum(c, [this](CellId n) { return Evidence(n); });
+    sum = formula_.NeighbourSum(
+        c, [this](CellId n) { return Evidence(n); }, &obstacle);
   }
-  return formula_.Combine(e, own, sum);
+  return formula_.Combine(e, own, sum, obstacle);
 }
 
 RiskOcTree::RiskTerms RiskOcTree::Terms(CellId id) const {
@@ -358,11 +365,18 @@ std::vector<CellId> RiskOcTree::Finalize() {
   newly_hit_.clear();
   // Their neighbour terms, before any risk reads them.
   for (CellId id : changed_occupancy) {
-    neighbour_term_[static_cast<std::size_t>(id)] =
-        formula_.NeighbourTerm(Evidence(id), geometry().CellOf(id).z);
+    const CellEvidence e = Evidence(id);
+    const std::size_t i = static_cast<std::size_t>(id);
+    neighbour_term_[i] = formula_.NeighbourTerm(e, geometry().CellOf(id).z);
+    if (formula_.IsObstacle(e)) {
+      flags_[i] |= kObstacle;
+    } else {
+      flags_[i] &= static_cast<std::uint8_t>(~kObstacle);
+    }
   }
-  // 2. A cell's risk depends on its own occupancy and, when p_n > 0, on its neighbourhood's; the
-  // neighbourhood is symmetric, so the affected cells are the changed ones and their neighbours.
+  // 2. A cell's risk depends on its own occupancy and, when p_n > 0 or with the clearance, on its
+  // neighbourhood's; the neighbourhood is symmetric, so the affected cells are the changed ones
+  // and their neighbours.
   std::vector<CellId> affected;
   auto touch = [&](CellId id) {
     std::uint8_t& f = flags_[static_cast<std::size_t>(id)];

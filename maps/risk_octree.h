@@ -170,8 +170,9 @@ class RiskOcTree : public octomap::OcTree {
   int margin_ = 0;                      // largest |component| of an offset
   std::vector<CellId> newly_hit_;       // cells first hit since the last Finalize
   // Bit kDirty: queued in dirty_ for Finalize; kPendingValue: pending_log_odds_ holds the cell's
-  // voxel's value (m = 1 only); kAffected: scratch of Finalize.
-  static constexpr std::uint8_t kDirty = 1, kPendingValue = 2, kAffected = 4;
+  // voxel's value (m = 1 only); kAffected: scratch of Finalize; kObstacle: the cell is an obstacle
+  // (CellRiskFormula::IsObstacle) as of the last Finalize, which the clearance reads.
+  static constexpr std::uint8_t kDirty = 1, kPendingValue = 2, kAffected = 4, kObstacle = 8;
   std::vector<float> pending_log_odds_;  // m = 1 only
   std::vector<std::uint8_t> flags_;
   std::vector<CellId> dirty_;

@@ -93,6 +93,7 @@ RiskModelOptions RiskModelOptions::Reference() {
   o.ground_clearance_in_meters = 1.0;
   o.prior_layer_shift = 1;
   o.obstacle_floor = true;
+  o.obstacle_clearance = true;
   return o;
 }
 
@@ -224,10 +225,12 @@ float CellRiskFormula::OutsideTerm(const Cell& n) const {
       OwnTermWithPrior(CellEvidence{}, PriorOfLayer(n.z), n.z < 0 || IsGroundLayer(n.z)));
 }
 
-float CellRiskFormula::Combine(const CellEvidence& e, double own, double neighbour_sum) const {
+float CellRiskFormula::Combine(const CellEvidence& e, double own, double neighbour_sum,
+                               bool obstacle_in_neighbourhood) const {
   double r = own;
   if (options_.neighbour_risk > 0.0) r += options_.neighbour_risk * neighbour_sum;
   if (options_.obstacle_floor && IsObstacle(e)) r = std::max(r, 1.0);
+  if (options_.obstacle_clearance && obstacle_in_neighbourhood) r = std::max(r, 1.0);
   return static_cast<float>(r);
 }
 

@@ -20,6 +20,10 @@
 // radius, and contains c itself only with neighbourhood_includes_centre.
 // The hard rule: with obstacle_floor, an obstacle cell (as above) has r(c) >= 1, above every risk
 // ceiling, whatever the other terms say (so a low prior cannot make an observed wall legal).
+// The clearance: with obstacle_clearance, a cell with an obstacle among its in-grid neighbours
+// N(c) has r(c) >= 1 too, whatever p_n, the prior or the risk scale (so a small fitted p_n
+// cannot open the cells beside a wall). The clearance decides legality only: calibration's hazard
+// (calibration/risk_fit.h) reads the terms above, never the clearance.
 //
 // Two presets (RiskModelOptions::Thesis / ::Reference, docs/risk_model.md term by term):
 //   thesis     own = occupancy or prior(z); term = known occupancy; p_n 0.1, 6 faces, centre not
@@ -27,7 +31,10 @@
 //   reference  PX4-Avoidance global_planner's per-cell risk: posterior of occupancy and prior,
 //              explore penalty 0.005 on unknown and seen-free cells, cells ever hit are obstacles,
 //              the centre plus 6 faces with p_n = 1, the ground (below 1 m) at risk 1, the prior
-//              read one layer up (its rounding of the altitude index).
+//              read one layer up (its rounding of the altitude index); plus the clearance
+//              (with p_n = 1 the reference's own neighbourhood sum already closes most of those
+//              cells, but not beside an obstacle whose posterior the low prior above 10 m shrinks,
+//              and not with a smaller p_n).
 #pragma once
 
 #include <array>
@@ -104,6 +111,7 @@ struct RiskModelOptions {
   double ground_clearance_in_meters = 0.0;
   int prior_layer_shift = 0;
   bool obstacle_floor = false;
+  bool obstacle_clearance = false;
   // Crash probability per traversal per unit of r(c): a cell of risk r is crossed with crash
   // hazard risk_scale * r (per-traversal crash probability 1 - exp(-risk_scale * r)). It does not
   // change r(c), the ceiling or the obstacle floor; the strategy prices risk with
@@ -143,16 +151,20 @@ class CellRiskFormula {
   float NeighbourTerm(const CellEvidence& e, int z) const;
   // term(n) of a position beyond the grid.
   float OutsideTerm(const Cell& n) const;
-  // r(c) from own(c) and the neighbourhood sum, with the obstacle floor.
-  float Combine(const CellEvidence& e, double own, double neighbour_sum) const;
+  // r(c) from own(c) and the neighbourhood sum, with the obstacle floor and, when an obstacle lies
+  // in N(c), the clearance.
+  float Combine(const CellEvidence& e, double own, double neighbour_sum,
+                bool obstacle_in_neighbourhood = false) const;
   bool IsObstacle(const CellEvidence& e) const {
     return e.known && (e.occupancy > 0.5f || (options_.hits_are_obstacles && e.hit));
   }
   // r(c), reading the evidence of cells in the grid through evidence(CellId) -> CellEvidence.
   template <class EvidenceAt>
   float Risk(const Cell& c, EvidenceAt&& evidence) const;
+  // The neighbourhood sum; with `obstacle` non-null, also whether an in-grid neighbour is an
+  // obstacle.
   template <class EvidenceAt>
-  double NeighbourSum(const Cell& c, EvidenceAt&& evidence) const;
+  double NeighbourSum(const Cell& c, EvidenceAt&& evidence, bool* obstacle = nullptr) const;
   // r(c) of a never-observed cell of layer z among never-observed cells: the risk per cell of
   // blind traversal at that altitude, which the risk heuristic (eq. 5.8) charges.
   double UnknownRisk(int z) const { return unknown_risk_[static_cast<std::size_t>(z)]; }
@@ -160,7 +172,10 @@ class CellRiskFormula {
   double PriorOfLayer(int z) const;
 
   const std::vector<Cell>& offsets() const { return offsets_; }
-  bool HasNeighbourhood() const { return options_.neighbour_risk > 0.0 && !offsets_.empty(); }
+  // Whether r(c) reads the neighbourhood: p_n > 0, or the clearance.
+  bool HasNeighbourhood() const {
+    return !offsets_.empty() && (options_.neighbour_risk > 0.0 || options_.obstacle_clearance);
+  }
   // True when r(c) is a function of c's own evidence alone, the same in every layer: no
   // neighbourhood term, one height prior for all layers and no ground layers.
   bool DependsOnOwnEvidenceOnly() const;
@@ -179,12 +194,14 @@ class CellRiskFormula {
 };
 
 template <class EvidenceAt>
-double CellRiskFormula::NeighbourSum(const Cell& c, EvidenceAt&& evidence) const {
+double CellRiskFormula::NeighbourSum(const Cell& c, EvidenceAt&& evidence, bool* obstacle) const {
   double sum = 0.0;
   for (const Cell& d : offsets_) {
     const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
     if (grid_.Contains(n)) {
-      sum += NeighbourTerm(evidence(grid_.Id(n)), n.z);
+      const CellEvidence e = evidence(grid_.Id(n));
+      sum += NeighbourTerm(e, n.z);
+      if (obstacle != nullptr && IsObstacle(e)) *obstacle = true;
     } else {
       sum += OutsideTerm(n);
     }
@@ -196,8 +213,9 @@ template <class EvidenceAt>
 float CellRiskFormula::Risk(const Cell& c, EvidenceAt&& evidence) const {
   const CellEvidence e = evidence(grid_.Id(c));
   const double own = OwnTerm(e, c.z);
-  const double sum = HasNeighbourhood() ? NeighbourSum(c, evidence) : 0.0;
-  return Combine(e, own, sum);
+  bool obstacle = false;
+  const double sum = HasNeighbourhood() ? NeighbourSum(c, evidence, &obstacle) : 0.0;
+  return Combine(e, own, sum, obstacle);
 }
 
 }  // namespace riskplan

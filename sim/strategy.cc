@@ -152,7 +152,7 @@ std::string StrategyConfig::Describe() const {
   s << ", c_h " << cost.horizontal_cost_per_meter << ", c_u " << cost.up_cost_per_meter << ", c_d "
     << cost.down_cost_per_meter << ", lambda " << cost.risk_weight << ", ceiling "
     << cost.max_cell_risk << ", p_n " << risk.neighbour_risk << ", explore penalty "
-    << risk.explore_penalty << ", prior [";
+    << risk.explore_penalty << (risk.obstacle_clearance ? ", clearance" : "") << ", prior [";
   for (std::size_t i = 0; i < risk.height_prior.probability.size(); ++i) {
     s << (i ? " " : "") << risk.height_prior.probability[i];
   }

@@ -19,13 +19,19 @@ struct Config {
   Neighbourhood neighbourhood = Neighbourhood::k6;
   bool ground = false;
   bool reference = false;  // the reference preset's terms (hits, centre, explore penalty, ...)
+  // The clearance; 0: with the configuration's p_n; 1: with p_n = 0, where only the clearance
+  // makes a cell's risk read its neighbourhood.
+  int clearance = -1;
 };
 
 std::string Name(const ::testing::TestParamInfo<Config>& info) {
   const Config& c = info.param;
   std::ostringstream name;
   name << "m" << c.voxels_per_cell << "_n" << EnumToString(c.neighbourhood)
-       << (c.ground ? "_ground" : "") << (c.reference ? "_reference" : "");
+       << (c.ground ? "_ground" : "") << (c.reference ? "_reference" : "")
+       << (c.clearance == 0   ? "_clearance"
+           : c.clearance == 1 ? "_clearance_pn0"
+                              : "");
   return name.str();
 }
 
@@ -55,6 +61,10 @@ class ChangedCells : public ::testing::TestWithParam<Config> {
       o.risk.prior_layer_shift = r.prior_layer_shift;
       o.risk.obstacle_floor = r.obstacle_floor;
       o.risk.neighbour_risk = 0.5;
+    }
+    if (c.clearance >= 0) {
+      o.risk.obstacle_clearance = true;
+      if (c.clearance == 1) o.risk.neighbour_risk = 0.0;
     }
     return o;
   }
@@ -158,6 +168,10 @@ std::vector<Config> AllConfigs() {
   for (int m : {1, 2, 3})
     for (Neighbourhood nb : {Neighbourhood::k6, Neighbourhood::kBall})
       for (bool ground : {false, true}) out.push_back({m, nb, ground, /*reference=*/true});
+  for (int m : {1, 2})
+    for (Neighbourhood nb : {Neighbourhood::k6, Neighbourhood::kBall})
+      for (bool reference : {false, true})
+        for (int clearance : {0, 1}) out.push_back({m, nb, false, reference, clearance});
   return out;
 }
 

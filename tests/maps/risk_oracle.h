@@ -91,6 +91,15 @@ inline float OracleRiskFrom(const GridGeometry& g, const RiskModelOptions& o,
   if (o.obstacle_floor && OracleObstacle(o, ev.known[i], ev.occ[i], ev.hit[i])) {
     r = std::max(r, 1.0);
   }
+  if (o.obstacle_clearance) {
+    // Any in-grid neighbour an obstacle, whatever p_n.
+    for (const Cell& d : NeighbourhoodOffsets(o, g.resolution())) {
+      const Cell n{c.x + d.x, c.y + d.y, c.z + d.z};
+      if (!g.Contains(n)) continue;
+      const std::size_t k = at(n);
+      if (OracleObstacle(o, ev.known[k], ev.occ[k], ev.hit[k])) r = std::max(r, 1.0);
+    }
+  }
   return static_cast<float>(r);
 }
 

@@ -2,6 +2,7 @@
 // worked values the reference implementation's documentation gives for its defaults.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <vector>
 
 #include "riskplan/planners/dense_risk_map.h"
@@ -72,16 +73,50 @@ TEST(ReferenceRisk, ObstaclesAndTheGroundAreNeverLegal) {
   all[static_cast<std::size_t>(Grid().Id(wall))] = Seen(0.9f, true);
   EXPECT_LT(f.OwnTerm(Seen(0.9f, true), 9), 0.01f);
   EXPECT_GE(f.Risk(wall, at), 1.0f);
-  // Its face neighbour carries p_n x 0.009 more than before.
+  // Without the clearance, its face neighbour carries p_n x 0.009 more than before: still legal.
   const Cell side{3, 2, 9};
-  RiskModelOptions no_floor = RiskModelOptions::Reference();
-  no_floor.obstacle_floor = false;
-  const CellRiskFormula g(no_floor, Grid());
+  RiskModelOptions no_clearance = RiskModelOptions::Reference();
+  no_clearance.obstacle_clearance = false;
+  const CellRiskFormula h(no_clearance, Grid());
   std::vector<CellEvidence> none(all.size());
   auto empty = [&](CellId id) { return none[static_cast<std::size_t>(id)]; };
-  EXPECT_NEAR(f.Risk(side, at) - f.Risk(side, empty),
-              f.OwnTerm(Seen(0.9f, true), 9) - f.OwnTerm(Unknown(), 9), 1e-7);
+  EXPECT_NEAR(h.Risk(side, at) - h.Risk(side, empty),
+              h.OwnTerm(Seen(0.9f, true), 9) - h.OwnTerm(Unknown(), 9), 1e-7);
+  EXPECT_LT(h.Risk(side, at), 0.2f);
+  // The clearance closes it; the terms themselves stay as they were.
+  EXPECT_GE(f.Risk(side, at), 1.0f);
+  EXPECT_EQ(f.OwnTerm(Seen(0.12f), 9), h.OwnTerm(Seen(0.12f), 9));
+  RiskModelOptions no_floor = no_clearance;
+  no_floor.obstacle_floor = false;
+  const CellRiskFormula g(no_floor, Grid());
   EXPECT_LT(g.Risk(wall, at), 0.2f);  // the reference's defect, without the floor
+}
+
+TEST(ReferenceRisk, TheClearanceClosesEveryNeighbourOfAnObstacleWhateverTheNeighbourRisk) {
+  const GridGeometry grid = Grid();
+  std::vector<CellEvidence> all(static_cast<std::size_t>(grid.NumCells()));
+  auto at = [&](CellId id) { return all[static_cast<std::size_t>(id)]; };
+  const Cell wall{2, 2, 5};
+  all[static_cast<std::size_t>(grid.Id(wall))] = Seen(0.9f, true);
+  for (double p_n : {0.0, 0.05, 1.0}) {
+    RiskModelOptions o = RiskModelOptions::Reference();
+    o.neighbour_risk = p_n;
+    const CellRiskFormula f(o, grid);
+    RiskModelOptions open = o;
+    open.obstacle_clearance = false;
+    const CellRiskFormula g(open, grid);
+    for (CellId id = 0; id < grid.NumCells(); ++id) {
+      const Cell c = grid.CellOf(id);
+      const int d = std::abs(c.x - wall.x) + std::abs(c.y - wall.y) + std::abs(c.z - wall.z);
+      if (d == 1) {
+        // The six faces: at least 1, above every ceiling.
+        EXPECT_GE(f.Risk(c, at), 1.0f) << "p_n " << p_n << " cell " << ToString(c);
+      } else {
+        // Everywhere else (the wall itself has its floor) the clearance changes nothing.
+        EXPECT_EQ(f.Risk(c, at), g.Risk(c, at)) << "p_n " << p_n << " cell " << ToString(c);
+      }
+    }
+  }
 }
 
 TEST(ThesisRisk, OccupancyPlusNeighboursOccupancyAndThePriorForUnknownCells) {
