@@ -75,8 +75,8 @@ bool RiskParamsToYaml(const FitSummary& fit, const RiskModelOptions& fallback,
   if (!ToRiskModelOptions(fit, fallback, &fitted, &notes, error)) return false;
   std::ostringstream out;
   out << "# riskplan risk-model parameters fitted by maximum likelihood (calibration/README.md).\n"
-      << "# Read by calibration::LoadRiskParams; the planner uses neighbour_risk, risk_scale and "
-         "height_prior,\n"
+      << "# Read by calibration::LoadRiskParams; the planner uses neighbour_risk, risk_scale, "
+         "obstacle_clearance and height_prior,\n"
       << "# everything under fit: is metadata.\n";
   for (const std::string& n : notes) out << "# NOTE: " << n << "\n";
   out << "neighbour_risk: " << Num(fitted.neighbour_risk) << "\n";
@@ -84,6 +84,8 @@ bool RiskParamsToYaml(const FitSummary& fit, const RiskModelOptions& fallback,
     // Crash hazard per unit of risk: the planner flies lambda = crash cost x risk_scale.
     out << "risk_scale: " << Num(fitted.risk_scale) << "\n";
   }
+  // The hard rule the fit never touches, written so that the planner flies the parameters with it.
+  if (fitted.obstacle_clearance) out << "obstacle_clearance: true\n";
   out << "height_prior:\n";
   out << "  min_altitude_in_meters: " << List(fitted.height_prior.min_altitude_in_meters) << "\n";
   out << "  probability: " << List(fitted.height_prior.probability) << "\n";
@@ -192,6 +194,14 @@ bool LoadRiskParams(const std::string& path, RiskModelOptions* options, std::str
           if (error) *error = Where(path, value.Mark()) + ": risk_scale must be > 0";
           return false;
         }
+      } else if (key == "obstacle_clearance") {
+        bool on = false;
+        if (!value.IsScalar() || !YAML::convert<bool>::decode(value, on)) {
+          if (error)
+            *error = Where(path, value.Mark()) + ": obstacle_clearance must be true or false";
+          return false;
+        }
+        out.obstacle_clearance = on;
       } else if (key == "height_prior") {
         if (!value.IsMap()) {
           if (error) {
@@ -251,7 +261,7 @@ bool LoadRiskParams(const std::string& path, RiskModelOptions* options, std::str
       } else {
         if (error) {
           *error = Where(path, kv.first.Mark()) + ": unknown key '" + key +
-                   "' (valid: neighbour_risk, risk_scale, height_prior, fit)";
+                   "' (valid: neighbour_risk, risk_scale, obstacle_clearance, height_prior, fit)";
         }
         return false;
       }

@@ -3,6 +3,7 @@
 //
 //   # comments: how the file was made
 //   neighbour_risk: 0.0102
+//   obstacle_clearance: true        # written when the planner form has it
 //   height_prior:
 //     min_altitude_in_meters: [0, 10]
 //     probability: [0.0198, 0.0051]
@@ -46,7 +47,8 @@ bool WriteRiskParams(const std::string& path, const FitSummary& fit,
                      const RiskModelOptions& fallback, const RiskParamsProvenance& provenance,
                      std::string* error);
 
-// Reads neighbour_risk and height_prior (both optional, at least one present) into *options;
+// Reads neighbour_risk and height_prior (both optional, at least one present), and the optional
+// risk_scale and obstacle_clearance, into *options;
 // the other fields of *options are untouched, and *options is untouched on failure. Unknown
 // top-level keys (other than `fit`) are errors. Errors name the file and line ("path:line: ...").
 bool LoadRiskParams(const std::string& path, RiskModelOptions* options, std::string* error);

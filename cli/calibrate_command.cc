@@ -199,6 +199,8 @@ void Run(const CalibrateArgs& a) {
   std::string error;
   // The hand-set values: the preset's p_n and prior, unless --fallback-* replace them.
   RiskModelOptions fallback = RiskModelOptions::ForPreset(EnumOf<RiskPreset>(a.risk_preset));
+  // Fitted values fly with the clearance, the hard rule no fitted p_n can open (risk_model.h).
+  fallback.obstacle_clearance = true;
   if (!std::isnan(a.fallback_neighbour_risk)) fallback.neighbour_risk = a.fallback_neighbour_risk;
   if (!a.fallback_prior.empty() &&
       !HeightPrior::FromPresetName(a.fallback_prior, &fallback.height_prior, &error)) {

@@ -78,6 +78,7 @@ struct FlyArgs {
   std::string cost_preset = "2017";
   std::string follower = "corridor";
   bool no_return_clears = false;
+  bool clearance = false;
   double p_n = sim::StrategyParameters{}.neighbour_risk;
   double lambda = sim::StrategyParameters{}.risk_weight;
   bool p_n_given = false;
@@ -147,6 +148,7 @@ sim::MissionOptions Options(const FlyArgs& a) {
   o.follower.mode = EnumOf<sim::FollowMode>(a.follower);
   o.camera.no_return_clears = a.no_return_clears;
   if (a.p_n_given) o.strategy_parameters.neighbour_risk = a.p_n;
+  o.strategy_parameters.obstacle_clearance = a.clearance;
   o.strategy_parameters.risk_weight = a.lambda;
   o.num_goals = a.goals;
   o.seed = a.seed;
@@ -169,6 +171,7 @@ sim::MissionOptions Options(const FlyArgs& a) {
     RiskModelOptions risk;
     risk.neighbour_risk = o.strategy_parameters.neighbour_risk;
     risk.height_prior = o.strategy_parameters.height_prior;
+    risk.obstacle_clearance = o.strategy_parameters.obstacle_clearance;
     const double p_n_before = risk.neighbour_risk;
     if (!calibration::LoadRiskParams(a.risk_params, &risk, &error)) {
       Fail(kCommand, kExitBadInput, "--risk-params: " + error);
@@ -181,6 +184,7 @@ sim::MissionOptions Options(const FlyArgs& a) {
     o.strategy_parameters.neighbour_risk = risk.neighbour_risk;
     o.strategy_parameters.height_prior = risk.height_prior;
     o.strategy_parameters.risk_scale = risk.risk_scale;  // lambda = crash cost x risk_scale
+    o.strategy_parameters.obstacle_clearance = risk.obstacle_clearance;
     if (o.strategy == sim::Strategy::kRisk) {
       std::cerr << "riskplan fly: note: strategy 'risk' flies the height prior of '"
                 << a.risk_params << "' averaged over altitude\n";
@@ -339,6 +343,9 @@ void RegisterFlyCommand(CLI::App& app) {
   sub->add_flag("--no-return-clears", a->no_return_clears,
                 "A depth ray without a return clears space up to the camera's range (a lidar); "
                 "by default it clears nothing (a stereo camera)");
+  sub->add_flag("--clearance", a->clearance,
+                "Risk strategies: every neighbour of an observed obstacle is illegal whatever "
+                "p_n (docs/risk_model.md); parameter files written by calibration turn it on");
   sub->add_option("--p-n", a->p_n,
                   "Neighbourhood risk p_n of the risk strategies (default: the risk preset's, "
                   "1 for reference, 0.1 for thesis)")

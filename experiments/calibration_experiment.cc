@@ -177,6 +177,7 @@ Setup ReadSetup(ExperimentContext& ctx) {
   s.settings.gust_sigma_in_meters_per_second = ctx.Double("gusts");
   s.settings.goal_timeout_in_seconds = ctx.Double("goal-timeout");
   s.settings.crash_cost = ctx.Double("crash-cost");
+  s.settings.obstacle_clearance = ctx.Bool("clearance");
   if (!(s.settings.crash_cost > 0.0 && std::isfinite(s.settings.crash_cost))) {
     throw ExperimentError("--crash-cost must be finite and > 0 (metres of flight per crash)");
   }
@@ -579,6 +580,10 @@ Experiment MakeCalibrationExperiment() {
       {"crash-cost", T::kDouble, "500",
        "the stated cost of one crash in metres of flight; the planner flies lambda = crash-cost x "
        "risk scale"},
+      {"clearance", T::kBool, "true",
+       "every mission (training, defaults, calibrated, mis-set) flies the clearance: every "
+       "neighbour of an observed obstacle is illegal whatever p_n, a hard rule the fit never "
+       "changes (false: the preset's rule alone)"},
       {"prior-log-sd", T::kDouble, "1",
        "model planner: sd (log units) of the log-normal prior around the hand-set values; 0: "
        "maximum likelihood"},

@@ -45,6 +45,7 @@ sim::MissionOptions LoopMissionOptions(const LoopSettings& s, std::uint64_t seed
   o.planner.max_expansions = s.max_expansions;
   o.seed = seed;
   o.strategy_parameters.risk_weight = s.crash_cost;
+  o.strategy_parameters.obstacle_clearance = s.obstacle_clearance;
   if (risk != nullptr) {
     o.strategy_parameters.neighbour_risk = risk->neighbour_risk;
     o.strategy_parameters.height_prior = risk->height_prior;

@@ -28,6 +28,8 @@ struct LoopSettings {
   // planner flies lambda = crash_cost x risk_scale (sim/strategy.h).
   double crash_cost = 500.0;
   std::int64_t max_expansions = 5000;
+  // Every mission flies RiskModelOptions::obstacle_clearance (StrategyParameters).
+  bool obstacle_clearance = true;
 };
 
 // The mission's options: the strategy's defaults, or `risk`'s p_n and height prior when non-null

@@ -136,7 +136,12 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
      << "own missions; an accepted round moves each parameter toward its fit by at most "
      << Param(in, "max-step") << " times its hand-set value. Each held-out mission (other seeds) "
      << "flies with the hand-set defaults, the calibrated parameters and, from a mis-set start, "
-     << "the mis-set ones (same goals, gusts and camera noise: a paired comparison).\n\n";
+     << "the mis-set ones (same goals, gusts and camera noise: a paired comparison)."
+     << (Param(in, "clearance") == "false"
+             ? ""
+             : " Every mission flies the clearance: every neighbour of an observed obstacle is "
+               "illegal whatever p_n (docs/risk_model.md).")
+     << "\n\n";
 
   // Missions by side.
   std::map<std::string, Side> sides;  // "train/default", "evaluate/default", "evaluate/fitted"

@@ -93,7 +93,6 @@ RiskModelOptions RiskModelOptions::Reference() {
   o.ground_clearance_in_meters = 1.0;
   o.prior_layer_shift = 1;
   o.obstacle_floor = true;
-  o.obstacle_clearance = true;
   return o;
 }
 

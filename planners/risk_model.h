@@ -31,10 +31,8 @@
 //   reference  PX4-Avoidance global_planner's per-cell risk: posterior of occupancy and prior,
 //              explore penalty 0.005 on unknown and seen-free cells, cells ever hit are obstacles,
 //              the centre plus 6 faces with p_n = 1, the ground (below 1 m) at risk 1, the prior
-//              read one layer up (its rounding of the altitude index); plus the clearance
-//              (with p_n = 1 the reference's own neighbourhood sum already closes most of those
-//              cells, but not beside an obstacle whose posterior the low prior above 10 m shrinks,
-//              and not with a smaller p_n).
+//              read one layer up (its rounding of the altitude index).
+// Neither preset has the clearance; calibration flies it (docs/risk_model.md).
 #pragma once
 
 #include <array>

@@ -85,6 +85,7 @@ RiskModelOptions StrategyParameters::RiskModel() const {
   m.neighbour_risk = neighbour_risk;
   m.height_prior = height_prior;
   m.risk_scale = risk_scale;
+  m.obstacle_clearance = obstacle_clearance;
   return m;
 }
 

@@ -82,6 +82,8 @@ struct StrategyParameters {
   double neighbour_risk = 1.0;                // p_n
   double max_cell_risk = 0.2;                 // risk, prior, smooth
   double obstacle_occupancy_threshold = 0.5;  // 2d, 3d: the ceiling on occupancy alone
+  // risk, prior, smooth: RiskModelOptions::obstacle_clearance, whatever the preset says.
+  bool obstacle_clearance = false;
   // f(k x 45 deg) = smooth_factor k^2 (TurnCosts::Quadratic).
   double smooth_factor = 20.0;
   double vertical_switch_cost = 3.0;

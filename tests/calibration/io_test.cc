@@ -144,6 +144,34 @@ TEST_F(CalibrationIo, FittedYamlLoadsIntoPlannerOptions) {
   }
 }
 
+TEST_F(CalibrationIo, TheClearanceOfThePlannerFormTravelsWithTheFittedValues) {
+  const FitSummary fit = SyntheticFit();
+  ASSERT_TRUE(fit.HasEstimate()) << fit.FullReport();
+  std::string error;
+  for (bool clearance : {false, true}) {
+    RiskModelOptions form;
+    form.obstacle_clearance = clearance;
+    const std::string path = (dir_ / ("c" + std::to_string(clearance) + ".yaml")).string();
+    ASSERT_TRUE(WriteRiskParams(path, fit, form, {}, &error)) << error;
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.find("\nobstacle_clearance: true\n") != std::string::npos, clearance) << text;
+    // Loaded over options without it: on when the file says so, untouched when it is silent.
+    RiskModelOptions options;
+    ASSERT_TRUE(LoadRiskParams(path, &options, &error)) << error;
+    EXPECT_EQ(options.obstacle_clearance, clearance);
+  }
+  const std::string bad = Write("b.yaml", "neighbour_risk: 0.1\nobstacle_clearance: 2\n");
+  RiskModelOptions options;
+  EXPECT_FALSE(LoadRiskParams(bad, &options, &error));
+  EXPECT_NE(error.find("b.yaml:2:"), std::string::npos) << error;
+  EXPECT_NE(error.find("obstacle_clearance must be true or false"), std::string::npos) << error;
+  const std::string off = Write("o.yaml", "neighbour_risk: 0.1\nobstacle_clearance: false\n");
+  options.obstacle_clearance = true;
+  ASSERT_TRUE(LoadRiskParams(off, &options, &error)) << error;
+  EXPECT_FALSE(options.obstacle_clearance);
+}
+
 TEST_F(CalibrationIo, NothingWrittenWithoutEstimate) {
   FitSummary fit;
   fit.status = FitStatus::kNoCrashes;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 
+#include "riskplan/experiments/calibration_loop.h"
 #include "riskplan/planners/cost_model.h"
 #include "riskplan/sim/strategy.h"
 
@@ -279,6 +280,22 @@ TEST(CalibrationRounds, PlannerRiskCostIsCrashCostTimesTheFittedModelsHazard) {
   const sim::StrategyConfig other = sim::MakeStrategy(sim::Strategy::kPrior, tiny);
   const CellRiskFormula other_formula(other.risk, grid);
   EXPECT_FALSE(WithinRiskCeiling(other_formula.Risk(obstacle, evidence), other.cost.max_cell_risk));
+}
+
+TEST(CalibrationRounds, EveryMissionFliesTheClearanceUnlessTurnedOff) {
+  LoopSettings settings;
+  EXPECT_TRUE(settings.obstacle_clearance);
+  RiskModelOptions fitted = StrategyRiskOptions(settings);
+  EXPECT_TRUE(fitted.obstacle_clearance);  // the hand-set side, and the fit's planner form
+  fitted.neighbour_risk = 0.2;
+  fitted.obstacle_clearance = false;  // a parameter file cannot turn it off for one side
+  const sim::MissionOptions o = LoopMissionOptions(settings, 7, &fitted);
+  EXPECT_TRUE(o.strategy_parameters.obstacle_clearance);
+  EXPECT_EQ(o.strategy_parameters.neighbour_risk, 0.2);
+  EXPECT_TRUE(sim::MakeStrategy(o.strategy, o.strategy_parameters).risk.obstacle_clearance);
+  settings.obstacle_clearance = false;
+  EXPECT_FALSE(StrategyRiskOptions(settings).obstacle_clearance);
+  EXPECT_FALSE(LoopMissionOptions(settings, 7, nullptr).strategy_parameters.obstacle_clearance);
 }
 
 }  // namespace

@@ -73,20 +73,22 @@ TEST(ReferenceRisk, ObstaclesAndTheGroundAreNeverLegal) {
   all[static_cast<std::size_t>(Grid().Id(wall))] = Seen(0.9f, true);
   EXPECT_LT(f.OwnTerm(Seen(0.9f, true), 9), 0.01f);
   EXPECT_GE(f.Risk(wall, at), 1.0f);
-  // Without the clearance, its face neighbour carries p_n x 0.009 more than before: still legal.
+  // Without the clearance (the preset), its face neighbour carries p_n x 0.009 more than before:
+  // still legal.
   const Cell side{3, 2, 9};
-  RiskModelOptions no_clearance = RiskModelOptions::Reference();
-  no_clearance.obstacle_clearance = false;
-  const CellRiskFormula h(no_clearance, Grid());
   std::vector<CellEvidence> none(all.size());
   auto empty = [&](CellId id) { return none[static_cast<std::size_t>(id)]; };
-  EXPECT_NEAR(h.Risk(side, at) - h.Risk(side, empty),
-              h.OwnTerm(Seen(0.9f, true), 9) - h.OwnTerm(Unknown(), 9), 1e-7);
-  EXPECT_LT(h.Risk(side, at), 0.2f);
+  EXPECT_FALSE(RiskModelOptions::Reference().obstacle_clearance);
+  EXPECT_NEAR(f.Risk(side, at) - f.Risk(side, empty),
+              f.OwnTerm(Seen(0.9f, true), 9) - f.OwnTerm(Unknown(), 9), 1e-7);
+  EXPECT_LT(f.Risk(side, at), 0.2f);
   // The clearance closes it; the terms themselves stay as they were.
-  EXPECT_GE(f.Risk(side, at), 1.0f);
+  RiskModelOptions with_clearance = RiskModelOptions::Reference();
+  with_clearance.obstacle_clearance = true;
+  const CellRiskFormula h(with_clearance, Grid());
+  EXPECT_GE(h.Risk(side, at), 1.0f);
   EXPECT_EQ(f.OwnTerm(Seen(0.12f), 9), h.OwnTerm(Seen(0.12f), 9));
-  RiskModelOptions no_floor = no_clearance;
+  RiskModelOptions no_floor = RiskModelOptions::Reference();
   no_floor.obstacle_floor = false;
   const CellRiskFormula g(no_floor, Grid());
   EXPECT_LT(g.Risk(wall, at), 0.2f);  // the reference's defect, without the floor
@@ -101,6 +103,7 @@ TEST(ReferenceRisk, TheClearanceClosesEveryNeighbourOfAnObstacleWhateverTheNeigh
   for (double p_n : {0.0, 0.05, 1.0}) {
     RiskModelOptions o = RiskModelOptions::Reference();
     o.neighbour_risk = p_n;
+    o.obstacle_clearance = true;
     const CellRiskFormula f(o, grid);
     RiskModelOptions open = o;
     open.obstacle_clearance = false;

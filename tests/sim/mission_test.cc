@@ -226,6 +226,21 @@ TEST(Mission, RandomGoalsKeepClearanceAndSeparation) {
   EXPECT_NE(other->goals(), mission->goals());
 }
 
+TEST(Strategy, TheClearanceReachesTheRiskStrategiesOnly) {
+  StrategyParameters p;
+  for (Strategy s :
+       {Strategy::k2D, Strategy::k3D, Strategy::kRisk, Strategy::kPrior, Strategy::kSmooth}) {
+    EXPECT_FALSE(MakeStrategy(s, p).risk.obstacle_clearance) << EnumToString(s);
+  }
+  p.obstacle_clearance = true;
+  for (Strategy s : {Strategy::kRisk, Strategy::kPrior, Strategy::kSmooth}) {
+    EXPECT_TRUE(MakeStrategy(s, p).risk.obstacle_clearance) << EnumToString(s);
+  }
+  // 2d and 3d price occupancy alone.
+  EXPECT_FALSE(MakeStrategy(Strategy::k2D, p).risk.obstacle_clearance);
+  EXPECT_FALSE(MakeStrategy(Strategy::k3D, p).risk.obstacle_clearance);
+}
+
 TEST(Strategy, NamedConfigurationsFollowTheThesis) {
   const StrategyParameters p;
   const StrategyConfig s2 = MakeStrategy(Strategy::k2D, p);
