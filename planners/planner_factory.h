@@ -143,7 +143,24 @@ struct ReplannerOptions {
   // heuristics have no risk term (planners/heuristics.h), and ARA*'s bound needs an admissible
   // heuristic.
   bool risk_heuristic = false;
+
+  // The anytime planners' options: the schedule, with the replan's stop condition.
+  AnytimeOptions AnytimeWithStop() const {
+    AnytimeOptions o = anytime;
+    o.stop = stop;
+    return o;
+  }
 };
+
+// A `Planner` on `graph` behind ReplanningPlanner, initialised for `query` with `options`.
+template <class Planner, class Graph, class Options>
+std::unique_ptr<ReplanningPlanner> MakeInitializedReplanner(const Graph& graph,
+                                                            const SearchQuery& query,
+                                                            const Options& options) {
+  auto p = std::make_unique<ReplanningAdapter<Planner>>(graph);
+  p->planner().Initialize(query, options);
+  return p;
+}
 
 // The replanning form of `kind` on `graph` (which must outlive it), initialised for `query`;
 // nullptr when the kind has none (TraitsOf(kind).replanning is false).
@@ -154,53 +171,36 @@ std::unique_ptr<ReplanningPlanner> MakeReplanningPlanner(PlannerKind kind, const
   switch (kind) {
     case PlannerKind::kAStar:
     case PlannerKind::kBackwardAStar: {
-      auto p = std::make_unique<ReplanningAdapter<RepeatedSearch<Graph>>>(graph);
       RepeatedSearchOptions o;
       o.direction =
           kind == PlannerKind::kAStar ? SearchDirection::kForward : SearchDirection::kBackward;
       o.search.algorithm = SearchAlgorithm::kAStar;
       o.search.stop = options.stop;
       o.search.risk_heuristic = options.risk_heuristic && kind == PlannerKind::kAStar;
-      p->planner().Initialize(query, o);
-      return p;
+      return MakeInitializedReplanner<RepeatedSearch<Graph>>(graph, query, o);
     }
     case PlannerKind::kDStarLite: {
-      auto p = std::make_unique<ReplanningAdapter<DStarLite<Graph>>>(graph);
       DStarLiteOptions o;
       o.stop = options.stop;
       if (options.dstar_tie_breaking) o.tie_breaking = *options.dstar_tie_breaking;
-      p->planner().Initialize(query, o);
-      return p;
+      return MakeInitializedReplanner<DStarLite<Graph>>(graph, query, o);
     }
     case PlannerKind::kAdaptiveAStar:
     case PlannerKind::kMultipathAStar: {
-      auto p = std::make_unique<ReplanningAdapter<WarmStartAStar<Graph>>>(graph);
       WarmStartOptions o;
       o.mode = kind == PlannerKind::kAdaptiveAStar ? WarmStart::kAdaptive : WarmStart::kMultipath;
       o.stop = options.stop;
       o.risk_heuristic = options.risk_heuristic;
-      p->planner().Initialize(query, o);
-      return p;
+      return MakeInitializedReplanner<WarmStartAStar<Graph>>(graph, query, o);
     }
-    case PlannerKind::kAraStar: {
-      auto p = std::make_unique<ReplanningAdapter<AraStar<Graph>>>(graph);
-      AnytimeOptions o = options.anytime;
-      o.stop = options.stop;
-      p->planner().Initialize(query, o);
-      return p;
-    }
-    case PlannerKind::kAnytimeDStar: {
-      auto p = std::make_unique<ReplanningAdapter<AnytimeDStar<Graph>>>(graph);
-      AnytimeOptions o = options.anytime;
-      o.stop = options.stop;
-      p->planner().Initialize(query, o);
-      return p;
-    }
+    case PlannerKind::kAraStar:
+      return MakeInitializedReplanner<AraStar<Graph>>(graph, query, options.AnytimeWithStop());
+    case PlannerKind::kAnytimeDStar:
+      return MakeInitializedReplanner<AnytimeDStar<Graph>>(graph, query, options.AnytimeWithStop());
     case PlannerKind::kStaged: {
       using Map = std::remove_cvref_t<decltype(graph.map())>;
-      AnytimeOptions o = options.anytime;
-      o.stop = options.stop;
-      return std::make_unique<StagedReplanner<Map>>(graph.map(), graph.cost(), query, o);
+      return std::make_unique<StagedReplanner<Map>>(graph.map(), graph.cost(), query,
+                                                    options.AnytimeWithStop());
     }
     default:
       return nullptr;
