@@ -35,6 +35,7 @@
 
 #include "riskplan/planners/anytime_options.h"
 #include "riskplan/planners/internal/incremental_core.h"
+#include "riskplan/planners/internal/stage_recorder.h"
 #include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
@@ -95,18 +96,9 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
         ++stage_;
         BeginIteration(schedule[stage_], &s);
       }
-      StopWatch stage_watch;
-      const std::int64_t expansions_before = s.expansions;
+      const internal::StageRecorder stage(Graph::kName, alpha_, s);
       const bool ok = this->ComputeShortestPath(&s, watch);
-      StageSummary st;
-      st.graph = Graph::kName;
-      st.heuristic_weight = alpha_;
-      st.expansions = s.expansions - expansions_before;
-      st.time_in_seconds = stage_watch.Seconds();
-      st.cost = rhs_start_;
-      st.status =
-          ok ? (std::isinf(rhs_start_) ? SearchStatus::kNoPath : SearchStatus::kSolved) : s.status;
-      s.stages.push_back(st);
+      stage.Record(ok, rhs_start_, &s);
       if (!ok) break;
       completed_ = true;
       if (std::isinf(rhs_start_)) break;

@@ -32,6 +32,7 @@
 #include "riskplan/planners/internal/endpoints.h"
 #include "riskplan/planners/internal/key_heap.h"
 #include "riskplan/planners/internal/lazy_records.h"
+#include "riskplan/planners/internal/stage_recorder.h"
 #include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
@@ -106,31 +107,17 @@ class AraStar {
     double bound = kInf;
     for (std::size_t i = 0; i < options_.weight_schedule.size(); ++i) {
       const double alpha = options_.weight_schedule[i];
-      StopWatch stage_watch;
-      const std::int64_t expansions_before = s.expansions;
+      const internal::StageRecorder stage(Graph::kName, alpha, s);
       if (i > 0) NextStage(alpha, &s);
       alpha_ = alpha;
       const bool completed = ImprovePath(&s, watch);
-      StageSummary st;
-      st.graph = Graph::kName;
-      st.heuristic_weight = alpha;
-      st.expansions = s.expansions - expansions_before;
-      st.time_in_seconds = stage_watch.Seconds();
-      st.cost = best_goal_g_;
-      if (!completed) {
-        st.status = s.status;
-        s.stages.push_back(st);
-        break;
-      }
+      stage.Record(completed, best_goal_g_, &s);
+      if (!completed) break;
       if (std::isinf(best_goal_g_)) {
-        st.status = SearchStatus::kNoPath;
-        s.stages.push_back(st);
         s.status = SearchStatus::kNoPath;
         s.message = "the goal is not reachable from the start";
         break;
       }
-      st.status = SearchStatus::kSolved;
-      s.stages.push_back(st);
       bound = std::min(alpha, best_goal_g_ / LowerBound());
       if (bound <= 1.0) break;
     }
