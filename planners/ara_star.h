@@ -32,6 +32,7 @@
 #include "riskplan/planners/internal/endpoints.h"
 #include "riskplan/planners/internal/key_heap.h"
 #include "riskplan/planners/internal/lazy_records.h"
+#include "riskplan/planners/internal/scratch_lifecycle.h"
 #include "riskplan/planners/internal/stage_recorder.h"
 #include "riskplan/planners/search_summary.h"
 
@@ -62,7 +63,7 @@ struct AraNode {
 }  // namespace internal
 
 template <class Graph>
-class AraStar {
+class AraStar : public internal::ScratchLifecycle<AnytimeOptions> {
  public:
   using Heuristic =
       decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, false));
@@ -71,21 +72,6 @@ class AraStar {
   AraStar(const AraStar&) = delete;
   AraStar& operator=(const AraStar&) = delete;
 
-  void Initialize(const SearchQuery& query, const AnytimeOptions& options) {
-    query_ = query;
-    options_ = options;
-    initialized_ = true;
-  }
-  void MoveStart(const Cell& cell, int heading = kAnyHeading) {
-    query_.start = cell;
-    query_.start_heading = heading;
-  }
-  void NotifyCellsChanged(std::span<const CellId> cells) {
-    pending_changed_cells_ += static_cast<std::int64_t>(cells.size());
-  }
-  void NotifyCellsChanged(const std::vector<CellId>& cells) {
-    NotifyCellsChanged(std::span<const CellId>(cells));
-  }
   void ResetCostModel(const Graph& graph) { graph_ = &graph; }
   void ResetGraph(const Graph& graph, const std::string& /*reason*/) { graph_ = &graph; }
   void Clear() {
@@ -93,15 +79,13 @@ class AraStar {
     heap_.Release();
     incons_ = {};
   }
-  const SearchQuery& query() const { return query_; }
 
   // Runs the whole schedule from scratch (ARA*'s Main).
   SearchSummary Solve() {
     StopWatch watch;
     SearchSummary s;
-    s.changed_cells = pending_changed_cells_;
-    pending_changed_cells_ = 0;
-    if (!internal::ValidateSetup(initialized_, options_, &s)) return s;
+    s.changed_cells = TakeChangedCells();
+    if (!ValidateSetup(&s)) return s;
     if (!internal::ValidateQuery(*graph_, query_, &s)) return s;
     Begin(&s);
     double bound = kInf;
@@ -282,10 +266,6 @@ class AraStar {
   using Heap = internal::IndexedKeyHeap<Positions>;
 
   const Graph* graph_;
-  SearchQuery query_;
-  AnytimeOptions options_;
-  bool initialized_ = false;
-  std::int64_t pending_changed_cells_ = 0;
   internal::LazyRecords<Node> records_;
   Heap heap_;
   std::vector<VertexId> incons_;

@@ -18,6 +18,7 @@
 
 #include "riskplan/planners/best_first_search.h"
 #include "riskplan/planners/internal/endpoints.h"
+#include "riskplan/planners/internal/scratch_lifecycle.h"
 #include "riskplan/planners/reversed_graph.h"
 #include "riskplan/planners/search_options.h"
 #include "riskplan/planners/search_summary.h"
@@ -47,7 +48,7 @@ struct RepeatedSearchOptions {
 };
 
 template <class Graph>
-class RepeatedSearch {
+class RepeatedSearch : public internal::ScratchLifecycle<RepeatedSearchOptions> {
  public:
   explicit RepeatedSearch(const Graph& graph)
       : graph_(&graph), forward_(graph), reversed_(graph), backward_(reversed_) {}
@@ -55,35 +56,18 @@ class RepeatedSearch {
   RepeatedSearch(const RepeatedSearch&) = delete;
   RepeatedSearch& operator=(const RepeatedSearch&) = delete;
 
-  void Initialize(const SearchQuery& query, const RepeatedSearchOptions& options) {
-    query_ = query;
-    options_ = options;
-    initialized_ = true;
-  }
   // A search from scratch on the current graph (lazily reset state).
   SearchSummary Solve() {
     SearchSummary s;
-    if (!internal::ValidateSetup(initialized_, options_, &s)) return s;
+    if (!ValidateSetup(&s)) return s;
     if (options_.direction == SearchDirection::kForward) {
       s = forward_.Solve(query_, options_.search);
     } else {
       s = SolveBackward();
     }
     s.key_updates = s.heap_pushes;  // every push gives a vertex a new key
-    s.changed_cells = pending_changed_cells_;
-    pending_changed_cells_ = 0;
+    s.changed_cells = TakeChangedCells();
     return s;
-  }
-  void MoveStart(const Cell& cell, int heading = kAnyHeading) {
-    query_.start = cell;
-    query_.start_heading = heading;
-  }
-  // Nothing to repair: the next search reads the current map. Only counted.
-  void NotifyCellsChanged(std::span<const CellId> cells) {
-    pending_changed_cells_ += static_cast<std::int64_t>(cells.size());
-  }
-  void NotifyCellsChanged(const std::vector<CellId>& cells) {
-    NotifyCellsChanged(std::span<const CellId>(cells));
   }
   void ResetCostModel(const Graph& graph) { ResetGraph(graph, ""); }
   void ResetGraph(const Graph& graph, const std::string& /*reason*/) {
@@ -96,7 +80,6 @@ class RepeatedSearch {
     forward_.Clear();
     backward_.Clear();
   }
-  const SearchQuery& query() const { return query_; }
 
  private:
   // The forward best-first search on the reversed graph, from the goal cell to the start
@@ -122,10 +105,6 @@ class RepeatedSearch {
   BestFirstSearch<Graph> forward_;
   ReversedGraph<Graph> reversed_;
   BestFirstSearch<ReversedGraph<Graph>, /*kRoundedKeys=*/false> backward_;
-  SearchQuery query_;
-  RepeatedSearchOptions options_;
-  bool initialized_ = false;
-  std::int64_t pending_changed_cells_ = 0;
 };
 
 }  // namespace riskplan
