@@ -72,20 +72,28 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
   friend Core;
 
  public:
-  using typename Core::Heuristic;
-
   explicit AnytimeDStar(const Graph& graph) : Core(graph) {}
 
-  SearchSummary Solve() {
-    StopWatch watch;
-    SearchSummary s;
-    double pending_seconds = 0.0;
-    bool seeded = false;
-    if (!this->BeginSolve(watch, &s, &pending_seconds, &seeded)) return s;
+  void Clear() {
+    incons_ = {};
+    Core::Clear();
+  }
+
+  // The weight of the last iteration run.
+  double weight() const { return alpha_; }
+
+ private:
+  using Node = internal::AnytimeNode;
+  using Core::graph_, Core::options_, Core::records_, Core::heap_, Core::k_m_, Core::rhs_start_,
+      Core::start_underconsistent_, Core::start_cell_, Core::start_dirty_;
+
+  // Policy members of internal::IncrementalCore.
+  // Solve's body: Main's loop over the remaining weights (file comment).
+  void Search(const StopWatch& watch, bool seeded, SearchSummary* s) {
     const std::vector<double>& schedule = options_.weight_schedule;
     if (!seeded && changed_) {
       if (options_.restart_schedule_after_changes) stage_ = 0;
-      BeginIteration(schedule[stage_], &s);
+      BeginIteration(schedule[stage_], s);
     }
     changed_ = false;
     SearchSummary best;  // the last path completed in this Solve
@@ -94,11 +102,11 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
       if (completed_) {
         if (stage_ + 1 >= schedule.size()) break;
         ++stage_;
-        BeginIteration(schedule[stage_], &s);
+        BeginIteration(schedule[stage_], s);
       }
-      const internal::StageRecorder stage(Graph::kName, alpha_, s);
-      const bool ok = this->ComputeShortestPath(&s, watch);
-      stage.Record(ok, rhs_start_, &s);
+      const internal::StageRecorder stage(Graph::kName, alpha_, *s);
+      const bool ok = this->ComputeShortestPath(s, watch);
+      stage.Record(ok, rhs_start_, s);
       if (!ok) break;
       completed_ = true;
       if (std::isinf(rhs_start_)) break;
@@ -115,41 +123,24 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
       best.quality = alpha_ <= 1.0 ? ResultQuality::kExact : ResultQuality::kBoundedSuboptimal;
     }
     if (have_best) {
-      if (s.status != SearchStatus::kSolved) {
-        s.note = "stopped at weight " + std::to_string(alpha_) + " (" + s.message +
-                 "): answer of the last completed weight";
-        s.message.clear();
+      if (s->status != SearchStatus::kSolved) {
+        s->note = "stopped at weight " + std::to_string(alpha_) + " (" + s->message +
+                  "): answer of the last completed weight";
+        s->message.clear();
       }
-      s.status = SearchStatus::kSolved;
-      s.path = std::move(best.path);
-      s.vertices = std::move(best.vertices);
-      s.breakdown = best.breakdown;
-      s.cost = best.cost;
-      s.quality = best.quality;
-      s.suboptimality_bound = best.suboptimality_bound;
-    } else if (s.status == SearchStatus::kSolved) {
-      s.status = SearchStatus::kNoPath;
-      s.message = std::isinf(rhs_start_) ? "the goal is not reachable from the start"
-                                         : "internal error: no path along the g-values";
+      s->status = SearchStatus::kSolved;
+      s->path = std::move(best.path);
+      s->vertices = std::move(best.vertices);
+      s->breakdown = best.breakdown;
+      s->cost = best.cost;
+      s->quality = best.quality;
+      s->suboptimality_bound = best.suboptimality_bound;
+    } else if (s->status == SearchStatus::kSolved) {
+      s->status = SearchStatus::kNoPath;
+      s->message = std::isinf(rhs_start_) ? "the goal is not reachable from the start"
+                                          : "internal error: no path along the g-values";
     }
-    s.time_in_seconds = pending_seconds + watch.Seconds();
-    return s;
   }
-
-  void Clear() {
-    incons_ = {};
-    Core::Clear();
-  }
-
-  // The weight of the last iteration run.
-  double weight() const { return alpha_; }
-
- private:
-  using Node = internal::AnytimeNode;
-  using Core::graph_, Core::options_, Core::records_, Core::heap_, Core::k_m_, Core::rhs_start_,
-      Core::start_underconsistent_, Core::start_cell_, Core::start_dirty_;
-
-  // Policy members of internal::IncrementalCore.
   static constexpr bool kPopUnderconsistent = true;
   static constexpr bool kCachedPathMayBeCheaper = true;  // g(s*) <= alpha * optimum is the claim
   bool UsesHeuristic() const { return true; }

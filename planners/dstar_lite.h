@@ -156,33 +156,7 @@ class DStarLite
   friend Core;
 
  public:
-  using typename Core::Heuristic;
-
   explicit DStarLite(const Graph& graph) : Core(graph) {}
-
-  // Computes (first call) or repairs (later calls) the shortest path from the current start to the
-  // goal cell. Never restarts unless the state had to be re-initialised (Summary::reinitialized).
-  SearchSummary Solve() {
-    StopWatch watch;
-    SearchSummary s;
-    double pending_seconds = 0.0;
-    bool seeded = false;
-    if (!this->BeginSolve(watch, &s, &pending_seconds, &seeded)) return s;
-    this->ComputeShortestPath(&s, watch);
-    if (s.status == SearchStatus::kSolved) {
-      if (std::isinf(rhs_start_)) {
-        s.status = SearchStatus::kNoPath;
-        s.message = "the goal is not reachable from the start";
-      } else if (!this->ExtractPathAlong(&s)) {
-        s.status = SearchStatus::kNoPath;
-        s.message = "internal error: the g-values do not lead from the start to the goal";
-      } else {
-        s.quality = ResultQuality::kExact;
-      }
-    }
-    s.time_in_seconds = pending_seconds + watch.Seconds();
-    return s;
-  }
 
   // Verifies the invariants of the file comment over every vertex; O(V * degree), for tests.
   bool CheckInvariants(std::string* error) const {
@@ -219,6 +193,20 @@ class DStarLite
       Core::k_m_, Core::rhs_start_, Core::start_underconsistent_, Core::start_cell_, Core::kInf;
 
   // Policy members of internal::IncrementalCore.
+  // Solve's body: repairs, then reads the path off the g-values.
+  void Search(const StopWatch& watch, bool /*seeded*/, SearchSummary* s) {
+    this->ComputeShortestPath(s, watch);
+    if (s->status != SearchStatus::kSolved) return;
+    if (std::isinf(rhs_start_)) {
+      s->status = SearchStatus::kNoPath;
+      s->message = "the goal is not reachable from the start";
+    } else if (!this->ExtractPathAlong(s)) {
+      s->status = SearchStatus::kNoPath;
+      s->message = "internal error: the g-values do not lead from the start to the goal";
+    } else {
+      s->quality = ResultQuality::kExact;
+    }
+  }
   static constexpr bool kPopUnderconsistent = false;  // UpdateVertex re-keys or removes it
   static constexpr bool kCachedPathMayBeCheaper = false;
   bool UsesHeuristic() const { return options_.use_heuristic; }

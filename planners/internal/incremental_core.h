@@ -11,6 +11,10 @@
 //   bool ReachedStart(const Key& top) const      the loop's termination test {10''}
 //   void UpdateVertex(VertexId, Node&, C&)       queueing a vertex whose g or rhs changed, with
 //                                                Requeue / Dequeue below (C: the counters)
+//   void Search(const StopWatch&, bool seeded, SearchSummary*)
+//                                                Solve's body once the checks passed (`seeded`:
+//                                                the state was just (re)built), with
+//                                                ComputeShortestPath and ExtractPathAlong
 //   void OnExpandedOverconsistent(Node&)         after g := rhs (Anytime D*: into CLOSED)
 //   bool UsesHeuristic() const                   false: h = 0 and k_m stays 0
 //   double StartMoveWeight() const               k_m += weight * h(s_last, s_start)
@@ -22,10 +26,10 @@
 //   static constexpr bool kCachedPathMayBeCheaper  accept a cached path costing less than rhs(s*)
 //                                                (a bound, not an exact value, is known)
 //
-// Derived declares `friend` this class for its private policy members and inherits the public
-// interface (Initialize, MoveStart, NotifyCellsChanged, ResetCostModel, ResetGraph,
-// RequestReinitialization, Clear, query, graph, G, Rhs, k_m, QueueSize); it writes Solve with
-// BeginSolve, ComputeShortestPath and ExtractPathAlong.
+// Derived declares `friend` this class for its private policy members, forwards its constructor
+// and inherits the public interface (Initialize, Solve, MoveStart, NotifyCellsChanged,
+// ResetCostModel, ResetGraph, RequestReinitialization, Clear, query, graph, G, Rhs, k_m,
+// QueueSize).
 #pragma once
 
 #include <algorithm>
@@ -67,6 +71,21 @@ class IncrementalCore {
     query_ = query;
     initialized_ = true;
     RequestReinitialization("");
+  }
+
+  // Computes (first call) or repairs (later calls) the path from the current start to the goal
+  // cell: BeginSolve's checks and seeding, then Derived's Search. Never restarts unless the state
+  // had to be re-initialised (Summary::reinitialized). The Summary's time includes what
+  // MoveStart and NotifyCellsChanged spent since the last Solve.
+  SearchSummary Solve() {
+    StopWatch watch;
+    SearchSummary s;
+    double pending_seconds = 0.0;
+    bool seeded = false;
+    if (!BeginSolve(watch, &s, &pending_seconds, &seeded)) return s;
+    derived().Search(watch, seeded, &s);
+    s.time_in_seconds = pending_seconds + watch.Seconds();
+    return s;
   }
 
   // The robot moved (or the caller wants a path from elsewhere). Keys stay valid through k_m:
