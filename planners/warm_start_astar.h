@@ -185,13 +185,7 @@ class WarmStartAStar {
           l->next_cost = next_now;
         }
       }
-      if (best < H(u) - Tolerance(best)) {
-        internal::LearnedNode& n = learned_.Touch(u);
-        n.h = best;
-        n.next = best_v;
-        n.next_cost = best_cost;
-        queue.push({best, u});
-      }
+      if (best < H(u) - Tolerance(best)) LowerH(u, best, best_v, best_cost, &queue);
     }
     // Propagate lowered values to predecessors, cheapest first.
     while (!queue.empty()) {
@@ -204,11 +198,7 @@ class WarmStartAStar {
         if (graph_->CellIdOf(p) == goal_cell_) return;
         const double through = c + ht;
         if (H(p) > through + Tolerance(through)) {
-          internal::LearnedNode& n = learned_.Touch(p);
-          n.h = through;
-          n.next = t;
-          n.next_cost = c;
-          queue.push({through, p});
+          LowerH(p, through, t, c, &queue);
           ++pending_.rhs_updates;
         }
       });
@@ -255,6 +245,16 @@ class WarmStartAStar {
   };
 
   static double Tolerance(double v) { return 1e-10 * std::max(1.0, std::abs(v)); }
+
+  // The consistency procedure's step: u learns the lower h = c(u, next) + h(next), its path
+  // pointer follows the vertex that gave it, and u is queued to pass it on to its predecessors.
+  void LowerH(VertexId u, double h, VertexId next, double next_cost, Queue* queue) {
+    internal::LearnedNode& n = learned_.Touch(u);
+    n.h = h;
+    n.next = next;
+    n.next_cost = next_cost;
+    queue->push({h, u});
+  }
 
   void MakeH0() {
     HeuristicOptions hopt;
