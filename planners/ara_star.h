@@ -34,6 +34,7 @@
 #include "riskplan/planners/internal/lazy_records.h"
 #include "riskplan/planners/internal/scratch_lifecycle.h"
 #include "riskplan/planners/internal/stage_recorder.h"
+#include "riskplan/planners/search_graph.h"
 #include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
@@ -65,8 +66,7 @@ struct AraNode {
 template <class Graph>
 class AraStar : public internal::ScratchLifecycle<AnytimeOptions> {
  public:
-  using Heuristic =
-      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, false));
+  using Heuristic = HeuristicOf<Graph>;
 
   explicit AraStar(const Graph& graph) : graph_(&graph), heap_(Positions{&records_}) {}
   AraStar(const AraStar&) = delete;

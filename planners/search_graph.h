@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "riskplan/core/check.h"
 #include "riskplan/core/types.h"
@@ -64,6 +65,12 @@ concept SearchGraph = requires(const G& g, VertexId v, CellId c, const Cell& cel
   // start); admissible unless the options ask for the risk term.
   { g.MakeHeuristic(cell, ho, true)(v) } -> std::convertible_to<double>;
 };
+
+// The type of a graph's heuristic callable, for searches that keep one between calls. The
+// `reverse` flag of MakeHeuristic is a run-time choice: both directions have this type.
+template <class G>
+using HeuristicOf =
+    decltype(std::declval<const G&>().MakeHeuristic(Cell{}, HeuristicOptions{}, false));
 
 // Vertex ids are 32-bit: a graph indexes at most this many vertices.
 inline constexpr std::int64_t kMaxVertices = std::numeric_limits<VertexId>::max();

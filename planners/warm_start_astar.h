@@ -59,6 +59,7 @@
 #include "riskplan/planners/internal/lazy_records.h"
 #include "riskplan/planners/internal/open_list.h"
 #include "riskplan/planners/internal/stop_checker.h"
+#include "riskplan/planners/search_graph.h"
 #include "riskplan/planners/search_options.h"
 #include "riskplan/planners/search_state.h"
 #include "riskplan/planners/search_summary.h"
@@ -107,8 +108,7 @@ struct LearnedNode {
 template <class Graph>
 class WarmStartAStar {
  public:
-  using Heuristic =
-      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, false));
+  using Heuristic = HeuristicOf<Graph>;
 
   explicit WarmStartAStar(const Graph& graph) : graph_(&graph) {}
 

@@ -49,6 +49,7 @@
 #include "riskplan/planners/internal/lazy_records.h"
 #include "riskplan/planners/internal/path_cache.h"
 #include "riskplan/planners/internal/stop_checker.h"
+#include "riskplan/planners/search_graph.h"
 #include "riskplan/planners/search_options.h"
 #include "riskplan/planners/search_summary.h"
 
@@ -57,8 +58,7 @@ namespace riskplan::internal {
 template <class Derived, class Graph, class Node, class Options, int kHeapArity = 4>
 class IncrementalCore {
  public:
-  using Heuristic =
-      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, true));
+  using Heuristic = HeuristicOf<Graph>;
 
   explicit IncrementalCore(const Graph& graph) : graph_(&graph), heap_(Positions{&records_}) {}
   IncrementalCore(const IncrementalCore&) = delete;
