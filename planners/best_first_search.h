@@ -116,9 +116,7 @@ class BestFirstSearch {
   }
 
   void Finish(VertexId goal_vertex, const SearchOptions& o, bool exact, SearchSummary* s) {
-    std::vector<VertexId> rev;
-    for (VertexId v = goal_vertex; v != kInvalidVertex; v = state_.Get(v).parent) rev.push_back(v);
-    internal::FillPath(*graph_, std::vector<VertexId>(rev.rbegin(), rev.rend()), s);
+    internal::FillPath(*graph_, state_.PathTo(goal_vertex), s);
     s->cost = state_.Get(goal_vertex).g;
     s->status = SearchStatus::kSolved;
     if (o.risk_heuristic || o.algorithm == SearchAlgorithm::kGreedy) {

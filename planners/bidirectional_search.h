@@ -143,9 +143,7 @@ class BidirectionalSearch {
       s->message = "the goal is not reachable from the start";
       return;
     }
-    std::vector<VertexId> path;
-    for (VertexId v = meet; v != kInvalidVertex; v = fwd_.state.Get(v).parent) path.push_back(v);
-    std::reverse(path.begin(), path.end());
+    std::vector<VertexId> path = fwd_.state.PathTo(meet);
     for (VertexId v = bwd_.state.Get(meet).parent; v != kInvalidVertex;
          v = bwd_.state.Get(v).parent) {
       path.push_back(v);

@@ -4,9 +4,11 @@
 // (internal/stamped_array.h).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "riskplan/core/types.h"
 #include "riskplan/planners/internal/stamped_array.h"
@@ -52,6 +54,14 @@ class SearchState {
                    : std::numeric_limits<double>::infinity();
   }
   std::size_t size() const { return nodes_.size(); }
+  // The search tree's path from its root (a source of this search) to v, along the parent
+  // pointers: root first.
+  std::vector<VertexId> PathTo(VertexId v) const {
+    std::vector<VertexId> path;
+    for (; v != kInvalidVertex; v = Get(v).parent) path.push_back(v);
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
 
  private:
   // The stamp holds 2 * generation + closed: the count wraps after 2^31 - 1 searches.

@@ -365,10 +365,7 @@ class WarmStartAStar {
         ++learned_count;
       }
     }
-    std::vector<VertexId> path;
-    for (VertexId v = best; v != kInvalidVertex; v = state_.Get(v).parent) path.push_back(v);
-    std::reverse(path.begin(), path.end());
-    internal::FillPath(*graph_, std::move(path), s);
+    internal::FillPath(*graph_, state_.PathTo(best), s);
     s->cost = s->breakdown.total;
     s->quality = ResultQuality::kNone;
     if (!s->note.empty()) s->note += "; ";
@@ -381,9 +378,7 @@ class WarmStartAStar {
   // Builds the path (A* prefix, then the reused chain), learns h on the expanded vertices and
   // leaves next-pointers along the new prefix.
   void Finish(VertexId reached, double f_star, bool via_chain, SearchSummary* s) {
-    std::vector<VertexId> path;
-    for (VertexId v = reached; v != kInvalidVertex; v = state_.Get(v).parent) path.push_back(v);
-    std::reverse(path.begin(), path.end());
+    std::vector<VertexId> path = state_.PathTo(reached);
     const std::size_t prefix = path.size();
     if (via_chain) {
       for (VertexId v = learned_.Raw(reached).next; v != kInvalidVertex; v = learned_.Raw(v).next) {
