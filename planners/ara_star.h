@@ -32,6 +32,9 @@
 #include "riskplan/planners/internal/endpoints.h"
 #include "riskplan/planners/internal/key_heap.h"
 #include "riskplan/planners/internal/lazy_records.h"
+#include "riskplan/planners/internal/scratch_lifecycle.h"
+#include "riskplan/planners/internal/stage_recorder.h"
+#include "riskplan/planners/search_graph.h"
 #include "riskplan/planners/search_summary.h"
 
 namespace riskplan {
@@ -61,30 +64,14 @@ struct AraNode {
 }  // namespace internal
 
 template <class Graph>
-class AraStar {
+class AraStar : public internal::ScratchLifecycle<AnytimeOptions> {
  public:
-  using Heuristic =
-      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, false));
+  using Heuristic = HeuristicOf<Graph>;
 
   explicit AraStar(const Graph& graph) : graph_(&graph), heap_(Positions{&records_}) {}
   AraStar(const AraStar&) = delete;
   AraStar& operator=(const AraStar&) = delete;
 
-  void Initialize(const SearchQuery& query, const AnytimeOptions& options) {
-    query_ = query;
-    options_ = options;
-    initialized_ = true;
-  }
-  void MoveStart(const Cell& cell, int heading = kAnyHeading) {
-    query_.start = cell;
-    query_.start_heading = heading;
-  }
-  void NotifyCellsChanged(std::span<const CellId> cells) {
-    pending_changed_cells_ += static_cast<std::int64_t>(cells.size());
-  }
-  void NotifyCellsChanged(const std::vector<CellId>& cells) {
-    NotifyCellsChanged(std::span<const CellId>(cells));
-  }
   void ResetCostModel(const Graph& graph) { graph_ = &graph; }
   void ResetGraph(const Graph& graph, const std::string& /*reason*/) { graph_ = &graph; }
   void Clear() {
@@ -92,45 +79,29 @@ class AraStar {
     heap_.Release();
     incons_ = {};
   }
-  const SearchQuery& query() const { return query_; }
 
   // Runs the whole schedule from scratch (ARA*'s Main).
   SearchSummary Solve() {
     StopWatch watch;
     SearchSummary s;
-    s.changed_cells = pending_changed_cells_;
-    pending_changed_cells_ = 0;
-    if (!internal::ValidateSetup(initialized_, options_, &s)) return s;
+    s.changed_cells = TakeChangedCells();
+    if (!ValidateSetup(&s)) return s;
     if (!internal::ValidateQuery(*graph_, query_, &s)) return s;
     Begin(&s);
     double bound = kInf;
     for (std::size_t i = 0; i < options_.weight_schedule.size(); ++i) {
       const double alpha = options_.weight_schedule[i];
-      StopWatch stage_watch;
-      const std::int64_t expansions_before = s.expansions;
+      const internal::StageRecorder stage(Graph::kName, alpha, s);
       if (i > 0) NextStage(alpha, &s);
       alpha_ = alpha;
       const bool completed = ImprovePath(&s, watch);
-      StageSummary st;
-      st.graph = Graph::kName;
-      st.heuristic_weight = alpha;
-      st.expansions = s.expansions - expansions_before;
-      st.time_in_seconds = stage_watch.Seconds();
-      st.cost = best_goal_g_;
-      if (!completed) {
-        st.status = s.status;
-        s.stages.push_back(st);
-        break;
-      }
+      stage.Record(completed, best_goal_g_, &s);
+      if (!completed) break;
       if (std::isinf(best_goal_g_)) {
-        st.status = SearchStatus::kNoPath;
-        s.stages.push_back(st);
         s.status = SearchStatus::kNoPath;
         s.message = "the goal is not reachable from the start";
         break;
       }
-      st.status = SearchStatus::kSolved;
-      s.stages.push_back(st);
       bound = std::min(alpha, best_goal_g_ / LowerBound());
       if (bound <= 1.0) break;
     }
@@ -295,10 +266,6 @@ class AraStar {
   using Heap = internal::IndexedKeyHeap<Positions>;
 
   const Graph* graph_;
-  SearchQuery query_;
-  AnytimeOptions options_;
-  bool initialized_ = false;
-  std::int64_t pending_changed_cells_ = 0;
   internal::LazyRecords<Node> records_;
   Heap heap_;
   std::vector<VertexId> incons_;

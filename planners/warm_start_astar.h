@@ -59,6 +59,7 @@
 #include "riskplan/planners/internal/lazy_records.h"
 #include "riskplan/planners/internal/open_list.h"
 #include "riskplan/planners/internal/stop_checker.h"
+#include "riskplan/planners/search_graph.h"
 #include "riskplan/planners/search_options.h"
 #include "riskplan/planners/search_state.h"
 #include "riskplan/planners/search_summary.h"
@@ -107,8 +108,7 @@ struct LearnedNode {
 template <class Graph>
 class WarmStartAStar {
  public:
-  using Heuristic =
-      decltype(std::declval<const Graph&>().MakeHeuristic(Cell{}, HeuristicOptions{}, false));
+  using Heuristic = HeuristicOf<Graph>;
 
   explicit WarmStartAStar(const Graph& graph) : graph_(&graph) {}
 
@@ -185,13 +185,7 @@ class WarmStartAStar {
           l->next_cost = next_now;
         }
       }
-      if (best < H(u) - Tolerance(best)) {
-        internal::LearnedNode& n = learned_.Touch(u);
-        n.h = best;
-        n.next = best_v;
-        n.next_cost = best_cost;
-        queue.push({best, u});
-      }
+      if (best < H(u) - Tolerance(best)) LowerH(u, best, best_v, best_cost, &queue);
     }
     // Propagate lowered values to predecessors, cheapest first.
     while (!queue.empty()) {
@@ -204,11 +198,7 @@ class WarmStartAStar {
         if (graph_->CellIdOf(p) == goal_cell_) return;
         const double through = c + ht;
         if (H(p) > through + Tolerance(through)) {
-          internal::LearnedNode& n = learned_.Touch(p);
-          n.h = through;
-          n.next = t;
-          n.next_cost = c;
-          queue.push({through, p});
+          LowerH(p, through, t, c, &queue);
           ++pending_.rhs_updates;
         }
       });
@@ -255,6 +245,16 @@ class WarmStartAStar {
   };
 
   static double Tolerance(double v) { return 1e-10 * std::max(1.0, std::abs(v)); }
+
+  // The consistency procedure's step: u learns the lower h = c(u, next) + h(next), its path
+  // pointer follows the vertex that gave it, and u is queued to pass it on to its predecessors.
+  void LowerH(VertexId u, double h, VertexId next, double next_cost, Queue* queue) {
+    internal::LearnedNode& n = learned_.Touch(u);
+    n.h = h;
+    n.next = next;
+    n.next_cost = next_cost;
+    queue->push({h, u});
+  }
 
   void MakeH0() {
     HeuristicOptions hopt;
@@ -365,10 +365,7 @@ class WarmStartAStar {
         ++learned_count;
       }
     }
-    std::vector<VertexId> path;
-    for (VertexId v = best; v != kInvalidVertex; v = state_.Get(v).parent) path.push_back(v);
-    std::reverse(path.begin(), path.end());
-    internal::FillPath(*graph_, std::move(path), s);
+    internal::FillPath(*graph_, state_.PathTo(best), s);
     s->cost = s->breakdown.total;
     s->quality = ResultQuality::kNone;
     if (!s->note.empty()) s->note += "; ";
@@ -381,9 +378,7 @@ class WarmStartAStar {
   // Builds the path (A* prefix, then the reused chain), learns h on the expanded vertices and
   // leaves next-pointers along the new prefix.
   void Finish(VertexId reached, double f_star, bool via_chain, SearchSummary* s) {
-    std::vector<VertexId> path;
-    for (VertexId v = reached; v != kInvalidVertex; v = state_.Get(v).parent) path.push_back(v);
-    std::reverse(path.begin(), path.end());
+    std::vector<VertexId> path = state_.PathTo(reached);
     const std::size_t prefix = path.size();
     if (via_chain) {
       for (VertexId v = learned_.Raw(reached).next; v != kInvalidVertex; v = learned_.Raw(v).next) {
