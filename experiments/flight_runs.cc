@@ -49,7 +49,8 @@ sim::MissionOptions MakeFlightOptions(const FlightConfig& c) {
   return o;
 }
 
-FlightResult FlyMission(const maps::World& world, const sim::MissionOptions& options) {
+FlightResult FlyMission(const maps::World& world, const sim::MissionOptions& options,
+                        const PlanHook& hook) {
   std::string error;
   std::unique_ptr<sim::Mission> mission = sim::Mission::Create(world, options, &error);
   if (!mission) {
@@ -59,7 +60,8 @@ FlightResult FlyMission(const maps::World& world, const sim::MissionOptions& opt
   FlightResult out;
   out.goals = mission->goals();
   out.start = mission->start();
-  mission->SetPlanObserver([&out](int goal, const sim::ReplanInput& in, const sim::PlanResult& r) {
+  const sim::Mission& flown = *mission;
+  mission->SetPlanObserver([&](int goal, const sim::ReplanInput& in, const sim::PlanResult& r) {
     ReplanSample s;
     s.goal = goal;
     s.time_in_seconds = in.time_in_seconds;
@@ -75,6 +77,7 @@ FlightResult FlyMission(const maps::World& world, const sim::MissionOptions& opt
       if (st.status == SearchStatus::kBudgetExhausted) s.stage_budget_exhausted = true;
     }
     out.replans.push_back(std::move(s));
+    if (hook) hook(flown, goal, in, r);
   });
   const std::string path = TemporaryLogPath();
   // Removed at the end of the flight, and by the signal handler if the process is ended first.

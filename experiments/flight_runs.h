@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -69,9 +70,16 @@ struct FlightResult {
 
 // LoadWorldOrThrow (a built-in world or a world file) is in experiments/planning_setup.h.
 
+// Called after every plan with the mission (whose map() is the map the plan was made on), the
+// goal, the policy's input and its result; it must not change the flight.
+using PlanHook = std::function<void(const sim::Mission& mission, int goal,
+                                    const sim::ReplanInput& input, const sim::PlanResult& result)>;
+
 // Flies one mission. Throws ExperimentError when the options are rejected (message from
 // sim::Mission::Create) and std::runtime_error when the log cannot be written or read back.
-FlightResult FlyMission(const maps::World& world, const sim::MissionOptions& options);
+// `hook` (may be empty) sees every plan, after the ReplanSample is recorded.
+FlightResult FlyMission(const maps::World& world, const sim::MissionOptions& options,
+                        const PlanHook& hook = {});
 
 // Rows of the world's boxes from the flight log (label, centre, size, yaw), for plots.
 std::vector<Column> ObstacleColumns();

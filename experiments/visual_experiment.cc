@@ -14,17 +14,30 @@
 //   max_lateral_m       the largest |y - 12.5| over x 15-45 m: the street's middle (y = 21) is
 //                       8.5 m away, so "swerves to the street's middle" means more than half that;
 //                       `smooth` against `prior` is also compared paired by seed.
+//   setpoint_lateral_m  the same for the follower's reference point: flown minus setpoint is the
+//                       follower's share of the swerve.
 // trajectory.csv holds the positions at 10 Hz for the plots, obstacles.csv the houses.
+//
+// Where a swerve comes from (replans.csv): every plan of a `prior` or `smooth` flight is planned
+// again, on the map it was made on and from the same state, by both strategies (they share the
+// map's risk model and differ only in the costs and the graph), with the flight's planner and
+// with exact A* (no expansion budget, no risk heuristic). Each plan's swerve is its cells' largest
+// |y - 12.5| over x 15-45 (NaN when none lies there). On one map, `smooth`'s plan against `prior`'s
+// is the cost model's part; the same strategy's plans on the two strategies' maps is the map's.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 #include "riskplan/experiments/experiment_list.h"
 #include "riskplan/experiments/flight_runs.h"
 #include "riskplan/framework/claim_statistics.h"
 #include "riskplan/framework/verdict.h"
+#include "riskplan/sim/replanning.h"
+#include "riskplan/sim/strategy.h"
 
 namespace riskplan::experiments {
 namespace {
@@ -37,7 +50,7 @@ constexpr sim::Strategy kVisualStrategies[] = {sim::Strategy::kRisk, sim::Strate
 constexpr double kRowY = 12.5;
 
 struct Shape {
-  double gap_min = 0, house = 0, dip = 0, std = 0, lateral = 0;
+  double gap_min = 0, house = 0, dip = 0, std = 0, lateral = 0, setpoint_lateral = 0;
   int samples = 0;
 };
 
@@ -53,6 +66,7 @@ Shape MeasureShape(const std::vector<sim::StateRecord>& states) {
     if (st.x_m >= 15 && st.x_m <= 45) {
       along.push_back(st.z_m);
       s.lateral = std::max(s.lateral, std::abs(st.y_m - kRowY));
+      s.setpoint_lateral = std::max(s.setpoint_lateral, std::abs(st.sp_y_m - kRowY));
     }
   }
   s.samples = static_cast<int>(along.size());
@@ -66,6 +80,92 @@ Shape MeasureShape(const std::vector<sim::StateRecord>& states) {
   double var = 0;
   for (double z : along) var += (z - mean) * (z - mean);
   s.std = std::sqrt(var / static_cast<double>(along.size()));
+  return s;
+}
+
+// A plan's swerve: the largest |y - 12.5| of its cells' centres with x in [max(15, from_x), 45] m;
+// NaN when no cell lies there (a failed plan, or one made past the houses).
+double PlanLateral(const std::vector<Cell>& cells, const GridGeometry& g,
+                   double from_x = -std::numeric_limits<double>::infinity()) {
+  double lateral = std::numeric_limits<double>::quiet_NaN();
+  for (const Cell& c : cells) {
+    const Point3 p = g.Center(c);
+    if (p.x < std::max(15.0, from_x) || p.x > 45) continue;
+    const double d = std::abs(p.y - kRowY);
+    lateral = std::isnan(lateral) ? d : std::max(lateral, d);
+  }
+  return lateral;
+}
+
+// The cross plans (file comment): each of `prior` and `smooth`, with the flight's planner and
+// with exact A*.
+struct CrossPlan {
+  sim::Strategy strategy;
+  bool exact;
+  const char* column;
+};
+constexpr CrossPlan kCrossPlans[] = {
+    {sim::Strategy::kPrior, false, "prior_lateral_m"},
+    {sim::Strategy::kSmooth, false, "smooth_lateral_m"},
+    {sim::Strategy::kPrior, true, "prior_exact_lateral_m"},
+    {sim::Strategy::kSmooth, true, "smooth_exact_lateral_m"},
+};
+
+// The plan `cross` makes on the mission's current map from the replan's input. Throws
+// ExperimentError when the policy cannot be made (it could for the flight, so a bug).
+std::optional<sim::PlanResult> CrossPlanOn(const sim::Mission& mission, int goal,
+                                           const sim::ReplanInput& in, const CrossPlan& cross) {
+  const sim::MissionOptions& o = mission.options();
+  const sim::StrategyConfig strategy = sim::MakeStrategy(cross.strategy, o.strategy_parameters);
+  sim::PlannerChoice choice = o.planner;
+  if (cross.exact) {
+    choice.planner = "astar";
+    choice.max_expansions = 0;
+    choice.risk_heuristic = false;
+  }
+  std::string error;
+  std::unique_ptr<sim::ReplanningPolicy> policy =
+      sim::MakeReplanningPolicy(mission.map(), strategy, choice, &error);
+  if (!policy) throw ExperimentError("cross plan " + std::string(cross.column) + ": " + error);
+  policy->SetGoal(mission.goals().at(static_cast<std::size_t>(goal)));
+  return policy->OnMapUpdate(in);
+}
+
+// A replan's swerve counts the cells from 3 m ahead of the vehicle on: from there on, every plan
+// has the room to change lanes (one diagonal cell each), so it says where the plan goes, not
+// where the vehicle already is.
+double AheadX(const sim::ReplanInput& in) { return in.position_in_meters.x() + 3.0; }
+
+double CrossPlanLateral(const sim::Mission& mission, int goal, const sim::ReplanInput& in,
+                        const CrossPlan& cross) {
+  const std::optional<sim::PlanResult> r = CrossPlanOn(mission, goal, in, cross);
+  return r ? PlanLateral(r->cells, mission.map().geometry(), AheadX(in))
+           : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The pass planned on the map a flight built up to the second house's far end (x 45): from
+// (10.5, 12.5, 9.5), cruise altitude 4.5 m before the first house, heading +x, to the goal.
+constexpr double kPassStartX = 10.5, kPassStartZ = 9.5, kPassMapX = 45.0;
+
+// The pass's largest lateral offset, the y of that cell's centre (the side), and its number of
+// heading changes in the horizontal plane over x 15-45.
+struct PassShape {
+  double lateral = std::numeric_limits<double>::quiet_NaN();
+  double y = std::numeric_limits<double>::quiet_NaN();
+  int lane_changes = 0;
+};
+
+PassShape MeasurePass(const std::vector<Cell>& cells, const GridGeometry& g) {
+  PassShape s;
+  s.lateral = PlanLateral(cells, g);
+  int last_y = -1;
+  for (const Cell& c : cells) {
+    const Point3 p = g.Center(c);
+    if (p.x < 15 || p.x > 45) continue;
+    if (std::abs(p.y - kRowY) == s.lateral) s.y = p.y;
+    if (last_y >= 0 && c.y != last_y) ++s.lane_changes;
+    last_y = c.y;
+  }
   return s;
 }
 
@@ -91,7 +191,20 @@ void RunVisual(ExperimentContext& ctx) {
                                          {"house_altitude_m"},
                                          {"dip_m"},
                                          {"altitude_std_m"},
-                                         {"max_lateral_m"}});
+                                         {"max_lateral_m"},
+                                         {"setpoint_lateral_m"}});
+  std::vector<Column> replan_columns = {
+      {"seed"}, {"strategy"}, {"time_s"}, {"x_m"}, {"plan_lateral_m"}};
+  for (const CrossPlan& cross : kCrossPlans) replan_columns.push_back({cross.column});
+  Table& replans = ctx.table("replans", replan_columns);
+  Table& passes = ctx.table("passes", {{"seed"},
+                                       {"map"},
+                                       {"strategy"},
+                                       {"exact"},
+                                       {"status"},
+                                       {"lateral_m"},
+                                       {"y_m"},
+                                       {"lane_changes"}});
   Table& trajectory =
       ctx.table("trajectory", {{"strategy"}, {"time_s"}, {"x_m"}, {"y_m"}, {"z_m"}});
   ctx.SetWorkUnits(static_cast<std::int64_t>(ctx.MyRuns().size()) * 3);
@@ -100,8 +213,42 @@ void RunVisual(ExperimentContext& ctx) {
     c.seed = ctx.RunSeed(run);
     for (sim::Strategy strategy : kVisualStrategies) {
       c.strategy = strategy;
-      const FlightResult f = FlyMission(world, MakeFlightOptions(c));
       const std::string name(EnumToString(strategy));
+      PlanHook hook;
+      bool passed = false;
+      if (strategy != sim::Strategy::kRisk) {  // `risk`'s map prices unknown space differently
+        hook = [&](const sim::Mission& mission, int goal, const sim::ReplanInput& in,
+                   const sim::PlanResult& r) {
+          if (!passed && in.position_in_meters.x() > kPassMapX) {
+            passed = true;
+            sim::ReplanInput pass = in;
+            pass.position_in_meters = Eigen::Vector3d(kPassStartX, kRowY, kPassStartZ);
+            pass.velocity_in_meters_per_second = Eigen::Vector3d(1.0, 0.0, 0.0);
+            for (const CrossPlan& cross : kCrossPlans) {
+              const std::optional<sim::PlanResult> p = CrossPlanOn(mission, goal, pass, cross);
+              const PassShape shape =
+                  p ? MeasurePass(p->cells, mission.map().geometry()) : PassShape{};
+              AddRunRow(passes, run,
+                        {Table::Cell(std::to_string(c.seed)), Table::Cell(name),
+                         Table::Cell(std::string(EnumToString(cross.strategy))),
+                         Table::Cell(cross.exact ? 1 : 0),
+                         Table::Cell(p ? std::string(EnumToString(p->summary.status))
+                                       : std::string("none")),
+                         Table::Cell(shape.lateral), Table::Cell(shape.y),
+                         Table::Cell(shape.lane_changes)});
+            }
+          }
+          std::vector<std::string> row = {
+              Table::Cell(std::to_string(c.seed)), Table::Cell(name),
+              Table::Cell(in.time_in_seconds), Table::Cell(in.position_in_meters.x()),
+              Table::Cell(PlanLateral(r.cells, mission.map().geometry(), AheadX(in)))};
+          for (const CrossPlan& cross : kCrossPlans) {
+            row.push_back(Table::Cell(CrossPlanLateral(mission, goal, in, cross)));
+          }
+          AddRunRow(replans, run, row);
+        };
+      }
+      const FlightResult f = FlyMission(world, MakeFlightOptions(c), hook);
       const Shape shape = MeasureShape(f.log.States());
       const sim::MissionSummary& s = f.summary;
       AddRunRow(flights, run,
@@ -110,7 +257,8 @@ void RunVisual(ExperimentContext& ctx) {
                  Table::Cell(s.simulated_time_in_seconds), Table::Cell(s.energy_in_joules),
                  Table::Cell(s.distance_flown_in_meters), Table::Cell(s.expansions),
                  Table::Cell(shape.samples), Table::Cell(shape.gap_min), Table::Cell(shape.house),
-                 Table::Cell(shape.dip), Table::Cell(shape.std), Table::Cell(shape.lateral)});
+                 Table::Cell(shape.dip), Table::Cell(shape.std), Table::Cell(shape.lateral),
+                 Table::Cell(shape.setpoint_lateral)});
       AddTrajectoryRows(trajectory, run, name, f.log, 10.0);
       if (strategy == kVisualStrategies[0]) {
         AddObstacleRows(ctx.table("obstacles", ObstacleColumns()), run, f.log);
@@ -118,6 +266,101 @@ void RunVisual(ExperimentContext& ctx) {
       ctx.UnitDone();
     }
   }
+}
+
+// Where the swerve comes from (file comment), per flown strategy: the follower's share (flown
+// minus setpoint), the pass planned on the flight's own map by both cost models (same map, same
+// start), and the largest swerve the replans of x 13-42 m planned ahead with either cost model.
+// Empty for folders written before replans.csv and passes.csv existed.
+std::string SwerveCauseMarkdown(const SummaryInput& input) {
+  if (!input.tables.count("replans") || !input.tables.count("passes")) return "";
+  const CsvTable& f = input.tables.at("flights");
+  const CsvTable& p = input.tables.at("passes");
+  const CsvTable& r = input.tables.at("replans");
+  if (f.ColumnIndex("setpoint_lateral_m") < 0) return "";
+  const std::vector<std::string> fs = f.Strings("strategy");
+  const std::vector<double> frun = f.Numbers("run"), flown = f.Numbers("max_lateral_m"),
+                            setpoint = f.Numbers("setpoint_lateral_m");
+  const std::vector<std::string> pmap = p.Strings("map"), pcost = p.Strings("strategy");
+  const std::vector<double> prun = p.Numbers("run"), pexact = p.Numbers("exact"),
+                            plat = p.Numbers("lateral_m"), pturns = p.Numbers("lane_changes");
+  const std::vector<std::string> rs = r.Strings("strategy");
+  const std::vector<double> rrun = r.Numbers("run"), rx = r.Numbers("x_m"),
+                            rprior = r.Numbers("prior_lateral_m"),
+                            rsmooth = r.Numbers("smooth_lateral_m");
+  auto interval = [](const std::vector<double>& v) {
+    return v.size() >= 2 ? FormatInterval(MeanInterval(v), 2) : std::string("n/a");
+  };
+  std::vector<std::vector<std::string>> rows;
+  for (sim::Strategy strategy : {sim::Strategy::kPrior, sim::Strategy::kSmooth}) {
+    const std::string name(EnumToString(strategy));
+    std::vector<double> fl, sp, follower;
+    for (std::size_t i = 0; i < f.rows.size(); ++i) {
+      if (fs[i] != name) continue;
+      fl.push_back(flown[i]);
+      sp.push_back(setpoint[i]);
+      follower.push_back(flown[i] - setpoint[i]);
+    }
+    // Per run: the passes by cost model and exactness; the largest swerve planned ahead.
+    std::map<int, std::map<std::pair<std::string, int>, std::pair<double, double>>> pass;
+    for (std::size_t i = 0; i < p.rows.size(); ++i) {
+      if (pmap[i] == name && std::isfinite(plat[i])) {
+        pass[static_cast<int>(prun[i])][{pcost[i], static_cast<int>(pexact[i])}] = {plat[i],
+                                                                                    pturns[i]};
+      }
+    }
+    std::vector<double> pass_prior, pass_smooth, pass_diff, pass_diff_exact, turns_prior,
+        turns_smooth;
+    for (const auto& [run, by] : pass) {
+      const auto pr = by.find({"prior", 0}), sm = by.find({"smooth", 0}),
+                 pre = by.find({"prior", 1}), sme = by.find({"smooth", 1});
+      if (pr == by.end() || sm == by.end()) continue;
+      pass_prior.push_back(pr->second.first);
+      pass_smooth.push_back(sm->second.first);
+      pass_diff.push_back(sm->second.first - pr->second.first);
+      turns_prior.push_back(pr->second.second);
+      turns_smooth.push_back(sm->second.second);
+      if (pre != by.end() && sme != by.end()) {
+        pass_diff_exact.push_back(sme->second.first - pre->second.first);
+      }
+    }
+    std::map<int, std::pair<double, double>> ahead;  // run: largest prior's, smooth's
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+      if (rs[i] != name || rx[i] < 13 || rx[i] >= 42) continue;
+      auto [it, fresh] = ahead.try_emplace(static_cast<int>(rrun[i]), -1.0, -1.0);
+      if (std::isfinite(rprior[i])) it->second.first = std::max(it->second.first, rprior[i]);
+      if (std::isfinite(rsmooth[i])) it->second.second = std::max(it->second.second, rsmooth[i]);
+    }
+    std::vector<double> ahead_prior, ahead_smooth;
+    for (const auto& [run, v] : ahead) {
+      if (v.first < 0 || v.second < 0) continue;
+      ahead_prior.push_back(v.first);
+      ahead_smooth.push_back(v.second);
+    }
+    auto mean = [](const std::vector<double>& v) {
+      if (v.empty()) return std::string("n/a");
+      double sum = 0;
+      for (double x : v) sum += x;
+      return FormatFixed(sum / static_cast<double>(v.size()), 2);
+    };
+    rows.push_back({name, std::to_string(fl.size()), interval(fl), interval(sp), interval(follower),
+                    interval(pass_prior), interval(pass_smooth), interval(pass_diff),
+                    interval(pass_diff_exact), mean(turns_prior) + " / " + mean(turns_smooth),
+                    interval(ahead_prior), interval(ahead_smooth)});
+  }
+  return "\n\nWhere the swerve comes from (max |y - 12.5| over x 15-45, m; mean [95 % interval] "
+         "over "
+         "the flights). *Setpoint*: the follower's reference point. *Pass*: a plan on the map the "
+         "flight had built when it passed x = 45, from (10.5, 12.5, 9.5) heading +x to the goal, "
+         "with each strategy's costs (the flights' planner; *exact*: A* without budget or risk "
+         "heuristic), and its lane changes over x 15-45. *Planned ahead*: the largest swerve, "
+         "from 3 m ahead of the vehicle on, of a plan made from the flight's state and map at a "
+         "replan with the vehicle at x 13-42, by each strategy's costs (replans.csv).\n\n" +
+         MarkdownTable({"flights of", "flights", "flown", "setpoint", "flown - setpoint",
+                        "pass, prior's costs", "pass, smooth's costs", "smooth - prior (pass)",
+                        "smooth - prior (pass, exact)", "pass lane changes prior / smooth",
+                        "planned ahead, prior's costs", "planned ahead, smooth's costs"},
+                       rows);
 }
 
 SummaryOutput SummariseVisual(const SummaryInput& input) {
@@ -168,7 +411,8 @@ SummaryOutput SummariseVisual(const SummaryInput& input) {
                  MarkdownTable({"strategy", "flights", "reached", "crashed", "altitude over houses",
                                 "lowest altitude between houses", "dip", "altitude std (x 15-45)",
                                 "max |y - 12.5| (x 15-45)"},
-                               rows);
+                               rows) +
+                 SwerveCauseMarkdown(input);
   // The claims as verdicts (framework/verdict.h) on the mean over the seeds (normal 95 %
   // interval), and the swerve and the dip also paired by seed against `prior`.
   std::map<std::string, std::map<int, std::pair<double, double>>> by_seed;  // dip, lateral

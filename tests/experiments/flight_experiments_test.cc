@@ -181,5 +181,42 @@ TEST(VisualExperiment, ShapeMeasuresAgreeWithTheTrajectory) {
   }
 }
 
+// The cross plans are fresh policies on the flight's map: the one of the flown strategy must
+// reproduce the plan the flight flew, replan by replan (NaN when neither reaches the houses).
+TEST(VisualExperiment, CrossPlanOfTheFlownStrategyReproducesTheFlownPlan) {
+  auto tables = RunQuick("visual", 3, 1);
+  ASSERT_TRUE(tables.count("replans") && tables.count("passes"));
+  const CsvTable& r = tables.at("replans");
+  const std::vector<std::string> strategy = Column(r, "strategy");
+  const std::vector<double> own = r.Numbers("plan_lateral_m"), prior = r.Numbers("prior_lateral_m"),
+                            smooth = r.Numbers("smooth_lateral_m");
+  int compared = 0, finite = 0;
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    ASSERT_TRUE(strategy[i] == "prior" || strategy[i] == "smooth") << strategy[i];
+    const double cross = strategy[i] == "prior" ? prior[i] : smooth[i];
+    EXPECT_EQ(std::isnan(own[i]), std::isnan(cross)) << "replan row " << i;
+    if (!std::isnan(own[i])) {
+      EXPECT_EQ(own[i], cross) << "replan row " << i;
+      ++finite;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 0);
+  EXPECT_GT(finite, 0);  // some plans lead past the houses
+  // One pass per map (prior's, smooth's) and cost model (2 strategies x staged/exact), each a
+  // whole-cell offset on the 1 m grid whose cell centres lie at .5.
+  const CsvTable& p = tables.at("passes");
+  EXPECT_EQ(p.rows.size(), 8u);
+  for (double lateral : p.Numbers("lateral_m")) {
+    if (std::isnan(lateral)) continue;
+    EXPECT_EQ(lateral, std::round(lateral));
+  }
+  // The follower's share: the flown swerve stays within half a cell of the setpoint's.
+  const CsvTable& f = tables.at("flights");
+  const std::vector<double> flown = f.Numbers("max_lateral_m"),
+                            setpoint = f.Numbers("setpoint_lateral_m");
+  for (std::size_t i = 0; i < f.rows.size(); ++i) EXPECT_NEAR(flown[i], setpoint[i], 0.5);
+}
+
 }  // namespace
 }  // namespace riskplan::experiments
