@@ -15,7 +15,13 @@
 //                       8.5 m away, so "swerves to the street's middle" means more than half that;
 //                       `smooth` against `prior` is also compared paired by seed.
 //   setpoint_lateral_m  the same for the follower's reference point: flown minus setpoint is the
-//                       follower's share of the swerve.
+//                       follower's share of the swerve;
+//   setpoint_lane_changes  how often the reference point crosses from one 1 m cell row (lane) to
+//                       another over x 15-45;
+//   max_lateral_y_m     the y where max_lateral_m was reached (below 12: south of the houses);
+//   max_axis_offset_m   the largest |y - 12| over x 15-45, from the houses' centre line: the
+//                       flight line lies 0.5 m north of it, so a lane south of the houses is 1 m
+//                       further from the line than its mirror lane north; this measure is not.
 // trajectory.csv holds the positions at 10 Hz for the plots, obstacles.csv the houses.
 //
 // Where a swerve comes from (replans.csv): every plan of a `prior` or `smooth` flight is planned
@@ -48,9 +54,12 @@ constexpr sim::Strategy kVisualStrategies[] = {sim::Strategy::kRisk, sim::Strate
 // line is the cell row 12-13 (centre 12.5), so that start and goal are cell centres (a goal off a
 // centre can be further than the 0.5 m goal tolerance from where the path ends).
 constexpr double kRowY = 12.5;
+constexpr double kHousesY = 12.0;  // the houses' centre line
 
 struct Shape {
   double gap_min = 0, house = 0, dip = 0, std = 0, lateral = 0, setpoint_lateral = 0;
+  double lateral_y = kRowY, axis_offset = 0;
+  int setpoint_lane_changes = 0;
   int samples = 0;
 };
 
@@ -58,6 +67,8 @@ Shape MeasureShape(const std::vector<sim::StateRecord>& states) {
   Shape s;
   std::vector<double> over_houses, along;
   double gap_min = std::numeric_limits<double>::infinity();
+  constexpr int kNoLane = std::numeric_limits<int>::min();
+  int last_lane = kNoLane;
   for (const sim::StateRecord& st : states) {
     if (st.x_m >= 26 && st.x_m <= 34) gap_min = std::min(gap_min, st.z_m);
     if ((st.x_m >= 15 && st.x_m <= 25) || (st.x_m >= 35 && st.x_m <= 45)) {
@@ -65,7 +76,14 @@ Shape MeasureShape(const std::vector<sim::StateRecord>& states) {
     }
     if (st.x_m >= 15 && st.x_m <= 45) {
       along.push_back(st.z_m);
-      s.lateral = std::max(s.lateral, std::abs(st.y_m - kRowY));
+      if (std::abs(st.y_m - kRowY) > s.lateral) {
+        s.lateral = std::abs(st.y_m - kRowY);
+        s.lateral_y = st.y_m;
+      }
+      s.axis_offset = std::max(s.axis_offset, std::abs(st.y_m - kHousesY));
+      const int lane = static_cast<int>(std::floor(st.sp_y_m));
+      if (last_lane != kNoLane && lane != last_lane) ++s.setpoint_lane_changes;
+      last_lane = lane;
       s.setpoint_lateral = std::max(s.setpoint_lateral, std::abs(st.sp_y_m - kRowY));
     }
   }
@@ -95,6 +113,17 @@ double PlanLateral(const std::vector<Cell>& cells, const GridGeometry& g,
     lateral = std::isnan(lateral) ? d : std::max(lateral, d);
   }
   return lateral;
+}
+
+// The y of the cell where PlanLateral is reached (the first such cell; NaN when none).
+double PlanLateralY(const std::vector<Cell>& cells, const GridGeometry& g, double from_x) {
+  const double lateral = PlanLateral(cells, g, from_x);
+  for (const Cell& c : cells) {
+    const Point3 p = g.Center(c);
+    if (p.x < std::max(15.0, from_x) || p.x > 45) continue;
+    if (std::abs(p.y - kRowY) == lateral) return p.y;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 // The cross plans (file comment): each of `prior` and `smooth`, with the flight's planner and
@@ -175,6 +204,13 @@ void RunVisual(ExperimentContext& ctx) {
   base.planner = ctx.String("planner");
   base.small_camera = ctx.quick();
   ApplyPresetParameters(ctx, &base);
+  // The turn factor of every strategy that prices turns (smooth, and its cross plans); -1: the
+  // cost preset's.
+  const double smooth_factor = ctx.Double("smooth-factor");
+  if (!(smooth_factor >= 0 || smooth_factor == -1) || !std::isfinite(smooth_factor)) {
+    throw ExperimentError("smooth-factor = " + ctx.String("smooth-factor") +
+                          " must be >= 0, or -1 for the cost preset's");
+  }
   base.start = Eigen::Vector3d(ctx.Double("start-x"), kRowY, 2.5);
   base.explicit_goals = {Eigen::Vector3d(ctx.Double("goal-x"), kRowY, 2.5)};
   base.goal_timeout_in_seconds = 120.0;
@@ -192,9 +228,12 @@ void RunVisual(ExperimentContext& ctx) {
                                          {"dip_m"},
                                          {"altitude_std_m"},
                                          {"max_lateral_m"},
-                                         {"setpoint_lateral_m"}});
-  std::vector<Column> replan_columns = {
-      {"seed"}, {"strategy"}, {"time_s"}, {"x_m"}, {"plan_lateral_m"}};
+                                         {"setpoint_lateral_m"},
+                                         {"max_lateral_y_m"},
+                                         {"max_axis_offset_m"},
+                                         {"setpoint_lane_changes"}});
+  std::vector<Column> replan_columns = {{"seed"}, {"strategy"}, {"time_s"},         {"x_m"},
+                                        {"y_m"},  {"vy_mps"},   {"plan_lateral_m"}, {"plan_y_m"}};
   for (const CrossPlan& cross : kCrossPlans) replan_columns.push_back({cross.column});
   Table& replans = ctx.table("replans", replan_columns);
   Table& passes = ctx.table("passes", {{"seed"},
@@ -239,16 +278,23 @@ void RunVisual(ExperimentContext& ctx) {
             }
           }
           std::vector<std::string> row = {
-              Table::Cell(std::to_string(c.seed)), Table::Cell(name),
-              Table::Cell(in.time_in_seconds), Table::Cell(in.position_in_meters.x()),
-              Table::Cell(PlanLateral(r.cells, mission.map().geometry(), AheadX(in)))};
+              Table::Cell(std::to_string(c.seed)),
+              Table::Cell(name),
+              Table::Cell(in.time_in_seconds),
+              Table::Cell(in.position_in_meters.x()),
+              Table::Cell(in.position_in_meters.y()),
+              Table::Cell(in.velocity_in_meters_per_second.y()),
+              Table::Cell(PlanLateral(r.cells, mission.map().geometry(), AheadX(in))),
+              Table::Cell(PlanLateralY(r.cells, mission.map().geometry(), AheadX(in)))};
           for (const CrossPlan& cross : kCrossPlans) {
             row.push_back(Table::Cell(CrossPlanLateral(mission, goal, in, cross)));
           }
           AddRunRow(replans, run, row);
         };
       }
-      const FlightResult f = FlyMission(world, MakeFlightOptions(c), hook);
+      sim::MissionOptions options = MakeFlightOptions(c);
+      if (smooth_factor >= 0) options.strategy_parameters.smooth_factor = smooth_factor;
+      const FlightResult f = FlyMission(world, options, hook);
       const Shape shape = MeasureShape(f.log.States());
       const sim::MissionSummary& s = f.summary;
       AddRunRow(flights, run,
@@ -258,7 +304,8 @@ void RunVisual(ExperimentContext& ctx) {
                  Table::Cell(s.distance_flown_in_meters), Table::Cell(s.expansions),
                  Table::Cell(shape.samples), Table::Cell(shape.gap_min), Table::Cell(shape.house),
                  Table::Cell(shape.dip), Table::Cell(shape.std), Table::Cell(shape.lateral),
-                 Table::Cell(shape.setpoint_lateral)});
+                 Table::Cell(shape.setpoint_lateral), Table::Cell(shape.lateral_y),
+                 Table::Cell(shape.axis_offset), Table::Cell(shape.setpoint_lane_changes)});
       AddTrajectoryRows(trajectory, run, name, f.log, 10.0);
       if (strategy == kVisualStrategies[0]) {
         AddObstacleRows(ctx.table("obstacles", ObstacleColumns()), run, f.log);
@@ -269,18 +316,22 @@ void RunVisual(ExperimentContext& ctx) {
 }
 
 // Where the swerve comes from (file comment), per flown strategy: the follower's share (flown
-// minus setpoint), the pass planned on the flight's own map by both cost models (same map, same
-// start), and the largest swerve the replans of x 13-42 m planned ahead with either cost model.
-// Empty for folders written before replans.csv and passes.csv existed.
+// minus setpoint), the side and the offset from the houses' centre line; the pass planned on the
+// flight's own map by both cost models (same map, same start); and the largest swerve the replans
+// at x 13-42 m planned ahead with either cost model from the flight's state. Empty for folders
+// written before replans.csv and passes.csv existed.
 std::string SwerveCauseMarkdown(const SummaryInput& input) {
   if (!input.tables.count("replans") || !input.tables.count("passes")) return "";
   const CsvTable& f = input.tables.at("flights");
   const CsvTable& p = input.tables.at("passes");
   const CsvTable& r = input.tables.at("replans");
-  if (f.ColumnIndex("setpoint_lateral_m") < 0) return "";
+  if (f.ColumnIndex("setpoint_lane_changes") < 0) return "";
   const std::vector<std::string> fs = f.Strings("strategy");
   const std::vector<double> frun = f.Numbers("run"), flown = f.Numbers("max_lateral_m"),
-                            setpoint = f.Numbers("setpoint_lateral_m");
+                            setpoint = f.Numbers("setpoint_lateral_m"),
+                            side_y = f.Numbers("max_lateral_y_m"),
+                            axis = f.Numbers("max_axis_offset_m"),
+                            lane_changes = f.Numbers("setpoint_lane_changes");
   const std::vector<std::string> pmap = p.Strings("map"), pcost = p.Strings("strategy");
   const std::vector<double> prun = p.Numbers("run"), pexact = p.Numbers("exact"),
                             plat = p.Numbers("lateral_m"), pturns = p.Numbers("lane_changes");
@@ -291,17 +342,32 @@ std::string SwerveCauseMarkdown(const SummaryInput& input) {
   auto interval = [](const std::vector<double>& v) {
     return v.size() >= 2 ? FormatInterval(MeanInterval(v), 2) : std::string("n/a");
   };
-  std::vector<std::vector<std::string>> rows;
+  auto mean = [](const std::vector<double>& v) {
+    if (v.empty()) return std::string("n/a");
+    double sum = 0;
+    for (double x : v) sum += x;
+    return FormatFixed(sum / static_cast<double>(v.size()), 2);
+  };
+  std::vector<std::vector<std::string>> flight_rows, plan_rows;
+  std::map<std::string, std::map<int, std::pair<double, double>>> by_run;  // lateral, axis
   for (sim::Strategy strategy : {sim::Strategy::kPrior, sim::Strategy::kSmooth}) {
     const std::string name(EnumToString(strategy));
-    std::vector<double> fl, sp, follower;
+    std::vector<double> fl, sp, follower, ax, changes;
+    int south = 0;
     for (std::size_t i = 0; i < f.rows.size(); ++i) {
       if (fs[i] != name) continue;
       fl.push_back(flown[i]);
       sp.push_back(setpoint[i]);
       follower.push_back(flown[i] - setpoint[i]);
+      ax.push_back(axis[i]);
+      changes.push_back(lane_changes[i]);
+      south += side_y[i] < kHousesY;
+      by_run[name][static_cast<int>(frun[i])] = {flown[i], axis[i]};
     }
-    // Per run: the passes by cost model and exactness; the largest swerve planned ahead.
+    flight_rows.push_back({name, std::to_string(fl.size()), interval(fl), interval(sp),
+                           interval(follower), interval(changes), std::to_string(south),
+                           interval(ax)});
+    // Per run: the passes by cost model and exactness.
     std::map<int, std::map<std::pair<std::string, int>, std::pair<double, double>>> pass;
     for (std::size_t i = 0; i < p.rows.size(); ++i) {
       if (pmap[i] == name && std::isfinite(plat[i])) {
@@ -310,7 +376,7 @@ std::string SwerveCauseMarkdown(const SummaryInput& input) {
       }
     }
     std::vector<double> pass_prior, pass_smooth, pass_diff, pass_diff_exact, turns_prior,
-        turns_smooth;
+        turns_smooth, flown_over_pass;
     for (const auto& [run, by] : pass) {
       const auto pr = by.find({"prior", 0}), sm = by.find({"smooth", 0}),
                  pre = by.find({"prior", 1}), sme = by.find({"smooth", 1});
@@ -323,13 +389,26 @@ std::string SwerveCauseMarkdown(const SummaryInput& input) {
       if (pre != by.end() && sme != by.end()) {
         pass_diff_exact.push_back(sme->second.first - pre->second.first);
       }
+      const auto own = by.find({name, 0});
+      const auto flight = by_run[name].find(run);
+      if (own != by.end() && flight != by_run[name].end()) {
+        flown_over_pass.push_back(flight->second.first - own->second.first);
+      }
     }
-    std::map<int, std::pair<double, double>> ahead;  // run: largest prior's, smooth's
+    // Per run: the largest swerve planned ahead by each cost model, and the replans where
+    // prior's costs plan nearer to / farther from the row than smooth's.
+    std::map<int, std::pair<double, double>> ahead;
+    int nearer = 0, farther = 0, compared = 0;
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
       if (rs[i] != name || rx[i] < 13 || rx[i] >= 42) continue;
       auto [it, fresh] = ahead.try_emplace(static_cast<int>(rrun[i]), -1.0, -1.0);
       if (std::isfinite(rprior[i])) it->second.first = std::max(it->second.first, rprior[i]);
       if (std::isfinite(rsmooth[i])) it->second.second = std::max(it->second.second, rsmooth[i]);
+      if (std::isfinite(rprior[i]) && std::isfinite(rsmooth[i])) {
+        ++compared;
+        nearer += rprior[i] < rsmooth[i];
+        farther += rprior[i] > rsmooth[i];
+      }
     }
     std::vector<double> ahead_prior, ahead_smooth;
     for (const auto& [run, v] : ahead) {
@@ -337,30 +416,47 @@ std::string SwerveCauseMarkdown(const SummaryInput& input) {
       ahead_prior.push_back(v.first);
       ahead_smooth.push_back(v.second);
     }
-    auto mean = [](const std::vector<double>& v) {
-      if (v.empty()) return std::string("n/a");
-      double sum = 0;
-      for (double x : v) sum += x;
-      return FormatFixed(sum / static_cast<double>(v.size()), 2);
+    auto percent = [&](int n) {
+      return compared > 0 ? FormatFixed(100.0 * n / compared, 0) : std::string("n/a");
     };
-    rows.push_back({name, std::to_string(fl.size()), interval(fl), interval(sp), interval(follower),
-                    interval(pass_prior), interval(pass_smooth), interval(pass_diff),
-                    interval(pass_diff_exact), mean(turns_prior) + " / " + mean(turns_smooth),
-                    interval(ahead_prior), interval(ahead_smooth)});
+    plan_rows.push_back(
+        {name, interval(pass_prior), interval(pass_smooth), interval(pass_diff),
+         interval(pass_diff_exact), mean(turns_prior) + " / " + mean(turns_smooth),
+         interval(flown_over_pass), interval(ahead_prior), interval(ahead_smooth),
+         percent(nearer) + " / " + percent(farther) + " of " + std::to_string(compared)});
   }
-  return "\n\nWhere the swerve comes from (max |y - 12.5| over x 15-45, m; mean [95 % interval] "
-         "over "
-         "the flights). *Setpoint*: the follower's reference point. *Pass*: a plan on the map the "
-         "flight had built when it passed x = 45, from (10.5, 12.5, 9.5) heading +x to the goal, "
-         "with each strategy's costs (the flights' planner; *exact*: A* without budget or risk "
-         "heuristic), and its lane changes over x 15-45. *Planned ahead*: the largest swerve, "
-         "from 3 m ahead of the vehicle on, of a plan made from the flight's state and map at a "
-         "replan with the vehicle at x 13-42, by each strategy's costs (replans.csv).\n\n" +
+  std::vector<double> diff_lateral, diff_axis;
+  for (const auto& [run, v] : by_run["smooth"]) {
+    const auto it = by_run["prior"].find(run);
+    if (it == by_run["prior"].end()) continue;
+    diff_lateral.push_back(v.first - it->second.first);
+    diff_axis.push_back(v.second - it->second.second);
+  }
+  return "\n\nWhere the swerve comes from (metres; mean [95 % interval] over the flights). "
+         "*Setpoint*: the follower's reference point's max |y - 12.5| over x 15-45, and how "
+         "often it crosses from one 1 m cell row to another there. *South*: "
+         "flights whose largest swerve lies south of the houses, where a lane is 1 m further "
+         "from the flight line than its mirror north; *from the houses' centre line*: max |y - "
+         "12| over x 15-45, which does not depend on the side.\n\n" +
          MarkdownTable({"flights of", "flights", "flown", "setpoint", "flown - setpoint",
-                        "pass, prior's costs", "pass, smooth's costs", "smooth - prior (pass)",
-                        "smooth - prior (pass, exact)", "pass lane changes prior / smooth",
-                        "planned ahead, prior's costs", "planned ahead, smooth's costs"},
-                       rows);
+                        "setpoint lane changes", "south", "from the houses' centre line"},
+                       flight_rows) +
+         "\nsmooth minus prior, paired by seed: max |y - 12.5| " + interval(diff_lateral) +
+         ", max |y - 12| " + interval(diff_axis) +
+         ".\n\n*Pass*: a plan on the map the flight had built when it passed x = 45, from (10.5, "
+         "12.5, 9.5) heading +x to the goal, with each strategy's costs (the flights' planner; "
+         "*exact*: A* without budget or risk heuristic), its max |y - 12.5| over x 15-45 and its "
+         "lane changes there (passes.csv). *Planned ahead*: the largest max |y - 12.5|, counted "
+         "from 3 m ahead of the vehicle, of the plans each strategy's costs make from the flight's "
+         "state and map at its replans with the vehicle at x 13-42 (replans.csv); the last column "
+         "counts those replans where prior's costs plan nearer to the row than smooth's, and "
+         "farther.\n\n" +
+         MarkdownTable(
+             {"map of", "pass, prior's costs", "pass, smooth's costs", "smooth - prior (pass)",
+              "smooth - prior (pass, exact)", "pass lane changes prior / smooth",
+              "flown - own pass", "planned ahead, prior's costs", "planned ahead, smooth's costs",
+              "prior's nearer / farther (%)"},
+             plan_rows);
 }
 
 SummaryOutput SummariseVisual(const SummaryInput& input) {
@@ -496,6 +592,9 @@ Experiment MakeVisualExperiment() {
        "search algorithm: " + riskplan::PlannerNames(riskplan::PlannerUse::kMission)},
       {"start-x", ParameterSpec::Type::kDouble, "5.5", "start x (m), y = 12.5, z = 2.5"},
       {"goal-x", ParameterSpec::Type::kDouble, "55.5", "goal x (m), y = 12.5, z = 2.5"},
+      {"smooth-factor", ParameterSpec::Type::kDouble, "-1",
+       "smooth's turn factor f(k x 45 deg) = factor k^2 (-1: the cost preset's, 20 for 2017, 10 "
+       "for thesis-era); the other costs stay the preset's"},
   };
   for (ParameterSpec& p : PresetParameters()) e.parameters.push_back(std::move(p));
   e.run = RunVisual;

@@ -218,5 +218,37 @@ TEST(VisualExperiment, CrossPlanOfTheFlownStrategyReproducesTheFlownPlan) {
   for (std::size_t i = 0; i < f.rows.size(); ++i) EXPECT_NEAR(flown[i], setpoint[i], 0.5);
 }
 
+// --smooth-factor prices turns differently for `smooth` only: `risk` and `prior` fly the same
+// flights, and a negative factor other than -1 (the preset's) is named.
+TEST(VisualExperiment, SmoothFactorChangesOnlyTheStrategyThatPricesTurns) {
+  auto base = RunQuick("visual", 4, 1);
+  auto cheap = RunQuick("visual", 4, 1, {{"smooth-factor", "0.25"}});
+  ASSERT_TRUE(base.count("flights") && cheap.count("flights"));
+  const CsvTable &a = base.at("flights"), &b = cheap.at("flights");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const std::vector<std::string> strategy = Column(a, "strategy");
+  for (const std::string column : {"max_lateral_m", "setpoint_lateral_m", "dip_m", "time_s"}) {
+    const std::vector<double> x = a.Numbers(column), y = b.Numbers(column);
+    for (std::size_t i = 0; i < a.rows.size(); ++i) {
+      if (strategy[i] != "smooth") EXPECT_EQ(x[i], y[i]) << strategy[i] << " " << column;
+    }
+  }
+  const Experiment* e = FindExperiment("visual");
+  ASSERT_NE(e, nullptr);
+  ExperimentOptions o;
+  o.quick = true;
+  o.progress = false;
+  o.out_dir = ::testing::TempDir() + "/visual_bad_smooth_factor";
+  o.parameters = {{"smooth-factor", "-2"}};
+  try {
+    RunExperiment(*e, o);
+    FAIL() << "accepted a negative smooth factor";
+  } catch (const ExperimentError& error) {
+    EXPECT_NE(std::string(error.what()).find("smooth-factor = -2"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(o.out_dir + "/flights.csv"));
+}
+
 }  // namespace
 }  // namespace riskplan::experiments
