@@ -338,7 +338,8 @@ std::string SwerveCauseMarkdown(const SummaryInput& input) {
   const std::vector<std::string> rs = r.Strings("strategy");
   const std::vector<double> rrun = r.Numbers("run"), rx = r.Numbers("x_m"),
                             rprior = r.Numbers("prior_lateral_m"),
-                            rsmooth = r.Numbers("smooth_lateral_m");
+                            rsmooth = r.Numbers("smooth_lateral_m"),
+                            rplan = r.Numbers("plan_lateral_m"), rplan_y = r.Numbers("plan_y_m");
   auto interval = [](const std::vector<double>& v) {
     return v.size() >= 2 ? FormatInterval(MeanInterval(v), 2) : std::string("n/a");
   };
@@ -364,9 +365,25 @@ std::string SwerveCauseMarkdown(const SummaryInput& input) {
       south += side_y[i] < kHousesY;
       by_run[name][static_cast<int>(frun[i])] = {flown[i], axis[i]};
     }
+    // The side of each flight's first plan off the row (a swerve of 2 m or more), and whether the
+    // flight's largest swerve lies on that side.
+    std::map<int, double> first_side;
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+      if (rs[i] == name && rplan[i] >= 2 && !first_side.count(static_cast<int>(rrun[i]))) {
+        first_side[static_cast<int>(rrun[i])] = rplan_y[i];
+      }
+    }
+    int first_south = 0, first_south_kept = 0;
+    for (std::size_t i = 0; i < f.rows.size(); ++i) {
+      const auto it = first_side.find(static_cast<int>(frun[i]));
+      if (fs[i] != name || it == first_side.end() || !(it->second < kHousesY)) continue;
+      ++first_south;
+      first_south_kept += side_y[i] < kHousesY;
+    }
     flight_rows.push_back({name, std::to_string(fl.size()), interval(fl), interval(sp),
-                           interval(follower), interval(changes), std::to_string(south),
-                           interval(ax)});
+                           interval(follower), interval(changes),
+                           std::to_string(first_south) + " / " + std::to_string(first_south_kept),
+                           std::to_string(south), interval(ax)});
     // Per run: the passes by cost model and exactness.
     std::map<int, std::map<std::pair<std::string, int>, std::pair<double, double>>> pass;
     for (std::size_t i = 0; i < p.rows.size(); ++i) {
@@ -434,12 +451,15 @@ std::string SwerveCauseMarkdown(const SummaryInput& input) {
   }
   return "\n\nWhere the swerve comes from (metres; mean [95 % interval] over the flights). "
          "*Setpoint*: the follower's reference point's max |y - 12.5| over x 15-45, and how "
-         "often it crosses from one 1 m cell row to another there. *South*: "
+         "often it crosses from one 1 m cell row to another there. *First plan off the row*: the "
+         "flight's first plan that swerves 2 m or more (replans.csv): how many went south, and "
+         "in how many of those the flight's largest swerve stayed south. *South*: "
          "flights whose largest swerve lies south of the houses, where a lane is 1 m further "
          "from the flight line than its mirror north; *from the houses' centre line*: max |y - "
          "12| over x 15-45, which does not depend on the side.\n\n" +
          MarkdownTable({"flights of", "flights", "flown", "setpoint", "flown - setpoint",
-                        "setpoint lane changes", "south", "from the houses' centre line"},
+                        "setpoint lane changes", "first plan off the row south / kept", "south",
+                        "from the houses' centre line"},
                        flight_rows) +
          "\nsmooth minus prior, paired by seed: max |y - 12.5| " + interval(diff_lateral) +
          ", max |y - 12| " + interval(diff_axis) +
