@@ -184,6 +184,37 @@ struct PassShape {
   int lane_changes = 0;
 };
 
+// One row per lane y 4-21 (cell rows) at the pass's layer: over x 15-45, how many cells are known,
+// how many lie over the strategy's risk ceiling, and their mean and largest risk.
+void AddLaneRows(Table& table, int run, const std::string& seed, const std::string& map_of,
+                 const sim::Mission& mission) {
+  const maps::RiskOcTree& map = mission.map();
+  const GridGeometry& g = map.geometry();
+  const double ceiling = mission.strategy().cost.max_cell_risk;
+  const int z = static_cast<int>(std::floor((kPassStartZ - g.origin().z) / g.resolution()));
+  for (int y = 4; y <= 21; ++y) {
+    int cells = 0, known = 0, over = 0;
+    double sum = 0, max = 0;
+    for (int x = 0; x < g.nx(); ++x) {
+      const Cell cell{x, y, z};
+      const Point3 p = g.Center(cell);
+      if (p.x < 15 || p.x > 45 || !g.Contains(cell)) continue;
+      const CellId id = g.Id(cell);
+      const double risk = map.Risk(id);
+      ++cells;
+      known += map.IsKnown(id);
+      over += !WithinRiskCeiling(risk, ceiling);
+      sum += risk;
+      max = std::max(max, risk);
+    }
+    if (cells == 0) continue;
+    AddRunRow(table, run,
+              {Table::Cell(seed), Table::Cell(map_of), Table::Cell(g.Center(Cell{0, y, z}).y),
+               Table::Cell(g.Center(Cell{0, y, z}).z), Table::Cell(cells), Table::Cell(known),
+               Table::Cell(over), Table::Cell(sum / cells), Table::Cell(max)});
+  }
+}
+
 PassShape MeasurePass(const std::vector<Cell>& cells, const GridGeometry& g) {
   PassShape s;
   s.lateral = PlanLateral(cells, g);
@@ -236,6 +267,17 @@ void RunVisual(ExperimentContext& ctx) {
                                         {"y_m"},  {"vy_mps"},   {"plan_lateral_m"}, {"plan_y_m"}};
   for (const CrossPlan& cross : kCrossPlans) replan_columns.push_back({cross.column});
   Table& replans = ctx.table("replans", replan_columns);
+  // The rows of cells (lanes) at the cruise layer over x 15-45 on the same map as the passes: why
+  // a pass keeps the distance it does.
+  Table& lanes = ctx.table("lanes", {{"seed"},
+                                     {"map"},
+                                     {"y_m"},
+                                     {"z_m"},
+                                     {"cells"},
+                                     {"known"},
+                                     {"over_ceiling"},
+                                     {"mean_risk"},
+                                     {"max_risk"}});
   Table& passes = ctx.table("passes", {{"seed"},
                                        {"map"},
                                        {"strategy"},
@@ -263,6 +305,7 @@ void RunVisual(ExperimentContext& ctx) {
             sim::ReplanInput pass = in;
             pass.position_in_meters = Eigen::Vector3d(kPassStartX, kRowY, kPassStartZ);
             pass.velocity_in_meters_per_second = Eigen::Vector3d(1.0, 0.0, 0.0);
+            AddLaneRows(lanes, run, std::to_string(c.seed), name, mission);
             for (const CrossPlan& cross : kCrossPlans) {
               const std::optional<sim::PlanResult> p = CrossPlanOn(mission, goal, pass, cross);
               const PassShape shape =
@@ -313,6 +356,53 @@ void RunVisual(ExperimentContext& ctx) {
       ctx.UnitDone();
     }
   }
+}
+
+// The lanes of the cruise layer on the passes' maps (lanes.csv): per row of cells y 7-17, the
+// mean number of its 30 cells over x 15-45 above the risk ceiling, the flights with any, and the
+// mean number known, on each strategy's maps. Empty without lanes.csv.
+std::string LaneMarkdown(const SummaryInput& input) {
+  if (!input.tables.count("lanes")) return "";
+  const CsvTable& l = input.tables.at("lanes");
+  const std::vector<std::string> map_of = l.Strings("map");
+  const std::vector<double> y = l.Numbers("y_m"), over = l.Numbers("over_ceiling"),
+                            known = l.Numbers("known"), z = l.Numbers("z_m");
+  struct Lane {
+    double over = 0, known = 0;
+    int maps = 0, with_over = 0;
+  };
+  std::map<double, std::map<std::string, Lane>> lanes;
+  for (std::size_t i = 0; i < l.rows.size(); ++i) {
+    if (y[i] < 7 || y[i] > 17) continue;
+    Lane& lane = lanes[y[i]][map_of[i]];
+    lane.over += over[i];
+    lane.known += known[i];
+    ++lane.maps;
+    lane.with_over += over[i] > 0;
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& [lane_y, by] : lanes) {
+    std::vector<std::string> row = {FormatFixed(lane_y, 1),
+                                    FormatFixed(std::abs(lane_y - kRowY), 1)};
+    for (const char* name : {"prior", "smooth"}) {
+      const auto it = by.find(name);
+      if (it == by.end() || it->second.maps == 0) {
+        row.push_back("n/a");
+        continue;
+      }
+      const Lane& lane = it->second;
+      row.push_back(FormatFixed(lane.over / lane.maps, 1) + " (" + std::to_string(lane.with_over) +
+                    " of " + std::to_string(lane.maps) + "), " +
+                    FormatFixed(lane.known / lane.maps, 1) + " known");
+    }
+    rows.push_back(row);
+  }
+  return "\n\nThe cruise layer's rows of cells (lanes) on the passes' maps, at z = " +
+         (z.empty() ? std::string("n/a") : FormatFixed(z.front(), 1)) +
+         " m: of each row's 30 cells over x 15-45, how many lie above the risk ceiling (mean "
+         "over the maps, and in how many maps any does), and how many are known (lanes.csv). A "
+         "never-observed cell above the ceiling gets its risk from its neighbours.\n\n" +
+         MarkdownTable({"lane y", "from the row", "prior's maps", "smooth's maps"}, rows);
 }
 
 // Where the swerve comes from (file comment), per flown strategy: the follower's share (flown
@@ -476,7 +566,8 @@ std::string SwerveCauseMarkdown(const SummaryInput& input) {
               "smooth - prior (pass, exact)", "pass lane changes prior / smooth",
               "flown - own pass", "planned ahead, prior's costs", "planned ahead, smooth's costs",
               "prior's nearer / farther (%)"},
-             plan_rows);
+             plan_rows) +
+         LaneMarkdown(input);
 }
 
 SummaryOutput SummariseVisual(const SummaryInput& input) {

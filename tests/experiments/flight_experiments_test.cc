@@ -211,6 +211,16 @@ TEST(VisualExperiment, CrossPlanOfTheFlownStrategyReproducesTheFlownPlan) {
     if (std::isnan(lateral)) continue;
     EXPECT_EQ(lateral, std::round(lateral));
   }
+  // lanes.csv: rows y 4-21 of the cruise layer on each of the two maps, counts within 30 cells.
+  const CsvTable& l = tables.at("lanes");
+  EXPECT_EQ(l.rows.size(), 36u);
+  const std::vector<double> cells = l.Numbers("cells"), known = l.Numbers("known"),
+                            over = l.Numbers("over_ceiling");
+  for (std::size_t i = 0; i < l.rows.size(); ++i) {
+    EXPECT_EQ(cells[i], 30);  // x 15.5 .. 44.5
+    EXPECT_LE(known[i], cells[i]);
+    EXPECT_LE(over[i], cells[i]);
+  }
   // The follower's share: the flown swerve stays within half a cell of the setpoint's.
   const CsvTable& f = tables.at("flights");
   const std::vector<double> flown = f.Numbers("max_lateral_m"),
