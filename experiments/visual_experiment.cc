@@ -28,8 +28,11 @@
 // again, on the map it was made on and from the same state, by both strategies (they share the
 // map's risk model and differ only in the costs and the graph), with the flight's planner and
 // with exact A* (no expansion budget, no risk heuristic). Each plan's swerve is its cells' largest
-// |y - 12.5| over x 15-45 (NaN when none lies there). On one map, `smooth`'s plan against `prior`'s
-// is the cost model's part; the same strategy's plans on the two strategies' maps is the map's.
+// |y - 12.5| over x 15-45 from 3 m ahead of the vehicle on (NaN when none lies there). On one map
+// and state, `smooth`'s plan against `prior`'s is the cost model's part. passes.csv: once a flight
+// is past x = 45, both strategies plan one pass from (10.5, 12.5, 9.5) to the goal on its map (the
+// same start and map for both); lanes.csv: on that map, each 1 m row of cells of the cruise layer,
+// its known cells and those above the risk ceiling. --smooth-factor sets the turn factor alone.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -176,8 +179,8 @@ double CrossPlanLateral(const sim::Mission& mission, int goal, const sim::Replan
 // (10.5, 12.5, 9.5), cruise altitude 4.5 m before the first house, heading +x, to the goal.
 constexpr double kPassStartX = 10.5, kPassStartZ = 9.5, kPassMapX = 45.0;
 
-// The pass's largest lateral offset, the y of that cell's centre (the side), and its number of
-// heading changes in the horizontal plane over x 15-45.
+// The pass's largest lateral offset, the y of that cell's centre (the side), and how often it
+// moves from one row of cells to another over x 15-45 (lane changes).
 struct PassShape {
   double lateral = std::numeric_limits<double>::quiet_NaN();
   double y = std::numeric_limits<double>::quiet_NaN();
