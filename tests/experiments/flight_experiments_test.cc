@@ -181,5 +181,84 @@ TEST(VisualExperiment, ShapeMeasuresAgreeWithTheTrajectory) {
   }
 }
 
+// The cross plans are fresh policies on the flight's map: the one of the flown strategy must
+// reproduce the plan the flight flew, replan by replan (NaN when neither reaches the houses).
+TEST(VisualExperiment, CrossPlanOfTheFlownStrategyReproducesTheFlownPlan) {
+  auto tables = RunQuick("visual", 3, 1);
+  ASSERT_TRUE(tables.count("replans") && tables.count("passes"));
+  const CsvTable& r = tables.at("replans");
+  const std::vector<std::string> strategy = Column(r, "strategy");
+  const std::vector<double> own = r.Numbers("plan_lateral_m"), prior = r.Numbers("prior_lateral_m"),
+                            smooth = r.Numbers("smooth_lateral_m");
+  int compared = 0, finite = 0;
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    ASSERT_TRUE(strategy[i] == "prior" || strategy[i] == "smooth") << strategy[i];
+    const double cross = strategy[i] == "prior" ? prior[i] : smooth[i];
+    EXPECT_EQ(std::isnan(own[i]), std::isnan(cross)) << "replan row " << i;
+    if (!std::isnan(own[i])) {
+      EXPECT_EQ(own[i], cross) << "replan row " << i;
+      ++finite;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 0);
+  EXPECT_GT(finite, 0);  // some plans lead past the houses
+  // One pass per map (prior's, smooth's) and cost model (2 strategies x staged/exact), each a
+  // whole-cell offset on the 1 m grid whose cell centres lie at .5.
+  const CsvTable& p = tables.at("passes");
+  EXPECT_EQ(p.rows.size(), 8u);
+  for (double lateral : p.Numbers("lateral_m")) {
+    if (std::isnan(lateral)) continue;
+    EXPECT_EQ(lateral, std::round(lateral));
+  }
+  // lanes.csv: rows y 4-21 of the cruise layer on each of the two maps, counts within 30 cells.
+  const CsvTable& l = tables.at("lanes");
+  EXPECT_EQ(l.rows.size(), 36u);
+  const std::vector<double> cells = l.Numbers("cells"), known = l.Numbers("known"),
+                            over = l.Numbers("over_ceiling");
+  for (std::size_t i = 0; i < l.rows.size(); ++i) {
+    EXPECT_EQ(cells[i], 30);  // x 15.5 .. 44.5
+    EXPECT_LE(known[i], cells[i]);
+    EXPECT_LE(over[i], cells[i]);
+  }
+  // The follower's share: the flown swerve stays within half a cell of the setpoint's.
+  const CsvTable& f = tables.at("flights");
+  const std::vector<double> flown = f.Numbers("max_lateral_m"),
+                            setpoint = f.Numbers("setpoint_lateral_m");
+  for (std::size_t i = 0; i < f.rows.size(); ++i) EXPECT_NEAR(flown[i], setpoint[i], 0.5);
+}
+
+// --smooth-factor prices turns differently for `smooth` only: `risk` and `prior` fly the same
+// flights, and a negative factor other than -1 (the preset's) is named.
+TEST(VisualExperiment, SmoothFactorChangesOnlyTheStrategyThatPricesTurns) {
+  auto base = RunQuick("visual", 4, 1);
+  auto cheap = RunQuick("visual", 4, 1, {{"smooth-factor", "0.25"}});
+  ASSERT_TRUE(base.count("flights") && cheap.count("flights"));
+  const CsvTable &a = base.at("flights"), &b = cheap.at("flights");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const std::vector<std::string> strategy = Column(a, "strategy");
+  for (const std::string column : {"max_lateral_m", "setpoint_lateral_m", "dip_m", "time_s"}) {
+    const std::vector<double> x = a.Numbers(column), y = b.Numbers(column);
+    for (std::size_t i = 0; i < a.rows.size(); ++i) {
+      if (strategy[i] != "smooth") EXPECT_EQ(x[i], y[i]) << strategy[i] << " " << column;
+    }
+  }
+  const Experiment* e = FindExperiment("visual");
+  ASSERT_NE(e, nullptr);
+  ExperimentOptions o;
+  o.quick = true;
+  o.progress = false;
+  o.out_dir = ::testing::TempDir() + "/visual_bad_smooth_factor";
+  o.parameters = {{"smooth-factor", "-2"}};
+  try {
+    RunExperiment(*e, o);
+    FAIL() << "accepted a negative smooth factor";
+  } catch (const ExperimentError& error) {
+    EXPECT_NE(std::string(error.what()).find("smooth-factor = -2"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(o.out_dir + "/flights.csv"));
+}
+
 }  // namespace
 }  // namespace riskplan::experiments
