@@ -266,32 +266,21 @@ std::vector<cal::TraversalRecord> FlyAndRecord(ExperimentContext& ctx, const Set
   const sim::StrategyParameters& sp = options.strategy_parameters;
   AddRunRow(
       ctx.table("missions", MissionColumns()), run,
-      {phase,
-       params,
-       round < 0 ? std::string("-") : Table::Cell(round),
-       blind_band < 0 ? std::string("none") : Table::Cell(blind_band),
-       seed_cell,
-       ctx.String("strategy"),
-       Table::Cell(s.settings.goals),
-       Table::Cell(m.goals_attempted),
-       Table::Cell(m.summary.goals_reached),
-       Table::Cell(m.summary.goals_timed_out),
+      {phase, params, round < 0 ? std::string("-") : Table::Cell(round),
+       // Empty for none: a numeric column in every shard, whichever runs it holds.
+       blind_band < 0 ? std::string() : Table::Cell(blind_band), seed_cell, ctx.String("strategy"),
+       Table::Cell(s.settings.goals), Table::Cell(m.goals_attempted),
+       Table::Cell(m.summary.goals_reached), Table::Cell(m.summary.goals_timed_out),
        Table::Cell(m.summary.crashes > 0 ? 1 : 0),
        Table::Cell(m.summary.crash_cause.empty() ? "none" : m.summary.crash_cause),
-       Table::Cell(m.summary.simulated_time_in_seconds),
-       Table::Cell(m.summary.energy_in_joules),
-       Table::Cell(m.summary.distance_flown_in_meters),
-       Table::Cell(m.reached_time_in_seconds),
-       Table::Cell(m.reached_energy_in_joules),
-       Table::Cell(m.reached_distance_in_meters),
-       Table::Cell(static_cast<std::int64_t>(m.records.size())),
-       Table::Cell(unknown),
+       Table::Cell(m.summary.simulated_time_in_seconds), Table::Cell(m.summary.energy_in_joules),
+       Table::Cell(m.summary.distance_flown_in_meters), Table::Cell(m.reached_time_in_seconds),
+       Table::Cell(m.reached_energy_in_joules), Table::Cell(m.reached_distance_in_meters),
+       Table::Cell(static_cast<std::int64_t>(m.records.size())), Table::Cell(unknown),
        Table::Cell(sp.neighbour_risk),
        Table::Cell(s.settings.strategy == sim::Strategy::kRisk ? std::string("none (strategy risk)")
                                                                : DescribePrior(sp.height_prior)),
-       Table::Cell(sp.risk_scale),
-       Table::Cell(sp.risk_weight * sp.risk_scale),
-       Table::Cell(wall)});
+       Table::Cell(sp.risk_scale), Table::Cell(sp.risk_weight * sp.risk_scale), Table::Cell(wall)});
   Table& goals = ctx.table("goals", GoalColumns());
   for (const sim::GoalSummary& g : m.summary.goals) {
     AddRunRow(

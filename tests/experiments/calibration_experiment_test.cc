@@ -130,5 +130,32 @@ TEST(CalibrationExperiment, TrainRunsDoNotDependOnTheShard) {
   }
 }
 
+TEST(CalibrationExperiment, BlindBandIsANumberOrEmptySoThatEveryShardMerges) {
+  const Experiment* e = FindExperiment("calibration");
+  ASSERT_NE(e, nullptr);
+  ExperimentOptions o;
+  o.runs = 4;  // 3 bands: runs 0-2 fly one band blind, run 3 none
+  o.seed = 9;
+  o.quick = true;
+  o.progress = false;
+  o.out_dir = ::testing::TempDir();
+  o.parameters = {{"phase", "train"}};
+  ExperimentContext ctx(*e, o);
+  e->run(ctx);
+  const Table missions = ctx.table("missions");
+  std::size_t column = missions.columns().size();
+  for (std::size_t c = 0; c < missions.columns().size(); ++c) {
+    if (missions.columns()[c].name == "blind_band") column = c;
+  }
+  ASSERT_LT(column, missions.columns().size());
+  ASSERT_EQ(missions.rows().size(), 4u);
+  for (std::size_t r = 0; r < 3; ++r) {
+    EXPECT_EQ(missions.rows()[r][column], std::to_string(r)) << "run " << r;
+  }
+  // A shard of the runs 1 and 3 and one of 0 and 2 must agree on the column's kind: empty, not
+  // a word, where no band flew blind.
+  EXPECT_EQ(missions.rows()[3][column], "");
+}
+
 }  // namespace
 }  // namespace riskplan::experiments
