@@ -308,6 +308,8 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
       const sim::MissionOptions defaults = LoopMissionOptions(LoopSettings{strategy}, 1, nullptr);
       fallback.neighbour_risk = defaults.strategy_parameters.neighbour_risk;
       fallback.height_prior = defaults.strategy_parameters.height_prior;
+      // The missions flew the clearance unless --clearance false; so does the planner's file.
+      fallback.obstacle_clearance = Param(in, "clearance") != "false";
       cal::RiskParamsProvenance provenance;
       const std::string folder = in.final_dir.empty() ? in.out_dir : in.final_dir;
       provenance.command_line = "riskplan experiment calibration (summary of " + folder + ")";
@@ -501,6 +503,7 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
              << "experiment calibration --phase evaluate --fitted-params calibrated.yaml\n"
              << "neighbour_risk: " << Table::Cell(o.neighbour_risk)
              << "\nrisk_scale: " << Table::Cell(o.risk_scale)
+             << (Param(in, "clearance") != "false" ? "\nobstacle_clearance: true" : "")
              << "\nheight_prior:\n  min_altitude_in_meters: [";
         for (std::size_t k = 0; k < o.height_prior.probability.size(); ++k) {
           yaml << (k ? ", " : "") << Table::Cell(o.height_prior.min_altitude_in_meters[k]);
