@@ -8,6 +8,8 @@
 #include <limits>
 #include <sstream>
 
+#include "riskplan/sim/internal/option_checks.h"
+
 namespace riskplan::sim {
 namespace {
 
@@ -45,9 +47,7 @@ bool CollisionSceneOptions::IsValid(std::string* error) const {
     msg << "gravity_in_meters_per_second2 = " << gravity_in_meters_per_second2
         << " must be finite and >= 0";
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return internal::Finish(msg, error);
 }
 
 std::unique_ptr<CollisionScene> CollisionScene::Create(const Obstacles& obstacles,

@@ -70,9 +70,7 @@ bool MissionOptions::IsValid(std::string* error) const {
   for (std::size_t i = 0; i < goals.size() && m.str().empty(); ++i) {
     if (!goals[i].allFinite()) m << "goals[" << i << "] must be finite";
   }
-  if (m.str().empty()) return true;
-  if (error) *error = m.str();
-  return false;
+  return internal::Finish(m, error);
 }
 
 double MissionOptions::CorridorTolerance() const {

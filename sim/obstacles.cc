@@ -6,6 +6,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "riskplan/sim/internal/option_checks.h"
+
 namespace riskplan::sim {
 namespace {
 
@@ -50,9 +52,7 @@ bool Obstacles::IsValid(std::string* error) const {
     msg << "bounds: min (" << bounds_min_in_meters.transpose() << ") must be below max ("
         << bounds_max_in_meters.transpose() << ") on every axis";
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return internal::Finish(msg, error);
 }
 
 double SignedDistance(const BoxObstacle& box, const Eigen::Vector3d& p) {

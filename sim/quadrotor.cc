@@ -121,9 +121,7 @@ bool QuadrotorOptions::IsValid(std::string* error) const {
     msg << "rotor_positions_in_meters / rotor_spin: the allocation matrix is singular (the "
            "rotors cannot produce independent roll, pitch and yaw torques)";
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return internal::Finish(msg, error);
 }
 
 bool WindOptions::IsValid(std::string* error) const {
@@ -144,9 +142,7 @@ bool WindOptions::IsValid(std::string* error) const {
     msg << "gust_correlation_time_in_seconds = " << gust_correlation_time_in_seconds
         << " must be finite and > 0";
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return internal::Finish(msg, error);
 }
 
 Quadrotor::Quadrotor(CollisionScene* scene, const QuadrotorOptions& options,

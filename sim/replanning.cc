@@ -10,6 +10,7 @@
 
 #include "riskplan/planners/moves.h"
 #include "riskplan/planners/planner_factory.h"
+#include "riskplan/sim/internal/option_checks.h"
 
 namespace riskplan::sim {
 namespace {
@@ -510,9 +511,7 @@ bool PlannerChoice::IsValid(std::string* error) const {
   } else if (repair_radius_in_cells < 0 || repair_radius_in_cells > 10) {
     m << "repair_radius_in_cells = " << repair_radius_in_cells << " must be in [0, 10]";
   }
-  if (m.str().empty()) return true;
-  if (error) *error = m.str();
-  return false;
+  return internal::Finish(m, error);
 }
 
 std::string ValidPlannerNames() { return PlannerNames(PlannerUse::kMission); }

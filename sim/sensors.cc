@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "riskplan/sim/internal/option_checks.h"
+
 namespace riskplan::sim {
 
 bool DepthCameraOptions::IsValid(std::string* error) const {
@@ -36,9 +38,7 @@ bool DepthCameraOptions::IsValid(std::string* error) const {
   } else if (!(dropout_probability >= 0.0 && dropout_probability <= 1.0)) {
     m << "dropout_probability = " << dropout_probability << " must be in [0, 1]";
   }
-  if (m.str().empty()) return true;
-  if (error) *error = m.str();
-  return false;
+  return internal::Finish(m, error);
 }
 
 double DepthCameraOptions::FocalLengthInPixels() const {
@@ -139,13 +139,9 @@ void DepthCamera::Capture(const CollisionScene& scene, const Eigen::Vector3d& po
 }
 
 bool DistanceSensorOptions::IsValid(std::string* error) const {
-  if (crash_distance_in_meters >= 0.0 && std::isfinite(crash_distance_in_meters)) return true;
-  if (error) {
-    std::ostringstream m;
-    m << "crash_distance_in_meters = " << crash_distance_in_meters << " must be finite and >= 0";
-    *error = m.str();
-  }
-  return false;
+  std::ostringstream m;
+  internal::RequireNonNegative(m, "crash_distance_in_meters", crash_distance_in_meters);
+  return internal::Finish(m, error);
 }
 
 double HullDistanceInMeters(const CollisionScene& scene, const Eigen::Vector3d& position,

@@ -49,10 +49,7 @@ bool StrategyParameters::IsValid(std::string* error) const {
     m << "max_altitude_in_meters = " << max_altitude_in_meters
       << " must allow at least one layer of cell_size_in_meters = " << cell_size_in_meters;
   }
-  if (!m.str().empty()) {
-    if (error) *error = m.str();
-    return false;
-  }
+  if (!internal::Finish(m, error)) return false;
   std::string prior_error;
   if (!height_prior.IsValid(&prior_error)) {
     if (error) *error = "height_prior: " + prior_error;

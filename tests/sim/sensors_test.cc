@@ -280,6 +280,20 @@ TEST(DepthCamera, FieldOfViewAndInvalidOptions) {
   EXPECT_NE(error.find("dropout_probability"), std::string::npos) << error;
 }
 
+TEST(DistanceSensor, NegativeOrNonFiniteCrashDistanceIsRejectedByName) {
+  DistanceSensorOptions o;
+  std::string error;
+  o.crash_distance_in_meters = 0.0;
+  EXPECT_TRUE(o.IsValid(&error)) << error;
+  o.crash_distance_in_meters = -0.5;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_EQ(error, "crash_distance_in_meters = -0.5 must be finite and >= 0");
+  o.crash_distance_in_meters = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_EQ(error, "crash_distance_in_meters = inf must be finite and >= 0");
+  EXPECT_FALSE(o.IsValid(nullptr));
+}
+
 // Flying at a wall (set-point 2 m behind its face): the crash rule fires when the hull comes
 // within 10 cm of the wall, before any contact, at a position where the analytic hull distance is
 // in [0, 0.1) m; placed into the wall, Bullet reports the contact.
