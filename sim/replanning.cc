@@ -13,16 +13,16 @@
 #include "riskplan/sim/internal/option_checks.h"
 
 namespace riskplan::sim {
-namespace {
 
-// The heading (planners/moves.h) closest to a velocity, or kAnyHeading when nearly hovering.
-int HeadingOf(const Eigen::Vector3d& v) {
+int HeadingOfVelocity(const Eigen::Vector3d& v) {
   const double h = std::hypot(v.x(), v.y());
   if (std::max(h, std::abs(v.z())) < 0.5) return kAnyHeading;
   if (std::abs(v.z()) > 2.0 * h) return v.z() > 0 ? kHeadingUp : kHeadingDown;
   const int k = static_cast<int>(std::lround(std::atan2(v.y(), v.x()) / (std::numbers::pi / 4)));
   return ((k % 8) + 8) % 8;
 }
+
+namespace {
 
 // Drops interior waypoints on a straight continuation of the previous segment.
 std::vector<Eigen::Vector3d> DropCollinear(const std::vector<Eigen::Vector3d>& p) {
@@ -171,7 +171,7 @@ class ViewTools {
     SearchQuery q;
     q.start = ClampedCell(in.position_in_meters);
     q.goal = ClampedCell(goal);
-    q.start_heading = HeadingOf(in.velocity_in_meters_per_second);
+    q.start_heading = HeadingOfVelocity(in.velocity_in_meters_per_second);
     if (!Legal(q.start) && NearestLegal(q.start, in.position_in_meters, &q.start)) {
       r->start_repaired = true;
       q.start_heading = kAnyHeading;

@@ -145,6 +145,11 @@ std::unique_ptr<ReplanningPolicy> MakeReplanningPolicy(const maps::RiskOcTree& m
                                                        const PlannerChoice& choice,
                                                        std::string* error);
 
+// The start heading (planners/moves.h) of a search from a vehicle flying at `velocity`: up or down
+// when the vertical speed exceeds twice the horizontal, else the nearest of the eight horizontal
+// headings; kAnyHeading when both speeds are below 0.5 m/s (hovering).
+int HeadingOfVelocity(const Eigen::Vector3d& velocity_in_meters_per_second);
+
 // One layer of a planning map as a one-layer map (the 2d strategy), so every planner, the staged
 // pipeline included, searches in 2-D. Risk, knowledge and prior are the full map's.
 template <PlanningMap Map>

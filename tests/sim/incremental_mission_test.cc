@@ -9,24 +9,28 @@
 // (sim/README.md). The test pins the planner side of that diagnosis.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <numbers>
-
 #include "riskplan/maps/world_file.h"
 #include "riskplan/planners/moves.h"
 #include "riskplan/planners/planner.h"
 #include "riskplan/sim/mission.h"
+#include "riskplan/sim/replanning.h"
 
 namespace riskplan::sim {
 namespace {
 
-// The start heading the incremental policy uses (sim/replanning.cc HeadingOf), restated.
-int HeadingOfVelocity(const Eigen::Vector3d& v) {
-  const double h = std::hypot(v.x(), v.y());
-  if (std::max(h, std::abs(v.z())) < 0.5) return kAnyHeading;
-  if (std::abs(v.z()) > 2.0 * h) return v.z() > 0 ? kHeadingUp : kHeadingDown;
-  const int k = static_cast<int>(std::lround(std::atan2(v.y(), v.x()) / (std::numbers::pi / 4)));
-  return ((k % 8) + 8) % 8;
+// The start heading of a repair is the heading whose move (planners/moves.h) points along the
+// velocity: each of the ten moves, scaled to 1.5 m/s, gives its own heading back; slow flight
+// (below 0.5 m/s on both the horizontal and the vertical) gives kAnyHeading.
+TEST(HeadingOfVelocity, EachMoveDirectionGivesItsHeadingAndHoveringGivesNone) {
+  for (int k = 0; k < kNumHeadings; ++k) {
+    const Move& m = kHeadingMoves[static_cast<std::size_t>(k)];
+    const Eigen::Vector3d v = 1.5 * Eigen::Vector3d(m.dx, m.dy, m.dz).normalized();
+    EXPECT_EQ(HeadingOfVelocity(v), k) << v.transpose();
+  }
+  EXPECT_EQ(HeadingOfVelocity({0.3, -0.3, 0.2}), kAnyHeading);
+  // Climbing at more than twice the ground speed is "up"; at exactly twice it is horizontal.
+  EXPECT_EQ(HeadingOfVelocity({0.5, 0.0, 1.1}), kHeadingUp);
+  EXPECT_EQ(HeadingOfVelocity({0.5, 0.0, 1.0}), 0);
 }
 
 TEST(IncrementalMission, DStarLiteRepairsEqualAFreshSearchInTheReportedMission) {
