@@ -137,10 +137,10 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
      << Param(in, "max-step") << " times its hand-set value. Each held-out mission (other seeds) "
      << "flies with the hand-set defaults, the calibrated parameters and, from a mis-set start, "
      << "the mis-set ones (same goals, gusts and camera noise: a paired comparison)."
-     << (Param(in, "clearance") == "false"
-             ? ""
-             : " Every mission flies the clearance: every neighbour of an observed obstacle is "
-               "illegal whatever p_n (docs/risk_model.md).")
+     << (Param(in, "clearance") == "true"
+             ? " Every mission flies the clearance: every neighbour of an observed obstacle is "
+               "illegal whatever p_n (docs/risk_model.md)."
+             : "")
      << "\n\n";
 
   // Missions by side.
@@ -308,8 +308,9 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
       const sim::MissionOptions defaults = LoopMissionOptions(LoopSettings{strategy}, 1, nullptr);
       fallback.neighbour_risk = defaults.strategy_parameters.neighbour_risk;
       fallback.height_prior = defaults.strategy_parameters.height_prior;
-      // The missions flew the clearance unless --clearance false; so does the planner's file.
-      fallback.obstacle_clearance = Param(in, "clearance") != "false";
+      // The missions flew the clearance (--clearance true; folders made before the option did
+      // not); so does the planner's file.
+      fallback.obstacle_clearance = Param(in, "clearance") == "true";
       cal::RiskParamsProvenance provenance;
       const std::string folder = in.final_dir.empty() ? in.out_dir : in.final_dir;
       provenance.command_line = "riskplan experiment calibration (summary of " + folder + ")";
@@ -503,7 +504,7 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
              << "experiment calibration --phase evaluate --fitted-params calibrated.yaml\n"
              << "neighbour_risk: " << Table::Cell(o.neighbour_risk)
              << "\nrisk_scale: " << Table::Cell(o.risk_scale)
-             << (Param(in, "clearance") != "false" ? "\nobstacle_clearance: true" : "")
+             << (Param(in, "clearance") == "true" ? "\nobstacle_clearance: true" : "")
              << "\nheight_prior:\n  min_altitude_in_meters: [";
         for (std::size_t k = 0; k < o.height_prior.probability.size(); ++k) {
           yaml << (k ? ", " : "") << Table::Cell(o.height_prior.min_altitude_in_meters[k]);
