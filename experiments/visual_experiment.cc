@@ -33,6 +33,10 @@
 // is past x = 45, both strategies plan one pass from (10.5, 12.5, 9.5) to the goal on its map (the
 // same start and map for both); lanes.csv: on that map, each 1 m row of cells of the cruise layer,
 // its known cells and those above the risk ceiling. --smooth-factor sets the turn factor alone.
+//
+// Over or around (over_or_around.csv): at every `risk` replan before the first house (x < 15),
+// on its map of the moment, three plans with their cost terms: the flown one, exact A* to the
+// goal (best), and the cheapest exact plan through a cell over the first house (over).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -145,8 +149,9 @@ constexpr CrossPlan kCrossPlans[] = {
 
 // The plan `cross` makes on the mission's current map from the replan's input. Throws
 // ExperimentError when the policy cannot be made (it could for the flight, so a bug).
-std::optional<sim::PlanResult> CrossPlanOn(const sim::Mission& mission, int goal,
-                                           const sim::ReplanInput& in, const CrossPlan& cross) {
+// The plan `cross` makes on the mission's current map from `in` to `target`.
+std::optional<sim::PlanResult> PlanTo(const sim::Mission& mission, const Eigen::Vector3d& target,
+                                      const sim::ReplanInput& in, const CrossPlan& cross) {
   const sim::MissionOptions& o = mission.options();
   const sim::StrategyConfig strategy = sim::MakeStrategy(cross.strategy, o.strategy_parameters);
   sim::PlannerChoice choice = o.planner;
@@ -159,8 +164,55 @@ std::optional<sim::PlanResult> CrossPlanOn(const sim::Mission& mission, int goal
   std::unique_ptr<sim::ReplanningPolicy> policy =
       sim::MakeReplanningPolicy(mission.map(), strategy, choice, &error);
   if (!policy) throw ExperimentError("cross plan " + std::string(cross.column) + ": " + error);
-  policy->SetGoal(mission.goals().at(static_cast<std::size_t>(goal)));
+  policy->SetGoal(target);
   return policy->OnMapUpdate(in);
+}
+
+std::optional<sim::PlanResult> CrossPlanOn(const sim::Mission& mission, int goal,
+                                           const sim::ReplanInput& in, const CrossPlan& cross) {
+  return PlanTo(mission, mission.goals().at(static_cast<std::size_t>(goal)), in, cross);
+}
+
+// `risk`'s choice between over and around (file comment): at each of its replans before the
+// first house (x < 15), on its map of the moment, its own plan, the best plan (exact A*) and the
+// best plan over the first house: the cheapest of exact A* to one of kOverPoints, then exact A*
+// from there to the goal; its cost is the two legs' sum (`risk` prices no turns, so the join
+// costs nothing). The points lie over the house's middle (x 20.5), in the first layer above the
+// roof at each row of the house (6 m at y 8-10 and 14-16, 8 m at the ridge, y 10-14) and the
+// layer above that.
+constexpr double kDecisionX = 15.0;
+const Eigen::Vector3d kOverPoints[] = {
+    {20.5, 8.5, 6.5},  {20.5, 9.5, 6.5},  {20.5, 14.5, 6.5}, {20.5, 15.5, 6.5},
+    {20.5, 8.5, 7.5},  {20.5, 9.5, 7.5},  {20.5, 14.5, 7.5}, {20.5, 15.5, 7.5},
+    {20.5, 12.5, 8.5}, {20.5, 11.5, 8.5}, {20.5, 12.5, 9.5}, {20.5, 11.5, 9.5},
+};
+constexpr CrossPlan kRiskExact = {sim::Strategy::kRisk, true, "risk_exact"};
+
+void AddDecisionRow(Table& table, int run, const std::string& seed, const sim::ReplanInput& in,
+                    const std::string& plan, const std::optional<sim::PlanResult>& a,
+                    const std::optional<sim::PlanResult>& b = std::nullopt) {
+  const bool solved = a && a->summary.solved() && (!b || b->summary.solved());
+  CostBreakdown sum;
+  if (solved) {
+    for (const std::optional<sim::PlanResult>* p : {&a, &b}) {
+      if (!*p) continue;
+      const CostBreakdown& c = (*p)->summary.breakdown;
+      sum.horizontal_meters += c.horizontal_meters;
+      sum.up_meters += c.up_meters;
+      sum.down_meters += c.down_meters;
+      sum.distance_cost += c.distance_cost;
+      sum.risk_cost += c.risk_cost;
+      sum.total += c.total;
+    }
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto value = [&](double v) { return Table::Cell(solved ? v : nan); };
+  AddRunRow(
+      table, run,
+      {Table::Cell(seed), Table::Cell(in.time_in_seconds), Table::Cell(in.position_in_meters.x()),
+       Table::Cell(plan), Table::Cell(solved ? std::string("solved") : std::string("none")),
+       value(sum.total), value(sum.distance_cost), value(sum.risk_cost),
+       value(sum.horizontal_meters), value(sum.up_meters), value(sum.down_meters)});
 }
 
 // A replan's swerve counts the cells from 3 m ahead of the vehicle on: from there on, every plan
@@ -289,6 +341,17 @@ void RunVisual(ExperimentContext& ctx) {
                                        {"lateral_m"},
                                        {"y_m"},
                                        {"lane_changes"}});
+  Table& decisions = ctx.table("over_or_around", {{"seed"},
+                                                  {"time_s"},
+                                                  {"x_m"},
+                                                  {"plan"},
+                                                  {"status"},
+                                                  {"cost"},
+                                                  {"distance_cost"},
+                                                  {"risk_cost"},
+                                                  {"horizontal_m"},
+                                                  {"up_m"},
+                                                  {"down_m"}});
   Table& trajectory =
       ctx.table("trajectory", {{"strategy"}, {"time_s"}, {"x_m"}, {"y_m"}, {"z_m"}});
   ctx.SetWorkUnits(static_cast<std::int64_t>(ctx.MyRuns().size()) * 3);
@@ -300,7 +363,31 @@ void RunVisual(ExperimentContext& ctx) {
       const std::string name(EnumToString(strategy));
       PlanHook hook;
       bool passed = false;
-      if (strategy != sim::Strategy::kRisk) {  // `risk`'s map prices unknown space differently
+      if (strategy == sim::Strategy::kRisk) {
+        hook = [&](const sim::Mission& mission, int goal, const sim::ReplanInput& in,
+                   const sim::PlanResult& r) {
+          if (in.position_in_meters.x() >= kDecisionX) return;
+          const std::string seed = std::to_string(c.seed);
+          AddDecisionRow(decisions, run, seed, in, "flown", r);
+          AddDecisionRow(decisions, run, seed, in, "best",
+                         CrossPlanOn(mission, goal, in, kRiskExact));
+          std::optional<sim::PlanResult> best_up, best_down;
+          for (const Eigen::Vector3d& over : kOverPoints) {
+            std::optional<sim::PlanResult> up = PlanTo(mission, over, in, kRiskExact), down;
+            if (!up || !up->summary.solved()) continue;
+            sim::ReplanInput from = in;
+            from.position_in_meters = over;
+            down = CrossPlanOn(mission, goal, from, kRiskExact);
+            if (!down || !down->summary.solved()) continue;
+            if (!best_up || up->summary.cost + down->summary.cost <
+                                best_up->summary.cost + best_down->summary.cost) {
+              best_up = std::move(up);
+              best_down = std::move(down);
+            }
+          }
+          AddDecisionRow(decisions, run, seed, in, "over", best_up, best_down);
+        };
+      } else {  // `risk`'s map prices unknown space differently
         hook = [&](const sim::Mission& mission, int goal, const sim::ReplanInput& in,
                    const sim::PlanResult& r) {
           if (!passed && in.position_in_meters.x() > kPassMapX) {
@@ -364,6 +451,59 @@ void RunVisual(ExperimentContext& ctx) {
 // The lanes of the cruise layer on the passes' maps (lanes.csv): per row of cells y 7-17, the
 // mean number of its 30 cells over x 15-45 above the risk ceiling, the flights with any, and the
 // mean number known, on each strategy's maps. Empty without lanes.csv.
+// `risk`'s last choice before the first house (over_or_around.csv): per flight its last replan
+// with x < 15; per plan the mean of each cost term over the flights, and over minus best.
+std::string DecisionMarkdown(const SummaryInput& input) {
+  if (!input.tables.count("over_or_around")) return "";
+  const CsvTable& d = input.tables.at("over_or_around");
+  const std::vector<double> run = d.Numbers("run"), time = d.Numbers("time_s");
+  const std::vector<std::string> plan = d.Strings("plan");
+  const char* terms[] = {"cost", "distance_cost", "risk_cost", "horizontal_m", "up_m", "down_m"};
+  std::map<int, double> last;  // run -> time of its last replan before the house
+  for (std::size_t i = 0; i < d.rows.size(); ++i) {
+    const int r = static_cast<int>(run[i]);
+    if (!last.count(r) || time[i] > last[r]) last[r] = time[i];
+  }
+  std::map<std::string, std::vector<std::vector<double>>> by_plan;  // plan -> term -> flights
+  std::map<int, std::map<std::string, double>> cost_of;             // run -> plan -> cost
+  for (const char* name : {"flown", "best", "over"}) by_plan[name].resize(std::size(terms));
+  for (std::size_t k = 0; k < std::size(terms); ++k) {
+    const std::vector<double> v = d.Numbers(terms[k]);
+    for (std::size_t i = 0; i < d.rows.size(); ++i) {
+      const int r = static_cast<int>(run[i]);
+      if (time[i] != last[r] || !by_plan.count(plan[i]) || !std::isfinite(v[i])) continue;
+      by_plan[plan[i]][k].push_back(v[i]);
+      if (k == 0) cost_of[r][plan[i]] = v[i];
+    }
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const char* name : {"flown", "best", "over"}) {
+    std::vector<std::string> row = {name, std::to_string(by_plan[name][0].size())};
+    for (const std::vector<double>& v : by_plan[name]) {
+      double sum = 0;
+      for (double x : v) sum += x;
+      row.push_back(v.empty() ? "n/a" : FormatFixed(sum / static_cast<double>(v.size()), 2));
+    }
+    rows.push_back(row);
+  }
+  std::vector<double> extra;  // over minus best, per flight
+  for (const auto& [r, costs] : cost_of) {
+    if (costs.count("over") && costs.count("best"))
+      extra.push_back(costs.at("over") - costs.at("best"));
+  }
+  const Interval i = extra.size() >= 2 ? MeanInterval(extra) : Interval{NAN, NAN, NAN};
+  return "\n\n`risk` over or around the first house, on its map at its last replan before x = "
+         "15 m (over_or_around.csv; mean over the flights): *flown*: the plan it flew; *best*: "
+         "exact A* to the goal; *over*: the cheapest exact A* plan through a cell over the first "
+         "house (x 20.5, the first two layers above its roof at each row), then on to the goal. "
+         "Over minus best: " +
+         FormatFixed(i.estimate, 2) + " [" + FormatFixed(i.low, 2) + ", " + FormatFixed(i.high, 2) +
+         "] over " + std::to_string(extra.size()) + " flights.\n\n" +
+         MarkdownTable({"plan", "flights", "cost", "distance cost", "risk cost", "horizontal m",
+                        "up m", "down m"},
+                       rows);
+}
+
 std::string LaneMarkdown(const SummaryInput& input) {
   if (!input.tables.count("lanes")) return "";
   const CsvTable& l = input.tables.at("lanes");
@@ -622,7 +762,7 @@ SummaryOutput SummariseVisual(const SummaryInput& input) {
                                 "lowest altitude between houses", "dip", "altitude std (x 15-45)",
                                 "max |y - 12.5| (x 15-45)"},
                                rows) +
-                 SwerveCauseMarkdown(input);
+                 SwerveCauseMarkdown(input) + DecisionMarkdown(input);
   // The claims as verdicts (framework/verdict.h) on the mean over the seeds (normal 95 %
   // interval), and the swerve and the dip also paired by seed against `prior`.
   std::map<std::string, std::map<int, std::pair<double, double>>> by_seed;  // dip, lateral

@@ -228,6 +228,44 @@ TEST(VisualExperiment, CrossPlanOfTheFlownStrategyReproducesTheFlownPlan) {
   for (std::size_t i = 0; i < f.rows.size(); ++i) EXPECT_NEAR(flown[i], setpoint[i], 0.5);
 }
 
+// over_or_around.csv: three plans per `risk` replan before the first house. Exact A* to the goal
+// (best) is no dearer than the flown plan or any plan through a cell over the house (over); each
+// cost is its distance cost (c_h 1, c_u 5, c_d 1 in the 2017 preset) plus its risk cost; and the
+// over plan climbs at least from the 2.5 m layer to the first layer above the 6 m roof.
+TEST(VisualExperiment, OverOrAroundBestPlanIsCheapestAndCostsAddUp) {
+  auto tables = RunQuick("visual", 5, 1);
+  ASSERT_TRUE(tables.count("over_or_around"));
+  const CsvTable& d = tables.at("over_or_around");
+  ASSERT_GT(d.rows.size(), 0u);
+  ASSERT_EQ(d.rows.size() % 3, 0u);
+  const std::vector<std::string> plan = Column(d, "plan"), status = Column(d, "status");
+  const std::vector<double> x = d.Numbers("x_m"), cost = d.Numbers("cost"),
+                            distance = d.Numbers("distance_cost"), risk = d.Numbers("risk_cost"),
+                            h = d.Numbers("horizontal_m"), up = d.Numbers("up_m"),
+                            down = d.Numbers("down_m");
+  int over_solved = 0;
+  for (std::size_t i = 0; i < d.rows.size(); i += 3) {
+    SCOPED_TRACE("replan row " + std::to_string(i));
+    ASSERT_EQ(plan[i], "flown");
+    ASSERT_EQ(plan[i + 1], "best");
+    ASSERT_EQ(plan[i + 2], "over");
+    EXPECT_LT(x[i], 15.0);
+    for (std::size_t j = i; j < i + 3; ++j) {
+      if (status[j] != "solved") continue;
+      EXPECT_NEAR(cost[j], distance[j] + risk[j], 1e-6 * cost[j]);
+      EXPECT_NEAR(distance[j], h[j] + 5 * up[j] + down[j], 1e-6 * distance[j]);
+    }
+    ASSERT_EQ(status[i + 1], "solved");
+    if (status[i] == "solved") EXPECT_LE(cost[i + 1], cost[i] + 1e-9);
+    if (status[i + 2] == "solved") {
+      ++over_solved;
+      EXPECT_LE(cost[i + 1], cost[i + 2] + 1e-9);
+      EXPECT_GE(up[i + 2], 4.0 - 1e-9);
+    }
+  }
+  EXPECT_GT(over_solved, 0);
+}
+
 // --smooth-factor prices turns differently for `smooth` only: `risk` and `prior` fly the same
 // flights, and a negative factor other than -1 (the preset's) is named.
 TEST(VisualExperiment, SmoothFactorChangesOnlyTheStrategyThatPricesTurns) {
