@@ -12,6 +12,8 @@
 // Each configuration's solution cost (the true path cost F) and expansions are divided by those
 // of exact A* (alpha = 1) on the same query and map. The first `picture-runs` runs also record a
 // top view of the expanded vertices for alpha = 1, the `picture-alpha` and the risk heuristic.
+// overestimate.csv: along exact A*'s path, the risk heuristic's terms against the cost still to
+// go, cell by cell (AddOverestimateRows).
 //
 // Decided before any run, per map variant:
 //   the knee: the alpha point closest to the origin with both axes (geometric mean expansion
@@ -32,6 +34,7 @@
 #include "riskplan/experiments/experiment_list.h"
 #include "riskplan/experiments/planning_setup.h"
 #include "riskplan/framework/claim_statistics.h"
+#include "riskplan/planners/cell_graph_3d.h"
 #include "riskplan/planners/dense_risk_map.h"
 #include "riskplan/planners/planner.h"
 
@@ -51,6 +54,41 @@ std::vector<Config> Configs(const std::vector<double>& alphas) {
   for (double a : alphas) out.push_back({"alpha=" + Short(a), a, false});
   out.push_back({"risk", 1.0, true});
   return out;
+}
+
+// Where the risk heuristic overestimates (overestimate.csv): along exact A*'s optimal path every
+// suffix is optimal, so the cost still to go from each of its cells, h*(u), is the suffix's cost,
+// split into its distance and risk terms. One row per path cell before the goal: the eq. 5.8
+// heuristic's distance term h_d (a lower bound of the distance still to go) and risk term
+// lambda * (p_prior(u_z) * (h_d cells - 1) + r(t)), the suffix's distance and risk costs, whether
+// the cell is known, and its own lambda * r against lambda * p_prior of its layer.
+void AddOverestimateRows(Table& table, int run, double known_radius, const DenseRiskMap& map,
+                         const PlanningModel& model, const SearchQuery& q,
+                         const SearchSummary& optimal) {
+  if (!optimal.solved() || optimal.vertices.size() < 2) return;
+  const CellGraph3D<DenseRiskMap> graph(map, model.cost, Connectivity::k10);
+  const auto distance = graph.MakeHeuristic(q.goal, HeuristicOptions{1.0, false, false}, false);
+  const auto with_risk = graph.MakeHeuristic(q.goal, HeuristicOptions{1.0, false, true}, false);
+  const std::vector<VertexId>& path = optimal.vertices;
+  std::vector<CostBreakdown> to_go(path.size());  // to_go[i]: the suffix from path[i]
+  for (std::size_t i = path.size() - 1; i-- > 0;) {
+    to_go[i] = to_go[i + 1];
+    graph.AccumulateEdge(path[i], path[i + 1], &to_go[i]);
+  }
+  const double lambda = model.cost.risk_weight;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const VertexId v = path[i];
+    const Cell c = graph.CellOf(v);
+    const double hd = distance(v), hr = with_risk(v) - hd;
+    const double star = to_go[i].distance_cost + to_go[i].risk_cost;
+    AddRunRow(table, run,
+              {Table::Cell(known_radius), Table::Cell(static_cast<std::int64_t>(i)),
+               Table::Cell(map.IsKnown(graph.CellIdOf(v)) ? 1 : 0),
+               Table::Cell(lambda * map.Risk(graph.CellIdOf(v))),
+               Table::Cell(lambda * map.PriorRisk(c.z)), Table::Cell(hd), Table::Cell(hr),
+               Table::Cell(to_go[i].distance_cost), Table::Cell(to_go[i].risk_cost),
+               Table::Cell(hd + hr - star)});
+  }
 }
 
 void RunHeuristics(ExperimentContext& ctx) {
@@ -99,6 +137,16 @@ void RunHeuristics(ExperimentContext& ctx) {
                                           {"goal"},
                                           {"seconds", true}});
   Table& picture = ctx.table("picture", PictureColumns());
+  Table& overestimate = ctx.table("overestimate", {{"known_radius_m"},
+                                                   {"step"},
+                                                   {"known"},
+                                                   {"cell_risk_cost"},
+                                                   {"prior_risk_cost"},
+                                                   {"h_distance"},
+                                                   {"h_risk"},
+                                                   {"to_go_distance"},
+                                                   {"to_go_risk"},
+                                                   {"overestimate"}});
   for (int run : ctx.MyRuns()) {
     std::mt19937_64 rng(ctx.RunSeed(run));
     std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
@@ -134,6 +182,7 @@ void RunHeuristics(ExperimentContext& ctx) {
         if (&c == &configs.front()) {
           base_cost = r.solved() ? r.cost : std::nan("");
           base_expansions = static_cast<double>(std::max<std::int64_t>(r.expansions, 1));
+          AddOverestimateRows(overestimate, run, known_radius, map, model, q, r);
         }
         const double cost = r.solved() ? r.cost : std::nan("");
         AddRunRow(results, run,
@@ -161,6 +210,61 @@ struct Sweep {
   std::map<std::string, std::map<int, std::pair<double, double>>> by_config;  // run -> (e, c)
   std::map<std::string, int> total;
 };
+
+// Where the risk heuristic overestimates (overestimate.csv), per map variant, pooled over the
+// queries' optimal paths and split by whether the path cell is known: the share of cells where
+// the heuristic exceeds the cost still to go, the mean excess of each of its terms over the
+// suffix's, and the cell's own lambda * r against the lambda * p_prior the heuristic charges.
+std::string OverestimateMarkdown(const SummaryInput& input) {
+  if (!input.tables.count("overestimate")) return "";
+  const CsvTable& t = input.tables.at("overestimate");
+  const std::vector<double> radius = t.Numbers("known_radius_m"), known = t.Numbers("known"),
+                            step = t.Numbers("step"), cell = t.Numbers("cell_risk_cost"),
+                            prior = t.Numbers("prior_risk_cost"), hd = t.Numbers("h_distance"),
+                            hr = t.Numbers("h_risk"), gd = t.Numbers("to_go_distance"),
+                            gr = t.Numbers("to_go_risk"), over = t.Numbers("overestimate");
+  struct Acc {
+    int cells = 0, over = 0, entered = 0;
+    double excess = 0, risk_excess = 0, distance_excess = 0, cell = 0, prior = 0;
+  };
+  std::map<double, std::map<int, Acc>> acc;  // radius -> known -> sums
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    Acc& a = acc[radius[i]][static_cast<int>(known[i])];
+    ++a.cells;
+    a.over += over[i] > 1e-9 * std::max(1.0, gd[i] + gr[i]);
+    a.excess += over[i];
+    a.risk_excess += hr[i] - gr[i];
+    a.distance_excess += hd[i] - gd[i];
+    if (step[i] > 0) {  // a cell the path enters (the start is not entered)
+      ++a.entered;
+      a.cell += cell[i];
+      a.prior += prior[i];
+    }
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& [r, by_known] : acc) {
+    for (const auto& [k, a] : by_known) {
+      const double n = std::max(a.cells, 1), m = std::max(a.entered, 1);
+      rows.push_back({r < 0 ? std::string("all") : Short(r) + " m", k ? "known" : "unknown",
+                      std::to_string(a.cells), FormatFixed(100.0 * a.over / n, 1) + " %",
+                      FormatFixed(a.excess / n, 2), FormatFixed(a.risk_excess / n, 2),
+                      FormatFixed(a.distance_excess / n, 2), FormatFixed(a.cell / m, 3),
+                      FormatFixed(a.prior / m, 3)});
+    }
+  }
+  return "\n\nWhere the risk heuristic overestimates (overestimate.csv): along each query's "
+         "optimal "
+         "path (exact A*), the cost still to go from a cell is its suffix's cost. Per path cell, "
+         "split by whether the cell is known: the share where the eq. 5.8 heuristic exceeds it, "
+         "the mean excess, the excess of its risk term over the suffix's risk cost and of its "
+         "distance term over the suffix's distance cost (never above 0), and, over the cells the "
+         "path enters, their mean lambda * r against the lambda * p_prior of their layer that the "
+         "heuristic charges per cell still to go.\n\n" +
+         MarkdownTable(
+             {"known within", "path cell", "cells", "overestimated", "excess", "risk term excess",
+              "distance term excess", "lambda r per cell", "lambda p_prior per cell"},
+             rows);
+}
 
 SummaryOutput SummariseHeuristics(const SummaryInput& input) {
   SummaryOutput out;
@@ -293,7 +397,8 @@ SummaryOutput SummariseHeuristics(const SummaryInput& input) {
                    "lies below 1";
     checks.push_back(cheaper);
   }
-  out.markdown += "Dominance holds when both the expansion and the cost rows of the claims hold.\n";
+  out.markdown += "Dominance holds when both the expansion and the cost rows of the claims hold.";
+  out.markdown += OverestimateMarkdown(input) + "\n";
   for (const ClaimCheck& c : checks) out.claims.push_back(AsClaim(c));
   const std::string plot = "heuristics.png", view = "heuristics_expanded.png";
   if (RunPlotScript(

@@ -46,6 +46,41 @@ TEST(PlanningSetup, DoubleListsRejectJunkNamingTheParameter) {
   EXPECT_THROW(ParseDoubleList("alphas", ""), ExperimentError);
 }
 
+// overestimate.csv walks exact A*'s optimal path: the cost still to go from its start is the
+// search's own cost (searches.csv), it falls along the path, and the heuristic's distance term
+// never exceeds the distance still to go (it is a free-space lower bound).
+TEST(HeuristicsExperiment, OverestimateRowsFollowTheOptimalPathsCostToGo) {
+  const auto a = testing::RunInMemory("heuristics", 3, 2, {{"alphas", "1,2"}});
+  const Table& t = a.at("searches");
+  const Table& o = a.at("overestimate");
+  ASSERT_GT(o.rows().size(), 0u);
+  const auto run = testing::Numbers(t, "run"), radius = testing::Numbers(t, "known_radius_m"),
+             alpha = testing::Numbers(t, "alpha"), risk = testing::Numbers(t, "risk_heuristic"),
+             cost = testing::Numbers(t, "cost");
+  std::map<std::pair<double, double>, double> optimal;  // (run, radius) -> exact A*'s cost
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    if (alpha[i] == 1.0 && risk[i] == 0.0) optimal[{run[i], radius[i]}] = cost[i];
+  }
+  const auto orun = testing::Numbers(o, "run"), oradius = testing::Numbers(o, "known_radius_m"),
+             step = testing::Numbers(o, "step"), hd = testing::Numbers(o, "h_distance"),
+             gd = testing::Numbers(o, "to_go_distance"), gr = testing::Numbers(o, "to_go_risk");
+  int starts = 0;
+  for (std::size_t i = 0; i < orun.size(); ++i) {
+    SCOPED_TRACE("overestimate row " + std::to_string(i));
+    EXPECT_LE(hd[i], gd[i] + 1e-9);
+    if (step[i] == 0) {
+      ASSERT_TRUE(optimal.count({orun[i], oradius[i]}));
+      EXPECT_NEAR(gd[i] + gr[i], optimal.at({orun[i], oradius[i]}), 1e-6);
+      ++starts;
+    } else {
+      ASSERT_GT(i, 0u);
+      EXPECT_EQ(step[i], step[i - 1] + 1);
+      EXPECT_LT(gd[i] + gr[i], gd[i - 1] + gr[i - 1]);
+    }
+  }
+  EXPECT_EQ(starts, static_cast<int>(optimal.size()));  // every solved query has its path
+}
+
 TEST(HeuristicsExperiment, RatiosRespectTheWeightedAStarBoundAndRepeatForTheSameSeed) {
   const std::map<std::string, std::string> p{{"alphas", "1,2,8"}};
   const auto a = testing::RunInMemory("heuristics", 2, 2, p);
