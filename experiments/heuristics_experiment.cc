@@ -241,6 +241,40 @@ std::string OverestimateMarkdown(const SummaryInput& input) {
       a.prior += prior[i];
     }
   }
+  // At each query's start: the risk term's excess over the risk still to go, split by the path's
+  // cells into the layer part (lambda * (p_prior of the start's layer - p_prior of the cell's):
+  // the heuristic charges the start layer's prior for every cell still to go), the known part
+  // (lambda * (p_prior of the cell's layer - r of the cell)) and the rest (the path's cell count
+  // against h_d - 1, and the target's term).
+  struct Split {
+    int queries = 0;
+    double to_go = 0, total = 0, layer = 0, known = 0;
+  };
+  std::map<double, Split> split;  // radius -> sums over the queries
+  {
+    double start_prior = 0;
+    Split* current = nullptr;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      if (step[i] == 0) {
+        current = &split[radius[i]];
+        ++current->queries;
+        current->to_go += gd[i] + gr[i];
+        current->total += hr[i] - gr[i];
+        start_prior = prior[i];
+      } else if (current != nullptr) {
+        current->layer += start_prior - prior[i];
+        current->known += prior[i] - cell[i];
+      }
+    }
+  }
+  std::vector<std::vector<std::string>> split_rows;
+  for (const auto& [r, sp] : split) {
+    const double n = std::max(sp.queries, 1);
+    split_rows.push_back({r < 0 ? std::string("all") : Short(r) + " m", std::to_string(sp.queries),
+                          FormatFixed(sp.to_go / n, 1), FormatFixed(sp.total / n, 1),
+                          FormatFixed(sp.layer / n, 1), FormatFixed(sp.known / n, 1),
+                          FormatFixed((sp.total - sp.layer - sp.known) / n, 1)});
+  }
   std::vector<std::vector<std::string>> rows;
   for (const auto& [r, by_known] : acc) {
     for (const auto& [k, a] : by_known) {
@@ -263,7 +297,16 @@ std::string OverestimateMarkdown(const SummaryInput& input) {
          MarkdownTable(
              {"known within", "path cell", "cells", "overestimated", "excess", "risk term excess",
               "distance term excess", "lambda r per cell", "lambda p_prior per cell"},
-             rows);
+             rows) +
+         "\nAt each query's start (mean over the queries): the optimal cost to go, and the risk "
+         "term's excess over the risk "
+         "cost still to go, split over the cells the path enters: *layer*, the start layer's "
+         "lambda * p_prior, which the heuristic charges for every cell still to go, minus that "
+         "of the cell's layer; *known*, the cell's layer's lambda * p_prior minus the cell's "
+         "lambda * r; *rest*, the path's cell count against h_d - 1 and the target's term.\n\n" +
+         MarkdownTable({"known within", "queries", "cost to go", "risk term excess", "layer",
+                        "known", "rest"},
+                       split_rows);
 }
 
 SummaryOutput SummariseHeuristics(const SummaryInput& input) {
