@@ -486,6 +486,22 @@ std::string DecisionMarkdown(const SummaryInput& input) {
     }
     rows.push_back(row);
   }
+  // Over all replans before the house: how many priced over above best, and the smallest margin.
+  std::map<std::pair<int, double>, std::map<std::string, double>> at;  // (run, time) -> plan
+  {
+    const std::vector<double> c = d.Numbers("cost");
+    for (std::size_t i = 0; i < d.rows.size(); ++i) {
+      if (std::isfinite(c[i])) at[{static_cast<int>(run[i]), time[i]}][plan[i]] = c[i];
+    }
+  }
+  int replans = 0, dearer = 0;
+  double margin = std::numeric_limits<double>::infinity();
+  for (const auto& [key, costs] : at) {
+    if (!costs.count("over") || !costs.count("best")) continue;
+    ++replans;
+    dearer += costs.at("over") > costs.at("best");
+    margin = std::min(margin, costs.at("over") - costs.at("best"));
+  }
   std::vector<double> extra;  // over minus best, per flight
   for (const auto& [r, costs] : cost_of) {
     if (costs.count("over") && costs.count("best"))
@@ -498,7 +514,9 @@ std::string DecisionMarkdown(const SummaryInput& input) {
          "house (x 20.5, the first two layers above its roof at each row), then on to the goal. "
          "Over minus best: " +
          FormatFixed(i.estimate, 2) + " [" + FormatFixed(i.low, 2) + ", " + FormatFixed(i.high, 2) +
-         "] over " + std::to_string(extra.size()) + " flights.\n\n" +
+         "] over " + std::to_string(extra.size()) + " flights. Over all " +
+         std::to_string(replans) + " replans before the house with both plans, over is dearer at " +
+         std::to_string(dearer) + ", by at least " + FormatFixed(margin, 2) + ".\n\n" +
          MarkdownTable({"plan", "flights", "cost", "distance cost", "risk cost", "horizontal m",
                         "up m", "down m"},
                        rows);
