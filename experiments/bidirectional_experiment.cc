@@ -107,6 +107,9 @@ void RunBidirectional(ExperimentContext& ctx) {
                                           {"status"},
                                           {"cost"},
                                           {"expansions"},
+                                          {"forward_expansions"},
+                                          {"first_meet_expansions"},
+                                          {"last_meet_expansions"},
                                           {"wall_x_m"},
                                           {"wall_length_m"},
                                           {"wall_height_m"},
@@ -159,8 +162,9 @@ void RunBidirectional(ExperimentContext& ctx) {
                     {Table::Cell(alpha), Table::Cell(name),
                      Table::Cell(std::string(EnumToString(r.status))),
                      Table::Cell(r.solved() ? r.cost : std::nan("")), Table::Cell(r.expansions),
-                     Table::Cell(wall.center.x - 0.5), Table::Cell(length),
-                     Table::Cell(wall.size.z), Table::Cell(ToString(q.start)),
+                     Table::Cell(r.forward_expansions), Table::Cell(r.expansions_at_first_meet),
+                     Table::Cell(r.expansions_at_last_meet), Table::Cell(wall.center.x - 0.5),
+                     Table::Cell(length), Table::Cell(wall.size.z), Table::Cell(ToString(q.start)),
                      Table::Cell(ToString(q.goal)), Table::Cell(r.time_in_seconds)});
           if (draw) {
             AddPictureExpanded(picture, run, name, GraphKind::kCell, g, r.expanded);
@@ -178,6 +182,7 @@ void RunBidirectional(ExperimentContext& ctx) {
 struct Pair {
   double one_way_expansions = 0.0, bidirectional_expansions = 0.0;
   double one_way_seconds = 0.0, bidirectional_seconds = 0.0;
+  double forward = 0.0, first_meet = 0.0, last_meet = 0.0;  // bidirectional's, when recorded
   int found = 0;  // 2 when both searches solved
 };
 
@@ -191,6 +196,10 @@ SummaryOutput SummariseBidirectional(const SummaryInput& input) {
   const std::vector<std::string> status = t.Strings("status");
   const std::vector<double> expansions = t.Numbers("expansions");
   const std::vector<double> seconds = t.Numbers("seconds");
+  const bool sides = t.ColumnIndex("forward_expansions") >= 0;  // absent in older records
+  const std::vector<double> forward = sides ? t.Numbers("forward_expansions") : expansions,
+                            first_meet = sides ? t.Numbers("first_meet_expansions") : expansions,
+                            last_meet = sides ? t.Numbers("last_meet_expansions") : expansions;
   // (alpha, length) -> run -> pair.
   std::map<std::pair<double, double>, std::map<int, Pair>> pairs;
   std::map<std::pair<double, double>, int> unsolved;
@@ -201,6 +210,9 @@ SummaryOutput SummariseBidirectional(const SummaryInput& input) {
     if (search[i] == "bidirectional") {
       p.bidirectional_expansions = e;
       p.bidirectional_seconds = sec;
+      p.forward = forward[i];
+      p.first_meet = first_meet[i];
+      p.last_meet = last_meet[i];
     } else {
       p.one_way_expansions = e;
       p.one_way_seconds = sec;
@@ -300,6 +312,40 @@ SummaryOutput SummariseBidirectional(const SummaryInput& input) {
       MarkdownTable({"alpha", "wall", "placements", "expansion ratio", "time ratio",
                      "wall effect (expansion ratio / no wall)", "unsolved searches"},
                     rows);
+  if (sides) {
+    // Where bidirectional's expansions go: per placement, its expansions when the two sides
+    // first met and when the returned path was found (mu's last improvement), and its total,
+    // each over one-way's expansions; and the forward side's share of its expansions.
+    std::vector<std::vector<std::string>> side_rows;
+    for (double a : alphas) {
+      for (double l : lengths) {
+        std::vector<double> first, last, total, share;
+        for (const auto& [r, p] : pairs[{a, l}]) {
+          if (p.found < 2) continue;
+          first.push_back(std::max(p.first_meet, 1.0) / p.one_way_expansions);
+          last.push_back(std::max(p.last_meet, 1.0) / p.one_way_expansions);
+          total.push_back(p.bidirectional_expansions / p.one_way_expansions);
+          share.push_back(p.forward / p.bidirectional_expansions);
+        }
+        if (first.empty()) continue;
+        side_rows.push_back({Short(a), l == 0.0 ? std::string("none") : Short(l) + " m",
+                             std::to_string(first.size()),
+                             FormatInterval(GeometricMeanInterval(first), 3),
+                             FormatInterval(GeometricMeanInterval(last), 3),
+                             FormatInterval(GeometricMeanInterval(total), 3),
+                             FormatInterval(MeanInterval(share), 3)});
+      }
+    }
+    out.markdown +=
+        "\nWhere bidirectional's expansions go: per placement, its expansions when the two "
+        "sides first met, when it found the path it returns (mu's last improvement) and in all "
+        "(it stops once mu <= max(min f forward, min f backward)), each over one-way A*'s "
+        "expansions (geometric means), and the forward side's share of its expansions (mean); "
+        "95 % intervals.\n\n" +
+        MarkdownTable({"alpha", "wall", "placements", "first meeting / one-way",
+                       "path found / one-way", "all / one-way", "forward share"},
+                      side_rows);
+  }
   for (const ClaimCheck& c : checks) out.claims.push_back(AsClaim(c));
   const std::string plot = "bidirectional.png", view = "bidirectional_expanded.png";
   if (RunPlotScript("bidirectional.py",

@@ -5,6 +5,8 @@
 // mu is the cheapest start-goal path seen through a vertex both sides have reached; the search
 // stops when mu <= max(min f forward, min f backward), which is exact for admissible heuristics
 // (Pohl 1971). With alpha > 1 or the risk heuristic the result is reported as heuristic.
+// SearchSummary counts the forward side's expansions and the expansions when the sides first met
+// and when mu last fell, so that the work after the returned path was found can be measured.
 #pragma once
 
 #include <algorithm>
@@ -108,6 +110,7 @@ class BidirectionalSearch {
       if (top.f > node.g + node.h) continue;  // stale
       me.state.Close(top.v);
       ++s->expansions;
+      if (forward) ++s->forward_expansions;
       if (o.record_expanded) s->expanded.push_back(top.v);
       const double g = node.g;
       auto relax = [&](VertexId w, double c) {
@@ -127,6 +130,8 @@ class BidirectionalSearch {
         if (other.state.Seen(w)) {
           const double through = m.g + other.state.Get(w).g;
           if (through < mu) {
+            if (meet == kInvalidVertex) s->expansions_at_first_meet = s->expansions;
+            s->expansions_at_last_meet = s->expansions;
             mu = through;
             meet = w;
           }

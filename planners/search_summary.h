@@ -79,6 +79,10 @@ struct SearchSummary {
   std::int64_t key_updates = 0;    // times a vertex received a new key (insert or re-key)
   std::int64_t rhs_updates = 0;    // one-step lookahead (rhs) recomputations over successors
   std::int64_t changed_cells = 0;  // cells of the change feed processed by this repair
+  // Bidirectional search (planners/bidirectional_search.h); 0 elsewhere.
+  std::int64_t forward_expansions = 0;        // of `expansions`, the forward side's
+  std::int64_t expansions_at_first_meet = 0;  // when the two sides first met (mu finite)
+  std::int64_t expansions_at_last_meet = 0;   // when mu last fell: the returned path was found
   bool reinitialized = false;      // the search state was discarded and rebuilt; `note` says why
   std::string note;                // why it was re-initialised, or other facts of a solved run
   double time_in_seconds = 0.0;

@@ -202,6 +202,35 @@ TEST(BidirectionalExperiment, ExactSearchesAgreeOnTheCostAndRunsRepeat) {
   }
 }
 
+// The side counters (planners/bidirectional_search.h): only bidirectional rows have them; both
+// sides expand, the sides meet before the returned path is found, and that happens no later than
+// the search stops.
+TEST(BidirectionalExperiment, SideCountersOrderTheMeetingsWithinTheExpansions) {
+  const auto a =
+      testing::RunInMemory("bidirectional", 4, 3, {{"alphas", "1,2"}, {"wall-lengths", "0,20"}});
+  const Table& t = a.at("searches");
+  const auto e = testing::Numbers(t, "expansions"), f = testing::Numbers(t, "forward_expansions"),
+             first = testing::Numbers(t, "first_meet_expansions"),
+             last = testing::Numbers(t, "last_meet_expansions");
+  int bidirectional = 0;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    SCOPED_TRACE("row " + std::to_string(i));
+    if (i % 2 == 0) {  // rows come in (one-way, bidirectional) pairs
+      EXPECT_EQ(f[i], 0);
+      EXPECT_EQ(first[i], 0);
+      EXPECT_EQ(last[i], 0);
+      continue;
+    }
+    ++bidirectional;
+    EXPECT_GT(f[i], 0);
+    EXPECT_LT(f[i], e[i]);  // the backward side expanded too
+    EXPECT_GT(first[i], 0);
+    EXPECT_LE(first[i], last[i]);
+    EXPECT_LE(last[i], e[i]);
+  }
+  EXPECT_EQ(bidirectional, 12);  // 3 runs x 2 lengths x 2 alphas
+}
+
 TEST(BidirectionalExperiment, WallEffectDividesByTheSamePlacementsControl) {
   // Two placements; without a wall bidirectional expands 1.0x and 1.2x of one-way, with the wall
   // 2.0x and 2.4x: the wall effect is exactly 2 for both, the expansion ratio 2.0 and 2.4.
