@@ -183,7 +183,7 @@ struct Pair {
   double one_way_expansions = 0.0, bidirectional_expansions = 0.0;
   double one_way_seconds = 0.0, bidirectional_seconds = 0.0;
   double forward = 0.0, first_meet = 0.0, last_meet = 0.0;  // bidirectional's, when recorded
-  int found = 0;  // 2 when both searches solved
+  int found = 0;                                            // 2 when both searches solved
 };
 
 SummaryOutput SummariseBidirectional(const SummaryInput& input) {

@@ -83,8 +83,8 @@ struct SearchSummary {
   std::int64_t forward_expansions = 0;        // of `expansions`, the forward side's
   std::int64_t expansions_at_first_meet = 0;  // when the two sides first met (mu finite)
   std::int64_t expansions_at_last_meet = 0;   // when mu last fell: the returned path was found
-  bool reinitialized = false;      // the search state was discarded and rebuilt; `note` says why
-  std::string note;                // why it was re-initialised, or other facts of a solved run
+  bool reinitialized = false;  // the search state was discarded and rebuilt; `note` says why
+  std::string note;            // why it was re-initialised, or other facts of a solved run
   double time_in_seconds = 0.0;
   std::vector<StageSummary> stages;
   std::vector<VertexId> expanded;  // when SearchOptions::record_expanded
