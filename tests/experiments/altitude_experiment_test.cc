@@ -83,7 +83,9 @@ TEST(AltitudeExperiment, TheDecayingDefaultPriorClimbsThroughManyLayersAsTheOrac
     if (o.runner_up - o.cost > 1e-6 * o.cost) {
       EXPECT_EQ(cruise[i], o.layer + 0.5) << "distance " << d[i];
     }
-    if (i > 0) EXPECT_GE(cruise[i], cruise[i - 1]) << "distance " << d[i];
+    if (i > 0) {
+      EXPECT_GE(cruise[i], cruise[i - 1]) << "distance " << d[i];
+    }
     seen.insert(cruise[i]);
   }
   // The optimum's layer grows like 2.9 m * ln(distance): many distinct altitudes, no single jump.

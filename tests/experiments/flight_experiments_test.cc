@@ -75,7 +75,9 @@ TEST(LatencyExperiment, ReplanRateHoldsDStarLiteToTheStagedPipelinesRate) {
   double last = -1e9;
   for (std::size_t j = 0; j < r.rows.size(); ++j) {
     EXPECT_NE(trigger[j], "map-update") << "replan " << j;
-    if (trigger[j] == "rate") EXPECT_GE(time[j] - last, 1.0 - 1e-6) << "replan " << j;
+    if (trigger[j] == "rate") {
+      EXPECT_GE(time[j] - last, 1.0 - 1e-6) << "replan " << j;
+    }
     last = time[j];
   }
   auto every = RunQuick("latency", 5, 1, {{"goals", "1"}, {"planners", "dstar-lite"}});
@@ -256,7 +258,9 @@ TEST(VisualExperiment, OverOrAroundBestPlanIsCheapestAndCostsAddUp) {
       EXPECT_NEAR(distance[j], h[j] + 5 * up[j] + down[j], 1e-6 * distance[j]);
     }
     ASSERT_EQ(status[i + 1], "solved");
-    if (status[i] == "solved") EXPECT_LE(cost[i + 1], cost[i] + 1e-9);
+    if (status[i] == "solved") {
+      EXPECT_LE(cost[i + 1], cost[i] + 1e-9);
+    }
     if (status[i + 2] == "solved") {
       ++over_solved;
       EXPECT_LE(cost[i + 1], cost[i + 2] + 1e-9);
@@ -278,7 +282,9 @@ TEST(VisualExperiment, SmoothFactorChangesOnlyTheStrategyThatPricesTurns) {
   for (const std::string column : {"max_lateral_m", "setpoint_lateral_m", "dip_m", "time_s"}) {
     const std::vector<double> x = a.Numbers(column), y = b.Numbers(column);
     for (std::size_t i = 0; i < a.rows.size(); ++i) {
-      if (strategy[i] != "smooth") EXPECT_EQ(x[i], y[i]) << strategy[i] << " " << column;
+      if (strategy[i] != "smooth") {
+        EXPECT_EQ(x[i], y[i]) << strategy[i] << " " << column;
+      }
     }
   }
   const Experiment* e = FindExperiment("visual");
