@@ -52,6 +52,13 @@ bool ReadFlightLogRecords(const std::string& path, std::int64_t flight,
   // the crash cell, the crash goes with it and the flight is censored there.
   const bool crashed = !crashes.empty();
   const double crash_time = crashed ? crashes.front().time_s : 0.0;
+  if (crashed) {
+    const sim::CrashRecord& first = crashes.front();
+    report->crash_attribution = first.attribution;
+    report->crash_nearest = first.nearest;
+    report->crash_altitude_in_meters = first.z_m;
+    report->crash_cross_track_in_meters = first.cross_track_m;
+  }
   bool crash_cell_valid = false;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const sim::CellRecord& c = cells[i];

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,13 @@ struct FlightLogFileReport {
   std::int64_t dropped_after_crash = 0;
   std::int64_t dropped_invalid = 0;  // cells with a NaN or out-of-range feature
   bool truncated = false;
-  bool complete = false;              // `end` record present
+  bool complete = false;  // `end` record present
+  // The first crash record, as logged (empty attribution and NaN numbers without one): why it
+  // crashed (sim/crash_attribution.h), what it hit, at what altitude and how far from the plan.
+  std::string crash_attribution;
+  std::string crash_nearest;
+  double crash_altitude_in_meters = std::numeric_limits<double>::quiet_NaN();
+  double crash_cross_track_in_meters = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::string> messages;  // integrity report, reader warnings, drops
 };
 

@@ -53,6 +53,10 @@ const std::vector<Column>& MissionColumns() {
                                      {"goals_timed_out"},
                                      {"crashed"},
                                      {"crash_cause"},
+                                     {"crash_attribution"},
+                                     {"crash_nearest"},
+                                     {"crash_altitude_m"},
+                                     {"crash_cross_track_m"},
                                      {"simulated_time_s"},
                                      {"energy_j"},
                                      {"distance_m"},
@@ -263,6 +267,7 @@ std::vector<cal::TraversalRecord> FlyAndRecord(ExperimentContext& ctx, const Set
   const std::string seed_cell = std::to_string(seed);
   std::int64_t unknown = 0;
   for (const cal::TraversalRecord& r : m.records) unknown += r.unknown ? 1 : 0;
+  const bool crashed = m.summary.crashes > 0;
   const sim::StrategyParameters& sp = options.strategy_parameters;
   AddRunRow(
       ctx.table("missions", MissionColumns()), run,
@@ -271,8 +276,13 @@ std::vector<cal::TraversalRecord> FlyAndRecord(ExperimentContext& ctx, const Set
        blind_band < 0 ? std::string() : Table::Cell(blind_band), seed_cell, ctx.String("strategy"),
        Table::Cell(s.settings.goals), Table::Cell(m.goals_attempted),
        Table::Cell(m.summary.goals_reached), Table::Cell(m.summary.goals_timed_out),
-       Table::Cell(m.summary.crashes > 0 ? 1 : 0),
+       Table::Cell(crashed ? 1 : 0),
        Table::Cell(m.summary.crash_cause.empty() ? "none" : m.summary.crash_cause),
+       // Why (sim/crash_attribution.h), into what, how low and how far off the plan; empty
+       // numbers without a crash, so that the columns stay numeric in every shard.
+       Table::Cell(m.summary.crash_attribution), Table::Cell(crashed ? m.crash_nearest : "none"),
+       crashed ? Table::Cell(m.crash_altitude_in_meters) : std::string(),
+       crashed ? Table::Cell(m.crash_cross_track_in_meters) : std::string(),
        Table::Cell(m.summary.simulated_time_in_seconds), Table::Cell(m.summary.energy_in_joules),
        Table::Cell(m.summary.distance_flown_in_meters), Table::Cell(m.reached_time_in_seconds),
        Table::Cell(m.reached_energy_in_joules), Table::Cell(m.reached_distance_in_meters),

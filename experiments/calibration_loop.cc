@@ -86,6 +86,9 @@ LoopMission FlyLoopMission(const maps::World& world, const sim::MissionOptions& 
     throw std::runtime_error(error);
   }
   out.messages = report.messages;
+  out.crash_nearest = report.crash_nearest;
+  out.crash_altitude_in_meters = report.crash_altitude_in_meters;
+  out.crash_cross_track_in_meters = report.crash_cross_track_in_meters;
   for (const sim::GoalSummary& g : out.summary.goals) {
     if (g.outcome == sim::GoalOutcome::kNotAttempted) continue;
     ++out.goals_attempted;

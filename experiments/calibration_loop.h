@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,11 @@ struct LoopMission {
   sim::MissionSummary summary;
   std::vector<calibration::TraversalRecord> records;  // flight id = `flight`
   std::vector<std::string> messages;                  // the log reader's remarks
+  // The log's crash record (empty and NaN without a crash): what was hit, at what altitude, how
+  // far from the planned path; the class is summary.crash_attribution.
+  std::string crash_nearest;
+  double crash_altitude_in_meters = std::numeric_limits<double>::quiet_NaN();
+  double crash_cross_track_in_meters = std::numeric_limits<double>::quiet_NaN();
   // Per reached goal: sums over the goals reached (traversal time, energy, distance).
   int goals_attempted = 0;
   double reached_time_in_seconds = 0.0;

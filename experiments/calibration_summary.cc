@@ -3,6 +3,7 @@
 // estimates), compares the models, writes fitted.yaml (phases train and all), the before / after
 // table of the held-out missions with intervals, the paired comparison, the held-out check of the
 // fitted crash probabilities, the reliability plot, and the claims.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -194,6 +195,50 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
                        "distance per reached goal (m)"},
                       rows)
      << "\nIntervals: Wilson 95% for rates, normal 95% for means.\n\n";
+  if (missions.ColumnIndex("crash_attribution") >= 0 &&
+      missions.ColumnIndex("crash_nearest") >= 0) {
+    // Crashes by the simulator's class (sim/crash_attribution.h), the follower's split by what
+    // was hit: only unobserved and accepted-risk crashes are about the risk model's prices.
+    const std::vector<std::string> classes{"unobserved", "accepted-risk", "follower, ground",
+                                           "follower, solid", "planner"};
+    const auto ph = missions.Strings("phase"), pa = missions.Strings("params"),
+               attribution = missions.Strings("crash_attribution"),
+               nearest = missions.Strings("crash_nearest");
+    std::map<std::string, std::map<std::string, int>> counts;
+    for (std::size_t i = 0; i < ph.size(); ++i) {
+      if (attribution[i] == "none" || attribution[i].empty()) continue;
+      const std::string cls =
+          attribution[i] == "follower"
+              ? std::string(nearest[i] == "ground" ? "follower, ground" : "follower, solid")
+              : attribution[i];
+      ++counts[ph[i] + "/" + pa[i]][cls];
+    }
+    std::vector<std::vector<std::string>> cause_rows;
+    for (const char* key :
+         {"train/explore", "evaluate/default", "evaluate/mis-set", "evaluate/fitted"}) {
+      if (!sides.count(key)) continue;
+      std::vector<std::string> row{key};
+      int other = 0, all = 0;
+      for (const auto& [cls, n] : counts[key]) {
+        all += n;
+        if (std::find(classes.begin(), classes.end(), cls) == classes.end()) other += n;
+      }
+      for (const std::string& cls : classes) row.push_back(std::to_string(counts[key][cls]));
+      row.push_back(std::to_string(other));
+      row.push_back(std::to_string(all));
+      cause_rows.push_back(row);
+    }
+    md << "## Crashes by cause\n\n"
+       << MarkdownTable({"phase/params", "unobserved", "accepted-risk", "follower, ground",
+                         "follower, solid", "planner", "other", "all"},
+                        cause_rows)
+       << "\nThe simulator's class of each crash (sim/crash_attribution.h): unobserved, no cell "
+          "of the solid was an obstacle in the map; accepted-risk, observed and the path legal; "
+          "follower, farther than the corridor tolerance from the planned path (gusts), into "
+          "the ground or a solid; planner, the path was illegal when planned. The fitted "
+          "parameters price unknown and partly observed cells only: with the clearance, the "
+          "cells beside an observed obstacle are illegal whatever they are.\n\n";
+  }
   {
     // The parameters each side flew (from the missions table).
     std::map<std::string, std::string> used;

@@ -49,6 +49,10 @@ TEST(FlightLogRecords, CrashMarksTheCellEnteredLastBeforeIt) {
     sim::CrashRecord crash;
     crash.time_s = 2.5;
     crash.cause = "contact";
+    crash.z_m = 0.4;
+    crash.nearest = "ground";
+    crash.attribution = "follower";
+    crash.cross_track_m = 0.83;
     w->Write(crash);
     sim::EndRecord end;
     end.status = "crashed";
@@ -71,6 +75,11 @@ TEST(FlightLogRecords, CrashMarksTheCellEnteredLastBeforeIt) {
   EXPECT_TRUE(records[2].crashed);
   EXPECT_DOUBLE_EQ(records[2].neighbourhood, 0.97);
   EXPECT_EQ(records[2].flight, 7);
+  // The crash record's facts, as written.
+  EXPECT_EQ(report.crash_attribution, "follower");
+  EXPECT_EQ(report.crash_nearest, "ground");
+  EXPECT_DOUBLE_EQ(report.crash_altitude_in_meters, 0.4);
+  EXPECT_DOUBLE_EQ(report.crash_cross_track_in_meters, 0.83);
   fs::remove(path);
 }
 
@@ -92,6 +101,9 @@ TEST(FlightLogRecords, CrashFreeLogIsCensoredAndCutLogKeepsItsRecords) {
   EXPECT_FALSE(report.complete);
   EXPECT_FALSE(report.messages.empty());
   for (const TraversalRecord& r : records) EXPECT_FALSE(r.crashed);
+  EXPECT_TRUE(report.crash_attribution.empty());
+  EXPECT_TRUE(std::isnan(report.crash_altitude_in_meters));
+  EXPECT_TRUE(std::isnan(report.crash_cross_track_in_meters));
   fs::remove(path);
 }
 

@@ -4,6 +4,7 @@
 // parameters each side used, and its rows do not depend on the shard.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -155,6 +156,61 @@ TEST(CalibrationExperiment, BlindBandIsANumberOrEmptySoThatEveryShardMerges) {
   // A shard of the runs 1 and 3 and one of 0 and 2 must agree on the column's kind: empty, not
   // a word, where no band flew blind.
   EXPECT_EQ(missions.rows()[3][column], "");
+}
+
+// Every crash is recorded with the simulator's class, what was hit, the altitude and the distance
+// from the planned path; the altitude lies in the crashed traversal's cell (1 m cells: within
+// 0.5 m of its centre), and the class follows its rule on the distance (follower: beyond the
+// 0.2 m corridor tolerance; unobserved and accepted-risk: within it).
+TEST(CalibrationExperiment, CrashesRecordTheirCauseAltitudeAndDistanceFromThePlan) {
+  const auto tables = testing::RunInMemory("calibration", 3, 3,
+                                           {{"phase", "train"}, {"gusts", "12"}, {"goals", "2"}});
+  const Table& m = tables.at("missions");
+  auto column = [&](const Table& t, const std::string& name) {
+    for (std::size_t c = 0; c < t.columns().size(); ++c) {
+      if (t.columns()[c].name == name) return c;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  const std::size_t crashed = column(m, "crashed"), attribution = column(m, "crash_attribution"),
+                    nearest = column(m, "crash_nearest"), altitude = column(m, "crash_altitude_m"),
+                    cross = column(m, "crash_cross_track_m"), seed = column(m, "mission_seed");
+  const Table& t = tables.at("traversals");
+  const std::size_t t_seed = column(t, "mission_seed"), t_crashed = column(t, "crashed"),
+                    t_altitude = column(t, "altitude_m");
+  int crashes = 0;
+  for (const auto& row : m.rows()) {
+    if (row[crashed] == "0") {
+      EXPECT_EQ(row[attribution], "none");
+      EXPECT_EQ(row[nearest], "none");
+      EXPECT_EQ(row[altitude], "");
+      EXPECT_EQ(row[cross], "");
+      continue;
+    }
+    ++crashes;
+    const double z = std::stod(row[altitude]), off = std::stod(row[cross]);
+    EXPECT_FALSE(row[nearest].empty());
+    EXPECT_GE(off, 0.0);
+    if (row[attribution] == "follower") {
+      EXPECT_GT(off, 0.2);
+    } else {
+      EXPECT_TRUE(row[attribution] == "unobserved" || row[attribution] == "accepted-risk" ||
+                  row[attribution] == "planner")
+          << row[attribution];
+      if (row[attribution] != "planner") {
+        EXPECT_LE(off, 0.2);
+      }
+    }
+    int cells = 0;
+    for (const auto& r : t.rows()) {
+      if (r[t_seed] != row[seed] || r[t_crashed] != "1") continue;
+      ++cells;
+      EXPECT_LE(std::abs(std::stod(r[t_altitude]) - z), 0.5 + 1e-9);
+    }
+    EXPECT_EQ(cells, 1);
+  }
+  EXPECT_GT(crashes, 0) << "gusts of 12 m/s crash at least one of the missions";
 }
 
 }  // namespace
