@@ -198,10 +198,11 @@ def replay(args):
                    "--risk-params", yaml_path,
                    "--seed", m["mission_seed"], "--no-plots", "--no-progress", "--overwrite",
                    "--out", out] + (["--clearance"] if p["clearance"] == "true" else [])
-            subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+            done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                  text=True)
             if not os.path.isfile(log):
                 failures += 1
-                sys.stderr.write("replay of %s failed\n" % key)
+                sys.stderr.write("replay of %s failed: %s\n" % (key, done.stderr.strip()[-300:]))
                 continue
         rec = parse_log(log)
         same = (abs(float(rec["end"]["time_s"]) - float(m["simulated_time_s"])) < 1e-3 and
@@ -317,7 +318,13 @@ def report(args):
             if timed_out:
                 for e in rec["events"]:
                     if e["outcome"] == "timed-out":
-                        timeouts.append((side, m["run"], m["mission_seed"], timeout_row(rec, e)))
+                        row = timeout_row(rec, e)
+                        # The same goal of the same mission on the defaults side (paired).
+                        row["defaults"] = next(
+                            (g["outcome"] for g in run["goals"]
+                             if g["params"] == "default" and g["mission_seed"] ==
+                             m["mission_seed"] and g["goal"] == e["goal"]), "-")
+                        timeouts.append((side, m["run"], m["mission_seed"], row))
     if missing:
         fail("%d missions have no replayed log under '%s' (run replay first)" % (missing, args.logs))
 
@@ -376,16 +383,25 @@ def report(args):
             rows.append([cls] + counts)
         rows.append(["all time-outs"] + [sum(1 for t in timeouts if t[0] == s) for s in tsides])
         print_table(["cause"] + tsides, rows)
+        outcomes = sorted({t[3]["defaults"] for t in timeouts})
+        print("The same goals on the defaults side (paired missions):\n")
+        rows = []
+        for s in tsides:
+            for cls in tclasses:
+                mine = [t[3] for t in timeouts if t[0] == s and t[3]["class"] == cls]
+                rows.append([s, cls] + [sum(1 for r in mine if r["defaults"] == o)
+                                        for o in outcomes])
+        print_table(["side", "cause"] + ["defaults: " + o for o in outcomes], rows)
         if args.verbose:
             rows = []
             for s, run, seed, r in timeouts:
                 rows.append([s, run, seed, r["goal"], r["class"], "%.1f" % r["goal_solid"],
                              "%.1f" % r["closest"], r["plans"], r["failed"], r["goal_repaired"],
                              r["start_repaired"], "%.0f" % r["distance"],
-                             "%.0f" % r["straight"]])
+                             "%.0f" % r["straight"], r["defaults"]])
             print_table(["side", "run", "seed", "goal", "cause", "goal to solid m",
                          "closest m", "plans", "failed", "goal repaired", "start repaired",
-                         "flown m", "straight m"], rows)
+                         "flown m", "straight m", "defaults"], rows)
 
 
 def main():
