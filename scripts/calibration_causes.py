@@ -70,14 +70,14 @@ def read_table(path):
     return rows, params
 
 
-def load_run(folder):
+def load_run(folder, phase="evaluate"):
     missions, params = read_table(os.path.join(folder, "missions.csv"))
     goals, _ = read_table(os.path.join(folder, "goals.csv"))
     for needed in ("strategy", "goals", "gusts", "cruise-speed", "goal-timeout", "crash-cost",
                    "world", "clearance"):
         if needed not in params:
             fail("'%s/missions.csv' has no '# parameter.%s' line" % (folder, needed))
-    missions = [m for m in missions if m.get("phase") == "evaluate"]
+    missions = [m for m in missions if phase == "any" or m.get("phase") == phase]
     return {"folder": folder, "name": os.path.basename(os.path.normpath(folder)),
             "params": params, "missions": missions, "goals": goals}
 
@@ -176,7 +176,7 @@ def replay(args):
     os.makedirs(args.logs, exist_ok=True)
     todo = {}
     for folder in args.runs:
-        run = load_run(folder)
+        run = load_run(folder, args.phase)
         for m in run["missions"]:
             crashed = m["crashed"] not in ("0", "")
             timed_out = m["params"] in args.timeouts and int(m["goals_timed_out"]) > 0
@@ -244,7 +244,11 @@ def crash_row(rec):
         cls = "illegal-path"
     else:
         cls = attribution
-    return {"class": cls, "goal": goal, "z": p[2], "nearest": c["nearest"],
+    before = [pl for pl in rec["plans"] if float(pl["time_s"]) <= t + 1e-9]
+    since_plan = t - float(before[-1]["time_s"]) if before else float("nan")
+    last_trigger = before[-1]["trigger"] if before else "none"
+    return {"class": cls, "attribution": attribution, "since_plan": since_plan,
+            "last_trigger": last_trigger, "goal": goal, "z": p[2], "nearest": c["nearest"],
             "cross_track": float(c["cross_track_m"]), "to_goal": to_goal,
             "goal_solid": goal_solid, "goal_near_solid": to_goal < 3.0 and goal_solid < 2.0,
             "cell": cell, "time": t}
@@ -273,7 +277,9 @@ def timeout_row(rec, event):
         cls = "start-in-clearance"
     else:
         cls = "no-progress"
+    blocked = sum(1 for p in plans if p["trigger"] == "path-blocked")
     return {"class": cls, "goal": goal, "goal_solid": nearest_solid(g, rec["solids"]),
+            "blocked": blocked,
             "closest": closest, "plans": len(plans), "failed": len(failed),
             "goal_repaired": goal_repaired, "start_repaired": start_repaired,
             "distance": float(event["distance_m"]), "straight": straight, "last": last}
@@ -292,8 +298,9 @@ def report(args):
     timeouts = []  # (side, run, seed, goal outcome row from the log)
     default_ids = set()
     missing = 0
+    disagree = 0
     for folder in args.runs:
-        run = load_run(folder)
+        run = load_run(folder, args.phase)
         for m in run["missions"]:
             crashed = m["crashed"] not in ("0", "")
             timed_out = m["params"] in args.timeouts and int(m["goals_timed_out"]) > 0
@@ -314,7 +321,14 @@ def report(args):
             if crashed:
                 if rec["crash"] is None:
                     fail("'%s' has no crash record, but missions.csv says crashed" % log)
-                crashes.append((side, m["run"], m["mission_seed"], crash_row(rec)))
+                row = crash_row(rec)
+                # Runs made since missions.csv records the class: the replay must agree with it.
+                if m.get("crash_attribution") not in (None, row["attribution"]):
+                    disagree += 1
+                    sys.stderr.write("%s: run %s (%s): missions.csv says %s, the replay %s\n" %
+                                     (folder, m["run"], m["params"], m["crash_attribution"],
+                                      row["attribution"]))
+                crashes.append((side, m["run"], m["mission_seed"], row))
             if timed_out:
                 for e in rec["events"]:
                     if e["outcome"] == "timed-out":
@@ -327,6 +341,10 @@ def report(args):
                         timeouts.append((side, m["run"], m["mission_seed"], row))
     if missing:
         fail("%d missions have no replayed log under '%s' (run replay first)" % (missing, args.logs))
+    if disagree:
+        sys.stderr.write("calibration_causes.py: %d crash classes differ from missions.csv\n" %
+                         disagree)
+        sys.exit(1)
 
     sides = []
     for s, *_ in crashes + timeouts:
@@ -335,7 +353,8 @@ def report(args):
     crash_classes = ["blind", "deviation-ground", "deviation-solid", "accepted-risk",
                      "illegal-path"]
     crash_classes += sorted({r["class"] for *_, r in crashes} - set(crash_classes))
-    print("## Crashes by cause (held-out missions; every side with the clearance)\n")
+    print("## Crashes by cause (%s missions)\n" %
+          ("held-out" if args.phase == "evaluate" else args.phase))
     csides = [s for s in sides if any(c[0] == s for c in crashes)]
     rows = []
     for cls in crash_classes:
@@ -367,10 +386,11 @@ def report(args):
             rows.append([s, run, seed, r["goal"], r["class"], r["nearest"], "%.2f" % r["z"],
                          "%.2f" % r["cross_track"], cell.get("known", ""),
                          cell.get("occupancy", ""), cell.get("risk", ""),
-                         "%.1f" % r["to_goal"], "%.1f" % r["goal_solid"]])
+                         "%.1f" % r["to_goal"], "%.1f" % r["goal_solid"],
+                         "%.2f" % r["since_plan"], r["last_trigger"]])
         print_table(["side", "run", "seed", "goal", "cause", "nearest", "z m", "off path m",
-                     "cell known", "cell occupancy", "cell risk", "to goal m", "goal to solid m"],
-                    rows)
+                     "cell known", "cell occupancy", "cell risk", "to goal m", "goal to solid m",
+                     "s since plan", "its trigger"], rows)
 
     if timeouts:
         print("## Goal time-outs by cause (sides given with --timeouts)\n")
@@ -397,11 +417,11 @@ def report(args):
             for s, run, seed, r in timeouts:
                 rows.append([s, run, seed, r["goal"], r["class"], "%.1f" % r["goal_solid"],
                              "%.1f" % r["closest"], r["plans"], r["failed"], r["goal_repaired"],
-                             r["start_repaired"], "%.0f" % r["distance"],
+                             r["start_repaired"], r["blocked"], "%.0f" % r["distance"],
                              "%.0f" % r["straight"], r["defaults"]])
             print_table(["side", "run", "seed", "goal", "cause", "goal to solid m",
                          "closest m", "plans", "failed", "goal repaired", "start repaired",
-                         "flown m", "straight m", "defaults"], rows)
+                         "path-blocked plans", "flown m", "straight m", "defaults"], rows)
 
 
 def main():
@@ -411,6 +431,8 @@ def main():
         p = sub.add_parser(name)
         p.add_argument("runs", nargs="+", help="run folders of `experiment calibration`")
         p.add_argument("--logs", required=True, help="folder of the replayed flight logs")
+        p.add_argument("--phase", default="evaluate", choices=["evaluate", "train", "any"],
+                       help="the missions of this phase (default: the held-out ones)")
         p.add_argument("--timeouts", action="append", default=[],
                        help="also the timed-out missions of this side (default, mis-set, "
                        "fitted); repeat")

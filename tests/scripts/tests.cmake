@@ -35,3 +35,13 @@ add_test(NAME scripts.slurm_job_array_merges_and_a_failed_task_stops_the_merge
 set_tests_properties(scripts.slurm_job_array_merges_and_a_failed_task_stops_the_merge PROPERTIES
   LABELS scripts TIMEOUT 600 SKIP_RETURN_CODE 77
   ENVIRONMENT "RISKPLAN_CLI=$<TARGET_FILE:riskplan>")
+
+# scripts/calibration_causes.py: replayed crashes repeat the experiment's flights and get the class
+# the experiment recorded.
+if(RISKPLAN_PYTHON3)
+  add_test(NAME scripts.calibration_causes_replays_repeat_and_classes_agree
+           COMMAND ${CMAKE_CURRENT_LIST_DIR}/calibration_causes_test.sh $<TARGET_FILE:riskplan>
+                   ${RISKPLAN_SCRIPTS_WORK}/calibration-causes)
+  set_tests_properties(scripts.calibration_causes_replays_repeat_and_classes_agree PROPERTIES
+                       LABELS scripts TIMEOUT 300)
+endif()
