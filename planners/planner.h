@@ -10,6 +10,7 @@
 #include "riskplan/planners/cell_graph_3d.h"
 #include "riskplan/planners/grid_graph_2d.h"
 #include "riskplan/planners/planner_factory.h"
+#include "riskplan/planners/planner_hooks.h"
 #include "riskplan/planners/planner_registry.h"
 #include "riskplan/planners/pose_graph.h"
 #include "riskplan/planners/staged_pipeline.h"
@@ -29,9 +30,10 @@ struct PlannerOptions {
 
   bool IsValid(std::string* error) const;
   // Whether the graphs these options build on a map of geometry g can index their vertices
-  // (32-bit ids: the pose graph, also built by the staged pipeline, has ten per cell).
+  // (32-bit ids: the pose graph, also built by the planners with their own graphs such as the
+  // staged pipeline, has ten per cell).
   bool FitsMap(const GridGeometry& g, std::string* error) const {
-    if (graph == GraphKind::kPose || planner == PlannerKind::kStaged) {
+    if (graph == GraphKind::kPose || TraitsOf(planner).own_graphs) {
       return PoseGraph<PlanningMapArchetype>::Fits(g, error);
     }
     return graph == GraphKind::kCell ? CellGraph3D<PlanningMapArchetype>::Fits(g, error)
@@ -46,7 +48,8 @@ class Planner {
   Planner(const Map& map, const PlannerOptions& options) : map_(&map), options_(options) {
     std::string error;
     valid_ = options_.IsValid(&error) && options_.FitsMap(map.geometry(), &error);
-    if (valid_ && options_.graph == GraphKind::k2D && options_.planner != PlannerKind::kStaged &&
+    const PlannerTraits& traits = TraitsOf(options_.planner);
+    if (valid_ && options_.graph == GraphKind::k2D && !traits.own_graphs &&
         options_.layer >= map.geometry().nz()) {
       valid_ = false;
       error = "layer = " + std::to_string(options_.layer) + " is above the map's top layer " +
@@ -55,9 +58,15 @@ class Planner {
     error_ = error;
     if (!valid_) return;
     CostModelOptions cost = options_.cost;
-    if (TraitsOf(options_.planner).safest_objective) cost.objective = Objective::kSafest;
-    if (options_.planner == PlannerKind::kStaged) {
-      staged_ = std::make_unique<StagedPipeline<Map>>(map, cost);
+    if (traits.safest_objective) cost.objective = Objective::kSafest;
+    if (traits.own_graphs) {
+      own_ = VisitPlanner(options_.planner, [&]<class P>() -> std::unique_ptr<OneShotOnMap> {
+        if constexpr (P::kTraits.one_shot && P::kTraits.own_graphs) {
+          return P::MakeOnMap(map, cost, options_.pipeline);
+        } else {
+          return nullptr;  // not one-shot: IsValid refused it
+        }
+      });
       return;
     }
     switch (options_.graph) {
@@ -83,7 +92,7 @@ class Planner {
       s.message = error_;
       return s;
     }
-    if (staged_) return staged_->Solve(q, options_.pipeline);
+    if (own_) return own_->Solve(q);
     if (g2s_) return g2s_->Solve(options_.planner, q, options_.search);
     if (g3s_) return g3s_->Solve(options_.planner, q, options_.search);
     return gps_->Solve(options_.planner, q, options_.search);
@@ -102,7 +111,7 @@ class Planner {
   std::unique_ptr<OneShotSearches<GridGraph2D<Map>>> g2s_;
   std::unique_ptr<OneShotSearches<CellGraph3D<Map>>> g3s_;
   std::unique_ptr<OneShotSearches<PoseGraph<Map>>> gps_;
-  std::unique_ptr<StagedPipeline<Map>> staged_;
+  std::unique_ptr<OneShotOnMap> own_;  // a planner with its own graphs
 };
 
 }  // namespace riskplan

@@ -22,9 +22,9 @@ std::string PlannerNames(PlannerUse use) {
 
 bool PlannerFromString(std::string_view text, PlannerUse use, PlannerKind* kind, std::string* error,
                        std::string_view what) {
-  for (const PlannerTraits& t : kPlanners) {
-    if (t.name == text && Offers(t, use)) {
-      *kind = t.kind;
+  for (std::size_t i = 0; i < kPlanners.size(); ++i) {
+    if (kPlanners[i].name == text && Offers(kPlanners[i], use)) {
+      *kind = KindAt(i);
       return true;
     }
   }

@@ -8,11 +8,14 @@
 //     against a fresh search on the current map (tests/support/replanning_sequence.h).
 // Planners that build their own graphs (the staged pipeline) are held to the pose graph, on which
 // their last, exact stage runs.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 #include <string>
+#include <type_traits>
 
 #include "riskplan/planners/planner.h"
 #include "riskplan/planners/planner_factory.h"
@@ -96,27 +99,32 @@ void ExpectAgreesWithOracle(const SearchSummary& s, double oracle) {
   }
 }
 
-TYPED_TEST(PlannerContract, OneShotPlannersMatchReferenceDijkstra) {
-  using Case = typename TypeParam::LargeCase;
+// The one-shot contract of descriptor P on Case's graph, through P's own hooks: every query
+// against the reference Dijkstra. Returns the number of queries checked (0: the contract does not
+// hold P to this graph); stops at the first failure.
+template <class P, class Case>
+int CheckOneShotContract() {
   using Graph = typename Case::Graph;
-  int checked = 0;
-  for (const PlannerTraits& t : kPlanners) {
-    if (!t.one_shot || !HeldTo(t, KindOf<Graph>())) continue;
+  constexpr PlannerTraits t = P::kTraits;
+  if constexpr (!t.one_shot) {
+    return 0;
+  } else {
+    if (!HeldTo(t, KindOf<Graph>())) return 0;
     SCOPED_TRACE(std::string(t.name) + " on " + Graph::kName);
+    int checked = 0;
     for (double weight : {1.0, 1.5}) {
       for (std::uint64_t seed = 0; seed < 12; ++seed) {
         const DenseRiskMap map = testing::RandomMap(Case::MapOptions(), seed);
         CostModelOptions cost = testing::FullCostModel();
         if (t.safest_objective) cost.objective = Objective::kSafest;
         const auto graph = Case::Make(map, cost);
-        OneShotSearches<Graph> searches(*graph);
-        PlannerOptions po;  // own graphs: the staged pipeline through the one-shot facade
-        po.planner = t.kind;
-        po.graph = GraphKind::kPose;
-        po.cost = testing::FullCostModel();
-        po.search.heuristic_weight = weight;
-        po.pipeline.fallback_2d = false;
-        Planner<DenseRiskMap> facade(map, po);
+        SearchCache<Graph> searches(*graph);
+        std::unique_ptr<OneShotOnMap> own;  // own graphs: built on the map
+        if constexpr (t.own_graphs) {
+          PipelineOptions pipeline;
+          pipeline.fallback_2d = false;
+          own = P::MakeOnMap(map, cost, pipeline);
+        }
         std::mt19937_64 rng(seed * 7919 + 3);
         for (int k = 0; k < 4; ++k) {
           SearchQuery q;
@@ -124,51 +132,145 @@ TYPED_TEST(PlannerContract, OneShotPlannersMatchReferenceDijkstra) {
           q.goal = testing::RandomEnterableCell(*graph, rng);
           SearchOptions so;
           so.heuristic_weight = weight;
-          const SearchSummary s = t.own_graphs ? facade.Solve(q) : searches.Solve(t.kind, q, so);
+          SearchSummary s;
+          if constexpr (t.own_graphs) {
+            s = own->Solve(q);
+          } else {
+            s = P::Solve(searches, q, so);
+          }
           SCOPED_TRACE("weight " + std::to_string(weight) + ", seed " + std::to_string(seed) +
                        ": " + s.BriefReport());
           const double oracle = testing::FreshCost(*graph, q.start, q.start_heading, q.goal);
           ExpectAgreesWithOracle(s, oracle);
           // With weight 1 only the greedy search may give up exactness.
-          if (weight == 1.0 && s.solved() && t.kind != PlannerKind::kGreedy) {
+          if (weight == 1.0 && s.solved() && !std::is_same_v<P, GreedyPlanner>) {
             EXPECT_EQ(s.quality, ResultQuality::kExact);
           }
           if (s.solved()) testing::ExpectValidPath(*graph, s, q.start, q.start_heading, q.goal);
-          if (this->HasFailure()) return;
+          if (::testing::Test::HasFailure()) return checked;
           ++checked;
         }
       }
     }
+    return checked;
   }
-  EXPECT_GT(checked, 0);
+}
+
+// The replanning contract of descriptor P on Case's graph: seeded random sequences of map changes
+// and start moves, each replan against a fresh search. Returns whether P is held to this graph.
+template <class P, class Case>
+bool CheckReplanningContract() {
+  using Graph = typename Case::Graph;
+  constexpr PlannerTraits t = P::kTraits;
+  if (!t.replanning || !HeldTo(t, KindOf<Graph>())) return false;
+  SCOPED_TRACE(std::string(t.name) + " on " + Graph::kName);
+  auto make = [](const Graph& g, const SearchQuery& q, std::mt19937_64&) {
+    auto p = MakeReplanner<P>(g, q, ReplannerOptions{});
+    EXPECT_NE(p, nullptr) << "no replanning factory";
+    return p;
+  };
+  testing::SequenceStats stats;
+  for (std::uint64_t seed = 0; seed < 120 && !::testing::Test::HasFailure(); ++seed) {
+    testing::RunReplanningSequence<Case>(seed, 8, make, testing::NoCheck(), &stats);
+  }
+  EXPECT_GT(stats.repairs, 400);
+  // Most replans must be solved ones, so the sequences test repairs, not only failures.
+  EXPECT_GT(stats.outcomes[SearchStatus::kSolved], stats.repairs / 2);
+  return true;
+}
+
+// The one-shot contract over every planner of `List` on the pair's large graph: the number of
+// queries checked.
+template <class Pair, class List>
+int CheckOneShotPlanners(List list) {
+  int checked = 0;
+  ForEachPlanner(list, [&]<class P>() {
+    if (!::testing::Test::HasFailure())
+      checked += CheckOneShotContract<P, typename Pair::LargeCase>();
+  });
+  return checked;
+}
+
+// The replanning contract over every planner of `List` on the pair's small graph: the number of
+// planners run.
+template <class Pair, class List>
+int CheckReplanningPlanners(List list) {
+  int run = 0;
+  ForEachPlanner(list, [&]<class P>() {
+    if (!::testing::Test::HasFailure())
+      run += CheckReplanningContract<P, typename Pair::SmallCase>();
+  });
+  return run;
+}
+
+TYPED_TEST(PlannerContract, OneShotPlannersMatchReferenceDijkstra) {
+  EXPECT_GT(CheckOneShotPlanners<TypeParam>(RegisteredPlanners{}), 0);
 }
 
 TYPED_TEST(PlannerContract, ReplanningPlannersAfterRandomChangesMatchFreshSearch) {
-  using Case = typename TypeParam::SmallCase;
-  using Graph = typename Case::Graph;
-  for (const PlannerTraits& t : kPlanners) {
-    if (!t.replanning || !HeldTo(t, KindOf<Graph>())) continue;
-    SCOPED_TRACE(std::string(t.name) + " on " + Graph::kName);
-    auto make = [&t](const Graph& g, const SearchQuery& q, std::mt19937_64&) {
-      auto p = MakeReplanningPlanner(t.kind, g, q, ReplannerOptions{});
-      EXPECT_NE(p, nullptr) << "no replanning factory";
-      return p;
-    };
-    testing::SequenceStats stats;
-    for (std::uint64_t seed = 0; seed < 120 && !this->HasFailure(); ++seed) {
-      testing::RunReplanningSequence<Case>(seed, 8, make, testing::NoCheck(), &stats);
-    }
-    EXPECT_GT(stats.repairs, 400);
-    // Most replans must be solved ones, so the sequences test repairs, not only failures.
-    EXPECT_GT(stats.outcomes[SearchStatus::kSolved], stats.repairs / 2);
-    if (this->HasFailure()) return;
+  EXPECT_GT(CheckReplanningPlanners<TypeParam>(RegisteredPlanners{}), 0);
+}
+
+// A planner that only this file registers, in a list of its own: the uniform-cost search under
+// another name, with the backward repeated A* as its replanning form, on two of the three graphs.
+// The contract machinery the registry's planners pass through takes it up with no other edit.
+struct UniformCostOnTwoGraphs {
+  static constexpr PlannerTraits kTraits{
+      .name = "uniform-cost-two-graphs",
+      .one_shot = true,
+      .replanning = true,
+      .graphs = GraphBit(GraphKind::k2D) | GraphBit(GraphKind::kPose),
+      .summary = "uniform-cost search; replanning: backward A* from scratch"};
+  template <SearchGraph Graph>
+  static SearchSummary Solve(SearchCache<Graph>& searches, const SearchQuery& q, SearchOptions o) {
+    o.algorithm = SearchAlgorithm::kDijkstra;
+    return searches.template Get<BestFirstSearch<Graph>>().Solve(q, o);
   }
+  template <SearchGraph Graph>
+  static std::unique_ptr<ReplanningPlanner> MakeReplanner(const Graph& graph, const SearchQuery& q,
+                                                          const ReplannerOptions& options) {
+    return BackwardAStarPlanner::MakeReplanner(graph, q, options);
+  }
+};
+
+TYPED_TEST(PlannerContract, PlannerOutsideTheRegistryIsCheckedByTheSameContract) {
+  using Graph = typename TypeParam::LargeCase::Graph;
+  using Extra = PlannerList<UniformCostOnTwoGraphs>;
+  const bool held = HeldTo(UniformCostOnTwoGraphs::kTraits, KindOf<Graph>());
+  EXPECT_EQ(CheckOneShotPlanners<TypeParam>(Extra{}), held ? 2 * 12 * 4 : 0);
+  EXPECT_EQ(CheckReplanningPlanners<TypeParam>(Extra{}), held ? 1 : 0);
+}
+
+// A planner that claims exact answers from the greedy search: the contract must reject it.
+struct GreedyClaimingExactness {
+  static constexpr PlannerTraits kTraits{.name = "greedy-claiming-exactness", .one_shot = true};
+  template <SearchGraph Graph>
+  static SearchSummary Solve(SearchCache<Graph>& searches, const SearchQuery& q, SearchOptions o) {
+    o.algorithm = SearchAlgorithm::kGreedy;
+    SearchSummary s = searches.template Get<BestFirstSearch<Graph>>().Solve(q, o);
+    s.quality = ResultQuality::kExact;
+    return s;
+  }
+};
+
+TEST(PlannerContractChecks, RejectAPlannerThatOverstatesItsAnswers) {
+  ::testing::TestPartResultArray failures;
+  {
+    ::testing::ScopedFakeTestPartResultReporter reporter(
+        ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &failures);
+    CheckOneShotContract<GreedyClaimingExactness, testing::Case2D>();
+  }
+  ASSERT_GT(failures.size(), 0);
+  EXPECT_NE(std::string(failures.GetTestPartResult(0).message()).find("vs oracle"),
+            std::string::npos)
+      << failures.GetTestPartResult(0).message();
 }
 
 // The registry's names round-trip, and each use accepts exactly the planners its traits offer.
 TEST(PlannerRegistry, NamesRoundTripPerUse) {
-  for (const PlannerTraits& t : kPlanners) {
-    EXPECT_EQ(EnumToString(t.kind), t.name);
+  for (std::size_t i = 0; i < kPlanners.size(); ++i) {
+    const PlannerTraits& t = kPlanners[i];
+    EXPECT_EQ(EnumToString(KindAt(i)), t.name);
     for (PlannerUse use : {PlannerUse::kOneShot, PlannerUse::kReplanOnGraph, PlannerUse::kReplan,
                            PlannerUse::kMission}) {
       PlannerKind parsed{};
@@ -176,7 +278,7 @@ TEST(PlannerRegistry, NamesRoundTripPerUse) {
       const bool ok = PlannerFromString(t.name, use, &parsed, &error);
       EXPECT_EQ(ok, Offers(t, use)) << t.name;
       if (ok) {
-        EXPECT_EQ(parsed, t.kind);
+        EXPECT_EQ(parsed, KindAt(i));
       } else {
         EXPECT_NE(error.find(PlannerNames(use)), std::string::npos) << error;
       }
@@ -205,11 +307,12 @@ TEST(PlannerRegistry, UsesListTheirPlannersInOrder) {
 TEST(PlannerRegistry, FactoriesRefuseFormsTheTraitsDoNotOffer) {
   const DenseRiskMap map = testing::RandomMap(testing::Case2D::MapOptions(), 1);
   const auto graph = testing::Case2D::Make(map);
-  for (const PlannerTraits& t : kPlanners) {
-    const auto p = MakeReplanningPlanner(t.kind, *graph, SearchQuery{}, ReplannerOptions{});
+  for (std::size_t i = 0; i < kPlanners.size(); ++i) {
+    const PlannerTraits& t = kPlanners[i];
+    const auto p = MakeReplanningPlanner(KindAt(i), *graph, SearchQuery{}, ReplannerOptions{});
     EXPECT_EQ(p != nullptr, t.replanning) << t.name;
     PlannerOptions po;
-    po.planner = t.kind;
+    po.planner = KindAt(i);
     std::string error;
     EXPECT_EQ(po.IsValid(&error), t.one_shot) << t.name << ": " << error;
   }
