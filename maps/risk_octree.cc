@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "riskplan/core/check.h"
+#include "riskplan/core/option_checks.h"
 #include "riskplan/maps/internal/octree_blocks.h"
 
 namespace riskplan::maps {
@@ -55,9 +56,7 @@ bool RiskOcTreeOptions::IsValid(double octomap_resolution, std::string* error) c
   }
   if (msg.str().empty() && !risk.IsValid(error)) return false;
   if (msg.str().empty() && !sensor.IsValid(error)) return false;
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return FinishOptionChecks(msg, error);
 }
 
 bool Scan::IsValid(std::string* error) const {
@@ -68,9 +67,7 @@ bool Scan::IsValid(std::string* error) const {
     msg << "max_range_in_meters = " << max_range_in_meters
         << " must be > 0 when the scan has rays without a return";
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return FinishOptionChecks(msg, error);
 }
 
 RiskOcTree::RiskOcTree(double octomap_resolution, const RiskOcTreeOptions& options)

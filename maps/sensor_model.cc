@@ -4,6 +4,8 @@
 
 #include <sstream>
 
+#include "riskplan/core/option_checks.h"
+
 namespace riskplan::maps {
 
 SensorModelOptions SensorModelOptions::OctoMapDefault() { return SensorModelOptions{}; }
@@ -55,9 +57,7 @@ bool SensorModelOptions::IsValid(std::string* error) const {
   } else if (!open_unit(occupancy_threshold)) {
     msg << "occupancy_threshold = " << occupancy_threshold << " must be in (0, 1)";
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return FinishOptionChecks(msg, error);
 }
 
 void SensorModelOptions::ApplyTo(octomap::OcTree* tree) const {

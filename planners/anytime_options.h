@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "riskplan/core/option_checks.h"
 #include "riskplan/planners/search_options.h"
 
 namespace riskplan {
@@ -48,11 +49,7 @@ struct AnytimeOptions {
         }
       }
     }
-    if (!msg.str().empty()) {
-      if (error) *error = msg.str();
-      return false;
-    }
-    return stop.IsValid(error);
+    return FinishOptionChecks(msg, error) && stop.IsValid(error);
   }
 };
 

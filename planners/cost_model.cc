@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "riskplan/core/option_checks.h"
+
 namespace riskplan {
 
 TurnCosts TurnCosts::Quadratic(double factor) {
@@ -42,21 +44,16 @@ double CostModelOptions::MoveDistanceCost(const Move& m, double resolution) cons
 
 bool CostModelOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
-  auto nonneg = [&](const char* name, double v) {
-    if (msg.str().empty() && !(std::isfinite(v) && v >= 0.0)) {
-      msg << name << " = " << v << " must be finite and >= 0";
-    }
-  };
-  nonneg("horizontal_cost_per_meter", horizontal_cost_per_meter);
-  nonneg("up_cost_per_meter", up_cost_per_meter);
-  nonneg("down_cost_per_meter", down_cost_per_meter);
-  nonneg("risk_weight", risk_weight);
-  nonneg("max_cell_risk", max_cell_risk);
-  nonneg("turn.deg45", turn.deg45);
-  nonneg("turn.deg90", turn.deg90);
-  nonneg("turn.deg135", turn.deg135);
-  nonneg("turn.deg180", turn.deg180);
-  nonneg("turn.vertical_switch", turn.vertical_switch);
+  RequireNonNegative(msg, "horizontal_cost_per_meter", horizontal_cost_per_meter);
+  RequireNonNegative(msg, "up_cost_per_meter", up_cost_per_meter);
+  RequireNonNegative(msg, "down_cost_per_meter", down_cost_per_meter);
+  RequireNonNegative(msg, "risk_weight", risk_weight);
+  RequireNonNegative(msg, "max_cell_risk", max_cell_risk);
+  RequireNonNegative(msg, "turn.deg45", turn.deg45);
+  RequireNonNegative(msg, "turn.deg90", turn.deg90);
+  RequireNonNegative(msg, "turn.deg135", turn.deg135);
+  RequireNonNegative(msg, "turn.deg180", turn.deg180);
+  RequireNonNegative(msg, "turn.vertical_switch", turn.vertical_switch);
   if (msg.str().empty() && objective == Objective::kExponential &&
       !(std::isfinite(exponential_base) && exponential_base > 1.0)) {
     msg << "exponential_base = " << exponential_base << " must be finite and > 1";
@@ -67,9 +64,7 @@ bool CostModelOptions::IsValid(std::string* error) const {
     msg << "distance costs must be > 0 (got c_h = " << horizontal_cost_per_meter
         << ", c_u = " << up_cost_per_meter << ", c_d = " << down_cost_per_meter << ")";
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return FinishOptionChecks(msg, error);
 }
 
 void CostBreakdown::AddEdge(const CostModelOptions& cost, const Move& m, double resolution,

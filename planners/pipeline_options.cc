@@ -1,6 +1,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "riskplan/core/option_checks.h"
 #include "riskplan/planners/staged_pipeline.h"
 
 namespace riskplan {
@@ -31,9 +32,7 @@ bool PipelineOptions::IsValid(std::string* error) const {
   if (msg.str().empty() && !(max_time_in_seconds >= 0.0)) {
     msg << "max_time_in_seconds = " << max_time_in_seconds << " must be >= 0 (0: no limit)";
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return FinishOptionChecks(msg, error);
 }
 
 }  // namespace riskplan

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "riskplan/core/option_checks.h"
+
 namespace riskplan {
 
 HeightPrior HeightPrior::Zero() { return HeightPrior{{0.0}, {0.0}}; }
@@ -64,9 +66,7 @@ bool HeightPrior::IsValid(std::string* error) const {
       }
     }
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return FinishOptionChecks(msg, error);
 }
 
 RiskModelOptions RiskModelOptions::Thesis() {
@@ -120,9 +120,7 @@ bool RiskModelOptions::IsValid(std::string* error) const {
   } else if (!height_prior.IsValid(error)) {
     return false;
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return FinishOptionChecks(msg, error);
 }
 
 std::vector<Cell> NeighbourhoodOffsets(const RiskModelOptions& options, double resolution) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "riskplan/core/option_checks.h"
 #include "riskplan/planners/search_options.h"
 
 namespace riskplan {
@@ -52,9 +53,7 @@ bool StopCondition::IsValid(std::string* error) const {
   } else if (poll_interval_in_expansions < 1) {
     msg << "stop.poll_interval_in_expansions = " << poll_interval_in_expansions << " must be >= 1";
   }
-  if (msg.str().empty()) return true;
-  if (error) *error = msg.str();
-  return false;
+  return FinishOptionChecks(msg, error);
 }
 
 bool SearchOptions::IsValid(std::string* error) const {

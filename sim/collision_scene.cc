@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "riskplan/sim/internal/option_checks.h"
+#include "riskplan/core/option_checks.h"
 
 namespace riskplan::sim {
 namespace {
@@ -47,7 +47,7 @@ bool CollisionSceneOptions::IsValid(std::string* error) const {
     msg << "gravity_in_meters_per_second2 = " << gravity_in_meters_per_second2
         << " must be finite and >= 0";
   }
-  return internal::Finish(msg, error);
+  return FinishOptionChecks(msg, error);
 }
 
 std::unique_ptr<CollisionScene> CollisionScene::Create(const Obstacles& obstacles,

@@ -7,13 +7,10 @@
 #include <numbers>
 #include <sstream>
 
-#include "riskplan/sim/internal/option_checks.h"
+#include "riskplan/core/option_checks.h"
 
 namespace riskplan::sim {
 
-using internal::Finish;
-using internal::RequireNonNegative;
-using internal::RequirePositive;
 
 double WrapAngle(double a) {
   a = std::remainder(a, 2.0 * std::numbers::pi);
@@ -40,7 +37,7 @@ bool ControllerOptions::IsValid(std::string* error) const {
   if (m.str().empty() && !(max_tilt_in_radians > 0.0 && max_tilt_in_radians < 1.4)) {
     m << "max_tilt_in_radians = " << max_tilt_in_radians << " must be in (0, 1.4)";
   }
-  return Finish(m, error);
+  return FinishOptionChecks(m, error);
 }
 
 bool PathFollowerOptions::IsValid(std::string* error) const {
@@ -64,7 +61,7 @@ bool PathFollowerOptions::IsValid(std::string* error) const {
     m << "view_half_angle_in_radians = " << view_half_angle_in_radians << " must be in (0, pi]";
   }
   RequirePositive(m, "blind_speed_in_meters_per_second", blind_speed_in_meters_per_second);
-  return Finish(m, error);
+  return FinishOptionChecks(m, error);
 }
 
 // --- CascadedController ---

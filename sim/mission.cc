@@ -8,17 +8,15 @@
 #include <sstream>
 
 #include "riskplan/core/memory_budget.h"
+#include "riskplan/core/option_checks.h"
 #include "riskplan/sim/internal/mission_goals.h"
 #include "riskplan/sim/internal/mission_support.h"
-#include "riskplan/sim/internal/option_checks.h"
 #include "riskplan/sim/world_adapter.h"
 
 namespace riskplan::sim {
 
 using internal::E;
 using internal::Num;
-using internal::RequireNonNegative;
-using internal::RequirePositive;
 using internal::Vec;
 
 bool MissionOptions::IsValid(std::string* error) const {
@@ -70,7 +68,7 @@ bool MissionOptions::IsValid(std::string* error) const {
   for (std::size_t i = 0; i < goals.size() && m.str().empty(); ++i) {
     if (!goals[i].allFinite()) m << "goals[" << i << "] must be finite";
   }
-  return internal::Finish(m, error);
+  return FinishOptionChecks(m, error);
 }
 
 double MissionOptions::CorridorTolerance() const {

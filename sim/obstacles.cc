@@ -6,7 +6,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "riskplan/sim/internal/option_checks.h"
+#include "riskplan/core/option_checks.h"
 
 namespace riskplan::sim {
 namespace {
@@ -52,7 +52,7 @@ bool Obstacles::IsValid(std::string* error) const {
     msg << "bounds: min (" << bounds_min_in_meters.transpose() << ") must be below max ("
         << bounds_max_in_meters.transpose() << ") on every axis";
   }
-  return internal::Finish(msg, error);
+  return FinishOptionChecks(msg, error);
 }
 
 double SignedDistance(const BoxObstacle& box, const Eigen::Vector3d& p) {

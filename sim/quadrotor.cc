@@ -8,8 +8,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "riskplan/core/option_checks.h"
 #include "riskplan/sim/collision_scene.h"
-#include "riskplan/sim/internal/option_checks.h"
 
 namespace riskplan::sim {
 namespace {
@@ -85,8 +85,6 @@ double QuadrotorOptions::ElectricalPowerInWatts(const std::array<double, 4>& thr
   return p / denom;
 }
 
-using internal::RequireNonNegative;
-using internal::RequirePositive;
 
 bool QuadrotorOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
@@ -121,7 +119,7 @@ bool QuadrotorOptions::IsValid(std::string* error) const {
     msg << "rotor_positions_in_meters / rotor_spin: the allocation matrix is singular (the "
            "rotors cannot produce independent roll, pitch and yaw torques)";
   }
-  return internal::Finish(msg, error);
+  return FinishOptionChecks(msg, error);
 }
 
 bool WindOptions::IsValid(std::string* error) const {
@@ -142,7 +140,7 @@ bool WindOptions::IsValid(std::string* error) const {
     msg << "gust_correlation_time_in_seconds = " << gust_correlation_time_in_seconds
         << " must be finite and > 0";
   }
-  return internal::Finish(msg, error);
+  return FinishOptionChecks(msg, error);
 }
 
 Quadrotor::Quadrotor(CollisionScene* scene, const QuadrotorOptions& options,

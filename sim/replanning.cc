@@ -8,9 +8,9 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "riskplan/core/option_checks.h"
 #include "riskplan/planners/moves.h"
 #include "riskplan/planners/planner_factory.h"
-#include "riskplan/sim/internal/option_checks.h"
 
 namespace riskplan::sim {
 
@@ -511,7 +511,7 @@ bool PlannerChoice::IsValid(std::string* error) const {
   } else if (repair_radius_in_cells < 0 || repair_radius_in_cells > 10) {
     m << "repair_radius_in_cells = " << repair_radius_in_cells << " must be in [0, 10]";
   }
-  return internal::Finish(m, error);
+  return FinishOptionChecks(m, error);
 }
 
 std::string ValidPlannerNames() { return PlannerNames(PlannerUse::kMission); }

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "riskplan/sim/internal/option_checks.h"
+#include "riskplan/core/option_checks.h"
 
 namespace riskplan::sim {
 
@@ -38,7 +38,7 @@ bool DepthCameraOptions::IsValid(std::string* error) const {
   } else if (!(dropout_probability >= 0.0 && dropout_probability <= 1.0)) {
     m << "dropout_probability = " << dropout_probability << " must be in [0, 1]";
   }
-  return internal::Finish(m, error);
+  return FinishOptionChecks(m, error);
 }
 
 double DepthCameraOptions::FocalLengthInPixels() const {
@@ -140,8 +140,8 @@ void DepthCamera::Capture(const CollisionScene& scene, const Eigen::Vector3d& po
 
 bool DistanceSensorOptions::IsValid(std::string* error) const {
   std::ostringstream m;
-  internal::RequireNonNegative(m, "crash_distance_in_meters", crash_distance_in_meters);
-  return internal::Finish(m, error);
+  RequireNonNegative(m, "crash_distance_in_meters", crash_distance_in_meters);
+  return FinishOptionChecks(m, error);
 }
 
 double HullDistanceInMeters(const CollisionScene& scene, const Eigen::Vector3d& position,

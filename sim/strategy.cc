@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "riskplan/sim/internal/option_checks.h"
+#include "riskplan/core/option_checks.h"
 
 namespace riskplan::sim {
 namespace {
@@ -18,8 +18,6 @@ const char* RiskFormulaName(const RiskModelOptions& m) {
 
 }  // namespace
 
-using internal::RequireNonNegative;
-using internal::RequirePositive;
 
 bool StrategyParameters::IsValid(std::string* error) const {
   std::ostringstream m;
@@ -49,7 +47,7 @@ bool StrategyParameters::IsValid(std::string* error) const {
     m << "max_altitude_in_meters = " << max_altitude_in_meters
       << " must allow at least one layer of cell_size_in_meters = " << cell_size_in_meters;
   }
-  if (!internal::Finish(m, error)) return false;
+  if (!FinishOptionChecks(m, error)) return false;
   std::string prior_error;
   if (!height_prior.IsValid(&prior_error)) {
     if (error) *error = "height_prior: " + prior_error;

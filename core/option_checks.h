@@ -1,13 +1,13 @@
-// The field checks that the simulator's Options::IsValid share: the first failing check writes
-// "name = value must be ..." to the message, later checks leave it alone, and Finish turns an
-// empty message into success.
+// The field checks that Options::IsValid functions share: the first failing check writes
+// "name = value must be ..." to the message, later checks leave it alone, and FinishOptionChecks
+// turns an empty message into success.
 #pragma once
 
 #include <cmath>
 #include <sstream>
 #include <string>
 
-namespace riskplan::sim::internal {
+namespace riskplan {
 
 // Appends "name = value must be finite and > 0" when !(v > 0) or v is not finite.
 inline void RequirePositive(std::ostringstream& msg, const char* name, double v) {
@@ -23,11 +23,12 @@ inline void RequireNonNegative(std::ostringstream& msg, const char* name, double
   }
 }
 
-// True when no check failed; otherwise the message goes to *error (if given).
-inline bool Finish(const std::ostringstream& msg, std::string* error) {
+// True when no check failed (the message is empty); otherwise the message goes to *error (if
+// given).
+inline bool FinishOptionChecks(const std::ostringstream& msg, std::string* error) {
   if (msg.str().empty()) return true;
   if (error) *error = msg.str();
   return false;
 }
 
-}  // namespace riskplan::sim::internal
+}  // namespace riskplan
