@@ -1,6 +1,7 @@
 // The contract every registered planner (planners/planner_registry.h) must pass on every graph it
-// runs on, built through the registry's factories (planners/planner_factory.h), so that a planner
-// added to the registry is covered without touching this file:
+// runs on, built through its descriptor's hooks (planners/planner_hooks.h) for each entry of the
+// registry's list, so that a planner added to the registry is covered without touching this file
+// (a list of this file's own planners goes through the same checks):
 //   * one-shot planners: status and cost against the independent textbook Dijkstra on seeded
 //     random maps -- equal for exact answers, within the reported bound for bounded ones, never
 //     below the optimum -- and every path an edge sequence of the graph;
