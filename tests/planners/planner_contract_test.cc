@@ -180,28 +180,31 @@ bool CheckReplanningContract() {
   return true;
 }
 
+// check.template operator()<P>() summed over every planner P of `List`, up to the first failure.
+template <class List, class Check>
+int SumOverPlanners(List list, Check check) {
+  int total = 0;
+  ForEachPlanner(list, [&]<class P>() {
+    if (!::testing::Test::HasFailure()) total += check.template operator()<P>();
+  });
+  return total;
+}
+
 // The one-shot contract over every planner of `List` on the pair's large graph: the number of
 // queries checked.
 template <class Pair, class List>
 int CheckOneShotPlanners(List list) {
-  int checked = 0;
-  ForEachPlanner(list, [&]<class P>() {
-    if (!::testing::Test::HasFailure())
-      checked += CheckOneShotContract<P, typename Pair::LargeCase>();
-  });
-  return checked;
+  return SumOverPlanners(
+      list, []<class P>() { return CheckOneShotContract<P, typename Pair::LargeCase>(); });
 }
 
 // The replanning contract over every planner of `List` on the pair's small graph: the number of
 // planners run.
 template <class Pair, class List>
 int CheckReplanningPlanners(List list) {
-  int run = 0;
-  ForEachPlanner(list, [&]<class P>() {
-    if (!::testing::Test::HasFailure())
-      run += CheckReplanningContract<P, typename Pair::SmallCase>();
+  return SumOverPlanners(list, []<class P>() {
+    return CheckReplanningContract<P, typename Pair::SmallCase>() ? 1 : 0;
   });
-  return run;
 }
 
 TYPED_TEST(PlannerContract, OneShotPlannersMatchReferenceDijkstra) {
