@@ -11,7 +11,6 @@
 
 namespace riskplan::sim {
 
-
 double WrapAngle(double a) {
   a = std::remainder(a, 2.0 * std::numbers::pi);
   return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;

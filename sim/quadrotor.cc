@@ -85,7 +85,6 @@ double QuadrotorOptions::ElectricalPowerInWatts(const std::array<double, 4>& thr
   return p / denom;
 }
 
-
 bool QuadrotorOptions::IsValid(std::string* error) const {
   std::ostringstream msg;
   RequirePositive(msg, "mass_in_kg", mass_in_kg);

@@ -18,7 +18,6 @@ const char* RiskFormulaName(const RiskModelOptions& m) {
 
 }  // namespace
 
-
 bool StrategyParameters::IsValid(std::string* error) const {
   std::ostringstream m;
   RequirePositive(m, "cell_size_in_meters", cell_size_in_meters);
