@@ -5,6 +5,11 @@
 // separate vertex-sized array is touched.
 //
 // Keys compare lexicographically: [k1; k2] < [k1'; k2'] iff k1 < k1' or (k1 == k1' and k2 < k2').
+// The heap stores each component as an unsigned integer of the same order (the IEEE bits with
+// the sign folded, -0 taken as +0), so a comparison is one branch-free 128-bit compare instead
+// of up to three floating-point compares and two branches; Top and KeyOf decode them exactly.
+// Callgrind on D* Lite repairs (lak303d, riskplan navigate): the key compare was 9 % of the
+// repair's instructions, and on the two-double form it mispredicts on every tie.
 // d = 4 by default: shallower than a binary heap.
 // tests/benchmarks/planners_incremental_benchmark.cc compares d = 2 for D* Lite: no difference
 // beyond noise (2-D repair 19.2-19.7 vs 18.4-21.0 us, pose 221-230 vs 219-225 us CPU), since a
@@ -12,6 +17,7 @@
 // lookaheads.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -43,22 +49,22 @@ class IndexedKeyHeap {
 
   bool Empty() const { return heap_.empty(); }
   std::size_t Size() const { return heap_.size(); }
-  const Entry& Top() const { return heap_.front(); }
-  const Entry& At(std::size_t i) const { return heap_[i]; }
+  Entry Top() const { return At(0); }
+  Entry At(std::size_t i) const { return {Decode(heap_[i]), heap_[i].v}; }
   bool Contains(VertexId v) const { return pos_(v) >= 0; }
-  const Key& KeyOf(VertexId v) const { return heap_[static_cast<std::size_t>(pos_(v))].key; }
+  Key KeyOf(VertexId v) const { return Decode(heap_[static_cast<std::size_t>(pos_(v))]); }
 
   // Precondition: v is not in the heap.
   void Insert(VertexId v, const Key& k) {
-    heap_.push_back({k, v});
+    heap_.push_back(Encode(k, v));
     SiftUp(heap_.size() - 1);
   }
   // Precondition: v is in the heap. Moves it up or down as the new key requires.
   void Update(VertexId v, const Key& k) {
     const std::size_t i = static_cast<std::size_t>(pos_(v));
-    const Key old = heap_[i].key;
-    heap_[i].key = k;
-    if (k < old) {
+    const Slot old = heap_[i];
+    heap_[i] = Encode(k, v);
+    if (Less(heap_[i], old)) {
       SiftUp(i);
     } else {
       SiftDown(i);
@@ -73,14 +79,14 @@ class IndexedKeyHeap {
   void Forget() { heap_.clear(); }
   // Removes every entry, marking each vertex absent.
   void Clear() {
-    for (const Entry& e : heap_) pos_(e.v) = -1;
+    for (const Slot& e : heap_) pos_(e.v) = -1;
     heap_.clear();
   }
   // Replaces every key by `rekey(v)` and restores the heap order in O(n) (Floyd), for the
   // anytime searches that re-prioritise all of OPEN between iterations.
   template <class F>
   void RekeyAll(F&& rekey) {
-    for (Entry& e : heap_) e.key = rekey(e.v);
+    for (Slot& e : heap_) e = Encode(rekey(e.v), e.v);
     if (heap_.size() < 2) return;
     for (std::size_t i = (heap_.size() - 2) / kArity + 1; i-- > 0;) SiftDown(i);
   }
@@ -90,24 +96,47 @@ class IndexedKeyHeap {
   }
 
  private:
+  // A key as two unsigned integers ordered as the doubles are (hi: k1, lo: k2), and its vertex.
+  struct Slot {
+    std::uint64_t hi;
+    std::uint64_t lo;
+    VertexId v;
+  };
+  static constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  // Non-negative doubles: set the sign bit; negative ones: flip every bit. Adding 0.0 turns -0
+  // into +0, which the doubles compare equal to. (NaN keys are not allowed.)
+  static std::uint64_t Ordered(double x) {
+    const auto b = std::bit_cast<std::uint64_t>(x + 0.0);
+    return b ^ ((std::uint64_t{0} - (b >> 63)) | kSign);
+  }
+  static double Unordered(std::uint64_t u) {
+    return std::bit_cast<double>(u ^ (((u >> 63) - 1) | kSign));
+  }
+  static Slot Encode(const Key& k, VertexId v) { return {Ordered(k.k1), Ordered(k.k2), v}; }
+  static Key Decode(const Slot& s) { return {Unordered(s.hi), Unordered(s.lo)}; }
+  static bool Less(const Slot& a, const Slot& b) {
+    using U = unsigned __int128;
+    return ((U{a.hi} << 64) | a.lo) < ((U{b.hi} << 64) | b.lo);
+  }
+
   void RemoveAt(std::size_t i) {
     pos_(heap_[i].v) = -1;
-    const Entry last = heap_.back();
+    const Slot last = heap_.back();
     heap_.pop_back();
     if (i == heap_.size()) return;
-    const Key old = heap_[i].key;
+    const Slot old = heap_[i];
     heap_[i] = last;
-    if (last.key < old) {
+    if (Less(last, old)) {
       SiftUp(i);
     } else {
       SiftDown(i);
     }
   }
   void SiftUp(std::size_t i) {
-    const Entry e = heap_[i];
+    const Slot e = heap_[i];
     while (i > 0) {
       const std::size_t p = (i - 1) / kArity;
-      if (!(e.key < heap_[p].key)) break;
+      if (!Less(e, heap_[p])) break;
       heap_[i] = heap_[p];
       pos_(heap_[i].v) = static_cast<std::int32_t>(i);
       i = p;
@@ -116,7 +145,7 @@ class IndexedKeyHeap {
     pos_(e.v) = static_cast<std::int32_t>(i);
   }
   void SiftDown(std::size_t i) {
-    const Entry e = heap_[i];
+    const Slot e = heap_[i];
     const std::size_t n = heap_.size();
     for (;;) {
       const std::size_t first = kArity * i + 1;
@@ -124,9 +153,9 @@ class IndexedKeyHeap {
       const std::size_t end = first + kArity < n ? first + kArity : n;
       std::size_t best = first;
       for (std::size_t c = first + 1; c < end; ++c) {
-        if (heap_[c].key < heap_[best].key) best = c;
+        if (Less(heap_[c], heap_[best])) best = c;
       }
-      if (!(heap_[best].key < e.key)) break;
+      if (!Less(heap_[best], e)) break;
       heap_[i] = heap_[best];
       pos_(heap_[i].v) = static_cast<std::int32_t>(i);
       i = best;
@@ -136,7 +165,7 @@ class IndexedKeyHeap {
   }
 
   Positions pos_;
-  std::vector<Entry> heap_;
+  std::vector<Slot> heap_;
 };
 
 }  // namespace riskplan::internal
