@@ -8,8 +8,10 @@
 // The heap stores each component as an unsigned integer of the same order (the IEEE bits with
 // the sign folded, -0 taken as +0), so a comparison is one branch-free 128-bit compare instead
 // of up to three floating-point compares and two branches; Top and KeyOf decode them exactly.
-// Callgrind on D* Lite repairs (lak303d, riskplan navigate): the key compare was 9 % of the
-// repair's instructions, and on the two-double form it mispredicts on every tie.
+// Callgrind on D* Lite repairs (lak303d, riskplan navigate): the two-double compare was 9 % of a
+// repair's instructions, with data-dependent branches (first components tie often on grids);
+// the integer form executes 5 % more instructions in all but mispredicts 19 % fewer branches
+// (simulated) and takes 9-10 % less CPU (docs/notes/incremental.md).
 // d = 4 by default: shallower than a binary heap.
 // tests/benchmarks/planners_incremental_benchmark.cc compares d = 2 for D* Lite: no difference
 // beyond noise (2-D repair 19.2-19.7 vs 18.4-21.0 us, pose 221-230 vs 219-225 us CPU), since a
