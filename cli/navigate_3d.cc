@@ -158,8 +158,13 @@ void RunNavigate3D(const Navigate3DArgs& a) {
          "anytime-dstar/ara\n"
       << "# anytime_schedule";
   for (double w : o.anytime.weight_schedule) out << ' ' << w;
-  out << " (restart after changes " << (o.anytime.restart_schedule_after_changes ? "yes" : "no")
-      << "; staged: every stage on the pose graph, no budget, no 2-D fallback)\n"
+  out << " (restart after changes ";
+  if (o.anytime.restart_schedule_after_changes) {
+    out << "of at least " << o.anytime.restart_min_changed_cells << " cells";
+  } else {
+    out << "no";
+  }
+  out << "; staged: every stage on the pose graph, no budget, no 2-D fallback)\n"
       << "# seed " << a.seed << "\n"
       << "# problems " << problems.size()
       << (a.start.empty()

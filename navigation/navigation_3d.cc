@@ -125,6 +125,8 @@ void RunShared(const NavigationWorld& w, const Problem3D& problem,
       r.heap_operations = s.HeapOperations();
       r.key_updates = s.key_updates;
       r.rhs_updates = s.rhs_updates;
+      r.weight_changes = s.weight_changes;
+      r.rekeyed = s.rekeyed;
       r.changed_cells = static_cast<std::int64_t>(changed.size());
       r.cost = s.cost;
       if (o.verify && !Matches(s, check)) r.mismatch = true;

@@ -15,13 +15,16 @@
 // the successor minimising c(s, s') + g(s') is reported with bound alpha.
 //
 // Main's loop per Solve(): if the map changed or the start moved since the last Solve, go back to
-// the first weight (AnytimeOptions::restart_schedule_after_changes; else keep the current one),
-// then run the remaining weights of the schedule: before each iteration INCONS moves into OPEN,
-// CLOSED is emptied and, when the weight changed, OPEN is re-keyed (O(|OPEN|), as the paper does;
-// k_m is then reset). Within an unchanged weight a start move is absorbed by k_m, as in D* Lite:
-// k_m += alpha * h(s_last, s_start) keeps every key in OPEN a lower bound. The stop condition is
-// shared by the iterations of one Solve; when it interrupts one, the Summary carries the last path
-// completed in this Solve (the anytime answer) and the next Solve continues.
+// the first weight when the changes were large (AnytimeOptions::restart_schedule_after_changes
+// and restart_min_changed_cells, the paper's "significant edge cost changes"; else keep the
+// current one), then run the remaining weights of the schedule: before each iteration INCONS
+// moves into OPEN, CLOSED is emptied and, when the weight changed, OPEN is re-keyed (O(|OPEN|), as
+// the paper does; k_m is then reset). The Summary counts those weight changes and the entries
+// re-keyed (weight_changes, rekeyed; per stage in stages[i].rekeyed). Within an unchanged weight a
+// start move is absorbed by k_m, as in D* Lite: k_m += alpha * h(s_last, s_start) keeps every key
+// in OPEN a lower bound. The stop condition is shared by the iterations of one Solve; when it
+// interrupts one, the Summary carries the last path completed in this Solve (the anytime answer)
+// and the next Solve continues.
 //
 // Positive edge costs are assumed, as for D* Lite. Interface as D* Lite's.
 #pragma once
@@ -92,7 +95,10 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
   void Search(const StopWatch& watch, bool seeded, SearchSummary* s) {
     const std::vector<double>& schedule = options_.weight_schedule;
     if (!seeded && changed_) {
-      if (options_.restart_schedule_after_changes) stage_ = 0;
+      if (options_.restart_schedule_after_changes &&
+          s->changed_cells >= options_.restart_min_changed_cells) {
+        stage_ = 0;
+      }
       BeginIteration(schedule[stage_], s);
     }
     changed_ = false;
@@ -107,6 +113,8 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
       const internal::StageRecorder stage(Graph::kName, alpha_, *s);
       const bool ok = this->ComputeShortestPath(s, watch);
       stage.Record(ok, rhs_start_, s);
+      s->stages.back().rekeyed = stage_rekeyed_;
+      stage_rekeyed_ = 0;
       if (!ok) break;
       completed_ = true;
       if (std::isinf(rhs_start_)) break;
@@ -206,11 +214,16 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
       }
     }
     incons_.clear();
+    stage_rekeyed_ = 0;
     if (rekey) {
       k_m_ = 0.0;
       heap_.RekeyAll([&](VertexId v) { return KeyOf(v, records_.Raw(v)); });
-      s->heap_updates += static_cast<std::int64_t>(heap_.Size());
-      s->key_updates += static_cast<std::int64_t>(heap_.Size());
+      const auto n = static_cast<std::int64_t>(heap_.Size());
+      s->heap_updates += n;
+      s->key_updates += n;
+      ++s->weight_changes;
+      s->rekeyed += n;
+      stage_rekeyed_ = n;
     }
     completed_ = false;
     start_dirty_ = true;
@@ -222,6 +235,7 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
   std::size_t stage_ = 0;
   double alpha_ = 1.0;
   bool completed_ = false;
+  std::int64_t stage_rekeyed_ = 0;  // OPEN entries re-keyed when the current iteration began
 };
 
 }  // namespace riskplan

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,10 +24,20 @@ struct AnytimeOptions {
   // Add the smoothness lower bound where the graph models headings (forward searches only; the
   // reverse heuristic has no smoothness term).
   bool smoothness_heuristic = true;
-  // Anytime D* only: after map changes or a start move, go back to the first weight of the
-  // schedule (a fast bounded repair first, then refinement: the staged pipeline's behaviour), or
-  // keep the current weight (after a complete schedule: repair at the final weight directly).
+  // Anytime D* only: after large map changes go back to the first weight of the schedule (a fast
+  // bounded repair first, then refinement: the staged pipeline's behaviour); after small ones,
+  // and after start moves alone, keep the current weight (after a complete schedule: repair at
+  // the final weight directly). Likhachev et al. 2005, Main: "if significant edge cost changes
+  // were observed, increase epsilon"; otherwise keep decreasing it. A change is large when at
+  // least `restart_min_changed_cells` cells changed since the last Solve; 0 restarts after every
+  // change and start move. false never restarts.
   bool restart_schedule_after_changes = true;
+  // Going back to the first weight re-keys OPEN at every weight change of the schedule (four
+  // times for the default schedule), each costing O(|OPEN|) record loads. On the 3-D
+  // unknown-terrain navigation (docs/notes/incremental.md) OPEN holds about 60,000 entries and a
+  // camera frame changes 203 cells (median; p99 623, max 752), whose repair at the final weight
+  // costs less than one re-key: the default restarts only beyond every frame measured there.
+  std::int64_t restart_min_changed_cells = 1000;
   // Shared by all stages of one Solve (the pipeline's total budget).
   StopCondition stop;
 
@@ -47,6 +58,10 @@ struct AnytimeOptions {
           break;
         }
       }
+    }
+    if (msg.str().empty() && restart_min_changed_cells < 0) {
+      msg << "restart_min_changed_cells = " << restart_min_changed_cells
+          << " must be >= 0 (0: restart after every change)";
     }
     if (!msg.str().empty()) {
       if (error) *error = msg.str();

@@ -33,12 +33,17 @@ std::string SearchSummary::FullReport() const {
       << rhs_updates << ", changed cells " << changed_cells
       << (reinitialized ? ", re-initialised" : "") << "\n";
   }
+  if (weight_changes > 0) {
+    s << "  weight changes " << weight_changes << ", OPEN entries re-keyed " << rekeyed << "\n";
+  }
   if (!note.empty()) s << "  note: " << note << "\n";
   for (std::size_t i = 0; i < stages.size(); ++i) {
     const StageSummary& st = stages[i];
     s << "  stage " << i << ": graph " << st.graph << ", alpha " << st.heuristic_weight << ", "
       << EnumToString(st.status) << ", cost " << st.cost << ", " << st.expansions << " expansions, "
-      << st.time_in_seconds * 1e3 << " ms\n";
+      << st.time_in_seconds * 1e3 << " ms";
+    if (st.rekeyed > 0) s << ", " << st.rekeyed << " re-keyed";
+    s << "\n";
   }
   return s.str();
 }

@@ -56,6 +56,9 @@ struct StageSummary {
   double cost = 0.0;
   std::int64_t expansions = 0;
   double time_in_seconds = 0.0;
+  // Anytime D*: OPEN entries re-keyed because this stage's weight differs from the last one's
+  // (the size of OPEN at that moment); 0 when the weight was kept.
+  std::int64_t rekeyed = 0;
 };
 
 struct SearchSummary {
@@ -79,6 +82,9 @@ struct SearchSummary {
   std::int64_t key_updates = 0;    // times a vertex received a new key (insert or re-key)
   std::int64_t rhs_updates = 0;    // one-step lookahead (rhs) recomputations over successors
   std::int64_t changed_cells = 0;  // cells of the change feed processed by this repair
+  // Anytime D*; 0 elsewhere. `rekeyed` is part of heap_updates.
+  std::int64_t weight_changes = 0;  // iterations that began with a weight other than the last one
+  std::int64_t rekeyed = 0;         // OPEN entries re-keyed at those weight changes
   // Bidirectional search (planners/bidirectional_search.h); 0 elsewhere.
   std::int64_t forward_expansions = 0;        // of `expansions`, the forward side's
   std::int64_t expansions_at_first_meet = 0;  // when the two sides first met (mu finite)

@@ -138,6 +138,7 @@ void BM_Repair(benchmark::State& state, const Track& (*track_fn)(), PlannerKind 
   std::unique_ptr<ReplanningPlanner> planner;
   ReplannerOptions ro;
   ro.anytime.restart_schedule_after_changes = restart_schedule;
+  ro.anytime.restart_min_changed_cells = 0;  // `restart`: after every change, however small
   std::size_t next = 0;
   auto restart = [&] {
     planner.reset();

@@ -36,6 +36,9 @@ AnytimeOptions RandomSchedule(std::mt19937_64& rng) {
   o.inflate_distance_only = rng() % 2 == 0;
   o.smoothness_heuristic = rng() % 2 == 0;
   o.restart_schedule_after_changes = rng() % 3 != 0;
+  // Restart after every change, after changes of a few cells only, or never by size.
+  const std::int64_t thresholds[] = {0, 2, 1000};
+  o.restart_min_changed_cells = thresholds[rng() % 3];
   return o;
 }
 
@@ -145,6 +148,7 @@ TEST(AnytimeDStar, ScheduleRunsIncrementallyAcrossChanges) {
   for (const Cell& c : {q.start, q.goal}) map.SetKnown(map.geometry().Id(c), 0.0f);
   map.Finalize();
   AnytimeOptions o;
+  o.restart_min_changed_cells = 0;  // every change restarts the schedule
   AnytimeDStar ad(graph);
   ad.Initialize(q, o);
   const SearchSummary first = ad.Solve();
@@ -168,6 +172,63 @@ TEST(AnytimeDStar, ScheduleRunsIncrementallyAcrossChanges) {
   EXPECT_TRUE(RelativelyEqual(
       repair.cost, testing::FreshCost(graph, ad.query().start, ad.query().start_heading, q.goal)));
   EXPECT_LT(repair.expansions, first.expansions);
+}
+
+// Below restart_min_changed_cells a change is repaired at the weight reached (the final one),
+// with no re-keying of OPEN; at or above it the schedule restarts and every weight change
+// re-keys OPEN. Both end equal to a fresh search.
+TEST(AnytimeDStar, SmallChangesKeepTheFinalWeightLargeOnesRestart) {
+  DenseRiskMap map = testing::RandomMap(testing::RiskyMapOptions(20, 20, 5), 31);
+  PoseGraph<DenseRiskMap> graph(map, testing::FullCostModel());
+  SearchQuery q{Cell{1, 1, 1}, kAnyHeading, Cell{18, 17, 3}};
+  for (const Cell& c : {q.start, q.goal}) map.SetKnown(map.geometry().Id(c), 0.0f);
+  map.Finalize();
+  AnytimeOptions o;
+  o.restart_min_changed_cells = 12;  // one occupied cell changes 7 (its risk halo)
+  AnytimeDStar ad(graph);
+  ad.Initialize(q, o);
+  const SearchSummary first = ad.Solve();
+  ASSERT_EQ(first.status, SearchStatus::kSolved) << first.message;
+  ASSERT_EQ(first.stages.size(), o.weight_schedule.size());
+  // The first search starts at the first weight; each later one changes it and re-keys OPEN.
+  EXPECT_EQ(first.weight_changes, static_cast<std::int64_t>(o.weight_schedule.size()) - 1);
+  std::int64_t rekeyed = 0;
+  for (const StageSummary& st : first.stages) rekeyed += st.rekeyed;
+  EXPECT_EQ(rekeyed, first.rekeyed);
+  EXPECT_LE(first.rekeyed, first.heap_updates);
+  const GridGeometry& geo = map.geometry();
+  // One cell made occupied (below 12 changed): one iteration at the final weight, nothing re-keyed.
+  ad.MoveStart(first.path[1], PoseGraph<DenseRiskMap>::HeadingOf(first.vertices[1]));
+  map.SetKnown(geo.Id(first.path[3]), 1.0f);
+  const std::vector<CellId> one = map.Finalize();
+  ASSERT_LT(static_cast<std::int64_t>(one.size()), o.restart_min_changed_cells);
+  ad.NotifyCellsChanged(one);
+  const SearchSummary small = ad.Solve();
+  ASSERT_EQ(small.status, SearchStatus::kSolved) << small.message;
+  ASSERT_EQ(small.stages.size(), 1u);
+  EXPECT_EQ(small.stages[0].heuristic_weight, 1.0);
+  EXPECT_EQ(small.weight_changes, 0);
+  EXPECT_EQ(small.rekeyed, 0);
+  EXPECT_EQ(small.quality, ResultQuality::kExact);
+  EXPECT_TRUE(RelativelyEqual(
+      small.cost, testing::FreshCost(graph, ad.query().start, ad.query().start_heading, q.goal)));
+  // Six cells made risky, two apart (at least 12 changed): the whole schedule again.
+  for (int i = 0; i < 6; ++i) {
+    const Cell c{small.path[2].x + 2 * i, small.path[2].y, small.path[2].z};
+    if (!geo.Contains(c) || c == q.goal) continue;
+    map.SetKnown(geo.Id(c), 0.9f);
+  }
+  const std::vector<CellId> large = map.Finalize();
+  ASSERT_GE(static_cast<std::int64_t>(large.size()), o.restart_min_changed_cells);
+  ad.NotifyCellsChanged(large);
+  const SearchSummary restarted = ad.Solve();
+  ASSERT_EQ(restarted.status, SearchStatus::kSolved) << restarted.message;
+  EXPECT_EQ(restarted.stages.size(), o.weight_schedule.size());
+  EXPECT_EQ(restarted.stages[0].heuristic_weight, o.weight_schedule.front());
+  EXPECT_EQ(restarted.weight_changes, static_cast<std::int64_t>(o.weight_schedule.size()));
+  EXPECT_EQ(restarted.quality, ResultQuality::kExact);
+  EXPECT_TRUE(RelativelyEqual(restarted.cost, testing::FreshCost(graph, ad.query().start,
+                                                                 ad.query().start_heading, q.goal)));
 }
 
 TEST(AnytimeDStar, InterruptedRepairAnswersAndContinues) {
@@ -212,6 +273,9 @@ TEST(AnytimeOptions, InvalidSchedulesNameTheField) {
   EXPECT_NE(error.find("decreasing"), std::string::npos) << error;
   o.weight_schedule = {2.0, 1.0};
   EXPECT_TRUE(o.IsValid(&error));
+  o.restart_min_changed_cells = -1;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("restart_min_changed_cells = -1"), std::string::npos) << error;
 }
 
 }  // namespace
