@@ -18,8 +18,9 @@
 // the first weight when the changes were large (AnytimeOptions::restart_schedule_after_changes
 // and restart_min_changed_cells, the paper's "significant edge cost changes"; else keep the
 // current one), then run the remaining weights of the schedule: before each iteration INCONS
-// moves into OPEN, CLOSED is emptied and, when the weight changed, OPEN is re-keyed (O(|OPEN|), as
-// the paper does; k_m is then reset). The Summary counts those weight changes and the entries
+// moves into OPEN, CLOSED is emptied and, when the weight fell, OPEN is re-keyed (O(|OPEN|), as
+// the paper does; k_m is then reset; a weight that rose keeps the keys as lower bounds, see
+// BeginIteration). The Summary counts those weight changes and the entries
 // re-keyed (weight_changes, rekeyed; per stage in stages[i].rekeyed). Within an unchanged weight a
 // start move is absorbed by k_m, as in D* Lite: k_m += alpha * h(s_last, s_start) keeps every key
 // in OPEN a lower bound. The stop condition is shared by the iterations of one Solve; when it
@@ -201,7 +202,15 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
 
   // Main, between iterations: INCONS into OPEN, CLOSED emptied, OPEN re-keyed if alpha changed.
   void BeginIteration(double alpha, SearchSummary* s) {
-    const bool rekey = alpha != alpha_;
+    const bool changes_weight = alpha != alpha_;
+    // A lower weight lowers the overconsistent keys: OPEN must be re-keyed before it is popped. A
+    // higher one (a restart) only raises them, so the stored keys stay lower bounds and, with k_m
+    // kept, are corrected lazily when they reach the top ({14''}, as after a start move). Proof:
+    // since the last re-key (all keys exact, k_m = 0) the weight has only grown, so k_m grew by
+    // at least alpha_t * h(s_t, s_start) after a key was computed at time t with weight alpha_t,
+    // and alpha_t * h_t(v) + k_m_t <= alpha * h(v) + k_m by the triangle inequality of h.
+    const bool rekey = alpha < alpha_;
+    if (changes_weight) ++s->weight_changes;
     alpha_ = alpha;
     ++iteration_;
     if (iteration_ == 0) iteration_ = 1;
@@ -217,11 +226,11 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
     stage_rekeyed_ = 0;
     if (rekey) {
       k_m_ = 0.0;
-      heap_.RekeyAll([&](VertexId v) { return KeyOf(v, records_.Raw(v)); });
+      heap_.RekeyAll([&](VertexId v) { return KeyOf(v, records_.Raw(v)); },
+                     [&](VertexId v) { __builtin_prefetch(&records_.Raw(v)); });
       const auto n = static_cast<std::int64_t>(heap_.Size());
       s->heap_updates += n;
       s->key_updates += n;
-      ++s->weight_changes;
       s->rekeyed += n;
       stage_rekeyed_ = n;
     }

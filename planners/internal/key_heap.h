@@ -81,8 +81,21 @@ class IndexedKeyHeap {
   template <class F>
   void RekeyAll(F&& rekey) {
     for (Entry& e : heap_) e.key = rekey(e.v);
-    if (heap_.size() < 2) return;
-    for (std::size_t i = (heap_.size() - 2) / kArity + 1; i-- > 0;) SiftDown(i);
+    Heapify();
+  }
+  // As RekeyAll, calling `prefetch(v)` kPrefetchAhead entries before `rekey(v)`: when rekey
+  // reads a per-vertex record (a random load per entry, most of a large heap's re-keying time),
+  // the loads then overlap.
+  template <class F, class P>
+  void RekeyAll(F&& rekey, P&& prefetch) {
+    constexpr std::size_t kPrefetchAhead = 16;
+    const std::size_t n = heap_.size();
+    for (std::size_t i = 0; i < n && i < kPrefetchAhead; ++i) prefetch(heap_[i].v);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i + kPrefetchAhead < n) prefetch(heap_[i + kPrefetchAhead].v);
+      heap_[i].key = rekey(heap_[i].v);
+    }
+    Heapify();
   }
   void Release() {
     heap_.clear();
@@ -90,6 +103,11 @@ class IndexedKeyHeap {
   }
 
  private:
+  // Floyd's bottom-up construction: O(n).
+  void Heapify() {
+    if (heap_.size() < 2) return;
+    for (std::size_t i = (heap_.size() - 2) / kArity + 1; i-- > 0;) SiftDown(i);
+  }
   void RemoveAt(std::size_t i) {
     pos_(heap_[i].v) = -1;
     const Entry last = heap_.back();
