@@ -149,7 +149,8 @@ SummaryOutput SummariseUnknownTerrain(const SummaryInput& input) {
                 "3-D: Anytime D* median per-replan latency at most 1/20 of the staged pipeline "
                 "from scratch",
                 &RatioRow::median_ratio, 20.0,
-                "the restarted schedule re-keys OPEN at every weight change");
+                "after frames below AnytimeOptions::restart_min_changed_cells it repairs at "
+                "the final weight as D* Lite does, whose cost follows the frame's changed cells");
   out.claims.push_back({"3-D: D* Lite's path costs equal A*'s on every replan",
                         std::to_string(differing) + " of " + std::to_string(compared) +
                             " replans differ by more than 1e-9 relative",
