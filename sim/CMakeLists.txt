@@ -27,6 +27,7 @@ add_library(riskplan_sim
   internal/cell_probe.cc
   internal/mission_goals.cc
   internal/mission_support.cc
+  internal/ray_bvh.cc
   path_follower_corridor.cc
   mission.cc
   mission_report.cc

@@ -1,5 +1,6 @@
 #include "riskplan/sim/collision_scene.h"
 
+#include <BulletCollision/CollisionShapes/btOptimizedBvh.h>
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #include <btBulletCollisionCommon.h>
 #include <btBulletDynamicsCommon.h>
@@ -8,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "riskplan/core/check.h"
 #include "riskplan/sim/internal/option_checks.h"
 
 namespace riskplan::sim {
@@ -26,10 +28,36 @@ class ClosestHitCallback : public btTriangleRaycastCallback {
   }
   bool hit() const { return hit_; }
   btScalar fraction() const { return m_hitFraction; }
+  void Restore(bool hit, btScalar fraction) {
+    hit_ = hit;
+    m_hitFraction = fraction;
+  }
 
  private:
   bool hit_ = false;
 };
+
+// Bullet's stackless quantized walk over a range of nodes: over one leaf, it answers exactly
+// whether the full walk of a ray reports that leaf (a leaf is reported iff its own box test passes:
+// every ancestor's quantized box contains it, and the tests are monotone in the box).
+struct QuantizedBvhAccess : btQuantizedBvh {
+  using btQuantizedBvh::m_curNodeIndex;
+  using btQuantizedBvh::walkStacklessQuantizedTreeAgainstRay;
+};
+
+struct LeafReported : btNodeOverlapCallback {
+  void processNode(int /*part*/, int /*triangle*/) override { reported = true; }
+  bool reported = false;
+};
+
+bool BulletReportsLeaf(const btQuantizedBvh& bvh, int node, const btVector3& from,
+                       const btVector3& to) {
+  LeafReported r;
+  const btVector3 zero(0, 0, 0);
+  (bvh.*&QuantizedBvhAccess::walkStacklessQuantizedTreeAgainstRay)(&r, from, to, zero, zero, node,
+                                                                   node + 1);
+  return r.reported;
+}
 
 btVector3 ToBt(const Eigen::Vector3d& v) {
   return btVector3(static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()),
@@ -85,6 +113,20 @@ std::unique_ptr<CollisionScene> CollisionScene::Create(const Obstacles& obstacle
                                                               /*useQuantizedAabbCompression=*/true);
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, s->mesh_shape_.get());
     s->mesh_body_ = std::make_unique<btRigidBody>(info);
+    s->ray_bvh_.Build(s->bullet_vertices_, s->mesh_.indices);
+    btQuantizedBvh& bvh = *s->mesh_shape_->getOptimizedBvh();
+    RISKPLAN_CHECK(bvh.isQuantized(), "the mesh BVH is quantized");
+    const int nodes = bvh.*&QuantizedBvhAccess::m_curNodeIndex;
+    s->bullet_leaf_of_triangle_.assign(static_cast<std::size_t>(s->mesh_.NumTriangles()), -1);
+    for (int i = 0; i < nodes; ++i) {
+      const btQuantizedBvhNode& node = bvh.getQuantizedNodeArray()[i];
+      if (!node.isLeafNode()) continue;
+      RISKPLAN_CHECK(node.getPartId() == 0, "one mesh part");
+      s->bullet_leaf_of_triangle_[static_cast<std::size_t>(node.getTriangleIndex())] = i;
+    }
+    for (int leaf : s->bullet_leaf_of_triangle_) {
+      RISKPLAN_CHECK(leaf >= 0, "every triangle has a leaf in Bullet's BVH");
+    }
     s->world_->addRigidBody(s->mesh_body_.get());
   }
   if (obstacles.has_ground) {
@@ -108,12 +150,52 @@ CollisionScene::~CollisionScene() {
 
 double CollisionScene::CastRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                double max_range_in_meters) const {
+  return MeshHitFraction(origin, direction, max_range_in_meters, /*through_bullet=*/false);
+}
+
+double CollisionScene::CastRayThroughBullet(const Eigen::Vector3d& origin,
+                                            const Eigen::Vector3d& direction,
+                                            double max_range_in_meters) const {
+  return MeshHitFraction(origin, direction, max_range_in_meters, /*through_bullet=*/true);
+}
+
+double CollisionScene::MeshHitFraction(const Eigen::Vector3d& origin,
+                                       const Eigen::Vector3d& direction, double max_range_in_meters,
+                                       bool through_bullet) const {
   double best = std::numeric_limits<double>::infinity();
   if (mesh_shape_) {
     const btVector3 from = ToBt(origin);
     const btVector3 to = ToBt(origin + max_range_in_meters * direction);
     ClosestHitCallback cb(from, to);
-    mesh_shape_->performRaycast(&cb, from, to);
+    if (through_bullet) {
+      mesh_shape_->performRaycast(&cb, from, to);
+    } else {
+      const btQuantizedBvh& bvh = *mesh_shape_->getOptimizedBvh();
+      const float f[3] = {from.x(), from.y(), from.z()};
+      const float t[3] = {to.x(), to.y(), to.z()};
+      const float* v = bullet_vertices_.data();
+      const int* idx = mesh_.indices.data();
+      ray_bvh_.Visit(
+          f, t,
+          [&](std::int32_t tri) {
+            // The triangle as Bullet's mesh interface hands it to the callback (scaling 1).
+            btVector3 triangle[3];
+            for (int k = 0; k < 3; ++k) {
+              const float* p = v + 3 * static_cast<std::ptrdiff_t>(idx[3 * tri + k]);
+              triangle[k] = btVector3(p[0], p[1], p[2]);
+            }
+            const bool hit_before = cb.hit();
+            const btScalar fraction_before = cb.fraction();
+            cb.processTriangle(triangle, 0, tri);
+            if (cb.fraction() == fraction_before) return;
+            // A closer hit: keep it iff Bullet's walk reaches this triangle.
+            if (!BulletReportsLeaf(bvh, bullet_leaf_of_triangle_[static_cast<std::size_t>(tri)],
+                                   from, to)) {
+              cb.Restore(hit_before, fraction_before);
+            }
+          },
+          [&cb] { return static_cast<float>(cb.fraction()); });
+    }
     if (cb.hit()) best = static_cast<double>(cb.fraction()) * max_range_in_meters;
   }
   if (obstacles_.has_ground && direction.z() < 0.0) {

@@ -4,9 +4,14 @@
 //
 // Why a triangle mesh: ray casts against one BVH of triangles are exact (no collision margin:
 // box shapes' 4 cm margins make rays hit early at grazing angles) and the fastest option measured
-// here (design.md section 5). Rays are cast straight against the mesh's BVH
-// (btBvhTriangleMeshShape::performRaycast), bypassing the broadphase, which with one static body
-// only adds overhead; the ground is a plane, intersected analytically.
+// here (design.md section 5). Rays are cast against the mesh directly, bypassing the broadphase,
+// which with one static body only adds overhead. A range is exactly the one Bullet's own
+// btBvhTriangleMeshShape::performRaycast gives (CastRayThroughBullet; the tests compare them bit
+// for bit), found at a fraction of its cost: a BVH of our own offers the triangles front to back
+// and stops at the closest hit (sim/internal/ray_bvh.h); Bullet's triangle test
+// (btTriangleRaycastCallback) computes each hit, and a hit counts only if Bullet's quantized
+// BVH walk would have reported that triangle's leaf (its tolerance reaches slightly past a
+// triangle's edges, beyond the leaf's box). The ground is a plane, intersected analytically.
 //
 // Threading: a scene is not thread-safe; one ray caster per scene (design.md section 5).
 #pragma once
@@ -16,6 +21,7 @@
 #include <span>
 #include <string>
 
+#include "riskplan/sim/internal/ray_bvh.h"
 #include "riskplan/sim/obstacles.h"
 
 class btBroadphaseInterface;
@@ -59,6 +65,10 @@ class CollisionScene {
   // (mesh or ground) within `max_range_in_meters`; +infinity when nothing is hit.
   double CastRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                  double max_range_in_meters) const;
+  // CastRay through Bullet's own quantized BVH walk (btBvhTriangleMeshShape::performRaycast): the
+  // same result, bit for bit, several times slower; the reference CastRay is checked against.
+  double CastRayThroughBullet(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                              double max_range_in_meters) const;
   // The same for many unit directions from one origin (a sensor frame); writes ranges[i].
   void CastRays(const Eigen::Vector3d& origin, std::span<const Eigen::Vector3d> directions,
                 double max_range_in_meters, std::span<double> ranges) const;
@@ -80,6 +90,8 @@ class CollisionScene {
 
  private:
   CollisionScene() = default;
+  double MeshHitFraction(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                         double max_range_in_meters, bool through_bullet) const;
 
   Obstacles obstacles_;
   CollisionSceneOptions options_;
@@ -87,6 +99,8 @@ class CollisionScene {
   std::vector<float> bullet_vertices_;  // btScalar is float in Debian's build
   std::unique_ptr<btTriangleIndexVertexArray> mesh_interface_;
   std::unique_ptr<btBvhTriangleMeshShape> mesh_shape_;
+  internal::RayBvh ray_bvh_;
+  std::vector<int> bullet_leaf_of_triangle_;  // index of each triangle's node in Bullet's BVH
   std::unique_ptr<btCollisionShape> ground_shape_;
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;

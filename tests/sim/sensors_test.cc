@@ -14,6 +14,7 @@
 #include "riskplan/sim/controller.h"
 #include "riskplan/sim/obstacles.h"
 #include "riskplan/sim/quadrotor.h"
+#include "riskplan/sim/random.h"
 
 namespace riskplan::sim {
 namespace {
@@ -106,6 +107,59 @@ TEST(CollisionScene, RayCastMatchesAxisAlignedBox) {
   // The ground, 45 degrees down from 10 m.
   const Eigen::Vector3d down = Eigen::Vector3d(-1, 0, -1).normalized();
   EXPECT_NEAR(scene->CastRay(o, down, 20.0), 10.0 * std::sqrt(2.0), 1e-9);
+}
+
+// The scene's own BVH (front to back, stopping at the closest hit) returns exactly the range that
+// Bullet's quantized BVH walk gives, on a seeded clutter of yawed boxes and cylinders: from
+// random origins, including origins inside solids, in random directions, short and long ranges,
+// rays along the axes (slab-parallel) and rays grazing the box faces.
+TEST(CollisionScene, OwnBvhEqualsBulletBitForBit) {
+  Obstacles w = World();
+  w.has_ground = true;
+  Rng rng(20261218);
+  for (int i = 0; i < 60; ++i) {
+    const Eigen::Vector3d c(rng.Uniform(-30, 30), rng.Uniform(-30, 30), rng.Uniform(0, 12));
+    w.boxes.push_back(Box(c, {rng.Uniform(0.5, 12), rng.Uniform(0.5, 12), rng.Uniform(0.5, 10)},
+                          i % 3 == 0 ? rng.Uniform(0, 3) : 0.0));
+  }
+  for (int i = 0; i < 40; ++i) {
+    CylinderObstacle cyl;
+    cyl.base_center_in_meters = {rng.Uniform(-30, 30), rng.Uniform(-30, 30), rng.Uniform(0, 4)};
+    cyl.radius_in_meters = rng.Uniform(0.1, 3);
+    cyl.height_in_meters = rng.Uniform(0.5, 8);
+    w.cylinders.push_back(cyl);
+  }
+  auto scene = MakeScene(w);
+  ASSERT_NE(scene, nullptr);
+  int hits = 0, compared = 0;
+  auto check = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& d, double range) {
+    const double ours = scene->CastRay(o, d, range);
+    const double bullet = scene->CastRayThroughBullet(o, d, range);
+    ++compared;
+    hits += std::isfinite(bullet) ? 1 : 0;
+    if (std::isinf(bullet)) {
+      EXPECT_TRUE(std::isinf(ours)) << o.transpose() << " -> " << d.transpose() << " " << range;
+    } else {
+      EXPECT_EQ(ours, bullet) << o.transpose() << " -> " << d.transpose() << " " << range;
+    }
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d o(rng.Uniform(-35, 35), rng.Uniform(-35, 35), rng.Uniform(0.1, 14));
+    Eigen::Vector3d d(rng.Normal(), rng.Normal(), rng.Normal());
+    if (i % 10 == 0) d = Eigen::Vector3d::Unit(i / 10 % 3) * (i % 20 == 0 ? 1.0 : -1.0);
+    check(o, d.normalized(), i % 2 == 0 ? 10.0 : 60.0);
+  }
+  // Along box faces: origins on a face plane of an axis-aligned box, direction in the plane.
+  for (const BoxObstacle& b : w.boxes) {
+    if (b.yaw_in_radians != 0.0) continue;
+    const Eigen::Vector3d face =
+        b.center_in_meters + Eigen::Vector3d(0.5 * b.size_in_meters.x(), 0, 0);
+    check(face - Eigen::Vector3d(0, 20, 0), Eigen::Vector3d::UnitY(), 40.0);
+    check(face - Eigen::Vector3d(0, 0, 5), Eigen::Vector3d::UnitZ(), 20.0);
+  }
+  // The comparison means something only when many rays hit and many miss.
+  EXPECT_GT(hits, compared / 5);
+  EXPECT_LT(hits, compared * 4 / 5);
 }
 
 // A 45 degree yawed 2 m cube at x = 6 shows the camera a vertical edge at x = 6 - sqrt 2; every
