@@ -128,6 +128,8 @@ void RiskOcTree::Init() {
         formula_.NeighbourTerm(CellEvidence{}, g.CellOf(id).z);
   }
   pending_log_odds_.assign(ratio_ == 1 ? n : 0, 0.0f);
+  key_marks_.assign(ratio_ == 1 ? n : 0, 0u);
+  scan_stamp_ = 0;
   risk_.resize(n);
   for (CellId id = 0; id < g.NumCells(); ++id) risk_[static_cast<std::size_t>(id)] = LayerRisk(id);
 }
@@ -201,17 +203,23 @@ octomap::OcTreeKey RiskOcTree::CellKey(const Cell& c) const {
                             static_cast<octomap::key_type>(origin_key_[2] + c.z * ratio_));
 }
 
-void RiskOcTree::Touched(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node) {
-  if (all_dirty_) return;
+bool RiskOcTree::KeyCell(const octomap::OcTreeKey& key, CellId* id) const {
   const GridGeometry& g = geometry();
   int c[3];
   const int n[3] = {g.nx(), g.ny(), g.nz()};
   for (int i = 0; i < 3; ++i) {
     const int a = key[i] - origin_key_[i];
-    if (a < 0 || a >= n[i] * ratio_) return;  // outside the planning grid: no cell depends on it
+    if (a < 0 || a >= n[i] * ratio_) return false;  // outside the planning grid
     c[i] = a / ratio_;
   }
-  const CellId id = g.Id(c[0], c[1], c[2]);
+  *id = g.Id(c[0], c[1], c[2]);
+  return true;
+}
+
+void RiskOcTree::Touched(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node) {
+  if (all_dirty_) return;
+  CellId id = 0;
+  if (!KeyCell(key, &id)) return;  // no cell depends on it
   std::uint8_t& flag = flags_[static_cast<std::size_t>(id)];
   if (!(flag & kDirty)) {
     flag |= kDirty;
@@ -292,11 +300,81 @@ void RiskOcTree::InsertScan(const Scan& scan) {
                     static_cast<float>(scan.origin.y + s * d.y),
                     static_cast<float>(scan.origin.z + s * d.z));
   }
-  insertPointCloud(
-      cloud,
-      octomap::point3d(static_cast<float>(scan.origin.x), static_cast<float>(scan.origin.y),
-                       static_cast<float>(scan.origin.z)),
-      scan.max_range_in_meters);
+  InsertCloud(cloud,
+              octomap::point3d(static_cast<float>(scan.origin.x), static_cast<float>(scan.origin.y),
+                               static_cast<float>(scan.origin.z)),
+              scan.max_range_in_meters);
+}
+
+void RiskOcTree::InsertCloud(const octomap::Pointcloud& cloud, const octomap::point3d& origin,
+                             double max_range) {
+  if (ratio_ != 1 || all_dirty_ || use_bbx_limit) {
+    insertPointCloud(cloud, origin, max_range);
+    return;
+  }
+  if (++scan_stamp_ >= (1u << 30)) {
+    std::fill(key_marks_.begin(), key_marks_.end(), 0u);
+    scan_stamp_ = 1;
+  }
+  constexpr std::uint32_t kFree = 1, kOccupied = 2;
+  free_keys_.clear();
+  occupied_keys_.clear();
+  octomap::KeySet free_outside, occupied_outside;
+  auto add = [&](const octomap::OcTreeKey& key, std::uint32_t bit) {
+    CellId id = 0;
+    if (!KeyCell(key, &id)) {
+      (bit == kFree ? free_outside : occupied_outside).insert(key);
+      return;
+    }
+    std::uint32_t& mark = key_marks_[static_cast<std::size_t>(id)];
+    if ((mark >> 2) != scan_stamp_) mark = scan_stamp_ << 2;
+    if (mark & bit) return;
+    mark |= bit;
+    (bit == kFree ? free_keys_ : occupied_keys_).push_back(key);
+  };
+  // OccupancyOcTreeBase::computeUpdate without a bounding box, expression for expression.
+  octomap::KeyRay ray;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const octomap::point3d& p = cloud[i];
+    if ((max_range < 0.0) || ((p - origin).norm() <= max_range)) {
+      if (computeRayKeys(origin, p, ray)) {
+        for (const octomap::OcTreeKey& k : ray) add(k, kFree);
+      }
+      octomap::OcTreeKey key;
+      if (coordToKeyChecked(p, key)) add(key, kOccupied);
+    } else {
+      const octomap::point3d direction = (p - origin).normalized();
+      const octomap::point3d end = origin + direction * static_cast<float>(max_range);
+      if (computeRayKeys(origin, end, ray)) {
+        for (const octomap::OcTreeKey& k : ray) add(k, kFree);
+      }
+    }
+  }
+  // A voxel the layer knows (not touched since the last Finalize) to be clamped in the update's
+  // direction: OcTree::updateNode would return at once, unchanged.
+  auto clamped = [&](CellId id, bool occupied) {
+    const std::size_t i = static_cast<std::size_t>(id);
+    if ((flags_[i] & kDirty) || !known_[i]) return false;
+    return occupied ? cell_log_odds_[i] >= getClampingThresMaxLog()
+                    : cell_log_odds_[i] <= getClampingThresMinLog();
+  };
+  const float miss = getProbMissLog(), hit = getProbHitLog();
+  for (const octomap::OcTreeKey& k : free_keys_) {
+    CellId id = 0;
+    KeyCell(k, &id);
+    if ((key_marks_[static_cast<std::size_t>(id)] & kOccupied) || clamped(id, false)) continue;
+    updateNode(k, miss, false);
+  }
+  for (const octomap::OcTreeKey& k : free_outside) {
+    if (occupied_outside.find(k) == occupied_outside.end()) updateNode(k, miss, false);
+  }
+  for (const octomap::OcTreeKey& k : occupied_keys_) {
+    CellId id = 0;
+    KeyCell(k, &id);
+    if (clamped(id, true)) continue;
+    updateNode(k, hit, false);
+  }
+  for (const octomap::OcTreeKey& k : occupied_outside) updateNode(k, hit, false);
 }
 
 bool RiskOcTree::CellMaxLogOdds(CellId id, float* log_odds) const {

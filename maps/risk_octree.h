@@ -154,11 +154,22 @@ class RiskOcTree : public octomap::OcTree {
   bool CellMaxLogOdds(CellId c, float* log_odds) const;
   // Marks the planning cell of a voxel the tree just updated to `node`'s value.
   void Touched(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node);
+  // The planning cell holding a voxel; false outside the planning grid.
+  bool KeyCell(const octomap::OcTreeKey& key, CellId* id) const;
+  // OcTree::insertPointCloud's update (computeUpdate's free and occupied keys, occupied winning,
+  // each key updated once), with the keys of planning-grid voxels deduplicated in key_marks_
+  // instead of hash sets and without the updates OctoMap would abort unchanged (a voxel already
+  // clamped in the update's direction, as the layer knows when m = 1). The tree, and so every
+  // risk and change set, ends exactly as with insertPointCloud: each voxel's update does not
+  // depend on the others', and a node is pruned iff its children are equal after the last
+  // update through it, whatever the order.
+  void InsertCloud(const octomap::Pointcloud& cloud, const octomap::point3d& origin,
+                   double max_range);
 
   RiskOcTreeOptions options_;
   int ratio_ = 1;
   int origin_key_[3] = {0, 0, 0};
-  // The risk layer, dense over the planning grid (19 bytes per cell; 23 when m = 1).
+  // The risk layer, dense over the planning grid (19 bytes per cell; 27 when m = 1).
   std::vector<float> occupancy_;
   std::vector<float> cell_log_odds_;  // what occupancy_ was computed from, where known
   std::vector<std::uint8_t> known_;
@@ -174,6 +185,10 @@ class RiskOcTree : public octomap::OcTree {
   // (CellRiskFormula::IsObstacle) as of the last Finalize, which the clearance reads.
   static constexpr std::uint8_t kDirty = 1, kPendingValue = 2, kAffected = 4, kObstacle = 8;
   std::vector<float> pending_log_odds_;  // m = 1 only
+  // m = 1 only: InsertCloud's key marks, (scan stamp << 2) | 1 free | 2 occupied.
+  std::vector<std::uint32_t> key_marks_;
+  std::uint32_t scan_stamp_ = 0;
+  std::vector<octomap::OcTreeKey> free_keys_, occupied_keys_;  // InsertCloud's scratch
   std::vector<std::uint8_t> flags_;
   std::vector<CellId> dirty_;
   bool all_dirty_ = false;

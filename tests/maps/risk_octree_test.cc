@@ -172,6 +172,56 @@ TEST(RiskOcTree, RaysWithoutReturnClearSpaceAndMarkNothingOccupied) {
   EXPECT_TRUE(bare.isNodeOccupied(end));
 }
 
+// InsertScan (own key sets, skipping updates OctoMap aborts on clamped voxels) leaves exactly the
+// tree that OcTree::insertPointCloud builds from the same frames: repeated seeded scans from a few
+// origins (so free space and hits reach the clamps), hits inside and outside the planning grid,
+// and returns beyond the maximum range; every leaf's depth and log-odds are compared.
+TEST(RiskOcTree, InsertScanBuildsTheTreeInsertPointCloudBuilds) {
+  RiskOcTreeOptions o = Options(GridGeometry(20, 12, 8, 0.25, {-1, -1.5, -1}));
+  o.risk.neighbour_risk = 0.1;
+  RiskOcTree tree(0.25, o);
+  octomap::OcTree bare(0.25);
+  o.sensor.ApplyTo(&bare);
+  std::uint64_t state = 20261218;
+  auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (int frame = 0; frame < 60; ++frame) {
+    Scan scan;
+    scan.origin = {0.3 * (frame % 3), 0.1, 0.2 * (frame % 2)};
+    scan.max_range_in_meters = 4.0;
+    for (int r = 0; r < 200; ++r) {
+      scan.hits.push_back({uniform(-2, 6), uniform(-3, 3), uniform(-2, 2)});
+    }
+    scan.hits.push_back({3.0, 0.1, 0.1});  // the same wall point every frame: clamps occupied
+    octomap::Pointcloud cloud;
+    for (const Point3& p : scan.hits) {
+      cloud.push_back(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
+    }
+    tree.InsertScan(scan);
+    if (frame % 4 != 3) tree.Finalize();  // and sometimes two frames between Finalize calls
+    bare.insertPointCloud(
+        cloud,
+        octomap::point3d(static_cast<float>(scan.origin.x), static_cast<float>(scan.origin.y),
+                         static_cast<float>(scan.origin.z)),
+        scan.max_range_in_meters);
+  }
+  tree.Finalize();
+  ASSERT_EQ(tree.size(), bare.size());
+  auto a = tree.begin_leafs();
+  auto b = bare.begin_leafs();
+  int clamped = 0;
+  for (; a != tree.end_leafs() && b != bare.end_leafs(); ++a, ++b) {
+    ASSERT_EQ(a.getKey(), b.getKey());
+    ASSERT_EQ(a.getDepth(), b.getDepth());
+    ASSERT_EQ(a->getLogOdds(), b->getLogOdds()) << a.getCoordinate();
+    clamped += a->getLogOdds() <= bare.getClampingThresMinLog() ? 1 : 0;
+  }
+  EXPECT_TRUE(a == tree.end_leafs() && b == bare.end_leafs());
+  EXPECT_GT(clamped, 50);  // the skipped updates were exercised
+}
+
 TEST(RiskOcTree, HitsAreOccupiedAndTheRayBeforeThemFree) {
   RiskOcTree tree(0.25, Options(GridGeometry(16, 4, 4, 0.5, {0, -1, -1})));
   Scan scan;
