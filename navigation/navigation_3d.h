@@ -118,8 +118,8 @@ struct ReplanSample {
   std::int64_t expansions = 0;
   std::int64_t heap_operations = 0;
   std::int64_t key_updates = 0;
-  std::int64_t rhs_updates = 0;    // one-step lookaheads (incremental searches)
-  std::int64_t changed_cells = 0;  // of the map update before this replan
+  std::int64_t rhs_updates = 0;     // one-step lookaheads (incremental searches)
+  std::int64_t changed_cells = 0;   // of the map update before this replan
   std::int64_t weight_changes = 0;  // anytime searches: iterations that changed the weight
   std::int64_t rekeyed = 0;         // anytime searches: OPEN entries re-keyed at those changes
   double cost = 0.0;

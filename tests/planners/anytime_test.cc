@@ -227,8 +227,9 @@ TEST(AnytimeDStar, SmallChangesKeepTheFinalWeightLargeOnesRestart) {
   EXPECT_EQ(restarted.stages[0].heuristic_weight, o.weight_schedule.front());
   EXPECT_EQ(restarted.weight_changes, static_cast<std::int64_t>(o.weight_schedule.size()));
   EXPECT_EQ(restarted.quality, ResultQuality::kExact);
-  EXPECT_TRUE(RelativelyEqual(restarted.cost, testing::FreshCost(graph, ad.query().start,
-                                                                 ad.query().start_heading, q.goal)));
+  EXPECT_TRUE(RelativelyEqual(
+      restarted.cost,
+      testing::FreshCost(graph, ad.query().start, ad.query().start_heading, q.goal)));
 }
 
 TEST(AnytimeDStar, InterruptedRepairAnswersAndContinues) {
