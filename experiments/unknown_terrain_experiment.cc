@@ -146,8 +146,8 @@ void Run3D(ExperimentContext& ctx, int run, const NavigationWorld& world,
           {Table::Cell(planner), Table::Cell(static_cast<std::int64_t>(k)),
            Table::Cell(x.changed_cells), Table::Cell(x.expansions), Table::Cell(x.heap_operations),
            Table::Cell(x.rhs_updates), Table::Cell(x.weight_changes), Table::Cell(x.rekeyed),
-           Table::Cell(x.cost), Table::Cell(x.mismatch ? 1 : 0),
-           Table::Cell(x.cpu_seconds * 1e6), Table::Cell(x.wall_seconds * 1e6)});
+           Table::Cell(x.cost), Table::Cell(x.mismatch ? 1 : 0), Table::Cell(x.cpu_seconds * 1e6),
+           Table::Cell(x.wall_seconds * 1e6)});
     }
   }
 }
