@@ -32,6 +32,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -187,7 +188,7 @@ class ChangeProcessor {
         continue;
       }
       if (!now) {  // enterable -> blocked
-        MarkSourcesDependingOn(graph, c, cell, records, mark);
+        MarkSourcesDependingOn(graph, c, cell, records, recompute_seen_, mark);
         continue;
       }
       graph.ForEachVertexAt(cell, kAnyHeading, [&](VertexId w) {
@@ -228,35 +229,52 @@ class ChangeProcessor {
 
   // Whether a move by `m` from a cell depends on the cell at displacement `p` from it (p != 0):
   // p is the move itself or lies in its bounding box.
-  static bool MoveDependsOn(const Move& m, const Cell& p) {
+  static constexpr bool MoveDependsOn(const Move& m, const Cell& p) {
     auto within = [](int x, int d) { return d >= 0 ? (0 <= x && x <= d) : (d <= x && x <= 0); };
     return within(p.x, m.dx) && within(p.y, m.dy) && within(p.z, m.dz);
   }
   static Cell Minus(const Cell& a, const Cell& b) { return Cell{a.x - b.x, a.y - b.y, a.z - b.z}; }
 
+  // Bit h of entry (p.x + 1) + 3 (p.y + 1) + 9 (p.z + 1): MoveDependsOn(kHeadingMoves[h], p).
+  static constexpr std::array<std::uint32_t, 27> kHeadingsDependingOn = [] {
+    std::array<std::uint32_t, 27> r{};
+    for (int i = 0; i < 27; ++i) {
+      const Cell p{i % 3 - 1, i / 3 % 3 - 1, i / 9 - 1};
+      for (std::size_t h = 0; h < kHeadingMoves.size(); ++h) {
+        if (MoveDependsOn(kHeadingMoves[h], p)) r[static_cast<std::size_t>(i)] |= 1u << h;
+      }
+    }
+    return r;
+  }();
+
   // Marks the sources of cell c (now blocked) whose back-pointer edge depends on c. A source's
   // own cell is skipped: no outgoing edge depends on it. With arrival headings (vertex = cell x
   // heading, heading = the move that arrived: the pose graph) the back-pointer's heading is the
-  // move, so one displacement per source cell serves its ten vertices.
+  // move, so one displacement per source cell serves its ten vertices, a cell already marked
+  // (`marked`, by an earlier changed cell) is skipped, and the test is one bit of a mask.
   template <class Node, class Mark>
   static void MarkSourcesDependingOn(const Graph& graph, CellId c, const Cell& cell,
-                                     const LazyRecords<Node>& records, Mark& mark) {
+                                     const LazyRecords<Node>& records, const EpochSet& marked,
+                                     Mark& mark) {
     const GridGeometry& geo = graph.map().geometry();
     if constexpr (HasCellLookahead<Graph> && Graph::kHasHeadings) {
+      static_assert(kHeadingMoves.size() <= 32);
       graph.ForEachSourceCellAffectedByCell(c, [&](CellId s) {
-        if (s == c) return;
-        const Cell p = Minus(cell, geo.CellOf(s));
-        bool marked = false;
-        graph.ForEachVertexAt(geo.CellOf(s), kAnyHeading, [&](VertexId u) {
-          if (marked) return;
+        if (s == c || marked.Contains(static_cast<VertexId>(s))) return;
+        const Cell source = geo.CellOf(s);
+        const Cell p = Minus(cell, source);
+        const std::uint32_t depending = kHeadingsDependingOn[static_cast<std::size_t>(
+            (p.x + 1) + 3 * (p.y + 1) + 9 * (p.z + 1))];
+        VertexId hit = kInvalidVertex;
+        graph.ForEachVertexAt(source, kAnyHeading, [&](VertexId u) {
+          if (hit != kInvalidVertex) return;
           const Node* n = records.Find(u);
-          if (n == nullptr || n->bp == kInvalidVertex) return;
-          const Move& m = kHeadingMoves[static_cast<std::size_t>(Graph::HeadingOf(n->bp))];
-          if (MoveDependsOn(m, p)) {
-            mark(u);  // marks the whole cell for the batched lookahead
-            marked = true;
+          if (n != nullptr && n->bp != kInvalidVertex &&
+              ((depending >> Graph::HeadingOf(n->bp)) & 1u) != 0) {
+            hit = u;
           }
         });
+        if (hit != kInvalidVertex) mark(hit);  // marks the whole cell for the batched lookahead
       });
     } else {
       graph.ForEachSourceAffectedByCell(c, [&](VertexId u) {
