@@ -18,6 +18,8 @@
 #                        tests/data/movingai and ../shared/data/movingai when present); maps are
 #                        taken once by name
 #     --callgrind        also count instructions per expansion with valgrind's callgrind
+#     --skip-targets     leave out the targets section (D* Lite on every 2-D map, the pose-graph
+#                        repair, Anytime D* in 3-D, the simulator, the risk layer, loading)
 #     --skip-regression  leave out the D* Lite tie-order regression problem (maze512-4-0, line
 #                        8952; its larger-g run alone takes minutes)
 #     --out FILE         the page to write (docs/PERFORMANCE.md)
@@ -38,6 +40,7 @@ runs=3
 max_scenarios=0
 callgrind=0
 regression=1
+targets=1
 out="$root/docs/PERFORMANCE.md"
 build="$root/build"
 data=()
@@ -51,6 +54,7 @@ while (($#)); do
     --data) data+=("$2"); shift 2 ;;
     --callgrind) callgrind=1; shift ;;
     --skip-regression) regression=0; shift ;;
+    --skip-targets) targets=0; shift ;;
     --out) out="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
     -h|--help) sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
@@ -78,6 +82,13 @@ bench="$build/bin/planners_astar_benchmark"
 if [[ ! -x "$riskplan" || ! -x "$bench" ]]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$build" -j"${RISKPLAN_JOBS:-$(nproc)}" --target riskplan planners_astar_benchmark
+fi
+if ((targets)); then
+  for b in planners_incremental_benchmark maps_insertion_benchmark; do
+    [[ -x "$build/bin/$b" ]] && continue
+    cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build "$build" -j"${RISKPLAN_JOBS:-$(nproc)}" --target "$b"
+  done
 fi
 
 tmp="$(mktemp -d)"
@@ -158,6 +169,8 @@ run_hog2() {
 }
 
 rows=()
+peer2=()  # name riskplan_ms warthog_ms riskplan_expansions warthog_expansions
+peer3=()  # the same against HOG2
 growth=()  # cells expansions ms (for the fit)
 for m in "${maps[@]}"; do
   name="$(basename "$m" .map)"
@@ -184,6 +197,7 @@ for m in "${maps[@]}"; do
     wh_t=$(median <"$tmp/wh_t")
     row+=" | $(fmt_ms "$wh_t") | $wh_e | $(awk -v a="$rp_t" -v b="$wh_t" 'BEGIN {printf "%.2f", a / b}')"
     row+=" | $(awk -v a="$rp_e" -v b="$wh_e" 'BEGIN {printf "%+.2f %%", 100 * (a - b) / b}')"
+    peer2+=("$name $rp_t $wh_t $rp_e $wh_e")
   fi
   rows+=("$row |")
   echo "performance.sh: $name done" >&2
@@ -216,6 +230,7 @@ for m in "${maps3[@]}"; do
     h2_t=$(median <"$tmp/h2_t")
     row+=" | $(fmt_ms "$h2_t") | $h2_e | $(awk -v a="$rp_t" -v b="$h2_t" 'BEGIN {printf "%.2f", a / b}')"
     row+=" | $(awk -v a="$rp_e" -v b="$h2_e" 'BEGIN {printf "%.2f", a / b}')"
+    peer3+=("$name $rp_t $h2_t $rp_e $h2_e")
   fi
   rows3+=("$row |")
   echo "performance.sh: $name done" >&2
@@ -285,6 +300,13 @@ if ((regression)) && [[ -n "$maze" ]]; then
     reg_rows+=("| $rule | $reached | $replans | $exps | $(printf %.3f "$secs") | $(printf %.3f "$max_s") | $a_exps | $(printf %.3f "$a_secs") | $(ratio "$a_secs" "$secs") | $(ratio "$a_exps" "$exps") |")
     echo "performance.sh: regression problem ($rule) done" >&2
   done
+fi
+
+# The targets: every measurement the page's targets table compares (scripts/performance_targets.sh).
+if ((targets)); then
+  # shellcheck source=scripts/performance_targets.sh
+  source "$root/scripts/performance_targets.sh"
+  measure_targets
 fi
 
 # Tie-breaking and D* Lite's first search: expansions from the benchmark program (deterministic).
@@ -457,6 +479,9 @@ page="$out.tmp.$$"
     echo "| D* Lite tie rule | reached | replans | D* Lite expansions | D* Lite search s | slowest replan s | A* expansions | A* search s | time ratio (A* / D* Lite) | expansion ratio |"
     echo "|---|---|---|---|---|---|---|---|---|---|"
     printf '%s\n' "${reg_rows[@]}"
+  fi
+  if ((targets)); then
+    print_targets
   fi
 } >"$page"
 mv "$page" "$out"

@@ -2,8 +2,8 @@
 // Finalize per frame) against bare octomap::OcTree::insertPointCloud on the same 40 depth frames
 // (64 x 48 rays, 10 m range, maps_bench_support.h), in the same run. Each iteration builds both
 // maps from empty over the whole flight; times are thread CPU seconds (the reported "Time" too).
-// Counters: milliseconds per frame for each, their ratio (target: <= 1.3), and planning
-// cells reported changed per frame.
+// Counters: milliseconds per frame for each, their ratio (target: at most 1.1 at 0.2 m), and
+// planning cells reported changed per frame.
 //
 //   build/bin/maps_insertion_benchmark --benchmark_counters_tabular=true
 //
