@@ -235,9 +235,13 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
        << "\nThe simulator's class of each crash (sim/crash_attribution.h): unobserved, no cell "
           "of the solid was an obstacle in the map; accepted-risk, observed and the path legal; "
           "follower, farther than the corridor tolerance from the planned path (gusts), into "
-          "the ground or a solid; planner, the path was illegal when planned. The fitted "
-          "parameters price unknown and partly observed cells only: with the clearance, the "
-          "cells beside an observed obstacle are illegal whatever they are.\n\n";
+          "the ground or a solid; planner, the path was illegal when planned. "
+       << (Param(in, "clearance") == "true"
+               ? "The fitted parameters price unknown and partly observed cells only: with the "
+                 "clearance, the cells beside an observed obstacle are illegal whatever they "
+                 "are.\n\n"
+               : "Without the clearance the fitted p_n also prices the cells beside an observed "
+                 "obstacle: a smaller p_n can bring them under the risk ceiling.\n\n");
   }
   {
     // The parameters each side flew (from the missions table).
