@@ -10,7 +10,9 @@ file or folder that exists:
   - a mention starting with a top-level folder (`planners/...`, after an optional `riskplan/`
     include prefix) relative to the source root, the mentioning file's folder or a folder above it;
   - a mention starting with another folder of the tree (`internal/x.h`, `plots/y.py`) relative to
-    the mentioning file's folder, a folder above it, or a top-level folder.
+    the mentioning file's folder, a folder above it, a top-level folder, or the `results/` folder
+    beside the mentioning file or above it (a results page names a run's folder, whose copies
+    scripts/results_page.sh keeps in `<page folder>/results/<run>/`).
 Mentions starting with no folder of the tree (an output folder such as `out/summary.md`) and
 mentions with a placeholder (`fuzz/NAME_fuzzer.cc`, `DIR/flight.log`) are not checked.
 #include lines are not read: the compiler checks them.
@@ -112,7 +114,8 @@ def main(argv):
                     if parts[0] in top:
                         bases = above
                     elif parts[0] in folders:
-                        bases = above + [os.path.join(root, t) for t in sorted(top)]
+                        bases = (above + [os.path.join(root, t) for t in sorted(top)] +
+                                 [os.path.join(b, "results") for b in above])
                     else:
                         continue
                     if not any(os.path.exists(os.path.join(b, target)) for b in bases):
