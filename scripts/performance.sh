@@ -57,7 +57,7 @@ while (($#)); do
     --skip-targets) targets=0; shift ;;
     --out) out="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
-    -h|--help) sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,33p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "performance.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
