@@ -150,8 +150,14 @@ ExperimentContext::ExperimentContext(const Experiment& experiment, const Experim
     parameters_[name] = value;
   }
   for (const ParameterSpec& spec : experiment.parameters) {
-    const std::string problem = CheckParameter(spec, parameters_[spec.name]);
+    std::string& text = parameters_[spec.name];
+    const std::string problem = CheckParameter(spec, text);
     if (!problem.empty()) throw ExperimentError(problem);
+    // A boolean is recorded as true or false whichever spelling was given (yes, on, 1, ...), so
+    // that summaries and merges that read the recorded text agree with what the run flew.
+    if (bool b = false; spec.type == ParameterSpec::Type::kBool && ParseBool(text, &b)) {
+      text = b ? "true" : "false";
+    }
   }
   progress_ = std::make_unique<Progress>(experiment.name, options.progress);
   progress_->SetTotal(static_cast<std::int64_t>(MyRuns().size()));

@@ -97,8 +97,9 @@ measure_targets() {
   if [[ -n "$tgt_load_map" && -x /usr/bin/time ]]; then
     for ((r = 0; r < runs; ++r)); do
       tgt_load+=("$(load_once "$tgt_load_map")")
-      [[ "$tgt_small_map" != "$tgt_load_map" ]] && tgt_small_rss=$(load_once "$tgt_small_map" | awk '{print $2}')
+      [[ "$tgt_small_map" != "$tgt_load_map" ]] && load_once "$tgt_small_map" | awk '{print $2}' >>"$tmp/small.rss"
     done
+    [[ -s "$tmp/small.rss" ]] && tgt_small_rss=$(median <"$tmp/small.rss" | awk '{printf "%.0f", $1}')
   fi
   echo "performance.sh: targets: loading done" >&2
 }
@@ -123,13 +124,14 @@ print_targets() {
     for line in "${peer2[@]}"; do
       read -r name rp wh re we <<<"$line"
       local t e
-      t=$(awk -v a="$rp" -v b="$wh" 'BEGIN {printf "%.2f", a / b}')
-      e=$(awk -v a="$re" -v b="$we" 'BEGIN {d = 100 * (a - b) / b; printf "%.2f", (d < 0 ? -d : d)}')
+      # Unrounded, so that the largest is found among values that print alike.
+      t=$(awk -v a="$rp" -v b="$wh" 'BEGIN {printf "%.6f", a / b}')
+      e=$(awk -v a="$re" -v b="$we" 'BEGIN {d = 100 * (a - b) / b; printf "%.8f", (d < 0 ? -d : d)}')
       if [[ -z "$worst_t" ]] || awk -v a="$t" -v b="$worst_t" 'BEGIN {exit !(a > b)}'; then worst_t=$t; wt_name=$name; fi
       if [[ -z "$worst_e" ]] || awk -v a="$e" -v b="$worst_e" 'BEGIN {exit !(a > b)}'; then worst_e=$e; we_name=$name; fi
     done
-    echo "| 2-D A*: search time at most warthog's on every map | largest ratio ${worst_t}x ($wt_name) | $(tgt_verdict "$worst_t" "<=" 1) | the 2-D table |"
-    echo "| 2-D A*: expansions within 2 % of warthog's on every map | largest difference ${worst_e} % ($we_name) | $(tgt_verdict "$worst_e" "<=" 2) | the 2-D table |"
+    echo "| 2-D A*: search time at most warthog's on every map | largest ratio $(printf %.2f "$worst_t")x ($wt_name) | $(tgt_verdict "$worst_t" "<=" 1) | the 2-D table |"
+    echo "| 2-D A*: expansions within 2 % of warthog's on every map | largest difference $(printf %.4f "$worst_e") % ($we_name) | $(tgt_verdict "$worst_e" "<=" 2) | the 2-D table |"
   fi
   if ((${#peer3[@]})); then
     for line in "${peer3[@]}"; do
@@ -200,8 +202,11 @@ print_targets() {
       marginal=$(awk -v a="$lr" -v b="$tgt_small_rss" -v c="$tgt_load_cells" -v d="$tgt_small_cells" \
         'BEGIN {printf "%.2f", (a - b) * 1024 / (c - d)}')
     fi
-    verdict=$(awk -v c="$lc" -v m="${marginal:-$bpv}" 'BEGIN {print (c <= 0.6 && m <= 1.0 ? "met" : "**not met**")}')
-    echo "| loading a 3-D voxel map: at most 1 byte per voxel, 10x faster than the 4-6 s of CPU it once took | $(basename "$tgt_load_map"), $tgt_load_cells voxels: $lc s of CPU (median of $runs), peak RSS $((lr / 1024)) MB ($bpv bytes per voxel for the whole process${marginal:+; $marginal bytes per voxel above the $((tgt_small_rss / 1024)) MB of the same run on $(basename "$tgt_small_map")}) | $verdict | \`/usr/bin/time riskplan scenarios --map $(basename "$tgt_load_map") --scen $(basename "$tgt_load_map").3dscen --limit 1\` |"
+    # 10x faster than the 4-6 s of CPU the load once took: at most 0.4 s (the strict end). The
+    # memory target is a slope (memory proportional to the box at 1 byte per voxel): the process's
+    # own memory, read on the smallest map, is taken off.
+    verdict=$(awk -v c="$lc" -v m="${marginal:-$bpv}" 'BEGIN {print (c <= 0.4 && m <= 1.0 ? "met" : "**not met**")}')
+    echo "| loading a 3-D voxel map: memory proportional to the box at most 1 byte per voxel; 10x faster than the 4-6 s of CPU it once took (at most 0.4 s) | $(basename "$tgt_load_map"), $tgt_load_cells voxels: $lc s of CPU (median of $runs), peak RSS $((lr / 1024)) MB ($bpv bytes per voxel for the whole process${marginal:+; $marginal bytes per voxel above the $((tgt_small_rss / 1024)) MB of the same run on $(basename "$tgt_small_map")}) | $verdict | \`/usr/bin/time riskplan scenarios --map $(basename "$tgt_load_map") --scen $(basename "$tgt_load_map").3dscen --limit 1\` |"
   fi
 
   if ((${#tgt_fly[@]})); then

@@ -11,6 +11,8 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "riskplan/experiments/experiment_list.h"
 #include "riskplan/framework/experiment.h"
@@ -176,6 +178,30 @@ TEST_F(ExperimentFramework, ParametersAreCheckedBeforeAnythingRuns) {
   bad = Options("bad", 3, 3);
   EXPECT_THROW(RunExperiment(*experiment_, bad), ExperimentError);
   EXPECT_FALSE(fs::exists(root_ / "bad")) << "invalid options create no folder";
+}
+
+TEST_F(ExperimentFramework, BooleanParametersAreRecordedAsTrueOrFalse) {
+  // The calibration summary and the parameter files it writes read the recorded text of
+  // --clearance: every accepted spelling must be recorded as the canonical one.
+  const Experiment* calibration = FindExperiment("calibration");
+  ASSERT_NE(calibration, nullptr);
+  for (const auto& [given, recorded] :
+       std::vector<std::pair<std::string, std::string>>{{"yes", "true"},
+                                                        {"on", "true"},
+                                                        {"1", "true"},
+                                                        {"true", "true"},
+                                                        {"no", "false"},
+                                                        {"0", "false"},
+                                                        {"off", "false"}}) {
+    ExperimentOptions o;
+    o.runs = 1;
+    o.progress = false;
+    o.out_dir = Dir("bool");
+    o.parameters = {{"clearance", given}};
+    const ExperimentContext ctx(*calibration, o);
+    EXPECT_EQ(ctx.String("clearance"), recorded) << given;
+    EXPECT_EQ(ctx.Bool("clearance"), recorded == "true") << given;
+  }
 }
 
 TEST_F(ExperimentFramework, CsvCellsRoundTrip) {
