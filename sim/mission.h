@@ -151,7 +151,9 @@ struct GoalSummary {
 };
 
 // Seconds spent per part of the loop: CPU time of the mission's thread (so other processes on a
-// shared machine do not distort it).
+// shared machine do not distort it). Each depth frame's CPU time is shared out among the parts
+// in proportion to their wall time within the frame (sim/internal/phase_clock.h says why); the
+// loop's untimed bookkeeping belongs to no part, so Total() is a little below the mission's CPU.
 struct TimeSplit {
   double physics = 0.0;      // motors, forces, Bullet step, contacts
   double ray_casting = 0.0;  // depth frames

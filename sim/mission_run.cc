@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <numbers>
 #include <sstream>
 
 #include "riskplan/core/statistics.h"
 #include "riskplan/sim/internal/cell_probe.h"
 #include "riskplan/sim/internal/mission_support.h"
+#include "riskplan/sim/internal/phase_clock.h"
 #include "riskplan/sim/mission.h"
 #include "riskplan/sim/random.h"
 
@@ -22,23 +22,12 @@ using internal::Vec;
 
 using Clock = std::chrono::steady_clock;
 
-// CPU time of the calling thread, seconds.
-double ThreadCpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using internal::ThreadCpuSeconds;
 
-// Adds the thread CPU time of a scope to *acc.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double* acc) : acc_(acc), start_(ThreadCpuSeconds()) {}
-  ~ScopedTimer() { *acc_ += ThreadCpuSeconds() - start_; }
-
- private:
-  double* acc_;
-  double start_;
-};
+// The phases of the loop's CPU time split (TimeSplit), timed by internal::PhaseClock.
+enum Phase { kPhysics, kRayCasting, kMapUpdate, kPlanning, kControl, kLogging, kNumPhases };
+using LoopClock = internal::PhaseClock<kNumPhases>;
+using PhaseScope = LoopClock::Scope;
 
 // core/statistics.h's definitions; 0 for a mission without plans.
 double Quantile(std::vector<double> v, double q) {
@@ -103,7 +92,8 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     return summary;
   }
   ran_ = true;
-  TimeSplit& split = summary.time_split;
+  LoopClock phases;
+  double helper_ray_casting = 0.0;  // the depth camera's helper threads, CPU seconds
   const double dt = 1.0 / o.physics_rate_in_hertz;
   const GridGeometry& g = map_->geometry();
 
@@ -183,7 +173,7 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     if (outcome == GoalOutcome::kReached) ++summary.goals_reached;
     if (outcome == GoalOutcome::kTimedOut) ++summary.goals_timed_out;
     if (log) {
-      ScopedTimer t(&split.logging);
+      PhaseScope timer(&phases, kLogging);
       log->Write(GoalEventRecord{static_cast<double>(step) * dt, goal,
                                  std::string(EnumToString(outcome)), gs.traversal_time_in_seconds,
                                  gs.energy_in_joules, gs.distance_flown_in_meters, gs.plans,
@@ -197,17 +187,18 @@ MissionSummary Mission::Run(FlightLogWriter* log,
 
     // Sensing, mapping and planning at the camera rate.
     if (step % steps_per_frame == 0) {
+      phases.Settle();  // one read of the CPU clock per frame
       {
         const double helpers_before = camera.HelperCpuSeconds();
         {
-          ScopedTimer timer(&split.ray_casting);
+          PhaseScope timer(&phases, kRayCasting);
           camera.Capture(*scene_, state.position_in_meters, state.orientation, t, &frame);
         }
-        split.ray_casting += camera.HelperCpuSeconds() - helpers_before;
+        helper_ray_casting += camera.HelperCpuSeconds() - helpers_before;
       }
       std::vector<CellId> changed;
       {
-        ScopedTimer timer(&split.map_update);
+        PhaseScope timer(&phases, kMapUpdate);
         map_->InsertScan(frame.ToScan());
         changed = map_->Finalize();
       }
@@ -217,7 +208,7 @@ MissionSummary Mission::Run(FlightLogWriter* log,
       const ReplanInput input{t, state.position_in_meters, state.velocity_in_meters_per_second,
                               changed};
       {
-        ScopedTimer timer(&split.planning);
+        PhaseScope timer(&phases, kPlanning);
         plan = policy_->OnMapUpdate(input);
       }
       if (plan && plan_observer_) plan_observer_(goal, input, *plan);
@@ -247,7 +238,7 @@ MissionSummary Mission::Run(FlightLogWriter* log,
           }
         }
         if (log) {
-          ScopedTimer timer(&split.logging);
+          PhaseScope timer(&phases, kLogging);
           log->Write(PlanRecord{t, goal, std::string(EnumToString(plan->trigger)),
                                 std::string(EnumToString(plan->summary.status)), plan->summary.cost,
                                 plan->summary.expansions, static_cast<int>(plan->cells.size()),
@@ -259,7 +250,7 @@ MissionSummary Mission::Run(FlightLogWriter* log,
 
     // Control.
     {
-      ScopedTimer timer(&split.control);
+      PhaseScope timer(&phases, kControl);
       setpoint = follower.Update(state, dt);
       quad.SetThrustCommands(controller.Update(state, setpoint, dt));
     }
@@ -268,7 +259,7 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     double hull = 0.0;
     CrashCause cause = CrashCause::kNone;
     {
-      ScopedTimer timer(&split.physics);
+      PhaseScope timer(&phases, kPhysics);
       quad.Step(dt);
       hull = HullDistanceInMeters(*scene_, quad.state().position_in_meters,
                                   o.vehicle.body_radius_in_meters);
@@ -278,7 +269,7 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     const VehicleState& now = quad.state();
     double cross_track = 0.0;
     {
-      ScopedTimer timer(&split.control);
+      PhaseScope timer(&phases, kControl);
       cross_track = follower.CrossTrackDistance(now.position_in_meters);
       if (!previous_path.empty()) {
         if (cross_track <= corridor) {
@@ -299,7 +290,7 @@ MissionSummary Mission::Run(FlightLogWriter* log,
 
     // Traversals and state records.
     if (log) {
-      ScopedTimer timer(&split.logging);
+      PhaseScope timer(&phases, kLogging);
       const Cell c = probe.CellOf(now.position_in_meters);
       const bool new_cell = !(c == last_cell);
       const bool log_state = step % steps_per_log == 0 || cause != CrashCause::kNone;
@@ -331,7 +322,7 @@ MissionSummary Mission::Run(FlightLogWriter* log,
       summary.crash_attribution = std::string(EnumToString(crash_class));
       summary.crash_is_defect = IsDefect(crash_class);
       if (log) {
-        ScopedTimer timer(&split.logging);
+        PhaseScope timer(&phases, kLogging);
         log->Write(CrashRecord{now.time_in_seconds, goal, summary.crash_cause,
                                now.position_in_meters.x(), now.position_in_meters.y(),
                                now.position_in_meters.z(), hull, n.what, summary.crash_attribution,
@@ -382,6 +373,14 @@ MissionSummary Mission::Run(FlightLogWriter* log,
     }
   }
 
+  phases.Settle();
+  TimeSplit& split = summary.time_split;
+  split.physics = phases.seconds(kPhysics);
+  split.ray_casting = phases.seconds(kRayCasting) + helper_ray_casting;
+  split.map_update = phases.seconds(kMapUpdate);
+  split.planning = phases.seconds(kPlanning);
+  split.control = phases.seconds(kControl);
+  split.logging = phases.seconds(kLogging);
   summary.status = crashed      ? MissionStatus::kCrashed
                    : left_world ? MissionStatus::kLeftWorld
                                 : MissionStatus::kCompleted;

@@ -1,18 +1,10 @@
 #include "riskplan/sim/internal/helper_thread.h"
 
-#include <ctime>
 #include <utility>
 
+#include "riskplan/sim/internal/phase_clock.h"
+
 namespace riskplan::sim::internal {
-namespace {
-
-double ThreadCpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-}  // namespace
 
 HelperThread::HelperThread() : thread_([this] { Loop(); }) {}
 
