@@ -117,6 +117,15 @@ class ChangeProcessor {
     for (CellId c = 0; c < n; ++c) {
       if (graph.IsEnterable(c)) enterable_[Word(c)] |= Bit(c);
     }
+    // Sized here, with the search's own start-up, rather than in the first repair (whose
+    // latency they would otherwise carry: 0.2-0.7 ms on a 48 x 48 x 10 pose graph).
+    cells_seen_.Clear(static_cast<std::size_t>(n));
+    if constexpr (HasCellLookahead<Graph>) {
+      recompute_seen_.Clear(static_cast<std::size_t>(n));
+      if constexpr (HasCellArrivals<Graph>) bp_headings_.Begin(static_cast<std::size_t>(n));
+    } else {
+      recompute_seen_.Clear(static_cast<std::size_t>(graph.NumVertices()));
+    }
   }
   void Release() {
     enterable_ = {};
