@@ -41,8 +41,7 @@ class PhaseClock {
   // Adds the wall time of its lifetime to `phase` of the current interval.
   class Scope {
    public:
-    Scope(PhaseClock* clock, int phase)
-        : clock_(clock), phase_(phase), start_(WallClock::now()) {}
+    Scope(PhaseClock* clock, int phase) : clock_(clock), phase_(phase), start_(WallClock::now()) {}
     ~Scope() { clock_->wall_[phase_] += WallClock::now() - start_; }
     Scope(const Scope&) = delete;
     Scope& operator=(const Scope&) = delete;
