@@ -48,6 +48,7 @@
 #include "riskplan/planners/internal/key_heap.h"
 #include "riskplan/planners/internal/lazy_records.h"
 #include "riskplan/planners/internal/path_cache.h"
+#include "riskplan/planners/internal/stamped_array.h"
 #include "riskplan/planners/internal/stop_checker.h"
 #include "riskplan/planners/search_graph.h"
 #include "riskplan/planners/search_options.h"
@@ -100,6 +101,7 @@ class IncrementalCore {
       if (!(cell == last_start_) && derived().UsesHeuristic()) {
         k_m_ += derived().StartMoveWeight() * StartMoveStep(*graph_, last_start_, cell);
         heuristic_.emplace(graph_->MakeHeuristic(cell, HeuristicOptions{}, true));
+        ForgetHeuristicValues();
       }
       last_start_ = cell;
       SetStartVertices();
@@ -155,6 +157,7 @@ class IncrementalCore {
     heap_.Release();
     changes_.Release();
     path_cache_.Release();
+    h_cache_.Release();
     RequestReinitialization("state released by Clear()");
   }
 
@@ -184,7 +187,30 @@ class IncrementalCore {
   const Derived& derived() const { return static_cast<const Derived&>(*this); }
 
   bool IsGoal(VertexId v) const { return graph_->CellIdOf(v) == goal_cell_; }
-  double H(VertexId v) const { return heuristic_ ? (*heuristic_)(v) : 0.0; }
+  // h(s_start, v). On graphs with headings the reverse heuristic depends on v's cell alone (the
+  // pose graph's has no smoothness term: planners/pose_graph.h), while a repair computes keys of
+  // the same cells over and over (each of ten headings, each update, each lazy re-key) and the
+  // 3-D distance bound costs a hundred or so instructions: so it is computed once per cell and
+  // start, in a cache stamped with the start (heuristic_generation_).
+  double H(VertexId v) const {
+    if (!heuristic_) return 0.0;
+    if constexpr (Graph::kHasHeadings) {
+      HeuristicCacheEntry& e = h_cache_[static_cast<std::size_t>(graph_->CellIdOf(v))];
+      if (e.stamp != h_cache_.generation()) {
+        e.stamp = h_cache_.generation();
+        e.h = (*heuristic_)(v);
+      }
+      return e.h;
+    } else {
+      return (*heuristic_)(v);
+    }
+  }
+  // A new start or search: the cached heuristic values are stale.
+  void ForgetHeuristicValues() {
+    if constexpr (Graph::kHasHeadings) {
+      h_cache_.Begin(static_cast<std::size_t>(graph_->map().geometry().NumCells()));
+    }
+  }
   Lookahead ComputeRhs(VertexId u) const {
     return MinLookahead(*graph_, u, [this](VertexId v) { return G(v); });
   }
@@ -272,6 +298,7 @@ class IncrementalCore {
     goal_cell_ = graph_->map().geometry().Id(query_.goal);
     if (derived().UsesHeuristic()) {
       heuristic_.emplace(graph_->MakeHeuristic(query_.start, HeuristicOptions{}, true));
+      ForgetHeuristicValues();
     } else {
       heuristic_.reset();
     }
@@ -378,6 +405,11 @@ class IncrementalCore {
   LazyRecords<Node> records_;
   Heap heap_;
   std::optional<Heuristic> heuristic_;
+  struct HeuristicCacheEntry {
+    double h;
+    std::uint32_t stamp;
+  };
+  mutable StampedArray<HeuristicCacheEntry> h_cache_;  // per cell, for H() on graphs with headings
   double k_m_ = 0.0;
   Cell last_start_;
   CellId goal_cell_ = kInvalidCell;

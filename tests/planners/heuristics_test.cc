@@ -142,5 +142,36 @@ TEST(RiskHeuristic, IsNotAdmissible) {
   EXPECT_NEAR(h(0), 9.0 + 10.0 * 0.5 * (9.0 - 1.0), 1e-12);
 }
 
+// The incremental searches compute the reverse heuristic once per cell and start
+// (internal/incremental_core.h, H): on the pose graph it must not depend on the heading, for any
+// cost model and whatever heuristic options are asked for.
+TEST(PoseGraphHeuristic, ReverseDependsOnTheCellAlone) {
+  VoxelGrid grid(GridGeometry(7, 6, 4, 1.0));
+  grid.FillKnown(0.0f);
+  RiskModelOptions risk;
+  risk.height_prior = HeightPrior::ThesisFigure51();
+  const DenseRiskMap map(grid, risk);
+  std::mt19937_64 rng(11);
+  int checked = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const PoseGraph<DenseRiskMap> graph(map, RandomCostModel(rng));
+    HeuristicOptions ho;
+    ho.smoothness = trial % 2 == 0;
+    ho.risk = trial % 3 == 0;
+    const Cell start{static_cast<int>(rng() % 7), static_cast<int>(rng() % 6),
+                     static_cast<int>(rng() % 4)};
+    const auto h = graph.MakeHeuristic(start, ho, true);
+    for (CellId c = 0; c < map.geometry().NumCells(); ++c) {
+      const double h0 = h(PoseGraph<DenseRiskMap>::VertexOf(c, 0));
+      for (int t = 1; t < kNumHeadings; ++t) {
+        ASSERT_EQ(h(PoseGraph<DenseRiskMap>::VertexOf(c, t)), h0)
+            << "cell " << c << " heading " << t;
+      }
+      checked += h0 > 0.0;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
 }  // namespace
 }  // namespace riskplan
