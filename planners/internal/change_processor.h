@@ -119,13 +119,7 @@ class ChangeProcessor {
     }
     // Sized here, with the search's own start-up, rather than in the first repair (whose
     // latency they would otherwise carry: 0.2-0.7 ms on a 48 x 48 x 10 pose graph).
-    cells_seen_.Clear(static_cast<std::size_t>(n));
-    if constexpr (HasCellLookahead<Graph>) {
-      recompute_seen_.Clear(static_cast<std::size_t>(n));
-      if constexpr (HasCellArrivals<Graph>) bp_headings_.Begin(static_cast<std::size_t>(n));
-    } else {
-      recompute_seen_.Clear(static_cast<std::size_t>(graph.NumVertices()));
-    }
+    BeginScratch(graph);
   }
   void Release() {
     enterable_ = {};
@@ -149,13 +143,7 @@ class ChangeProcessor {
         records.size() != static_cast<std::size_t>(graph.NumVertices())) {
       return;
     }
-    cells_seen_.Clear(static_cast<std::size_t>(num_cells));
-    if constexpr (HasCellLookahead<Graph>) {
-      recompute_seen_.Clear(static_cast<std::size_t>(num_cells));
-      if constexpr (HasCellArrivals<Graph>) bp_headings_.Begin(static_cast<std::size_t>(num_cells));
-    } else {
-      recompute_seen_.Clear(static_cast<std::size_t>(graph.NumVertices()));
-    }
+    BeginScratch(graph);
     recompute_.clear();
     auto g_of = [&](VertexId v) {
       const Node* n = records.Find(v);
@@ -287,6 +275,17 @@ class ChangeProcessor {
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Empties the per-call sets (O(1) each once they have the graph's size).
+  void BeginScratch(const Graph& graph) {
+    const std::size_t cells = static_cast<std::size_t>(graph.map().geometry().NumCells());
+    cells_seen_.Clear(cells);
+    if constexpr (HasCellLookahead<Graph>) {
+      recompute_seen_.Clear(cells);
+      if constexpr (HasCellArrivals<Graph>) bp_headings_.Begin(cells);
+    } else {
+      recompute_seen_.Clear(static_cast<std::size_t>(graph.NumVertices()));
+    }
+  }
   static std::size_t Word(CellId c) { return static_cast<std::size_t>(c) >> 6; }
   static std::uint64_t Bit(CellId c) { return std::uint64_t{1} << (c & 63); }
 

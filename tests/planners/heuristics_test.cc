@@ -123,14 +123,19 @@ TEST(DistanceBound, MatchesClosedFormsForUnitCosts) {
   }
 }
 
-TEST(RiskHeuristic, IsNotAdmissible) {
-  // Eq. 5.8 charges p_prior for every remaining cell; through known free space the true risk is
-  // zero, so the heuristic overestimates.
-  VoxelGrid grid(GridGeometry(10, 1, 1, 1.0));
+// Every cell known and free, with the thesis's height prior (figure 5.1) for the risk model.
+DenseRiskMap KnownFreeMap(const GridGeometry& geometry) {
+  VoxelGrid grid(geometry);
   grid.FillKnown(0.0f);
   RiskModelOptions risk;
   risk.height_prior = HeightPrior::ThesisFigure51();
-  const DenseRiskMap map(grid, risk);
+  return DenseRiskMap(grid, risk);
+}
+
+TEST(RiskHeuristic, IsNotAdmissible) {
+  // Eq. 5.8 charges p_prior for every remaining cell; through known free space the true risk is
+  // zero, so the heuristic overestimates.
+  const DenseRiskMap map = KnownFreeMap(GridGeometry(10, 1, 1, 1.0));
   CostModelOptions cost = CostModelOptions::Distance();
   cost.risk_weight = 10.0;
   const GridGraph2D<DenseRiskMap> graph(map, cost, 0);
@@ -146,11 +151,7 @@ TEST(RiskHeuristic, IsNotAdmissible) {
 // (internal/incremental_core.h, H): on the pose graph it must not depend on the heading, for any
 // cost model and whatever heuristic options are asked for.
 TEST(PoseGraphHeuristic, ReverseDependsOnTheCellAlone) {
-  VoxelGrid grid(GridGeometry(7, 6, 4, 1.0));
-  grid.FillKnown(0.0f);
-  RiskModelOptions risk;
-  risk.height_prior = HeightPrior::ThesisFigure51();
-  const DenseRiskMap map(grid, risk);
+  const DenseRiskMap map = KnownFreeMap(GridGeometry(7, 6, 4, 1.0));
   std::mt19937_64 rng(11);
   int checked = 0;
   for (int trial = 0; trial < 20; ++trial) {
