@@ -1,12 +1,11 @@
 #include "riskplan/navigation/navigation_3d.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
+#include "riskplan/core/cpu_clock.h"
 #include "riskplan/core/statistics.h"
 #include "riskplan/planners/best_first_search.h"
 #include "riskplan/planners/pose_graph.h"
@@ -17,12 +16,6 @@ namespace {
 
 using Map = maps::RiskOcTree;
 using Graph = PoseGraph<Map>;
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 std::unique_ptr<ReplanningPlanner> MakePlanner(PlannerKind p, const Graph& graph,
                                                const SearchQuery& q, const Navigation3DOptions& o) {

@@ -22,8 +22,6 @@ using internal::Vec;
 
 using Clock = std::chrono::steady_clock;
 
-using internal::ThreadCpuSeconds;
-
 // The phases of the loop's CPU time split (TimeSplit), timed by internal::PhaseClock.
 enum Phase { kPhysics, kRayCasting, kMapUpdate, kPlanning, kControl, kLogging, kNumPhases };
 using LoopClock = internal::PhaseClock<kNumPhases>;

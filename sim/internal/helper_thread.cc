@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "riskplan/sim/internal/phase_clock.h"
+#include "riskplan/core/cpu_clock.h"
 
 namespace riskplan::sim::internal {
 

@@ -18,16 +18,10 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
-#include <ctime>
+
+#include "riskplan/core/cpu_clock.h"
 
 namespace riskplan::sim::internal {
-
-// CPU time of the calling thread, seconds.
-inline double ThreadCpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // `WallClock` is a std::chrono clock; `CpuSeconds` a callable returning the thread's CPU time in
 // seconds (both replaceable so that the sharing can be tested with fake clocks).

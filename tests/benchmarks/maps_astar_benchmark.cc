@@ -5,10 +5,10 @@
 //
 //   build/bin/maps_astar_benchmark --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <random>
 
+#include "riskplan/core/cpu_clock.h"
 #include "riskplan/maps/voxelise.h"
 #include "riskplan/planners/best_first_search.h"
 #include "riskplan/planners/cell_graph_3d.h"
@@ -19,11 +19,7 @@
 namespace riskplan::maps {
 namespace {
 
-double CpuSeconds() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+double CpuSeconds() { return ThreadCpuSeconds(); }
 
 struct Maps {
   std::unique_ptr<RiskOcTree> tree;

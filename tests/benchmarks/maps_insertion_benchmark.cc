@@ -9,8 +9,8 @@
 //
 // Arguments: OctoMap resolution and planning-cell edge, in millimetres.
 #include <benchmark/benchmark.h>
-#include <time.h>
 
+#include "riskplan/core/cpu_clock.h"
 #include "riskplan/maps/voxelise.h"
 #include "tests/benchmarks/maps_bench_support.h"
 
@@ -18,11 +18,7 @@ namespace riskplan::maps {
 namespace {
 
 // Thread CPU time: the machine is shared, and both maps run on this one thread.
-double CpuSeconds() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+double CpuSeconds() { return ThreadCpuSeconds(); }
 
 void BM_InsertFrames(benchmark::State& state) {
   const double res = state.range(0) * 1e-3, cell = state.range(1) * 1e-3;

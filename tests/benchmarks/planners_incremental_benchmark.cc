@@ -18,11 +18,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <ctime>
 #include <memory>
 #include <random>
 #include <string>
 
+#include "riskplan/core/cpu_clock.h"
 #include "riskplan/core/io/movingai.h"
 #include "riskplan/navigation/navigation_2d.h"
 #include "riskplan/planners/grid_graph_2d.h"
@@ -117,12 +117,6 @@ const Track& TrackPose() {
     return t;
   }();
   return track;
-}
-
-double ThreadCpuSeconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 template <class Graph>
