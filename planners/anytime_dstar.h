@@ -216,7 +216,7 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
     if (iteration_ == 0) iteration_ = 1;
     for (VertexId v : incons_) {
       Node& n = records_.Raw(v);
-      if (n.g != n.rhs && n.heap < 0) {
+      if (n.g != n.rhs && n.heap == Core::Heap::kAbsent) {
         heap_.Insert(v, KeyOf(v, n));
         ++s->heap_pushes;
         ++s->key_updates;
@@ -227,7 +227,8 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
     if (rekey) {
       k_m_ = 0.0;
       heap_.RekeyAll([&](VertexId v) { return KeyOf(v, records_.Raw(v)); },
-                     [&](VertexId v) { __builtin_prefetch(&records_.Raw(v)); });
+                     [&](VertexId v) { __builtin_prefetch(&records_.Raw(v)); },
+                     this->BandThreshold());
       const auto n = static_cast<std::int64_t>(heap_.Size());
       s->heap_updates += n;
       s->key_updates += n;

@@ -168,7 +168,7 @@ class DStarLite
       const Node* n = records_.Find(v);
       const double g = n ? n->g : kInf;
       const double rhs = n ? n->rhs : kInf;
-      const bool queued = n != nullptr && n->heap >= 0;
+      const bool queued = n != nullptr && n->heap != Core::Heap::kAbsent;
       if (!this->IsGoal(v) && graph_->IsEnterable(graph_->CellIdOf(v))) {
         const double want = this->ComputeRhs(v).rhs;
         // A lookahead may stay a relative kImprovementTolerance above the exact minimum

@@ -43,9 +43,9 @@
 #include <vector>
 
 #include "riskplan/planners/internal/backward_repair.h"
+#include "riskplan/planners/internal/banded_key_heap.h"
 #include "riskplan/planners/internal/change_processor.h"
 #include "riskplan/planners/internal/endpoints.h"
-#include "riskplan/planners/internal/key_heap.h"
 #include "riskplan/planners/internal/lazy_records.h"
 #include "riskplan/planners/internal/path_cache.h"
 #include "riskplan/planners/internal/stamped_array.h"
@@ -177,11 +177,16 @@ class IncrementalCore {
 
  protected:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
+  // The heap band's width above the start key, relative to it. 3-D navigation (`riskplan navigate
+  // --world default --problems 5 --seed 1 --planners staged,anytime-dstar`, two alternating runs
+  // each): 0.02, 0.05 and 0.1 gave the same median replan (134.8-145.6 us), 0.05 the lowest p95
+  // (2.6 ms against 4.0-5.1 ms: a narrower band is flushed more often, a wider one sifts more).
+  static constexpr double kQueueBand = 0.05;
   struct Positions {
     LazyRecords<Node>* records;
     std::int32_t& operator()(VertexId v) const { return records->Raw(v).heap; }
   };
-  using Heap = IndexedKeyHeap<Positions, kHeapArity>;
+  using Heap = BandedKeyHeap<Positions, kHeapArity>;
 
   Derived& derived() { return static_cast<Derived&>(*this); }
   const Derived& derived() const { return static_cast<const Derived&>(*this); }
@@ -251,7 +256,7 @@ class IncrementalCore {
     start_underconsistent_ = false;
     for (VertexId v : start_vertices_) {
       const Node* n = records_.Find(v);
-      if (n != nullptr && n->g == rhs_start_ && n->g < Rhs(v) && n->heap >= 0) {
+      if (n != nullptr && n->g == rhs_start_ && n->g < Rhs(v) && n->heap != Heap::kAbsent) {
         start_underconsistent_ = true;
       }
     }
@@ -268,7 +273,7 @@ class IncrementalCore {
   // UpdateVertex's queue step for an inconsistent v with key k: inserted, re-keyed, or left.
   template <class Counters>
   void Requeue(VertexId v, const Node& n, const Key& k, Counters& c) {
-    if (n.heap >= 0) {
+    if (n.heap != Heap::kAbsent) {
       if (heap_.KeyOf(v) == k) return;
       heap_.Update(v, k);
       ++c.heap_updates;
@@ -281,7 +286,7 @@ class IncrementalCore {
   // UpdateVertex's step for a consistent v: out of the queue.
   template <class Counters>
   void Dequeue(VertexId v, const Node& n, Counters& c) {
-    if (n.heap >= 0) {
+    if (n.heap != Heap::kAbsent) {
       heap_.Remove(v);
       ++c.heap_updates;
     }
@@ -323,6 +328,11 @@ class IncrementalCore {
     if (stop_checker.CancelledAtStart(s)) return false;
     const auto update = [this, s](VertexId p, Node& m) { derived().UpdateVertex(p, m, *s); };
     while (!heap_.Empty()) {
+      if (heap_.HeapBandEmpty()) {  // every queued key is at least the bucket's bound
+        if (start_dirty_) UpdateStartRhs();
+        if (derived().ReachedStart(heap_.Bound())) break;
+        heap_.Flush();
+      }
       const typename Heap::Entry top = heap_.Top();
       if (start_dirty_) UpdateStartRhs();
       // {10''}, robust to ties: see "Floating point" in dstar_lite.h.
@@ -361,8 +371,25 @@ class IncrementalCore {
       }
     }
     if (start_dirty_) UpdateStartRhs();
+    NarrowQueue();
     s->status = SearchStatus::kSolved;
     return true;
+  }
+
+  // Once a search has ended with a finite start key, the queue keeps the keys up to a band above
+  // it in its heap and the rest in a bucket (internal/banded_key_heap.h): a repair seldom expands
+  // beyond the band, and queueing into the bucket costs no sift.
+  void NarrowQueue() {
+    if (heap_.Banded()) return;
+    const double t = BandThreshold();
+    if (std::isfinite(t)) heap_.Narrow(t);
+  }
+  // The threshold for the current start key: a relative band above it (+infinity when the start
+  // key is).
+  double BandThreshold() const {
+    const double k1 = derived().StartKey().k1;
+    if (!std::isfinite(k1)) return kInf;
+    return k1 + KeyTieTolerance(k1) + kQueueBand * std::max(1.0, std::abs(k1));
   }
 
   // The path from the best start vertex: back-pointers, reusing the previous path's still valid

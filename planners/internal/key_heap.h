@@ -105,6 +105,40 @@ class IndexedKeyHeap {
     }
     Heapify();
   }
+  // Removes every entry whose key satisfies `pred`, handing each to `take(v, key)` (which then
+  // owns v's position), and restores the order of the rest in O(n).
+  template <class Pred, class Take>
+  void ExtractIf(Pred&& pred, Take&& take) {
+    RekeyAndExtract([](VertexId, const Key& k) { return k; }, [](VertexId) {}, pred, take);
+  }
+  // As ExtractIf, with every key first replaced by rekey(v, old key); `prefetch(v)` is called
+  // kPrefetchAhead entries ahead, as in RekeyAll.
+  template <class F, class P, class Pred, class Take>
+  void RekeyAndExtract(F&& rekey, P&& prefetch, Pred&& pred, Take&& take) {
+    constexpr std::size_t kPrefetchAhead = 16;
+    const std::size_t n = heap_.size();
+    for (std::size_t i = 0; i < n && i < kPrefetchAhead; ++i) prefetch(heap_[i].v);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i + kPrefetchAhead < n) prefetch(heap_[i + kPrefetchAhead].v);
+      const VertexId v = heap_[i].v;
+      const Key k = rekey(v, Decode(heap_[i]));
+      if (pred(k)) {
+        take(v, k);
+      } else {
+        pos_(v) = static_cast<std::int32_t>(kept);
+        heap_[kept++] = Encode(k, v);
+      }
+    }
+    heap_.resize(kept);
+    Heapify();
+  }
+  // Adds an entry without restoring the order: only right before RekeyAndExtract or ExtractIf,
+  // which restore it.
+  void AppendUnordered(VertexId v, const Key& k) {
+    pos_(v) = static_cast<std::int32_t>(heap_.size());
+    heap_.push_back(Encode(k, v));
+  }
   void Release() {
     heap_.clear();
     heap_.shrink_to_fit();
