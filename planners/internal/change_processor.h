@@ -171,6 +171,9 @@ class ChangeProcessor {
         return false;
       }
       Node& n = records.Raw(u);
+      // The common case first (most offers neither improve rhs(u) nor touch its argmin edge):
+      // the tests below would also return false for it, after the tolerance test.
+      if (n.bp != w && !(through < n.rhs)) return false;
       if (NearlyEqual(through, n.rhs)) return false;
       if (n.bp == w) {
         if (through > n.rhs) {
