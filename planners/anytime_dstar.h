@@ -229,6 +229,7 @@ class AnytimeDStar : public internal::IncrementalCore<AnytimeDStar<Graph>, Graph
       heap_.RekeyAll([&](VertexId v) { return KeyOf(v, records_.Raw(v)); },
                      [&](VertexId v) { __builtin_prefetch(&records_.Raw(v)); },
                      this->BandThreshold());
+      this->ReboundDeferred();
       const auto n = static_cast<std::int64_t>(heap_.Size());
       s->heap_updates += n;
       s->key_updates += n;

@@ -39,6 +39,9 @@ struct AnytimeOptions {
   // camera frame changes 203 cells (median; p99 623, max 752), whose repair at the final weight
   // costs less than one re-key: the default restarts only beyond every frame measured there.
   std::int64_t restart_min_changed_cells = 1000;
+  // As DStarLiteOptions::defer_distant_changes (Anytime D* only): a changed cell that stays
+  // enterable waits until the search reaches the least key its change can give.
+  bool defer_distant_changes = true;
   // Shared by all stages of one Solve (the pipeline's total budget).
   StopCondition stop;
 

@@ -116,6 +116,10 @@ struct DStarLiteOptions {
   // 176 s for one replan on maze512-4-0, scenario line 8952, against 1.0 M for the whole
   // navigation with smaller g first. docs/PERFORMANCE.md measures the three.
   TieBreaking tie_breaking = TieBreaking::kSmallerG;
+  // Let a changed cell that stays enterable wait until the search reaches the least key its change
+  // can give (internal/incremental_core.h, "Deferred changes"); false processes every change when
+  // it is notified. Either way the result is exact.
+  bool defer_distant_changes = true;
   StopCondition stop;
 
   bool IsValid(std::string* error) const { return stop.IsValid(error); }
@@ -169,7 +173,9 @@ class DStarLite
       const double g = n ? n->g : kInf;
       const double rhs = n ? n->rhs : kInf;
       const bool queued = n != nullptr && n->heap != Core::Heap::kAbsent;
-      if (!this->IsGoal(v) && graph_->IsEnterable(graph_->CellIdOf(v))) {
+      // rhs(v) may lag a change still waiting at one of its successors' cells (deferred changes).
+      if (!this->IsGoal(v) && graph_->IsEnterable(graph_->CellIdOf(v)) &&
+          !this->LagsDeferredChange(v)) {
         const double want = this->ComputeRhs(v).rhs;
         // A lookahead may stay a relative kImprovementTolerance above the exact minimum
         // (internal/improvement.h), plus the rounding of differently ordered sums.

@@ -31,8 +31,12 @@ std::string SearchSummary::FullReport() const {
   if (heap_updates > 0 || key_updates > 0 || rhs_updates > 0 || changed_cells > 0 ||
       reinitialized) {
     s << "  heap updates " << heap_updates << ", key updates " << key_updates << ", rhs updates "
-      << rhs_updates << ", changed cells " << changed_cells
-      << (reinitialized ? ", re-initialised" : "") << "\n";
+      << rhs_updates << ", changed cells " << changed_cells;
+    if (deferred_cells > 0 || deferred_processed > 0) {
+      s << " (" << deferred_cells << " deferred, " << deferred_processed
+        << " batches of waiting cells processed)";
+    }
+    s << (reinitialized ? ", re-initialised" : "") << "\n";
   }
   if (weight_changes > 0) {
     s << "  weight changes " << weight_changes << ", OPEN entries re-keyed " << rekeyed << "\n";

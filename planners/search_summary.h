@@ -82,6 +82,10 @@ struct SearchSummary {
   std::int64_t key_updates = 0;    // times a vertex received a new key (insert or re-key)
   std::int64_t rhs_updates = 0;    // one-step lookahead (rhs) recomputations over successors
   std::int64_t changed_cells = 0;  // cells of the change feed processed by this repair
+  // Of changed_cells, those whose processing waited for the search to reach them, and the batches
+  // of waiting cells this Solve processed (D* Lite and Anytime D*: defer_distant_changes).
+  std::int64_t deferred_cells = 0;
+  std::int64_t deferred_processed = 0;
   // Anytime D*; 0 elsewhere. `rekeyed` is part of heap_updates.
   std::int64_t weight_changes = 0;  // iterations that began with a weight other than the last one
   std::int64_t rekeyed = 0;         // OPEN entries re-keyed at those weight changes

@@ -65,6 +65,7 @@ struct RepairCounters {
   std::int64_t key_updates = 0;
   std::int64_t rhs_updates = 0;
   std::int64_t changed_cells = 0;
+  std::int64_t deferred_cells = 0;
   double seconds = 0.0;
 
   template <class Summary>
@@ -75,6 +76,7 @@ struct RepairCounters {
     s->key_updates += key_updates;
     s->rhs_updates += rhs_updates;
     s->changed_cells += changed_cells;
+    s->deferred_cells += deferred_cells;
     s->time_in_seconds += seconds;
     *this = RepairCounters{};
   }
@@ -273,8 +275,9 @@ class ChangeProcessor {
         apply(u, best.rhs, best.bp);
       }
     }
-    counters.changed_cells += static_cast<std::int64_t>(cells.size());
   }
+  // Whether c was enterable when the changes processed so far were applied.
+  bool WasEnterable(CellId c) const { return (enterable_[Word(c)] & Bit(c)) != 0; }
 
  private:
   static constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -45,6 +45,7 @@
 #include "riskplan/planners/internal/backward_repair.h"
 #include "riskplan/planners/internal/banded_key_heap.h"
 #include "riskplan/planners/internal/change_processor.h"
+#include "riskplan/planners/internal/deferred_changes.h"
 #include "riskplan/planners/internal/endpoints.h"
 #include "riskplan/planners/internal/lazy_records.h"
 #include "riskplan/planners/internal/path_cache.h"
@@ -114,7 +115,8 @@ class IncrementalCore {
 
   // The risk of these cells changed (DenseRiskMap::Finalize's result: any order, duplicates
   // allowed). Re-examines every vertex whose outgoing edges depend on them ({40''}-{47''},
-  // internal/change_processor.h).
+  // internal/change_processor.h), now or, for a cell that stays enterable and whose change
+  // cannot reach the start's key yet, when the search gets there ("Deferred changes" below).
   void NotifyCellsChanged(std::span<const CellId> cells) {
     if (!initialized_ || reinit_pending_ || cells.empty()) return;
     StopWatch watch;
@@ -126,8 +128,14 @@ class IncrementalCore {
         });
       }
     }
-    changes_.Process(*graph_, cells, records_, goal_cell_, counters_,
+    std::span<const CellId> now = cells;
+    if (options_.defer_distant_changes) {
+      now = SplitOffDistantChanges(cells);
+      counters_.deferred_cells += static_cast<std::int64_t>(cells.size() - now.size());
+    }
+    changes_.Process(*graph_, now, records_, goal_cell_, counters_,
                      [&](VertexId u, Node& n) { derived().UpdateVertex(u, n, counters_); });
+    counters_.changed_cells += static_cast<std::int64_t>(cells.size());
     counters_.seconds += watch.Seconds();
   }
   void NotifyCellsChanged(const std::vector<CellId>& cells) {
@@ -158,6 +166,8 @@ class IncrementalCore {
     changes_.Release();
     path_cache_.Release();
     h_cache_.Release();
+    deferred_.Release();
+    deferred_now_ = {};
     RequestReinitialization("state released by Clear()");
   }
 
@@ -174,6 +184,8 @@ class IncrementalCore {
   }
   double k_m() const { return k_m_; }
   std::size_t QueueSize() const { return heap_.Size(); }
+  // Changed cells still waiting to be processed ("Deferred changes").
+  std::size_t DeferredCells() const { return deferred_.Waiting(); }
 
  protected:
   static constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -309,6 +321,7 @@ class IncrementalCore {
     }
     SetStartVertices();
     changes_.Snapshot(*graph_);
+    deferred_.Begin(static_cast<std::size_t>(graph_->map().geometry().NumCells()));
     path_cache_.Reset();
     graph_->ForEachVertexAt(query_.goal, kAnyHeading, [&](VertexId v) {
       Node& n = records_.Touch(v);
@@ -327,16 +340,28 @@ class IncrementalCore {
     UpdateStartRhs();
     if (stop_checker.CancelledAtStart(s)) return false;
     const auto update = [this, s](VertexId p, Node& m) { derived().UpdateVertex(p, m, *s); };
-    while (!heap_.Empty()) {
+    for (;;) {
+      if (heap_.Empty()) {
+        if (ProcessDeferredUpTo(StartLimit(), s)) continue;
+        break;
+      }
       if (heap_.HeapBandEmpty()) {  // every queued key is at least the bucket's bound
         if (start_dirty_) UpdateStartRhs();
-        if (derived().ReachedStart(heap_.Bound())) break;
+        if (ProcessDeferredUpTo(heap_.Bound().k1, s)) continue;
+        if (derived().ReachedStart(heap_.Bound())) {
+          if (ProcessDeferredUpTo(StartLimit(), s)) continue;
+          break;
+        }
         heap_.Flush();
       }
       const typename Heap::Entry top = heap_.Top();
+      if (ProcessDeferredUpTo(top.key.k1, s)) continue;
       if (start_dirty_) UpdateStartRhs();
       // {10''}, robust to ties: see "Floating point" in dstar_lite.h.
-      if (derived().ReachedStart(top.key)) break;
+      if (derived().ReachedStart(top.key)) {
+        if (ProcessDeferredUpTo(StartLimit(), s)) continue;
+        break;
+      }
       if (stop_checker.ShouldStop(s->expansions, s)) return false;
       const VertexId u = top.v;
       Node& n = records_.Raw(u);
@@ -374,6 +399,104 @@ class IncrementalCore {
     NarrowQueue();
     s->status = SearchStatus::kSolved;
     return true;
+  }
+
+  // Deferred changes. A changed cell c that is enterable before and after its change (its risk
+  // changed: the edges into c's vertices changed cost, no edge appeared or vanished) can only
+  // make a source u inconsistent through an edge u -> w with w at c, and the key u then needs is
+  // at least
+  //   c(u, w) + g(w) + h(u) + k_m >= g(w) + h(w) + k_m >= B(c) = min over w at c of g(w) + h(w) +
+  //   k_m
+  // (h consistent; for Anytime D*'s overconsistent keys alpha * h(u) >= h(u)). A rhs(u) that
+  // missed the change is wrong only along such an edge, so until the loop's top key or the start's
+  // reaches B(c), processing c can change nothing the loop expands or the path reads: the cell
+  // waits (internal/deferred_changes.h) and is processed, with every other waiting cell whose
+  // bound was reached, before the loop pops a key at or above B(c) or stops below it. Meanwhile:
+  // an expansion of w offers the new costs to every predecessor (so B(c), taken with g(w) before,
+  // stays a lower bound for the edges still missed); a lookahead at u reads the new costs anyway;
+  // a start move raises k_m by at most h(s_last, s_start), which keeps B(c) a lower bound as it
+  // keeps the queued keys; a re-key with k_m reset recomputes B (ReboundDeferred). A cell that
+  // changes again keeps the lower bound, or is processed at once when it cannot wait (it became
+  // blocked, or its bound is below the start's). Cells no vertex of which has a finite g offer
+  // nothing (change_processor.h) and are dropped. In the 3-D navigation 62 % of the enterable
+  // changed cells with a reached vertex have B above the start's key when they arrive
+  // (docs/notes/incremental_candidates.md).
+  //
+  // Returns the cells to process now: `cells` itself when none waits, else a reordered copy's
+  // prefix.
+  std::span<const CellId> SplitOffDistantChanges(std::span<const CellId> cells) {
+    if (start_dirty_) UpdateStartRhs();
+    const double limit = StartLimit();
+    if (!std::isfinite(limit)) return cells;
+    const CellId num_cells = graph_->map().geometry().NumCells();
+    deferred_now_.clear();
+    bool any_deferred = false;
+    for (CellId c : cells) {
+      if (c < 0 || c >= num_cells || !changes_.WasEnterable(c) || !graph_->IsEnterable(c)) {
+        if (c >= 0 && c < num_cells) deferred_.Cancel(c);
+        deferred_now_.push_back(c);
+        continue;
+      }
+      const double b = DeferredBound(c);
+      if (b == kInf) {  // no vertex at c reached: nothing to offer (kept waiting if it was)
+        any_deferred = true;
+        continue;
+      }
+      if (b > limit) {
+        deferred_.Defer(c, b);
+        any_deferred = true;
+      } else {
+        deferred_.Cancel(c);
+        deferred_now_.push_back(c);
+      }
+    }
+    if (!any_deferred) return cells;
+    return deferred_now_;
+  }
+  // B(c) above (+infinity when no vertex at c has a finite g).
+  double DeferredBound(CellId c) const {
+    double b = kInf;
+    graph_->ForEachVertexAt(graph_->map().geometry().CellOf(c), kAnyHeading,
+                            [&](VertexId w) { b = std::min(b, G(w) + H(w)); });
+    return b + k_m_;
+  }
+  // The first key component up to which the start's key counts as reached (its tie tolerance
+  // included): waiting cells with a bound up to it are processed before the loop stops.
+  double StartLimit() const {
+    const double k1 = derived().StartKey().k1;
+    return k1 + KeyTieTolerance(k1);
+  }
+  // Processes every waiting cell whose bound is at most `k1` (plus the tie tolerance); true if
+  // there was one.
+  bool ProcessDeferredUpTo(double k1, SearchSummary* s) {
+    if (deferred_.Waiting() == 0) [[likely]]
+      return false;
+    return ProcessWaitingUpTo(k1, s);
+  }
+  // Out of line, so that the loop's common path (nothing waits) stays as small as it was.
+  [[gnu::noinline]] bool ProcessWaitingUpTo(double k1, SearchSummary* s) {
+    const double limit = k1 + KeyTieTolerance(k1);
+    if (!(deferred_.MinBound() <= limit)) return false;
+    deferred_now_.clear();
+    deferred_.TakeUpTo(limit, &deferred_now_);
+    RepairCounters counters;
+    changes_.Process(*graph_, std::span<const CellId>(deferred_now_), records_, goal_cell_,
+                     counters, [&](VertexId u, Node& n) { derived().UpdateVertex(u, n, *s); });
+    counters.MoveInto(s);
+    ++s->deferred_processed;
+    return true;
+  }
+  // After the keys were rebuilt with k_m = 0 (Anytime D*'s re-key at a falling weight).
+  void ReboundDeferred() {
+    deferred_.Rebound([this](CellId c) { return DeferredBound(c); });
+  }
+  // Whether rhs(u) may lag a waiting change: some successor of u lies at a waiting cell.
+  bool LagsDeferredChange(VertexId u) const {
+    if (deferred_.Waiting() == 0) return false;
+    bool lags = false;
+    graph_->ForEachSuccessor(
+        u, [&](VertexId w, double) { lags = lags || deferred_.IsWaiting(graph_->CellIdOf(w)); });
+    return lags;
   }
 
   // Once a search has ended with a finite start key, the queue keeps the keys up to a band above
@@ -446,6 +569,8 @@ class IncrementalCore {
   bool start_underconsistent_ = false;
   bool start_dirty_ = true;
   ChangeProcessor<Graph> changes_;
+  DeferredChanges deferred_;
+  std::vector<CellId> deferred_now_;  // scratch: the cells to process now
   PathCache<Graph> path_cache_;
   RepairCounters counters_;
 };

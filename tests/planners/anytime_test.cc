@@ -39,6 +39,7 @@ AnytimeOptions RandomSchedule(std::mt19937_64& rng) {
   // Restart after every change, after changes of a few cells only, or never by size.
   const std::int64_t thresholds[] = {0, 2, 1000};
   o.restart_min_changed_cells = thresholds[rng() % 3];
+  o.defer_distant_changes = rng() % 4 != 0;
   return o;
 }
 

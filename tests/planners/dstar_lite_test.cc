@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "riskplan/planners/best_first_search.h"
@@ -31,6 +32,7 @@ class DStarLiteProperty : public ::testing::Test {
       const std::uint64_t r = rng();
       o.use_heuristic = r % 4 != 0;
       o.tie_breaking = static_cast<TieBreaking>((r / 4) % 3);  // every rule must stay exact
+      o.defer_distant_changes = (r / 12) % 4 != 0;             // waiting changes too
       d->Initialize(q, o);
       return d;
     };
@@ -305,6 +307,54 @@ TEST(DStarLite, ChangeFarFromThePathCostsAlmostNothing) {
   // No vertex the search reached has an edge into or across them: not even a lookahead.
   EXPECT_EQ(s.rhs_updates, 0);
   EXPECT_EQ(s.cost, first.cost);
+}
+
+// A risk change whose least possible key lies above the start's waits: the repair does nothing
+// for it, yet matches a fresh search. When a wall then raises the start's key beyond it, the
+// search processes it before going past it, and again matches a fresh search.
+TEST(DStarLite, DistantRiskChangeWaitsUntilTheSearchReachesIt) {
+  DenseRiskMap map = OpenField(32, 32, 1);
+  for (int y = 0; y < 30; ++y) map.SetKnown(map.geometry().Id(16, y, 0), 1.0f);
+  for (int y = 30; y < 32; ++y) map.SetKnown(map.geometry().Id(16, y, 0), 0.45f);  // the gap
+  map.Finalize();
+  CostModelOptions cost = CostModelOptions::Distance();
+  cost.risk_weight = 10.0;
+  GridGraph2D<DenseRiskMap> graph(map, cost, 0);
+  SearchQuery q{Cell{4, 16, 0}, kAnyHeading, Cell{28, 16, 0}};
+  DStarLite dstar(graph);
+  dstar.Initialize(q, {});
+  ASSERT_EQ(dstar.Solve().status, SearchStatus::kSolved);  // around the wall, through the gap
+  const CellId door = map.geometry().Id(16, 16, 0);
+  map.SetKnown(door, 0.0f);
+  dstar.NotifyCellsChanged(map.Finalize());
+  const SearchSummary open = dstar.Solve();
+  ASSERT_EQ(open.status, SearchStatus::kSolved);
+  EXPECT_NEAR(open.cost, 24.0, 1e-9);  // straight through the door
+  // In the gap: reached by the first search, keyed above the straight path's cost now. Its risk
+  // falls, which the path around the wall will need.
+  const CellId far = map.geometry().Id(16, 30, 0);
+  ASSERT_TRUE(std::isfinite(dstar.G(static_cast<VertexId>(far))));  // layer 0: vertex = cell
+  map.SetKnown(far, 0.0f);
+  dstar.NotifyCellsChanged(map.Finalize());
+  EXPECT_EQ(dstar.DeferredCells(), 1u);
+  const SearchSummary waited = dstar.Solve();
+  ASSERT_EQ(waited.status, SearchStatus::kSolved);
+  EXPECT_EQ(waited.changed_cells, 1);
+  EXPECT_EQ(waited.deferred_cells, 1);
+  EXPECT_EQ(waited.rhs_updates, 0);
+  EXPECT_EQ(waited.HeapOperations(), 0);
+  EXPECT_NEAR(waited.cost, Oracle(graph, q), 1e-9);
+  std::string error;
+  EXPECT_TRUE(dstar.CheckInvariants(&error)) << error;
+  map.SetKnown(door, 1.0f);  // back around the wall, past the waiting cell
+  dstar.NotifyCellsChanged(map.Finalize());
+  const SearchSummary closed = dstar.Solve();
+  ASSERT_EQ(closed.status, SearchStatus::kSolved);
+  EXPECT_GE(closed.deferred_processed, 1);
+  EXPECT_EQ(dstar.DeferredCells(), 0u);
+  EXPECT_NEAR(closed.cost, Oracle(graph, q), 1e-9);
+  EXPECT_GT(closed.cost, open.cost + 10.0);
+  EXPECT_TRUE(dstar.CheckInvariants(&error)) << error;
 }
 
 // The reused part of the previous path is re-summed only where the back-pointers or the risks of
