@@ -87,6 +87,7 @@ void RunNavigate3D(const Navigate3DArgs& a) {
   }
   o.own_agents = a.own_agents;
   o.verify = a.verify;
+  o.defer_distant_changes = a.defer_changes;
   o.max_moves = a.max_moves;
   o.octomap_resolution_in_meters = a.octomap_resolution;
   o.truth_resolution_in_meters = a.truth_resolution;
@@ -165,6 +166,9 @@ void RunNavigate3D(const Navigate3DArgs& a) {
     out << "no";
   }
   out << "; staged: every stage on the pose graph, no budget, no 2-D fallback)\n"
+      << "# deferred_changes " << (o.defer_distant_changes ? "on" : "off")
+      << " (dstar-lite, anytime-dstar: changed cells that stay enterable wait until the search "
+         "reaches them)\n"
       << "# seed " << a.seed << "\n"
       << "# problems " << problems.size()
       << (a.start.empty()

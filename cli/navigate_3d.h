@@ -18,6 +18,7 @@ struct Navigate3DArgs {
   std::int64_t max_moves = 1000;
   bool verify = false;
   bool own_agents = false;
+  bool defer_changes = true;  // --deferred-changes on|off
   double octomap_resolution = 1.0;
   double truth_resolution = 0.25;
   // The flights' camera (sim::DepthCameraOptions): range, pixels, horizontal field of view.

@@ -36,6 +36,7 @@ struct NavigateArgs {
   std::int64_t max_moves = 0;
   bool verify = false;
   std::string tie_breaking;  // empty: D* Lite's default
+  std::string deferred_changes = "on";
   std::string out;
 };
 
@@ -91,6 +92,7 @@ void Run(const NavigateArgs& a) {
     }
     o.replanner.dstar_tie_breaking = rule;
   }
+  o.replanner.defer_distant_changes = a.deferred_changes == "on";
   if (!o.IsValid(&error)) Fail(kCommand, kExitBadInput, error);
 
   // The last scenarios of a MovingAI file are the longest (buckets ascend): take `count` of
@@ -122,6 +124,9 @@ void Run(const NavigateArgs& a) {
       << "# dstar_tie_breaking "
       << (a.tie_breaking.empty() ? EnumToString(DStarLiteOptions{}.tie_breaking) : a.tie_breaking)
       << (a.tie_breaking.empty() ? " (default)" : "") << "\n"
+      << "# deferred_changes " << a.deferred_changes
+      << " (dstar-lite, anytime-dstar: changed cells that stay enterable wait until the search "
+         "reaches them)\n"
       << "# seed none (the experiment is deterministic)\n"
       << "# knowledge free-space assumption: unknown cells cost as free; cost model distance "
          "(1 per cell, sqrt 2 diagonal, no corner cutting)\n"
@@ -208,6 +213,11 @@ void RegisterNavigateCommand(CLI::App& app) {
   sub->add_option("--tie-breaking", args->tie_breaking,
                   "D* Lite's order among keys with equal first components: larger-g, smaller-g "
                   "or none (default smaller-g; the A* baseline keeps larger-g)");
+  sub->add_option("--deferred-changes", args->deferred_changes,
+                  "D* Lite and Anytime D*: 'on' lets a changed cell that stays enterable wait "
+                  "until the search reaches the least key its change can give; 'off' processes "
+                  "every change when it arrives. Exact either way (default on)")
+      ->check(CLI::IsMember({"on", "off"}));
   sub->add_flag("--verify", args->verify,
                 "Check every replan against a fresh A* on the agent's map; exit 1 on a mismatch");
   sub->add_option("--out", args->out,
@@ -265,6 +275,7 @@ void RegisterNavigateCommand(CLI::App& app) {
     Navigate3DArgs a = *a3;
     if (sub->get_option("--planners")->count() > 0) a.planners = args->planners;
     a.verify = args->verify;
+    a.defer_changes = args->deferred_changes == "on";
     a.out = args->out;
     if (args->max_moves > 0) a.max_moves = args->max_moves;
     std::string line = "riskplan navigate";

@@ -22,6 +22,7 @@ std::unique_ptr<ReplanningPlanner> MakePlanner(PlannerKind p, const Graph& graph
   ReplannerOptions ro;
   ro.anytime = o.anytime;
   ro.stop = o.anytime.stop;
+  ro.defer_distant_changes = o.defer_distant_changes;
   return MakeReplanningPlanner(p, graph, q, ro);
 }
 

@@ -66,6 +66,8 @@ struct Navigation3DOptions {
   sim::StrategyParameters strategy;
   // The schedule of ara, anytime-dstar and the staged pipeline (every stage on the pose graph).
   AnytimeOptions anytime;
+  // D* Lite and Anytime D*: ReplannerOptions::defer_distant_changes.
+  bool defer_distant_changes = true;
   // Check every replan against a fresh A* on the current map (exact planners: equal cost to 1e-9
   // relative; bounded ones: within their bound) and count mismatches.
   bool verify = false;

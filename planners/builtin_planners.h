@@ -201,6 +201,7 @@ struct DStarLitePlanner {
     DStarLiteOptions o;
     o.stop = options.stop;
     if (options.dstar_tie_breaking) o.tie_breaking = *options.dstar_tie_breaking;
+    o.defer_distant_changes = options.defer_distant_changes;
     return MakeInitializedReplanner<DStarLite<Graph>>(graph, q, o);
   }
 };

@@ -42,6 +42,21 @@ riskplan_cli_test(navigate_map_unknown_tie_breaking_is_named
   OUT ${_nw}/tie_bad.csv OUT_STATE absent
   ARGS navigate --map ${CMAKE_CURRENT_LIST_DIR}/../data/movingai/2d/arena.map
        --tie-breaking largest-g --out ${_nw}/tie_bad.csv)
+# Waiting changes on and off: D* Lite repairs to a fresh search's cost either way (--verify); a
+# value outside the two is named.
+foreach(_defer on off)
+  riskplan_cli_test(navigate_map_deferred_changes_${_defer}_matches_fresh_searches
+    EXPECT success REGEX "dstar-lite +2 +2 "
+    OUT ${_nw}/defer_${_defer}.csv OUT_STATE created
+    ARGS navigate --map ${CMAKE_CURRENT_LIST_DIR}/../data/movingai/2d/arena.map --count 2
+         --planners dstar-lite --deferred-changes ${_defer} --verify
+         --out ${_nw}/defer_${_defer}.csv)
+endforeach()
+riskplan_cli_test(navigate_map_unknown_deferred_changes_value_is_named
+  EXPECT 105 REGEX "--deferred-changes: yes not in \\{on,off\\}"
+  OUT ${_nw}/defer_bad.csv OUT_STATE absent
+  ARGS navigate --map ${CMAKE_CURRENT_LIST_DIR}/../data/movingai/2d/arena.map
+       --deferred-changes yes --out ${_nw}/defer_bad.csv)
 riskplan_cli_test(navigate_world_rejects_tie_breaking
   EXPECT 2 REGEX "--tie-breaking are for 2-D maps"
   ARGS navigate --world default --tie-breaking smaller-g)
