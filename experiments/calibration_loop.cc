@@ -17,12 +17,6 @@
 namespace riskplan::experiments {
 namespace {
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 // A fresh path in the temporary directory, unique per process and call.
 std::string TemporaryLogPath() {
   static std::atomic<int> counter{0};
