@@ -456,9 +456,19 @@ class IncrementalCore {
   // B(c) above (+infinity when no vertex at c has a finite g).
   double DeferredBound(CellId c) const {
     double b = kInf;
-    graph_->ForEachVertexAt(graph_->map().geometry().CellOf(c), kAnyHeading,
-                            [&](VertexId w) { b = std::min(b, G(w) + H(w)); });
-    return b + k_m_;
+    if constexpr (Graph::kHasHeadings) {  // h depends on the cell alone (H): one lookup
+      VertexId first = kInvalidVertex;
+      graph_->ForEachVertexAt(graph_->map().geometry().CellOf(c), kAnyHeading, [&](VertexId w) {
+        if (first == kInvalidVertex) first = w;
+        b = std::min(b, G(w));
+      });
+      if (b == kInf) return kInf;
+      return b + H(first) + k_m_;
+    } else {
+      graph_->ForEachVertexAt(graph_->map().geometry().CellOf(c), kAnyHeading,
+                              [&](VertexId w) { b = std::min(b, G(w) + H(w)); });
+      return b + k_m_;
+    }
   }
   // The first key component up to which the start's key counts as reached (its tie tolerance
   // included): waiting cells with a bound up to it are processed before the loop stops.
