@@ -63,7 +63,7 @@ class DeferredChanges {
     if (!(bound < r.bound)) return;
     if (r.bound == kInf) ++waiting_;
     r.bound = bound;
-    heap_.push_back({bound, c});
+    heap_.emplace_back(bound, c);
     std::push_heap(heap_.begin(), heap_.end(), std::greater<>{});
   }
   // Cell c is processed now (it changed again and cannot wait): it no longer waits.
