@@ -158,7 +158,7 @@ void RunShared(const NavigationWorld& w, const Problem3D& problem,
     ++moves;
     const int heading = Graph::HeadingOf(to_vertex);
     yaw = YawOfHeading(heading, yaw);
-    trajectory.push_back({b, heading});
+    trajectory.emplace_back(b, heading);
     moved = true;
     changed = sense(b);
   }

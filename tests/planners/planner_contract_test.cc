@@ -247,7 +247,10 @@ TYPED_TEST(PlannerContract, PlannerOutsideTheRegistryIsCheckedByTheSameContract)
 
 // A planner that claims exact answers from the greedy search: the contract must reject it.
 struct GreedyClaimingExactness {
-  static constexpr PlannerTraits kTraits{.name = "greedy-claiming-exactness", .one_shot = true};
+  static constexpr PlannerTraits kTraits{
+      .name = "greedy-claiming-exactness",
+      .one_shot = true,
+      .summary = "greedy best-first search that claims exact answers (must be rejected)"};
   template <SearchGraph Graph>
   static SearchSummary Solve(SearchCache<Graph>& searches, const SearchQuery& q, SearchOptions o) {
     o.algorithm = SearchAlgorithm::kGreedy;
