@@ -214,9 +214,10 @@ void RegisterNavigateCommand(CLI::App& app) {
                   "D* Lite's order among keys with equal first components: larger-g, smaller-g "
                   "or none (default smaller-g; the A* baseline keeps larger-g)");
   sub->add_option("--deferred-changes", args->deferred_changes,
-                  "D* Lite and Anytime D*: 'on' lets a changed cell that stays enterable wait "
-                  "until the search reaches the least key its change can give; 'off' processes "
-                  "every change when it arrives. Exact either way (default on)")
+                  "D* Lite and Anytime D*: 'on' lets a changed cell that stays enterable, and on "
+                  "the pose graph a raised cell's lookaheads, wait until the search reaches the "
+                  "least key they can give; 'off' processes every change when it arrives. Exact "
+                  "either way (default on)")
       ->check(CLI::IsMember({"on", "off"}));
   sub->add_flag("--verify", args->verify,
                 "Check every replan against a fresh A* on the agent's map; exit 1 on a mismatch");

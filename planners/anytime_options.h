@@ -40,7 +40,8 @@ struct AnytimeOptions {
   // costs less than one re-key: the default restarts only beyond every frame measured there.
   std::int64_t restart_min_changed_cells = 1000;
   // As DStarLiteOptions::defer_distant_changes (Anytime D* only): a changed cell that stays
-  // enterable waits until the search reaches the least key its change can give.
+  // enterable, and on the pose graph the lookaheads a change raises, wait until the search
+  // reaches the least key they can give.
   bool defer_distant_changes = true;
   // Shared by all stages of one Solve (the pipeline's total budget).
   StopCondition stop;

@@ -117,8 +117,9 @@ struct DStarLiteOptions {
   // navigation with smaller g first. docs/PERFORMANCE.md measures the three.
   TieBreaking tie_breaking = TieBreaking::kSmallerG;
   // Let a changed cell that stays enterable wait until the search reaches the least key its change
-  // can give (internal/incremental_core.h, "Deferred changes"); false processes every change when
-  // it is notified. Either way the result is exact.
+  // can give, and on the pose graph the lookaheads of a source cell that a change raises
+  // (internal/incremental_core.h, "Deferred changes" and "Waiting lookaheads"); false processes
+  // every change when it is notified. Either way the result is exact.
   bool defer_distant_changes = true;
   StopCondition stop;
 

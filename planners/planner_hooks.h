@@ -110,8 +110,9 @@ struct ReplannerOptions {
   AnytimeOptions anytime;
   // D* Lite's order among keys with equal first components; unset: DStarLiteOptions' default.
   std::optional<TieBreaking> dstar_tie_breaking;
-  // D* Lite and Anytime D*: let changed cells that stay enterable wait until the search reaches
-  // them (DStarLiteOptions::defer_distant_changes); false processes every change at once.
+  // D* Lite and Anytime D*: let changed cells that stay enterable, and on the pose graph the
+  // lookaheads a change raises, wait until the search reaches them
+  // (DStarLiteOptions::defer_distant_changes); false processes every change at once.
   bool defer_distant_changes = true;
   // The risk heuristic of eq. 5.8 (not admissible) in the heuristic of the repeated forward A*,
   // Adaptive A* and MPGAA*, as in the one-shot A*. The others ignore it: the backward searches'

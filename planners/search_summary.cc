@@ -32,8 +32,9 @@ std::string SearchSummary::FullReport() const {
       reinitialized) {
     s << "  heap updates " << heap_updates << ", key updates " << key_updates << ", rhs updates "
       << rhs_updates << ", changed cells " << changed_cells;
-    if (deferred_cells > 0 || deferred_processed > 0) {
-      s << " (" << deferred_cells << " deferred, " << deferred_processed
+    if (deferred_cells > 0 || deferred_processed > 0 || deferred_lookaheads > 0) {
+      s << " (" << deferred_cells << " deferred, " << deferred_lookaheads
+        << " lookahead cells deferred, " << deferred_processed
         << " batches of waiting cells processed)";
     }
     s << (reinitialized ? ", re-initialised" : "") << "\n";

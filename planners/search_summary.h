@@ -86,6 +86,8 @@ struct SearchSummary {
   // of waiting cells this Solve processed (D* Lite and Anytime D*: defer_distant_changes).
   std::int64_t deferred_cells = 0;
   std::int64_t deferred_processed = 0;
+  // Source cells whose lookahead recomputation waited the same way (on the pose graph).
+  std::int64_t deferred_lookaheads = 0;
   // Anytime D*; 0 elsewhere. `rekeyed` is part of heap_updates.
   std::int64_t weight_changes = 0;  // iterations that began with a weight other than the last one
   std::int64_t rekeyed = 0;         // OPEN entries re-keyed at those weight changes

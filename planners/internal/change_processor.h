@@ -66,6 +66,7 @@ struct RepairCounters {
   std::int64_t rhs_updates = 0;
   std::int64_t changed_cells = 0;
   std::int64_t deferred_cells = 0;
+  std::int64_t deferred_lookaheads = 0;
   double seconds = 0.0;
 
   template <class Summary>
@@ -77,6 +78,7 @@ struct RepairCounters {
     s->rhs_updates += rhs_updates;
     s->changed_cells += changed_cells;
     s->deferred_cells += deferred_cells;
+    s->deferred_lookaheads += deferred_lookaheads;
     s->time_in_seconds += seconds;
     *this = RepairCounters{};
   }
@@ -109,6 +111,11 @@ inline bool NearlyEqual(double a, double b) {
   return std::abs(a - b) <= SupportTolerance(b);
 }
 
+// The default of ChangeProcessor::Process's `may_wait`: every lookahead is recomputed at once.
+struct RecomputeNow {
+  bool operator()(CellId) const { return false; }
+};
+
 template <class Graph>
 class ChangeProcessor {
  public:
@@ -128,15 +135,23 @@ class ChangeProcessor {
     recompute_ = {};
     cells_seen_.Release();
     recompute_seen_.Release();
+    waited_.Release();
     bp_headings_.Release();
   }
 
   // Processes `cells` (any order, duplicates allowed) as described above. `records` holds the
   // search's nodes (g, rhs, bp, heap, stamp); `update(u, node)` is the search's UpdateVertex,
   // called whenever rhs(u) changed. Vertices at `goal_cell` keep rhs = 0.
-  template <class Node, class Update>
+  //
+  // With HasCellLookahead, `may_wait(s)` is asked once per call for each source cell s whose
+  // lookahead a raise needs (an edge out of s vanished or got dearer; not for the new edges of a
+  // cell that opened): true takes the recomputation over (the caller later calls Recompute for s,
+  // internal/incremental_core.h, "Deferred changes"), and until then offers into s's vertices are
+  // made as for any other source.
+  template <class Node, class Update, class MayWait = RecomputeNow>
   void Process(const Graph& graph, std::span<const CellId> cells, LazyRecords<Node>& records,
-               CellId goal_cell, RepairCounters& counters, Update&& update) {
+               CellId goal_cell, RepairCounters& counters, Update&& update,
+               MayWait&& may_wait = MayWait{}) {
     const GridGeometry& geo = graph.map().geometry();
     const CellId num_cells = geo.NumCells();
     // A graph that changed size since the snapshot: the search re-initialises on its next Solve
@@ -158,9 +173,20 @@ class ChangeProcessor {
         return u;
       }
     };
-    auto mark = [&](VertexId u) {
+    auto mark_now = [&](VertexId u) {
       const VertexId k = key_of(u);
       if (recompute_seen_.Insert(k)) recompute_.push_back(k);
+    };
+    auto mark = [&](VertexId u) {
+      if constexpr (HasCellLookahead<Graph>) {
+        const VertexId k = key_of(u);
+        if (recompute_seen_.Contains(k) || waited_.Contains(k)) return;
+        if (may_wait(static_cast<CellId>(k))) {
+          waited_.Insert(k);
+          return;
+        }
+      }
+      mark_now(u);
     };
     // An edge u -> w whose cost changed, u neither at the goal nor marked; through = c_new(u, w)
     // + g(w), finite. True when u was marked for recomputation.
@@ -212,10 +238,10 @@ class ChangeProcessor {
           // Source cells blocked now are left alone (see BackPointerHeadings); c itself is one
           // of the sources and enterable.
           graph.ForEachSourceCellAffectedByCell(c, [&](CellId s) {
-            if (graph.IsEnterable(s)) mark(Graph::VertexOf(s, 0));
+            if (graph.IsEnterable(s)) mark_now(Graph::VertexOf(s, 0));
           });
         } else {
-          graph.ForEachSourceAffectedByCell(c, mark);
+          graph.ForEachSourceAffectedByCell(c, mark_now);
         }
         continue;
       }
@@ -253,19 +279,14 @@ class ChangeProcessor {
         });
       }
     }
-    auto apply = [&](VertexId u, double rhs, VertexId bp) {
-      if (graph.CellIdOf(u) == goal_cell) return;
-      ++counters.rhs_updates;
-      if (!records.Touched(u) && std::isinf(rhs)) return;  // never reached, still unreachable
-      Node& n = records.Touch(u);
-      n.bp = bp;  // even if rhs is unchanged: the old back-pointer's edge may be gone
-      if (NearlyEqual(rhs, n.rhs)) return;
-      n.rhs = rhs;
-      update(u, n);
-    };
     if constexpr (HasCellLookahead<Graph>) {
-      for (VertexId a : recompute_) graph.ForEachLookaheadAtCell(a, g_of, apply);
+      for (VertexId a : recompute_) {
+        RecomputeCell(graph, static_cast<CellId>(a), records, goal_cell, counters, update);
+      }
     } else {
+      auto apply = [&](VertexId u, double rhs, VertexId bp) {
+        Apply(graph, u, rhs, bp, records, goal_cell, counters, update);
+      };
       for (VertexId u : recompute_) {
         Lookahead best{kInf, kInvalidVertex};
         graph.ForEachSuccessor(u, [&](VertexId v, double cost) {
@@ -274,6 +295,18 @@ class ChangeProcessor {
         });
         apply(u, best.rhs, best.bp);
       }
+    }
+  }
+  // Recomputes the lookaheads of source cells whose recomputation Process's `may_wait` took over
+  // (HasCellLookahead). A cell blocked now is skipped: its vertices are nobody's successors, and
+  // its lookahead is recomputed when it opens.
+  template <class Node, class Update>
+  void Recompute(const Graph& graph, std::span<const CellId> source_cells,
+                 LazyRecords<Node>& records, CellId goal_cell, RepairCounters& counters,
+                 Update&& update) {
+    static_assert(HasCellLookahead<Graph>);
+    for (CellId s : source_cells) {
+      if (graph.IsEnterable(s)) RecomputeCell(graph, s, records, goal_cell, counters, update);
     }
   }
   // Whether c was enterable when the changes processed so far were applied.
@@ -287,10 +320,39 @@ class ChangeProcessor {
     cells_seen_.Clear(cells);
     if constexpr (HasCellLookahead<Graph>) {
       recompute_seen_.Clear(cells);
+      waited_.Clear(cells);
       if constexpr (HasCellArrivals<Graph>) bp_headings_.Begin(cells);
     } else {
       recompute_seen_.Clear(static_cast<std::size_t>(graph.NumVertices()));
     }
+  }
+  // rhs(u) and bp(u) from a full lookahead.
+  template <class Node, class Update>
+  static void Apply(const Graph& graph, VertexId u, double rhs, VertexId bp,
+                    LazyRecords<Node>& records, CellId goal_cell, RepairCounters& counters,
+                    Update& update) {
+    if (graph.CellIdOf(u) == goal_cell) return;
+    ++counters.rhs_updates;
+    if (!records.Touched(u) && std::isinf(rhs)) return;  // never reached, still unreachable
+    Node& n = records.Touch(u);
+    n.bp = bp;  // even if rhs is unchanged: the old back-pointer's edge may be gone
+    if (NearlyEqual(rhs, n.rhs)) return;
+    n.rhs = rhs;
+    update(u, n);
+  }
+  // The batched lookahead of every vertex at source cell s.
+  template <class Node, class Update>
+  static void RecomputeCell(const Graph& graph, CellId s, LazyRecords<Node>& records,
+                            CellId goal_cell, RepairCounters& counters, Update& update) {
+    graph.ForEachLookaheadAtCell(
+        s,
+        [&](VertexId v) {
+          const Node* n = records.Find(v);
+          return n ? n->g : kInf;
+        },
+        [&](VertexId u, double rhs, VertexId bp) {
+          Apply(graph, u, rhs, bp, records, goal_cell, counters, update);
+        });
   }
   static std::size_t Word(CellId c) { return static_cast<std::size_t>(c) >> 6; }
   static std::uint64_t Bit(CellId c) { return std::uint64_t{1} << (c & 63); }
@@ -386,6 +448,7 @@ class ChangeProcessor {
   std::vector<VertexId> recompute_;        // cells (HasCellLookahead) or vertices to recompute
   EpochSet cells_seen_;
   EpochSet recompute_seen_;
+  EpochSet waited_;  // source cells whose recomputation `may_wait` took over in this call
 };
 
 }  // namespace riskplan::internal

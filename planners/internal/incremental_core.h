@@ -133,8 +133,8 @@ class IncrementalCore {
       now = SplitOffDistantChanges(cells);
       counters_.deferred_cells += static_cast<std::int64_t>(cells.size() - now.size());
     }
-    changes_.Process(*graph_, now, records_, goal_cell_, counters_,
-                     [&](VertexId u, Node& n) { derived().UpdateVertex(u, n, counters_); });
+    ProcessChanges(now, counters_,
+                   [&](VertexId u, Node& n) { derived().UpdateVertex(u, n, counters_); });
     counters_.changed_cells += static_cast<std::int64_t>(cells.size());
     counters_.seconds += watch.Seconds();
   }
@@ -167,6 +167,7 @@ class IncrementalCore {
     path_cache_.Release();
     h_cache_.Release();
     deferred_.Release();
+    waiting_lookaheads_.Release();
     deferred_now_ = {};
     RequestReinitialization("state released by Clear()");
   }
@@ -322,6 +323,7 @@ class IncrementalCore {
     SetStartVertices();
     changes_.Snapshot(*graph_);
     deferred_.Begin(static_cast<std::size_t>(graph_->map().geometry().NumCells()));
+    waiting_lookaheads_.Begin(static_cast<std::size_t>(graph_->map().geometry().NumCells()));
     path_cache_.Reset();
     graph_->ForEachVertexAt(query_.goal, kAnyHeading, [&](VertexId v) {
       Node& n = records_.Touch(v);
@@ -476,22 +478,80 @@ class IncrementalCore {
     const double k1 = derived().StartKey().k1;
     return k1 + KeyTieTolerance(k1);
   }
-  // Processes every waiting cell whose bound is at most `k1` (plus the tie tolerance); true if
-  // there was one.
+  // Waiting lookaheads (graphs with HasCellLookahead: the pose graph). When an edge out of a
+  // source cell s vanishes (a cell its move depends on became blocked) or gets dearer along a
+  // back-pointer, the lookaheads of s's vertices must be recomputed, and they can only rise:
+  // until then rhs(u) for u at s may lie below its true value, but never below the value it had,
+  // so u, and every vertex whose rhs was derived through g(u), keeps a key of at least
+  //   L(s) = min over u at s of min(g(u), rhs(u)) + h(u) + k_m
+  // (h consistent; alpha * h >= h for Anytime D*'s keys). An offer that lowers rhs(u) meanwhile is
+  // an edge of the current graph, so it gives the true value whenever it lies below the old one.
+  // So when L(s) lies above the start's key the recomputation waits (waiting_lookaheads_) and is
+  // done, like a waiting change, before the loop pops a key at or above L(s) or stops below it.
+  // The lookaheads a cell that opened needs are never deferred: its own vertices' rhs was not
+  // maintained while it was blocked, so no old value bounds the new one. In the 3-D navigation 76 %
+  // of the source cells to recompute have L above the start's key when they are marked
+  // (docs/notes/incremental_candidates.md).
+  template <class Counters, class Update>
+  void ProcessChanges(std::span<const CellId> cells, Counters& counters, Update&& update) {
+    if constexpr (HasCellLookahead<Graph>) {
+      if (options_.defer_distant_changes) {
+        if (start_dirty_) UpdateStartRhs();
+        const double limit = StartLimit();
+        if (std::isfinite(limit)) {
+          changes_.Process(*graph_, cells, records_, goal_cell_, counters, update,
+                           [&](CellId source) {
+                             const double b = LookaheadBound(source);
+                             if (!(b > limit) || b == kInf) return false;
+                             waiting_lookaheads_.Defer(source, b);
+                             ++counters.deferred_lookaheads;
+                             return true;
+                           });
+          return;
+        }
+      }
+    }
+    changes_.Process(*graph_, cells, records_, goal_cell_, counters, update);
+  }
+  // L(s) above (+infinity when no vertex at s has a finite g or rhs).
+  double LookaheadBound(CellId source) const {
+    double b = kInf;
+    for (int t = 0; t < kNumHeadings; ++t) {
+      const Node* n = records_.Find(Graph::VertexOf(source, t));
+      if (n != nullptr) b = std::min(b, std::min(n->g, n->rhs));
+    }
+    if (b == kInf) return kInf;
+    return b + H(Graph::VertexOf(source, 0)) + k_m_;
+  }
+  // Processes every waiting cell and lookahead whose bound is at most `k1` (plus the tie
+  // tolerance); true if there was one.
   bool ProcessDeferredUpTo(double k1, SearchSummary* s) {
-    if (deferred_.Waiting() == 0) [[likely]]
+    if (deferred_.Waiting() == 0 && waiting_lookaheads_.Waiting() == 0) [[likely]]
       return false;
     return ProcessWaitingUpTo(k1, s);
   }
   // Out of line, so that the loop's common path (nothing waits) stays as small as it was.
   [[gnu::noinline]] bool ProcessWaitingUpTo(double k1, SearchSummary* s) {
     const double limit = k1 + KeyTieTolerance(k1);
-    if (!(deferred_.MinBound() <= limit)) return false;
-    deferred_now_.clear();
-    deferred_.TakeUpTo(limit, &deferred_now_);
+    const bool cells = deferred_.Waiting() > 0 && deferred_.MinBound() <= limit;
+    const bool lookaheads =
+        waiting_lookaheads_.Waiting() > 0 && waiting_lookaheads_.MinBound() <= limit;
+    if (!cells && !lookaheads) return false;
     RepairCounters counters;
-    changes_.Process(*graph_, std::span<const CellId>(deferred_now_), records_, goal_cell_,
-                     counters, [&](VertexId u, Node& n) { derived().UpdateVertex(u, n, *s); });
+    const auto update = [&](VertexId u, Node& n) { derived().UpdateVertex(u, n, *s); };
+    if (cells) {
+      deferred_now_.clear();
+      deferred_.TakeUpTo(limit, &deferred_now_);
+      ProcessChanges(std::span<const CellId>(deferred_now_), counters, update);
+    }
+    if constexpr (HasCellLookahead<Graph>) {
+      if (lookaheads) {
+        deferred_now_.clear();
+        waiting_lookaheads_.TakeUpTo(limit, &deferred_now_);
+        changes_.Recompute(*graph_, std::span<const CellId>(deferred_now_), records_, goal_cell_,
+                           counters, update);
+      }
+    }
     counters.MoveInto(s);
     ++s->deferred_processed;
     return true;
@@ -499,9 +559,16 @@ class IncrementalCore {
   // After the keys were rebuilt with k_m = 0 (Anytime D*'s re-key at a falling weight).
   void ReboundDeferred() {
     deferred_.Rebound([this](CellId c) { return DeferredBound(c); });
+    if constexpr (HasCellLookahead<Graph>) {
+      waiting_lookaheads_.Rebound([this](CellId c) { return LookaheadBound(c); });
+    }
   }
-  // Whether rhs(u) may lag a waiting change: some successor of u lies at a waiting cell.
+  // Whether rhs(u) may lag a waiting change or lookahead: some successor of u lies at a waiting
+  // cell, or u's own lookahead waits.
   bool LagsDeferredChange(VertexId u) const {
+    if (waiting_lookaheads_.Waiting() > 0 && waiting_lookaheads_.IsWaiting(graph_->CellIdOf(u))) {
+      return true;
+    }
     if (deferred_.Waiting() == 0) return false;
     bool lags = false;
     graph_->ForEachSuccessor(
@@ -580,7 +647,8 @@ class IncrementalCore {
   bool start_dirty_ = true;
   ChangeProcessor<Graph> changes_;
   DeferredChanges deferred_;
-  std::vector<CellId> deferred_now_;  // scratch: the cells to process now
+  DeferredChanges waiting_lookaheads_;  // source cells whose lookaheads wait (see above)
+  std::vector<CellId> deferred_now_;    // scratch: the cells to process now
   PathCache<Graph> path_cache_;
   RepairCounters counters_;
 };

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <random>
@@ -67,6 +68,8 @@ struct SensingStats {
   int repairs = 0;
   int nontrivial = 0;
   int batches_over_20_cells = 0;
+  std::int64_t lookaheads_waited = 0;  // source cells whose recomputation waited
+  std::int64_t waits_processed = 0;    // batches of waiting cells or lookaheads processed
 };
 
 // One navigation of `steps` sensing repairs; `make(graph, query, rng)` returns the planner,
@@ -95,6 +98,8 @@ void RunSensingSequence(std::uint64_t seed, int steps, Make&& make, Check&& chec
     const SearchSummary s = planner->Solve();
     ++stats->repairs;
     if (step > 0 && s.expansions > 0) ++stats->nontrivial;
+    stats->lookaheads_waited += s.deferred_lookaheads;
+    stats->waits_processed += s.deferred_processed;
     SCOPED_TRACE("seed " + std::to_string(seed) + " step " + std::to_string(step) + ": " +
                  s.BriefReport());
     check(*planner);
@@ -143,6 +148,10 @@ TEST(PoseSensingRepair, DStarLiteMatchesFreshSearchAfterEverySensorBatch) {
   // The batches this test exists for, and repairs that had work to do.
   EXPECT_GT(stats.batches_over_20_cells, stats.repairs / 4);
   EXPECT_GT(4 * stats.nontrivial, stats.repairs / 4);
+  // Lookaheads that waited (internal/incremental_core.h, "Waiting lookaheads") and waits the
+  // search later reached: both were exercised, and every repair above matched the oracle.
+  EXPECT_GT(stats.lookaheads_waited, 0);
+  EXPECT_GT(stats.waits_processed, 0);
 }
 
 TEST(PoseSensingRepair, AnytimeDStarStaysWithinItsBoundAfterEverySensorBatch) {
