@@ -190,7 +190,11 @@ std::string FitSummary::FullReport() const {
           << "  " << p.note << "\n";
       continue;
     }
-    std::string interval = "[" + Fmt(p.lower_95, 4) + ", " + Fmt(p.upper_95, 4) + "]";
+    std::string interval = "[";  // piece by piece, as in ToString(Cell): GCC 12's false -Wrestrict
+    interval += Fmt(p.lower_95, 4);
+    interval += ", ";
+    interval += Fmt(p.upper_95, 4);
+    interval += "]";
     out << std::setw(14) << Fmt(p.estimate, 6) << std::setw(14)
         << (std::isnan(p.standard_error) ? std::string("-") : Fmt(p.standard_error, 4))
         << std::setw(28) << interval << "  " << p.interval_method;

@@ -5,7 +5,16 @@
 namespace riskplan {
 
 std::string ToString(const Cell& c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
+  // Appended piece by piece: GCC 12 reports a false -Wrestrict where a literal + std::string&&
+  // prepends in place (its bug 105329).
+  std::string s = "(";
+  s += std::to_string(c.x);
+  s += ", ";
+  s += std::to_string(c.y);
+  s += ", ";
+  s += std::to_string(c.z);
+  s += ')';
+  return s;
 }
 
 GridGeometry::GridGeometry(int nx, int ny, int nz, double resolution_in_meters, Point3 origin)

@@ -14,7 +14,10 @@ std::string ShellWord(const std::string& text) {
 
 std::string ShellCommand(const std::vector<std::string>& words) {
   std::string command;
-  for (const std::string& w : words) command += (command.empty() ? "" : " ") + ShellWord(w);
+  for (const std::string& w : words) {
+    if (!command.empty()) command += ' ';
+    command += ShellWord(w);
+  }
   return command;
 }
 

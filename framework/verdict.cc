@@ -20,9 +20,22 @@ const char* VerdictName(Verdict v) {
 std::string ClaimRange::Text(int digits) const {
   const bool low_open = !std::isfinite(from), high_open = !std::isfinite(to);
   if (low_open && high_open) return "any";
-  if (low_open) return "< " + FormatFixed(to, digits);
-  if (high_open) return "> " + FormatFixed(from, digits);
-  return "[" + FormatFixed(from, digits) + ", " + FormatFixed(to, digits) + "]";
+  // Appended piece by piece, as in ToString(Cell) (core/types.cc): GCC 12's false -Wrestrict.
+  std::string s;
+  if (low_open) {
+    s = "< ";
+    s += FormatFixed(to, digits);
+  } else if (high_open) {
+    s = "> ";
+    s += FormatFixed(from, digits);
+  } else {
+    s = "[";
+    s += FormatFixed(from, digits);
+    s += ", ";
+    s += FormatFixed(to, digits);
+    s += ']';
+  }
+  return s;
 }
 
 std::string ClaimCheck::Sample() const {

@@ -139,9 +139,12 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   add("strategy.vertical_switch_cost", Num(sp.vertical_switch_cost));
   {
     std::string bands, probs;
-    for (double v : sp.height_prior.min_altitude_in_meters)
-      bands += (bands.empty() ? "" : " ") + Num(v);
-    for (double v : sp.height_prior.probability) probs += (probs.empty() ? "" : " ") + Num(v);
+    auto append = [](std::string& list, double v) {
+      if (!list.empty()) list += ' ';
+      list += Num(v);
+    };
+    for (double v : sp.height_prior.min_altitude_in_meters) append(bands, v);
+    for (double v : sp.height_prior.probability) append(probs, v);
     add("strategy.height_prior.min_altitude_in_meters", bands);
     add("strategy.height_prior.probability", probs);
   }
@@ -160,9 +163,15 @@ std::vector<std::pair<std::string, std::string>> DescribeOptions(const MissionOp
   {
     std::string pos, spin;
     for (int i = 0; i < 4; ++i) {
-      pos += (i ? "; " : "") + Num(v.rotor_positions_in_meters[i].x()) + " " +
-             Num(v.rotor_positions_in_meters[i].y());
-      spin += (i ? " " : "") + std::to_string(v.rotor_spin[i]);
+      // Appended piece by piece: GCC 12 reports a false -Wrestrict for "literal" + std::string&&.
+      if (i > 0) {
+        pos += "; ";
+        spin += ' ';
+      }
+      pos += Num(v.rotor_positions_in_meters[i].x());
+      pos += ' ';
+      pos += Num(v.rotor_positions_in_meters[i].y());
+      spin += std::to_string(v.rotor_spin[i]);
     }
     add("vehicle.rotor_positions_in_meters", pos);
     add("vehicle.rotor_spin", spin);
