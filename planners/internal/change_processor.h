@@ -177,19 +177,24 @@ class ChangeProcessor {
       const VertexId k = key_of(u);
       if (recompute_seen_.Insert(k)) recompute_.push_back(k);
     };
+    // Marks u's lookahead for recomputation, now or (may_wait) later; true when it is recomputed
+    // at the end of this call.
     auto mark = [&](VertexId u) {
       if constexpr (HasCellLookahead<Graph>) {
         const VertexId k = key_of(u);
-        if (recompute_seen_.Contains(k) || waited_.Contains(k)) return;
+        if (recompute_seen_.Contains(k)) return true;
+        if (waited_.Contains(k)) return false;
         if (may_wait(static_cast<CellId>(k))) {
           waited_.Insert(k);
-          return;
+          return false;
         }
       }
       mark_now(u);
+      return true;
     };
     // An edge u -> w whose cost changed, u neither at the goal nor marked; through = c_new(u, w)
-    // + g(w), finite. True when u was marked for recomputation.
+    // + g(w), finite. True when u's lookahead is recomputed at the end of this call (so the
+    // caller may skip the other offers into u's cell); a lookahead that waits still takes them.
     auto offer = [&](VertexId u, VertexId w, double through) {
       if (!records.Touched(u)) {  // rhs(u) = inf so far
         Node& n = records.Touch(u);
@@ -204,10 +209,7 @@ class ChangeProcessor {
       if (n.bp != w && !(through < n.rhs)) return false;
       if (NearlyEqual(through, n.rhs)) return false;
       if (n.bp == w) {
-        if (through > n.rhs) {
-          mark(u);
-          return true;
-        }
+        if (through > n.rhs) return mark(u);
       } else if (!(through < n.rhs)) {
         return false;
       }
