@@ -542,10 +542,14 @@ SummaryOutput SummariseCalibration(const SummaryInput& in) {
                                 Records(traversals, "evaluate", params), &c, &error)) {
         continue;
       }
+      // Appended piece by piece, as in ToString(Cell) (core/types.cc): GCC 12's false -Wrestrict.
+      std::string interval = "[";
+      interval += std::to_string(c.low_95);
+      interval += ", ";
+      interval += std::to_string(c.high_95);
+      interval += ']';
       flown_rows.push_back({params, p.Describe(), std::to_string(c.observed),
-                            FormatFixed(c.expected, 2),
-                            "[" + std::to_string(c.low_95) + ", " + std::to_string(c.high_95) + "]",
-                            c.inside ? "yes" : "no"});
+                            FormatFixed(c.expected, 2), interval, c.inside ? "yes" : "no"});
       if (params == "fitted" && phase == "all") {
         // The loop's final parameters, for `--phase evaluate --fitted-params calibrated.yaml`
         // (more held-out missions, sharded, with the same --seed: the same missions).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "riskplan/core/types.h"
 #include "riskplan/maps/voxelise.h"
 #include "riskplan/navigation/navigation_3d.h"
 #include "riskplan/planners/best_first_search.h"
@@ -12,13 +13,6 @@
 #include "riskplan/sim/world_adapter.h"
 
 namespace riskplan::experiments {
-namespace {
-
-std::string CellText(const Cell& c) {
-  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
-}
-
-}  // namespace
 
 bool Navigation3DOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& s) {
@@ -84,7 +78,7 @@ std::unique_ptr<NavigationWorld> NavigationWorld::Create(const maps::World& worl
 bool NavigationWorld::CheckEndpoint(const Cell& c, const std::string& what,
                                     std::string* error) const {
   auto fail = [&](const std::string& s) {
-    if (error) *error = what + " " + CellText(c) + ": " + s;
+    if (error) *error = what + " " + ToString(c) + ": " + s;
     return false;
   };
   if (!grid_.Contains(c)) {
@@ -109,7 +103,7 @@ bool NavigationWorld::CheckReachable(const Problem3D& p, std::string* error) con
   const SearchSummary s = search.Solve({p.start, kAnyHeading, p.goal}, SearchOptions{});
   if (s.solved()) return true;
   if (error) {
-    *error = "goal " + CellText(p.goal) + " cannot be reached from start " + CellText(p.start) +
+    *error = "goal " + ToString(p.goal) + " cannot be reached from start " + ToString(p.start) +
              " in the true map (" + std::string(EnumToString(s.status)) + ")";
   }
   return false;
