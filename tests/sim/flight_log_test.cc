@@ -60,7 +60,8 @@ std::string WriteSample(const std::string& name) {
   w->Write(CellRecord{0.5, 0, 1, 2, 3, false, 0, 1.0, 3.5, 3, 0.1, false});
   w->Write(PlanRecord{0.5, 0, "rate", "solved", 12.5, 42, 7, 3, false, true, 0.00123});
   w->Write(SomeState(1.0));
-  w->Write(CrashRecord{1.0, 0, "too-close", 1, 2, 3, 0.05, "box #0 'house'"});
+  w->Write(CrashRecord{1.0, 0, "too-close", 1, 2, 3, 0.05, "box #0 'house'", "follower", true,
+                       false, 0.75});
   w->Write(GoalEventRecord{1.0, 0, "crashed", 1.0, 150.0, 2.5, 1, 42, 12.5});
   w->Write(EndRecord{1.0, "crashed", 0, 1, 1, 150.0, 2.5, 42, 1, 0.5, 2.0, 0.25, 4.0});
   EXPECT_TRUE(w->ok()) << w->error();
@@ -99,6 +100,10 @@ TEST(FlightLog, TypedRecordsRoundTrip) {
   EXPECT_TRUE(log.Plans()[0].goal_repaired);
   ASSERT_EQ(log.Crashes().size(), 1u);
   EXPECT_EQ(log.Crashes()[0].nearest, "box #0 'house'");
+  EXPECT_EQ(log.Crashes()[0].attribution, "follower");
+  EXPECT_TRUE(log.Crashes()[0].obstacle_observed);
+  EXPECT_FALSE(log.Crashes()[0].path_legal);
+  EXPECT_DOUBLE_EQ(log.Crashes()[0].cross_track_m, 0.75);
   ASSERT_EQ(log.Boxes().size(), 1u);
   EXPECT_EQ(log.Boxes()[0].label, "house");
   EXPECT_DOUBLE_EQ(log.Boxes()[0].yaw_rad, 0.5);
